@@ -1,0 +1,9 @@
+# The `sphcut` CLI: one subcommand per file (client/commands/*.cpp), each registering itself.
+file(GLOB client_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(sphcut ${client_srcs})
+target_include_directories(sphcut PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphcut PRIVATE sphcut_core CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+if(SPHCUT_BUILD_SERVER AND TARGET sphcut_remote)
+  target_link_libraries(sphcut PRIVATE sphcut_remote)
+  target_compile_definitions(sphcut PRIVATE SPHCUT_HAVE_REMOTE=1)
+endif()

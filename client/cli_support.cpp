@@ -1,0 +1,74 @@
+#include "client/cli_support.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/common/error.hpp"
+
+namespace sphcut::cli {
+namespace {
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  const auto e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+double parse_number(const std::string& field, const std::string& text) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
+    return v;
+  } catch (const std::exception&) {
+    throw InvalidArgument(field, "must be a finite number, got '" + text + "'");
+  }
+}
+}  // namespace
+
+std::map<std::string, double> parse_key_values(const std::string& flag, const std::string& text,
+                                               const std::string& allowed) {
+  std::map<std::string, double> out;
+  std::stringstream items(text);
+  std::string item;
+  const std::string allowed_list = "," + allowed + ",";
+  while (std::getline(items, item, ',')) {
+    item = trim(item);
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw InvalidArgument(flag, "expected key=value, got '" + item + "' (keys: " + allowed + ")");
+    const std::string key = trim(item.substr(0, eq));
+    if (allowed_list.find("," + key + ",") == std::string::npos)
+      throw InvalidArgument(flag, "unknown key '" + key + "' (keys: " + allowed + ")");
+    out[key] = parse_number(flag + "." + key, trim(item.substr(eq + 1)));
+  }
+  return out;
+}
+
+double require_key(const std::map<std::string, double>& values, const std::string& flag,
+                   const std::string& key) {
+  const auto it = values.find(key);
+  if (it == values.end()) throw InvalidArgument(flag + "." + key, "is required");
+  return it->second;
+}
+
+std::vector<double> parse_number_list(const std::string& flag, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    item = trim(item);
+    if (!item.empty()) out.push_back(parse_number(flag, item));
+  }
+  if (out.empty()) throw InvalidArgument(flag, "must list at least one number, e.g. 50,200,250");
+  return out;
+}
+
+OutputFormat parse_format(const std::string& text) {
+  if (text == "table") return OutputFormat::kTable;
+  if (text == "json") return OutputFormat::kJson;
+  if (text == "csv") return OutputFormat::kCsv;
+  throw InvalidArgument("--format", "must be one of table, json, csv; got '" + text + "'");
+}
+
+}  // namespace sphcut::cli

@@ -1,0 +1,25 @@
+#pragma once
+// Small helpers shared by the CLI subcommands: key=value lists, output formats, errors.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sphcut::cli {
+
+/// Parses "a=1,b=2.5" into {a:1, b:2.5}. `flag` names the option in error messages; every key
+/// must be one of `allowed` (comma-separated list) and every value a finite number.
+std::map<std::string, double> parse_key_values(const std::string& flag, const std::string& text,
+                                               const std::string& allowed);
+
+/// Returns the value for `key` or throws InvalidArgument naming `flag.key` as missing.
+double require_key(const std::map<std::string, double>& values, const std::string& flag,
+                   const std::string& key);
+
+/// Parses "50,200,250" into numbers; `flag` names the option in error messages.
+std::vector<double> parse_number_list(const std::string& flag, const std::string& text);
+
+/// Output formats every command that prints results accepts via --format.
+enum class OutputFormat { kTable, kJson, kCsv };
+OutputFormat parse_format(const std::string& text);
+
+}  // namespace sphcut::cli

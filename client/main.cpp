@@ -1,0 +1,38 @@
+// sphcut: command-line client. Every core stage runs in-process by default; commands with a
+// remote form also take --server host:port.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "client/command_registry.hpp"
+#include "core/common/error.hpp"
+#include "core/common/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sphcut: SPH virtual cutting tests, cutting coefficients and milling forces"};
+  app.set_version_flag("--version", std::string("sphcut ") + sphcut::kVersion);
+  app.require_subcommand(1);
+  sphcut::cli::setup_all_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const sphcut::InvalidArgument& e) {
+    std::cerr << "error: invalid argument " << e.what() << "\n";
+    return 2;
+  } catch (const sphcut::NotFound& e) {
+    std::cerr << "error: not found: " << e.what() << "\n";
+    return 3;
+  } catch (const sphcut::FailedPrecondition& e) {
+    std::cerr << "error: failed precondition: " << e.what() << "\n";
+    return 4;
+  } catch (const sphcut::NumericalFailure& e) {
+    std::cerr << "error: numerical failure: " << e.what() << "\n";
+    return 5;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,43 @@
+#include "core/common/error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sphcut {
+namespace {
+std::string format_value(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+void require_finite(const std::string& field, double value) {
+  if (!std::isfinite(value)) throw InvalidArgument(field, "must be a finite number, got " + format_value(value));
+}
+
+void require_positive(const std::string& field, double value) {
+  require_finite(field, value);
+  if (!(value > 0)) throw InvalidArgument(field, "must be > 0, got " + format_value(value));
+}
+
+void require_non_negative(const std::string& field, double value) {
+  require_finite(field, value);
+  if (!(value >= 0)) throw InvalidArgument(field, "must be >= 0, got " + format_value(value));
+}
+
+void require_in_range(const std::string& field, double value, double lo, double hi) {
+  require_finite(field, value);
+  if (!(value >= lo && value <= hi))
+    throw InvalidArgument(field, "must be in [" + format_value(lo) + ", " + format_value(hi) + "], got " +
+                                     format_value(value));
+}
+
+void require_in_open_range(const std::string& field, double value, double lo, double hi) {
+  require_finite(field, value);
+  if (!(value > lo && value < hi))
+    throw InvalidArgument(field, "must be in (" + format_value(lo) + ", " + format_value(hi) + "), got " +
+                                     format_value(value));
+}
+
+}  // namespace sphcut
