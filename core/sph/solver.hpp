@@ -1,0 +1,78 @@
+#pragma once
+// The 2D plane-strain updated-Lagrangian SPH solver (DESIGN.md §4): continuity, momentum in the
+// (sigma_i/rho_i^2 + sigma_j/rho_j^2) form, Jaumann hypoelasticity, EOS, J2 radial return with
+// Johnson-Cook, heating and optional conduction, renormalised gradient, artificial viscosity
+// and stress, XSPH; leapfrog predictor-corrector with one fused derivative pass per step.
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/sph/material.hpp"
+#include "core/sph/particles.hpp"
+#include "core/sph/solver_options.hpp"
+
+namespace sphcut::sph {
+
+class SolverState;  // internal arrays (grid, derivatives, scratch)
+
+/// Owns a particle set and advances it in time.
+class Solver {
+ public:
+  /// Takes the particles (positions, velocities, mass, density, kind, id must be set; stress,
+  /// strain, temperature may be zero; temperature 0 means "room temperature jc.tr_k").
+  /// dx_m is the initial particle spacing, > 0. Throws InvalidArgument on bad input.
+  Solver(ParticleSet particles, Material material, SolverOptions options, double dx_m);
+  ~Solver();
+  Solver(Solver&&) noexcept;
+  Solver& operator=(Solver&&) noexcept;
+
+  /// One predictor-corrector step; returns the dt (s) used. Throws NumericalFailure on blow-up.
+  double step();
+  double time_s() const;   ///< simulated time
+  long steps() const;      ///< steps taken
+  double dx_m() const;     ///< initial particle spacing
+  double h_m() const;      ///< smoothing length
+  double last_dt_s() const;  ///< dt of the last step (0 before the first)
+  const Material& material() const;
+  const SolverOptions& options() const;
+
+  /// Current state. Order may change at every step (cell re-sort): follow particles by `id`.
+  /// Velocities of the arrays are the mid-step (leapfrog) values. Callers may edit fields
+  /// between steps (e.g. initial velocities) but not add or remove particles.
+  ParticleSet& particles();
+  const ParticleSet& particles() const;
+
+  /// All kTool particles move rigidly with this velocity (m/s) from the next step on.
+  void set_tool_velocity(double vx_m_per_s, double vy_m_per_s);
+  Eigen::Vector2d tool_velocity_m_per_s() const;
+
+  /// Force (N per m of width) exerted BY the material ON the tool during the last step: the SPH
+  /// forces on the kTool particles plus what the external-force hook returned.
+  Eigen::Vector2d tool_force_n_per_m() const;
+
+  /// External-force hook (penalty contact): adds accelerations (m/s^2) to ax, ay (sized like the
+  /// particle set, current order) and returns the force ON the tool (N/m). Called once per
+  /// derivative evaluation after the internal forces, with the time of the evaluation.
+  using ExternalForce = std::function<Eigen::Vector2d(const ParticleSet&, std::vector<double>& ax,
+                                                      std::vector<double>& ay, double t_s)>;
+  void set_external_force(ExternalForce f);
+
+  /// Energy ledger since construction (or restore_time).
+  EnergyLedger energy() const;
+
+  /// Sets the clock (restart from a snapshot) and restarts the energy ledger there.
+  void restore_time(double time_s, long steps);
+
+ private:
+  std::unique_ptr<SolverState> state_;
+};
+
+/// A gradient of the field `f` (one value per particle) at every particle, by the solver's kernel:
+/// renormalised (exact for linear fields, free surface included) or plain SPH. For patch tests.
+/// Returns (df/dx, df/dy) per particle, in the particle order given.
+std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& particles, const std::vector<double>& f,
+                                          double h_m, KernelKind kernel, bool renormalise);
+
+}  // namespace sphcut::sph

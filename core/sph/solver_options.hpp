@@ -1,0 +1,50 @@
+#pragma once
+// Numerical options of the SPH solver, all with defaults that suit metal cutting, plus the
+// energy ledger it reports.
+#include <limits>
+
+namespace sphcut::sph {
+
+/// Smoothing kernel; both have compact support of radius 2h.
+enum class KernelKind {
+  kCubicSpline,  ///< Monaghan's M4 B-spline
+  kWendlandC2,   ///< Wendland C2: no pairing instability at large neighbour counts
+};
+
+/// Options of one solver; each field says why it exists.
+struct SolverOptions {
+  KernelKind kernel = KernelKind::kWendlandC2;  ///< smoothing kernel
+  double h_over_dx = 1.3;              ///< smoothing length / particle spacing, in [1.0, 2.0]
+  bool renormalise = true;             ///< Randles-Libersky corrected gradient in the velocity gradient
+  double renormalise_min_det = 0.05;   ///< below this |det M| the correction falls back to identity
+  double av_alpha = 1.0;               ///< Monaghan artificial viscosity, linear term, >= 0
+  double av_beta = 1.0;                ///< Monaghan artificial viscosity, quadratic term, >= 0
+  bool av_heating = true;              ///< artificial-viscosity dissipation heats the particles
+  double artificial_stress_eps = 0.3;  ///< Gray-Monaghan artificial stress factor, >= 0 (0 = off)
+  int artificial_stress_n = 4;         ///< exponent of (W/W(dx)) in the artificial stress, in [1, 8]
+  double xsph_eps = 0.5;               ///< XSPH velocity smoothing of the position update, in [0, 1]
+  double cfl = 0.3;                    ///< dt = cfl h / (c0 + |v|max), in (0, 1]
+  double max_dt_s = std::numeric_limits<double>::infinity();  ///< optional upper bound on dt
+  int threads = 0;                     ///< OpenMP threads; 0 = the OpenMP default
+  bool heat_conduction = false;        ///< SPH Laplacian conduction (Brookshaw/Cleary form)
+  bool thermal_softening = true;       ///< temperature enters the JC law
+  bool rate_hardening = true;          ///< plastic strain rate enters the JC law
+};
+
+/// Throws InvalidArgument naming the bad field ("solver.cfl", ...) and its allowed range.
+void validate(const SolverOptions& options);
+
+/// Energy per unit width (J/m) since the solver started (or was restored).
+struct EnergyLedger {
+  double kinetic_j_per_m = 0;             ///< current kinetic energy of workpiece particles
+  double elastic_j_per_m = 0;             ///< current elastic strain energy (deviatoric + volumetric)
+  double plastic_j_per_m = 0;             ///< accumulated plastic dissipation
+  double artificial_j_per_m = 0;          ///< accumulated artificial-viscosity dissipation
+  double external_work_j_per_m = 0;       ///< accumulated work done on the material by tool and boundaries
+  double initial_kinetic_j_per_m = 0;     ///< kinetic energy at the start
+  double initial_elastic_j_per_m = 0;     ///< elastic energy at the start
+  /// |W_ext - (dKE + dEel + Wp + Wart)| / max(|W_ext|, KE0 + Eel0, tiny): relative imbalance.
+  double imbalance = 0;
+};
+
+}  // namespace sphcut::sph
