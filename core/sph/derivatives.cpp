@@ -1,0 +1,125 @@
+#include "core/sph/derivatives.hpp"
+
+#include <cmath>
+
+#include "core/sph/artificial_stress.hpp"
+#include "core/sph/artificial_viscosity.hpp"
+#include "core/sph/heat.hpp"
+#include "core/sph/kernel.hpp"
+
+namespace sphcut::sph {
+
+namespace {
+
+// kN > 0: artificial-stress exponent fixed at compile time (the common n = 4); 0: off; -1: runtime.
+template <class Kernel, bool kHeat, int kN>
+void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
+          const PassParams& prm, const Kernel kern) {
+  const double h = prm.h_m, eta2 = 0.01 * h * h, c0 = prm.c0_m_per_s;
+  const double alpha = prm.av_alpha, beta = prm.av_beta, inv_wdx = prm.inv_w_dx;
+  const int n_runtime = prm.artificial_stress_n;
+  const double* __restrict x = in.x_m;
+  const double* __restrict y = in.y_m;
+  const double* __restrict vx = in.vx;
+  const double* __restrict vy = in.vy;
+  const double* __restrict mass = in.mass;
+  const double* __restrict rho = in.rho;
+  const double* __restrict vol = in.volume;
+  const double* __restrict txx = in.txx;
+  const double* __restrict txy = in.txy;
+  const double* __restrict tyy = in.tyy;
+  const double* __restrict rxx = in.rxx;
+  const double* __restrict rxy = in.rxy;
+  const double* __restrict ryy = in.ryy;
+  const double* __restrict temp = in.temperature_k;
+
+#pragma omp parallel for schedule(dynamic, 256) num_threads(prm.threads)
+  for (std::size_t a = 0; a < n; ++a) {
+    IndexRange rows[3];
+    grid.rows(a, rows);
+    const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], rhoa = rho[a];
+    const double txxa = txx[a], txya = txy[a], tyya = tyy[a];
+    const double rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
+    const double ta = kHeat ? temp[a] : 0.0;
+    double sax = 0, say = 0, lxx = 0, lxy = 0, lyx = 0, lyy = 0, sq = 0, sxs = 0, sys = 0, scond = 0;
+    for (const IndexRange& row : rows) {
+#pragma omp simd reduction(+ : sax, say, lxx, lxy, lyx, lyy, sq, sxs, sys, scond)
+      for (std::int32_t b = row.begin; b < row.end; ++b) {
+        const double dx = xa - x[b], dy = ya - y[b];
+        const double r2 = dx * dx + dy * dy;
+        double w, f;
+        kern.eval(std::sqrt(r2), w, f);
+        const double gx = f * dx, gy = f * dy;  // grad_a W_ab
+        const double dvx = vxa - vx[b], dvy = vya - vy[b];
+        const double mb = mass[b], vb = vol[b];
+        const double inv_rho_bar = 2.0 / (rhoa + rho[b]);
+        const double pi_ab = artificial_viscosity(dvx * dx + dvy * dy, r2, h, eta2, c0, 1.0, alpha, beta) * inv_rho_bar;
+        double cxx = txxa + txx[b] - pi_ab, cxy = txya + txy[b], cyy = tyya + tyy[b] - pi_ab;
+        if constexpr (kN != 0) {
+          const double fw = w * inv_wdx;
+          double fn;
+          if constexpr (kN == 4) {
+            const double f2 = fw * fw;
+            fn = f2 * f2;
+          } else {
+            fn = artificial_stress_factor(fw, n_runtime);
+          }
+          cxx += fn * (rxxa + rxx[b]);
+          cxy += fn * (rxya + rxy[b]);
+          cyy += fn * (ryya + ryy[b]);
+        }
+        sax += mb * (cxx * gx + cxy * gy);
+        say += mb * (cxy * gx + cyy * gy);
+        // raw velocity gradient sum_b V_b (v_b - v_a)_i g_j
+        lxx -= vb * dvx * gx;
+        lxy -= vb * dvx * gy;
+        lyx -= vb * dvy * gx;
+        lyy -= vb * dvy * gy;
+        sq += mb * pi_ab * (dvx * gx + dvy * gy);
+        const double xw = mb * inv_rho_bar * w;
+        sxs -= xw * dvx;
+        sys -= xw * dvy;
+        if constexpr (kHeat) scond += conduction_pair(vb, ta - temp[b], f, r2, eta2);
+      }
+    }
+    out.ax[a] = sax;
+    out.ay[a] = say;
+    const double bxx = in.bxx[a], bxy = in.bxy[a], byy = in.byy[a];
+    out.lxx[a] = lxx * bxx + lxy * bxy;
+    out.lxy[a] = lxx * bxy + lxy * byy;
+    out.lyx[a] = lyx * bxx + lyy * bxy;
+    out.lyy[a] = lyx * bxy + lyy * byy;
+    out.av_heating[a] = 0.5 * sq;
+    out.xsph_vx[a] = prm.xsph_eps * sxs;
+    out.xsph_vy[a] = prm.xsph_eps * sys;
+    out.conduction[a] = scond;
+  }
+}
+
+template <class Kernel>
+void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
+              const PassParams& prm) {
+  const Kernel kern(prm.h_m);
+  const int mode = !prm.artificial_stress ? 0 : (prm.artificial_stress_n == 4 ? 4 : -1);
+  if (prm.conduction) {
+    if (mode == 0) pass<Kernel, true, 0>(grid, n, in, out, prm, kern);
+    else if (mode == 4) pass<Kernel, true, 4>(grid, n, in, out, prm, kern);
+    else pass<Kernel, true, -1>(grid, n, in, out, prm, kern);
+  } else {
+    if (mode == 0) pass<Kernel, false, 0>(grid, n, in, out, prm, kern);
+    else if (mode == 4) pass<Kernel, false, 4>(grid, n, in, out, prm, kern);
+    else pass<Kernel, false, -1>(grid, n, in, out, prm, kern);
+  }
+}
+
+}  // namespace
+
+void fused_pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
+                const PassParams& params) {
+  if (params.kernel == KernelKind::kWendlandC2)
+    dispatch<WendlandC2Kernel>(grid, n, in, out, params);
+  else
+    dispatch<CubicSplineKernel>(grid, n, in, out, params);
+}
+
+}  // namespace sphcut::sph

@@ -1,0 +1,49 @@
+#pragma once
+// The fused neighbour pass: one gather loop over the 3x3 cell candidates of each particle that
+// sums, in one go, the momentum (stress + artificial viscosity + artificial stress), the raw
+// velocity gradient, the artificial-viscosity heating, the XSPH correction and (optionally)
+// heat conduction. Each particle writes only its own outputs, so the OpenMP loop is race-free.
+#include <cstddef>
+
+#include "core/sph/neighbour_grid.hpp"
+#include "core/sph/solver_options.hpp"
+
+namespace sphcut::sph {
+
+/// Per-particle inputs (sorted order), all evaluated at the time of the pass.
+struct PassInputs {
+  const double *x_m, *y_m, *vx, *vy;        ///< position, velocity
+  const double *mass, *rho, *volume;        ///< mass per width, density, mass/density
+  const double *txx, *txy, *tyy;            ///< sigma/rho^2 (total stress, tension positive)
+  const double *rxx, *rxy, *ryy;            ///< artificial stress tensor (already /rho^2)
+  const double *temperature_k;              ///< for conduction
+  const double *bxx, *bxy, *byy;            ///< renormalisation matrices
+};
+
+/// Per-particle outputs (sorted order).
+struct PassOutputs {
+  double *ax, *ay;                   ///< acceleration from internal forces (m/s^2)
+  double *lxx, *lxy, *lyx, *lyy;     ///< corrected velocity gradient dv_i/dx_j (1/s)
+  double *av_heating;                ///< artificial-viscosity dissipation rate per mass (W/kg)
+  double *xsph_vx, *xsph_vy;         ///< XSPH velocity correction (m/s), already times eps
+  double *conduction;                ///< conduction sum (K/m^2); dT/dt = 2k/(rho cp) * this
+};
+
+/// Constants of the pass.
+struct PassParams {
+  KernelKind kernel = KernelKind::kWendlandC2;
+  double h_m = 0, c0_m_per_s = 0;
+  double av_alpha = 1, av_beta = 1;
+  double inv_w_dx = 0;          ///< 1/W(dx) for the artificial-stress factor
+  int artificial_stress_n = 4;
+  bool artificial_stress = true;
+  double xsph_eps = 0.5;
+  bool conduction = false;
+  int threads = 1;
+};
+
+/// Runs the fused pass over n sorted particles.
+void fused_pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
+                const PassParams& params);
+
+}  // namespace sphcut::sph

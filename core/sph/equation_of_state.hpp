@@ -1,0 +1,51 @@
+#pragma once
+// Pressure from density (and temperature for Mie-Grueneisen), and the matching volumetric
+// strain energy for the energy ledger.
+#include <cmath>
+
+#include "core/sph/material.hpp"
+
+namespace sphcut::sph {
+
+/// Constants of the EOS, precomputed once from a Material.
+struct EquationOfState {
+  EosKind kind = EosKind::kLinear;
+  double rho0_kg_m3 = 1;   ///< reference density
+  double k_pa = 1;         ///< bulk modulus (linear EOS) = rho0 cb^2 (Mie-Grueneisen)
+  double s = 0;            ///< Hugoniot slope
+  double gamma0 = 0;       ///< Grueneisen coefficient
+  double cp_j_per_kg_k = 1;
+  double tr_k = 293;
+
+  static EquationOfState from(const Material& m) {
+    EquationOfState e;
+    e.kind = m.eos;
+    e.rho0_kg_m3 = m.density_kg_m3;
+    e.k_pa = m.bulk_modulus_pa();
+    e.s = m.mg_s;
+    e.gamma0 = m.mg_gamma0;
+    e.cp_j_per_kg_k = m.cp_j_per_kg_k;
+    e.tr_k = m.jc.tr_k;
+    return e;
+  }
+
+  /// Pressure (Pa, compression positive) at density rho and temperature T.
+  inline double pressure_pa(double rho, double t_k) const {
+    const double mu = rho / rho0_kg_m3 - 1.0;
+    if (kind == EosKind::kLinear) return k_pa * mu;
+    // Mie-Grueneisen with the Hugoniot as reference; thermal part from the heat above Tr.
+    const double e_thermal = cp_j_per_kg_k * (t_k - tr_k);
+    if (mu <= 0) return k_pa * mu + gamma0 * rho0_kg_m3 * e_thermal;
+    const double denom = 1.0 - (s - 1.0) * mu;
+    const double hugoniot = k_pa * mu * (1.0 + (1.0 - 0.5 * gamma0) * mu) / (denom * denom);
+    return hugoniot + gamma0 * rho0_kg_m3 * e_thermal;
+  }
+
+  /// Volumetric strain energy per unit mass (J/kg) of the linear EOS, int p/rho^2 drho from rho0
+  /// (used by the ledger for both kinds: exact for linear, second order for Mie-Grueneisen).
+  inline double volumetric_energy_j_per_kg(double rho) const {
+    return k_pa * (std::log(rho / rho0_kg_m3) / rho0_kg_m3 + 1.0 / rho - 1.0 / rho0_kg_m3);
+  }
+};
+
+}  // namespace sphcut::sph

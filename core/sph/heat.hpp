@@ -1,0 +1,18 @@
+#pragma once
+// Heat sources and conduction. Conduction by the Brookshaw/Cleary SPH Laplacian:
+// dT_a/dt = 1/(rho_a cp) sum_b (m_b/rho_b) (4 k_a k_b/(k_a+k_b)) (T_a - T_b) (x_ab . grad W_ab)/(r^2 + eta^2);
+// one material here, so 4 k_a k_b/(k_a+k_b) = 2k.
+namespace sphcut::sph {
+
+/// Pair term of the conduction sum (K/m^2, before the 2k/(rho_a cp) factor): V_b T_ab F r^2/(r^2+eta^2).
+inline double conduction_pair(double volume_b, double t_ab, double f_kernel, double r2, double eta2) {
+  return volume_b * t_ab * f_kernel * r2 / (r2 + eta2);
+}
+
+/// Temperature rise (K) from plastic work: beta sigma_y d_eps / (rho cp).
+inline double plastic_heating_k(double taylor_quinney, double flow_stress_pa, double d_eps_p, double rho,
+                                double cp) {
+  return taylor_quinney * flow_stress_pa * d_eps_p / (rho * cp);
+}
+
+}  // namespace sphcut::sph

@@ -1,0 +1,61 @@
+#pragma once
+// Cell grid for the neighbour search, apart from the physics (STYLE.md habit 2). build() sorts
+// particles by cell with a counting sort; after the caller applies order() to its arrays, the
+// 3x3 candidate cells of a particle are three contiguous index ranges (one per cell row), which
+// the physics passes loop over directly.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sphcut::sph {
+
+/// Index range [begin, end) of candidate neighbours (includes the particle itself).
+struct IndexRange {
+  std::int32_t begin, end;
+};
+
+class NeighbourGrid {
+ public:
+  /// Bins n particles into square cells of side cell_m (>= the kernel support 2h). Throws
+  /// NumericalFailure on non-finite positions or a domain too large for the grid (particles flew off).
+  void build(const double* x_m, const double* y_m, std::size_t n, double cell_m);
+
+  /// order()[k] = the old index of the particle that goes to sorted place k.
+  const std::vector<std::int32_t>& order() const { return order_; }
+
+  /// The three row ranges of candidates of sorted particle i (empty rows have begin == end).
+  inline void rows(std::size_t i, IndexRange out[3]) const {
+    const std::int32_t c = cell_of_sorted_[i];
+    const std::int32_t cx = c % ncx_, cy = c / ncx_;
+    const std::int32_t lo_x = cx > 0 ? cx - 1 : 0, hi_x = cx + 1 < ncx_ ? cx + 1 : ncx_ - 1;
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t row = cy - 1 + k;
+      if (row < 0 || row >= ncy_) {
+        out[k] = {0, 0};
+      } else {
+        out[k] = {cell_start_[row * ncx_ + lo_x], cell_start_[row * ncx_ + hi_x + 1]};
+      }
+    }
+  }
+
+  std::int32_t cells_x() const { return ncx_; }
+  std::int32_t cells_y() const { return ncy_; }
+
+ private:
+  std::int32_t ncx_ = 0, ncy_ = 0;
+  std::vector<std::int32_t> cell_start_;      // size ncx*ncy + 1, prefix sums
+  std::vector<std::int32_t> cell_of_sorted_;  // cell index of each sorted particle
+  std::vector<std::int32_t> cell_of_old_;     // scratch
+  std::vector<std::int32_t> order_;
+};
+
+/// Reorders v in place by order (v_new[k] = v_old[order[k]]), using scratch (resized as needed).
+template <class T>
+void apply_order(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(v.size());
+  const std::size_t n = order.size();
+  for (std::size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
+  v.swap(scratch);
+}
+
+}  // namespace sphcut::sph

@@ -1,0 +1,22 @@
+#pragma once
+// Randles-Libersky gradient correction: B_a = M_a^-1 with M_a = sum_b V_b (x_b - x_a) (x) grad_a W_ab,
+// so that sum_b V_b (f_b - f_a) B_a grad_a W_ab is exact for linear f, free surface included.
+// M is symmetric for radial kernels, so B is stored as (xx, xy, yy). Near-singular M (isolated
+// particles, thin filaments) falls back to the identity: plain SPH there.
+#include <cstddef>
+#include <cstdint>
+
+#include "core/sph/neighbour_grid.hpp"
+#include "core/sph/solver_options.hpp"
+
+namespace sphcut::sph {
+
+/// Computes B for the n sorted particles. skip_mask (may be null): particles with a non-zero
+/// entry get the identity (rigid tool particles). |det M| < min_det also gives the identity.
+/// Returns how many particles fell back to the identity for a near-singular M.
+std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x_m, const double* y_m,
+                                     const double* volume_m2, std::size_t n, KernelKind kernel, double h_m,
+                                     double min_det, const std::uint8_t* skip_mask, double* bxx, double* bxy,
+                                     double* byy, int threads);
+
+}  // namespace sphcut::sph

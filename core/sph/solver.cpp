@@ -1,0 +1,394 @@
+#include "core/sph/solver.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/common/error.hpp"
+#include "core/sph/artificial_stress.hpp"
+#include "core/sph/derivatives.hpp"
+#include "core/sph/equation_of_state.hpp"
+#include "core/sph/heat.hpp"
+#include "core/sph/kernel.hpp"
+#include "core/sph/neighbour_grid.hpp"
+#include "core/sph/plasticity.hpp"
+#include "core/sph/renormalisation.hpp"
+
+namespace sphcut::sph {
+
+namespace {
+constexpr std::uint8_t kWork = static_cast<std::uint8_t>(ParticleKind::kWorkpiece);
+constexpr std::uint8_t kFix = static_cast<std::uint8_t>(ParticleKind::kFixed);
+constexpr std::uint8_t kRigid = static_cast<std::uint8_t>(ParticleKind::kTool);
+}  // namespace
+
+/// Internal state: the particles (half-step v, rho, s, T; integer-step x), the rates of the last
+/// pass (for the leapfrog estimates), and per-step scratch arrays in sorted order.
+class SolverState {
+ public:
+  ParticleSet p;
+  Material mat;
+  SolverOptions opt;
+  EquationOfState eos;
+  double dx = 0, h = 0, c0 = 0, g_pa = 0;
+  int threads = 1;
+  double time = 0, dt_prev = 0, last_dt = 0;
+  long steps = 0;
+  Eigen::Vector2d v_tool{0, 0}, f_tool{0, 0};
+  Solver::ExternalForce external;
+  // rates of the last pass, permuted with the particles
+  std::vector<double> ax_p, ay_p, drho_p, dsxx_p, dsyy_p, dsxy_p, dszz_p, dt_p;
+  // scratch, recomputed every step
+  std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, txx, txy, tyy, rxx, rxy, ryy, bxx,
+      bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, xsx, xsy, cond;
+  std::vector<std::uint8_t> rigid_mask;
+  NeighbourGrid grid;
+  std::vector<double> scratch_d;
+  std::vector<std::uint8_t> scratch_u8;
+  std::vector<std::int32_t> scratch_i32;
+  // ledger
+  bool ledger_started = false;
+  double ke0 = 0, eel0 = 0, ke = 0, eel = 0, w_ext = 0, w_p = 0, w_art = 0, p_ext_prev = 0, q_art_prev = 0;
+
+  void sort_by_cell();
+  void estimates_and_stress_terms(double& vmax);
+  double step();
+};
+
+void SolverState::sort_by_cell() {
+  const std::size_t n = p.size();
+  grid.build(p.x_m.data(), p.y_m.data(), n, 2.0 * h);
+  const auto& order = grid.order();
+  for (auto* v : {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3, &p.p_pa,
+                  &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p, &p.eps_p_rate_per_s, &p.temperature_k,
+                  &ax_p, &ay_p, &drho_p, &dsxx_p, &dsyy_p, &dsxy_p, &dszz_p, &dt_p})
+    apply_order(*v, order, scratch_d);
+  apply_order(p.kind, order, scratch_u8);
+  apply_order(p.id, order, scratch_i32);
+}
+
+void SolverState::estimates_and_stress_terms(double& vmax) {
+  const std::size_t n = p.size();
+  for (auto* v : {&vx_e, &vy_e, &rho_e, &sxx_e, &syy_e, &sxy_e, &szz_e, &t_e, &vol, &txx, &txy, &tyy, &rxx, &rxy,
+                  &ryy, &ax, &ay, &lxx, &lxy, &lyx, &lyy, &qav, &xsx, &xsy, &cond})
+    v->resize(n);
+  rigid_mask.resize(n);
+  const double half = 0.5 * dt_prev;
+  const double as_eps = opt.artificial_stress_eps;
+  double v2max = v_tool.squaredNorm();
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : v2max)
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::uint8_t k = p.kind[a];
+    rigid_mask[a] = k == kRigid;
+    rho_e[a] = p.rho_kg_per_m3[a] + half * drho_p[a];
+    t_e[a] = p.temperature_k[a] + half * dt_p[a];
+    if (k == kRigid) {
+      vx_e[a] = v_tool.x();
+      vy_e[a] = v_tool.y();
+      sxx_e[a] = syy_e[a] = sxy_e[a] = szz_e[a] = 0.0;
+    } else {
+      if (k == kFix) {
+        vx_e[a] = vy_e[a] = 0.0;
+      } else {
+        vx_e[a] = p.vx_m_per_s[a] + half * ax_p[a];
+        vy_e[a] = p.vy_m_per_s[a] + half * ay_p[a];
+      }
+      sxx_e[a] = p.sxx_pa[a] + half * dsxx_p[a];
+      syy_e[a] = p.syy_pa[a] + half * dsyy_p[a];
+      sxy_e[a] = p.sxy_pa[a] + half * dsxy_p[a];
+      szz_e[a] = p.szz_pa[a] + half * dszz_p[a];
+    }
+    v2max = std::max(v2max, vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
+    const double rho = rho_e[a];
+    const double pres = eos.pressure_pa(rho, t_e[a]);
+    const double inv_rho2 = 1.0 / (rho * rho);
+    const double sig_xx = sxx_e[a] - pres, sig_yy = syy_e[a] - pres, sig_xy = sxy_e[a];
+    txx[a] = sig_xx * inv_rho2;
+    txy[a] = sig_xy * inv_rho2;
+    tyy[a] = sig_yy * inv_rho2;
+    if (as_eps > 0)
+      artificial_stress(sig_xx, sig_yy, sig_xy, rho, as_eps, rxx[a], ryy[a], rxy[a]);
+    else
+      rxx[a] = ryy[a] = rxy[a] = 0.0;
+    vol[a] = p.mass_kg_per_m[a] / rho;
+  }
+  vmax = std::sqrt(v2max);
+}
+
+double SolverState::step() {
+  const std::size_t n = p.size();
+  sort_by_cell();
+  double vmax = 0;
+  estimates_and_stress_terms(vmax);
+
+  bxx.assign(n, 1.0);
+  bxy.assign(n, 0.0);
+  byy.assign(n, 1.0);
+  if (opt.renormalise)
+    renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
+                             opt.renormalise_min_det, rigid_mask.data(), bxx.data(), bxy.data(), byy.data(),
+                             threads);
+
+  PassParams prm;
+  prm.kernel = opt.kernel;
+  prm.h_m = h;
+  prm.c0_m_per_s = c0;
+  prm.av_alpha = opt.av_alpha;
+  prm.av_beta = opt.av_beta;
+  prm.inv_w_dx = 1.0 / kernel_value(opt.kernel, h, dx);
+  prm.artificial_stress_n = opt.artificial_stress_n;
+  prm.artificial_stress = opt.artificial_stress_eps > 0;
+  prm.xsph_eps = opt.xsph_eps;
+  prm.conduction = opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
+  prm.threads = threads;
+  const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), rho_e.data(),
+                      vol.data(), txx.data(), txy.data(), tyy.data(), rxx.data(), rxy.data(), ryy.data(),
+                      t_e.data(), bxx.data(), bxy.data(), byy.data()};
+  const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
+                        qav.data(), xsx.data(), xsy.data(), cond.data()};
+  fused_pass(grid, n, in, out, prm);
+
+  // Tool force from the SPH sums, taken before the hook adds its accelerations.
+  double fx = 0, fy = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    if (rigid_mask[a]) {
+      fx += p.mass_kg_per_m[a] * ax[a];
+      fy += p.mass_kg_per_m[a] * ay[a];
+    }
+  Eigen::Vector2d f_hook(0, 0);
+  if (external) {
+    // The hook sees the velocities at the evaluation time, not the stored half-step ones.
+    p.vx_m_per_s.swap(vx_e);
+    p.vy_m_per_s.swap(vy_e);
+    try {
+      f_hook = external(p, ax, ay, time);
+    } catch (...) {
+      p.vx_m_per_s.swap(vx_e);
+      p.vy_m_per_s.swap(vy_e);
+      throw;
+    }
+    p.vx_m_per_s.swap(vx_e);
+    p.vy_m_per_s.swap(vy_e);
+  }
+  f_tool = Eigen::Vector2d(fx, fy) + f_hook;
+
+  // Time step: sound crossing plus an acceleration bound (contact impacts).
+  double a2max = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    if (p.kind[a] == kWork) a2max = std::max(a2max, ax[a] * ax[a] + ay[a] * ay[a]);
+  if (!std::isfinite(a2max) || !std::isfinite(vmax))
+    throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
+  double dt = opt.cfl * h / (c0 + vmax);
+  if (a2max > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
+  dt = std::min(dt, opt.max_dt_s);
+  const double dt_avg = 0.5 * (dt_prev + dt);
+
+  // Energy ledger at the evaluation time.
+  {
+    double k_sum = 0, e_sum = 0, q_sum = 0;
+    const double inv_4g = 1.0 / (4.0 * g_pa);
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : k_sum, e_sum, q_sum)
+    for (std::size_t a = 0; a < n; ++a) {
+      const double m = p.mass_kg_per_m[a];
+      if (p.kind[a] == kWork) k_sum += 0.5 * m * (vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
+      const double ss = sxx_e[a] * sxx_e[a] + syy_e[a] * syy_e[a] + szz_e[a] * szz_e[a] + 2.0 * sxy_e[a] * sxy_e[a];
+      e_sum += vol[a] * ss * inv_4g + m * eos.volumetric_energy_j_per_kg(rho_e[a]);
+      q_sum += m * qav[a];
+    }
+    const double p_ext = -f_tool.dot(v_tool);
+    if (!ledger_started) {
+      ke0 = k_sum;
+      eel0 = e_sum;
+      ledger_started = true;
+    } else {
+      w_ext += 0.5 * (p_ext_prev + p_ext) * dt_prev;
+      w_art += 0.5 * (q_art_prev + q_sum) * dt_prev;
+    }
+    ke = k_sum;
+    eel = e_sum;
+    p_ext_prev = p_ext;
+    q_art_prev = q_sum;
+  }
+
+  // Leapfrog update: v, rho, s, T to the next half step; x to the next full step.
+  const double two_g = 2.0 * g_pa;
+  const double cp = mat.cp_j_per_kg_k;
+  const double cond_factor = 2.0 * mat.conductivity_w_per_m_k / cp;
+  const bool plastic = mat.plastic;
+  const bool av_heat = opt.av_heating;
+  double wp_sum = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum)
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::uint8_t k = p.kind[a];
+    const double rho_e_a = rho_e[a];
+    const double drho = -rho_e_a * (lxx[a] + lyy[a]);
+    p.rho_kg_per_m3[a] += dt_avg * drho;
+    drho_p[a] = drho;
+    ax_p[a] = ax[a];
+    ay_p[a] = ay[a];
+    if (k == kRigid) {
+      p.vx_m_per_s[a] = v_tool.x();
+      p.vy_m_per_s[a] = v_tool.y();
+      p.x_m[a] += dt * v_tool.x();
+      p.y_m[a] += dt * v_tool.y();
+      dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
+      p.sxx_pa[a] = p.syy_pa[a] = p.sxy_pa[a] = p.szz_pa[a] = 0.0;
+      p.p_pa[a] = eos.pressure_pa(p.rho_kg_per_m3[a], p.temperature_k[a]);
+      continue;
+    }
+    // Jaumann rate of the deviatoric stress, evaluated with the estimated stress at this time.
+    const double tr3 = (lxx[a] + lyy[a]) / 3.0;
+    const double spin = 0.5 * (lxy[a] - lyx[a]);
+    const double dxy = 0.5 * (lxy[a] + lyx[a]);
+    const double ds_xx = two_g * (lxx[a] - tr3) + 2.0 * sxy_e[a] * spin;
+    const double ds_yy = two_g * (lyy[a] - tr3) - 2.0 * sxy_e[a] * spin;
+    const double ds_xy = two_g * dxy + spin * (syy_e[a] - sxx_e[a]);
+    const double ds_zz = -two_g * tr3;
+    dsxx_p[a] = ds_xx;
+    dsyy_p[a] = ds_yy;
+    dsxy_p[a] = ds_xy;
+    dszz_p[a] = ds_zz;
+    Deviatoric s{p.sxx_pa[a] + dt_avg * ds_xx, p.syy_pa[a] + dt_avg * ds_yy, p.szz_pa[a] + dt_avg * ds_zz,
+                 p.sxy_pa[a] + dt_avg * ds_xy};
+    double dtemp = (av_heat ? qav[a] / cp : 0.0) + cond_factor * cond[a] / rho_e_a;
+    dt_p[a] = dtemp;
+    double t_new = p.temperature_k[a] + dt_avg * dtemp;
+    if (plastic && dt_avg > 0) {
+      const ReturnResult r = radial_return(s, mat.jc, g_pa, p.eps_p[a], p.temperature_k[a], dt_avg,
+                                           opt.rate_hardening, opt.thermal_softening);
+      if (r.d_eps_p > 0) {
+        p.eps_p[a] += r.d_eps_p;
+        const double heat = plastic_heating_k(mat.taylor_quinney, r.flow_stress_pa, r.d_eps_p,
+                                              p.rho_kg_per_m3[a], cp);
+        t_new += heat;
+        wp_sum += vol[a] * r.flow_stress_pa * r.d_eps_p;
+      }
+      p.eps_p_rate_per_s[a] = r.d_eps_p / dt_avg;
+    }
+    p.sxx_pa[a] = s.sxx;
+    p.syy_pa[a] = s.syy;
+    p.szz_pa[a] = s.szz;
+    p.sxy_pa[a] = s.sxy;
+    p.temperature_k[a] = t_new;
+    p.p_pa[a] = eos.pressure_pa(p.rho_kg_per_m3[a], t_new);
+    if (k == kWork) {
+      p.vx_m_per_s[a] += dt_avg * ax[a];
+      p.vy_m_per_s[a] += dt_avg * ay[a];
+      p.x_m[a] += dt * (p.vx_m_per_s[a] + xsx[a]);
+      p.y_m[a] += dt * (p.vy_m_per_s[a] + xsy[a]);
+    } else {
+      p.vx_m_per_s[a] = p.vy_m_per_s[a] = 0.0;
+      ax_p[a] = ay_p[a] = 0.0;
+    }
+  }
+  w_p += wp_sum;
+  time += dt;
+  dt_prev = dt;
+  last_dt = dt;
+  ++steps;
+  return dt;
+}
+
+namespace {
+void check_particles(const ParticleSet& p) {
+  const std::size_t n = p.size();
+  auto same = [&](std::size_t m, const char* field) {
+    if (m != n) throw InvalidArgument(std::string("particles.") + field, "must have as many entries as x_m (" +
+                                                                           std::to_string(n) + ")");
+  };
+  same(p.y_m.size(), "y_m");
+  same(p.vx_m_per_s.size(), "vx_m_per_s");
+  same(p.vy_m_per_s.size(), "vy_m_per_s");
+  same(p.mass_kg_per_m.size(), "mass_kg_per_m");
+  same(p.rho_kg_per_m3.size(), "rho_kg_per_m3");
+  same(p.kind.size(), "kind");
+  same(p.id.size(), "id");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(p.mass_kg_per_m[i] > 0)) throw InvalidArgument("particles.mass_kg_per_m", "every mass must be > 0");
+    if (!(p.rho_kg_per_m3[i] > 0)) throw InvalidArgument("particles.rho_kg_per_m3", "every density must be > 0");
+    if (p.kind[i] > kRigid) throw InvalidArgument("particles.kind", "must be 0 (workpiece), 1 (fixed) or 2 (tool)");
+    if (!std::isfinite(p.x_m[i]) || !std::isfinite(p.y_m[i]))
+      throw InvalidArgument("particles.x_m", "positions must be finite");
+  }
+}
+}  // namespace
+
+Solver::Solver(ParticleSet particles, Material material, SolverOptions options, double dx_m)
+    : state_(std::make_unique<SolverState>()) {
+  validate(material);
+  validate(options);
+  require_positive("dx_m", dx_m);
+  check_particles(particles);
+  SolverState& s = *state_;
+  const std::size_t n = particles.size();
+  // Optional fields default to zero / room temperature.
+  for (auto* v : {&particles.p_pa, &particles.sxx_pa, &particles.sxy_pa, &particles.syy_pa, &particles.szz_pa,
+                  &particles.eps_p, &particles.eps_p_rate_per_s})
+    v->resize(n, 0.0);
+  particles.temperature_k.resize(n, 0.0);
+  for (double& t : particles.temperature_k)
+    if (t <= 0) t = material.jc.tr_k;
+  s.p = std::move(particles);
+  s.mat = std::move(material);
+  s.opt = options;
+  s.eos = EquationOfState::from(s.mat);
+  s.dx = dx_m;
+  s.h = options.h_over_dx * dx_m;
+  s.c0 = s.mat.sound_speed_m_per_s();
+  s.g_pa = s.mat.shear_modulus_pa();
+  s.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  for (auto* v : {&s.ax_p, &s.ay_p, &s.drho_p, &s.dsxx_p, &s.dsyy_p, &s.dsxy_p, &s.dszz_p, &s.dt_p})
+    v->assign(n, 0.0);
+  for (std::size_t a = 0; a < n; ++a)
+    s.p.p_pa[a] = s.eos.pressure_pa(s.p.rho_kg_per_m3[a], s.p.temperature_k[a]);
+}
+
+Solver::~Solver() = default;
+Solver::Solver(Solver&&) noexcept = default;
+Solver& Solver::operator=(Solver&&) noexcept = default;
+
+double Solver::step() { return state_->step(); }
+double Solver::time_s() const { return state_->time; }
+long Solver::steps() const { return state_->steps; }
+double Solver::dx_m() const { return state_->dx; }
+double Solver::h_m() const { return state_->h; }
+double Solver::last_dt_s() const { return state_->last_dt; }
+const Material& Solver::material() const { return state_->mat; }
+const SolverOptions& Solver::options() const { return state_->opt; }
+ParticleSet& Solver::particles() { return state_->p; }
+const ParticleSet& Solver::particles() const { return state_->p; }
+void Solver::set_tool_velocity(double vx, double vy) { state_->v_tool = Eigen::Vector2d(vx, vy); }
+Eigen::Vector2d Solver::tool_velocity_m_per_s() const { return state_->v_tool; }
+Eigen::Vector2d Solver::tool_force_n_per_m() const { return state_->f_tool; }
+void Solver::set_external_force(ExternalForce f) { state_->external = std::move(f); }
+
+EnergyLedger Solver::energy() const {
+  const SolverState& s = *state_;
+  EnergyLedger e;
+  e.kinetic_j_per_m = s.ke;
+  e.elastic_j_per_m = s.eel;
+  e.plastic_j_per_m = s.w_p;
+  e.artificial_j_per_m = s.w_art;
+  e.external_work_j_per_m = s.w_ext;
+  e.initial_kinetic_j_per_m = s.ke0;
+  e.initial_elastic_j_per_m = s.eel0;
+  const double change = (s.ke - s.ke0) + (s.eel - s.eel0) + s.w_p + s.w_art;
+  const double scale = std::max({std::abs(s.w_ext), s.ke0 + s.eel0, 1e-300});
+  e.imbalance = std::abs(s.w_ext - change) / scale;
+  return e;
+}
+
+void Solver::restore_time(double time_s, long steps) {
+  SolverState& s = *state_;
+  s.time = time_s;
+  s.steps = steps;
+  s.dt_prev = 0;  // the stored state is taken as an integer-step state: the leapfrog restarts
+  for (auto* v : {&s.ax_p, &s.ay_p, &s.drho_p, &s.dsxx_p, &s.dsyy_p, &s.dsxy_p, &s.dszz_p, &s.dt_p})
+    std::fill(v->begin(), v->end(), 0.0);
+  s.ledger_started = false;
+  s.w_ext = s.w_p = s.w_art = 0;
+}
+
+}  // namespace sphcut::sph
