@@ -1,0 +1,114 @@
+#include "core/coeff/orthogonal_fit.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "core/common/error.hpp"
+
+namespace sphcut::coeff {
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct LineFit {
+  double intercept, slope, intercept_stderr, slope_stderr, r2;
+};
+
+// Ordinary least squares y = a + b x through a QR solve, with the textbook standard errors.
+LineFit fit_line(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  const Eigen::Index n = x.size();
+  Eigen::MatrixXd a(n, 2);
+  a.col(0).setOnes();
+  a.col(1) = x;
+  const Eigen::Vector2d p = a.colPivHouseholderQr().solve(y);
+  const Eigen::VectorXd residual = y - a * p;
+  const double ss_res = residual.squaredNorm();
+  const double ss_tot = (y.array() - y.mean()).matrix().squaredNorm();
+  LineFit fit{p(0), p(1), std::numeric_limits<double>::quiet_NaN(),
+              std::numeric_limits<double>::quiet_NaN(), ss_tot > 0 ? 1.0 - ss_res / ss_tot : 1.0};
+  if (n > 2) {
+    const double sigma2 = ss_res / static_cast<double>(n - 2);
+    const Eigen::Matrix2d cov = sigma2 * (a.transpose() * a).inverse();
+    fit.intercept_stderr = std::sqrt(cov(0, 0));
+    fit.slope_stderr = std::sqrt(cov(1, 1));
+  }
+  return fit;
+}
+
+// Seed eq. 7 and 8 for shearing forces per unit width (N/mm) at thickness h (mm).
+void shear_and_friction(double ftc_n_per_mm, double frc_n_per_mm, double h_mm, double phi_deg,
+                        double rake_deg, double& tau_mpa, double& beta_deg) {
+  const double phi = phi_deg * kDeg;
+  tau_mpa = (ftc_n_per_mm * std::cos(phi) - frc_n_per_mm * std::sin(phi)) * std::sin(phi) / h_mm;
+  beta_deg = rake_deg + std::atan2(frc_n_per_mm, ftc_n_per_mm) / kDeg;
+}
+}  // namespace
+
+double shear_angle_from_chip_ratio_deg(double chip_ratio, double rake_deg) {
+  require_in_open_range("chip_ratio", chip_ratio, 0.0, 10.0);
+  const double a = rake_deg * kDeg;
+  const double denom = 1.0 - chip_ratio * std::sin(a);
+  if (!(denom > 0)) throw InvalidArgument("chip_ratio", "h/hc * sin(rake) must be < 1");
+  return std::atan2(chip_ratio * std::cos(a), denom) / kDeg;
+}
+
+OrthogonalFit fit_orthogonal(const std::vector<OrthogonalSample>& samples, double width_mm, double rake_deg) {
+  require_positive("width_mm", width_mm);
+  require_in_open_range("rake_deg", rake_deg, -45.0, 45.0);
+  if (samples.size() < 2) throw InvalidArgument("data", "needs at least 2 rows, got " + std::to_string(samples.size()));
+  const auto n = static_cast<Eigen::Index>(samples.size());
+  Eigen::VectorXd h(n), fc(n), ft(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& s = samples[static_cast<size_t>(i)];
+    const std::string row = "data[" + std::to_string(i) + "].";
+    require_positive(row + "h_mm", s.h_mm);
+    require_finite(row + "fc_n", s.fc_n);
+    require_finite(row + "ft_n", s.ft_n);
+    require_positive(row + "hc_mm", s.hc_mm);
+    h(i) = s.h_mm;
+    fc(i) = s.fc_n / width_mm;
+    ft(i) = s.ft_n / width_mm;
+  }
+  if (h.maxCoeff() - h.minCoeff() <= 1e-12 * h.maxCoeff())
+    throw InvalidArgument("data", "needs at least 2 distinct h_mm values to fit a line");
+
+  const LineFit cut = fit_line(h, fc);
+  const LineFit thrust = fit_line(h, ft);
+  OrthogonalFit out{};
+  out.kte_n_per_mm = cut.intercept;
+  out.ktc_n_per_mm2 = cut.slope;
+  out.kte_stderr = cut.intercept_stderr;
+  out.ktc_stderr = cut.slope_stderr;
+  out.r2_cutting = cut.r2;
+  out.kre_n_per_mm = thrust.intercept;
+  out.kfc_n_per_mm2 = thrust.slope;
+  out.kre_stderr = thrust.intercept_stderr;
+  out.kfc_stderr = thrust.slope_stderr;
+  out.r2_thrust = thrust.r2;
+  out.rake_deg = rake_deg;
+  out.width_mm = width_mm;
+
+  double ratio_sum = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& s = samples[static_cast<size_t>(i)];
+    OrthogonalRow row{};
+    row.h_mm = s.h_mm;
+    row.chip_ratio = s.h_mm / s.hc_mm;
+    row.shear_angle_deg = shear_angle_from_chip_ratio_deg(row.chip_ratio, rake_deg);
+    // The row's shearing forces: measured minus the fitted edge part (eq. 5).
+    shear_and_friction(fc(i) - out.kte_n_per_mm, ft(i) - out.kre_n_per_mm, s.h_mm, row.shear_angle_deg, rake_deg,
+                       row.shear_stress_mpa, row.friction_angle_deg);
+    ratio_sum += row.chip_ratio;
+    out.rows.push_back(row);
+  }
+  out.mean_chip_ratio = ratio_sum / static_cast<double>(n);
+  out.shear_angle_deg = shear_angle_from_chip_ratio_deg(out.mean_chip_ratio, rake_deg);
+  // With h = 1 mm the slopes are the shearing forces per unit width of a 1 mm chip.
+  shear_and_friction(out.ktc_n_per_mm2, out.kfc_n_per_mm2, 1.0, out.shear_angle_deg, rake_deg,
+                     out.shear_stress_mpa, out.friction_angle_deg);
+  return out;
+}
+
+}  // namespace sphcut::coeff

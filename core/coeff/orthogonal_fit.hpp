@@ -1,0 +1,43 @@
+#pragma once
+// Cutting coefficients from orthogonal cutting data (seed eq. 5-8): straight lines of force per
+// unit width against uncut chip thickness, then shear angle, shear stress and friction angle.
+#include <vector>
+
+namespace sphcut::coeff {
+
+/// One orthogonal cutting test (measured or SPH), all for the same rake angle and width.
+struct OrthogonalSample {
+  double h_mm;   ///< uncut chip thickness (feed), > 0
+  double fc_n;   ///< cutting (tangential) force for the width b, finite
+  double ft_n;   ///< thrust (feed, radial) force for the width b, finite
+  double hc_mm;  ///< measured chip thickness, > 0
+};
+
+/// Per-row identification (seed eq. 6-8 with that row's shearing forces).
+struct OrthogonalRow {
+  double h_mm, chip_ratio;  ///< chip ratio = h / hc
+  double shear_angle_deg, shear_stress_mpa, friction_angle_deg;
+};
+
+/// Result of fit_orthogonal. Slopes are per unit width: Fc/b = Ktc h + Kte, Ft/b = Kfc h + Kre.
+struct OrthogonalFit {
+  double kte_n_per_mm, kre_n_per_mm;    ///< edge coefficients (intercepts), N/mm
+  double ktc_n_per_mm2, kfc_n_per_mm2;  ///< orthogonal cutting / thrust slopes, N/mm^2
+  /// Standard errors of the four numbers above (NaN when only two distinct rows: no dof left).
+  double kte_stderr, kre_stderr, ktc_stderr, kfc_stderr;
+  double r2_cutting, r2_thrust;  ///< coefficient of determination of each line
+  /// Overall values: phi_c from the mean chip ratio (eq. 6), tau_s and beta_a from the slopes
+  /// (eq. 7 and 8 with Ftc = Ktc b h, Frc = Kfc b h, which makes them independent of h).
+  double shear_angle_deg, shear_stress_mpa, friction_angle_deg;
+  double rake_deg, width_mm, mean_chip_ratio;
+  std::vector<OrthogonalRow> rows;  ///< per-row values, same order as the input
+};
+
+/// Least-squares fit (Eigen) of the samples. Needs >= 2 rows with >= 2 distinct h; width_mm > 0;
+/// rake_deg in (-45, 45). Throws InvalidArgument naming "data[i].h_mm", "width_mm", ... otherwise.
+OrthogonalFit fit_orthogonal(const std::vector<OrthogonalSample>& samples, double width_mm, double rake_deg);
+
+/// Shear angle (deg) from chip ratio r = h/hc and rake (deg), seed eq. 6.
+double shear_angle_from_chip_ratio_deg(double chip_ratio, double rake_deg);
+
+}  // namespace sphcut::coeff
