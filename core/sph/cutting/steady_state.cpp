@@ -1,0 +1,100 @@
+#include "core/sph/cutting/steady_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/common/error.hpp"
+
+namespace sphcut::sph {
+namespace {
+double mean_of(const std::vector<double>& v, std::size_t b, std::size_t e) {
+  double s = 0;
+  for (std::size_t i = b; i < e; ++i) s += v[i];
+  return e > b ? s / double(e - b) : 0.0;
+}
+
+// Least-squares slope of y against its index, and the slope's standard error.
+void trend(const std::vector<double>& y, double& slope, double& slope_se) {
+  const double n = double(y.size());
+  double mx = (n - 1) / 2, my = 0;
+  for (double v : y) my += v;
+  my /= n;
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    sxx += (i - mx) * (i - mx);
+    sxy += (i - mx) * (y[i] - my);
+  }
+  slope = sxy / sxx;
+  double rss = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const double r = y[i] - my - slope * (i - mx);
+    rss += r * r;
+  }
+  slope_se = n > 2 ? std::sqrt(rss / (n - 2) / sxx) : 0.0;
+}
+}  // namespace
+
+BatchMeans batch_means(const std::vector<double>& v, std::size_t begin, std::size_t end, int batches) {
+  if (end > v.size() || begin >= end) throw InvalidArgument("window", "empty or out of range");
+  const std::size_t n = end - begin;
+  const int nb = std::max(1, std::min<int>(batches, int(n / 2)));
+  BatchMeans out;
+  out.batches = nb;
+  out.mean = mean_of(v, begin, end);
+  if (nb < 2) return out;
+  std::vector<double> m(nb);
+  for (int k = 0; k < nb; ++k) m[k] = mean_of(v, begin + n * k / nb, begin + n * (k + 1) / nb);
+  const double mm = mean_of(m, 0, m.size());
+  double ss = 0;
+  for (double x : m) ss += (x - mm) * (x - mm);
+  out.stderr_ = std::sqrt(ss / (nb - 1) / nb);
+  return out;
+}
+
+SteadyWindow find_steady_window(const std::vector<double>& v, const SteadyOptions& o) {
+  require_in_open_range("tolerance", o.tolerance, 0, 1);
+  require_in_open_range("min_fraction", o.min_fraction, 0, 1);
+  if (o.blocks < 8) throw InvalidArgument("blocks", "must be >= 8");
+  const std::size_t n = v.size();
+  SteadyWindow w;
+  w.end = n;
+  if (n == 0) return w;
+  // MSER truncation (White 1997) on batches: the start minimising var(tail) / len(tail)^2 trades
+  // the bias of keeping the transient against the variance of a short window.
+  const std::size_t nb = std::min<std::size_t>(n, std::size_t(std::max(o.blocks, 8)) * 5);
+  std::vector<double> block(nb);
+  for (std::size_t k = 0; k < nb; ++k) block[k] = mean_of(v, n * k / nb, n * (k + 1) / nb);
+  const std::size_t last_start = std::size_t(std::floor(nb * (1 - o.min_fraction)));
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_s = last_start;
+  double sum = 0, sum2 = 0;  // running tail sums, from the end
+  for (std::size_t s = nb; s-- > 0;) {
+    sum += block[s], sum2 += block[s] * block[s];
+    if (s > last_start) continue;
+    const double len = double(nb - s);
+    const double var = std::max(0.0, sum2 - sum * sum / len);
+    const double mser = var / (len * len);
+    if (mser <= best) best = mser, best_s = s;
+  }
+  w.begin = n * best_s / nb;
+  const auto bm = batch_means(v, w.begin, n);
+  w.mean = bm.mean, w.stderr_ = bm.stderr_;
+  // Steady only if the window shows no trend beyond tolerance*|mean| plus twice its own error.
+  std::vector<double> win(block.begin() + best_s, block.end());
+  if (win.size() >= 4) {
+    double slope, slope_se;
+    trend(win, slope, slope_se);
+    double scale = 0;
+    for (double b : block) scale = std::max(scale, std::abs(b));
+    const double drift = std::abs(slope) * win.size();
+    w.found = drift <= o.tolerance * std::max(std::abs(w.mean), 1e-6 * scale) + 2 * slope_se * win.size();
+  }
+  return w;
+}
+
+BatchMeans window_stats(const std::vector<double>& v, const SteadyWindow& w) {
+  return batch_means(v, w.begin, std::min(w.end, v.size()));
+}
+
+}  // namespace sphcut::sph

@@ -1,0 +1,38 @@
+#pragma once
+// Steady-state detection and error bars for noisy, autocorrelated force histories.
+#include <cstddef>
+#include <vector>
+
+namespace sphcut::sph {
+
+/// Mean and standard error of a correlated series by batch means: the window is cut into
+/// `batches` contiguous batches whose means are nearly independent when a batch is much longer
+/// than the correlation time; stderr = std(batch means) / sqrt(batches).
+struct BatchMeans {
+  double mean = 0, stderr_ = 0;
+  int batches = 0;
+};
+BatchMeans batch_means(const std::vector<double>& values, std::size_t begin, std::size_t end, int batches = 10);
+
+struct SteadyOptions {
+  double tolerance = 0.05;     ///< allowed relative drift of the mean across the window, (0, 1)
+  double min_fraction = 0.2;   ///< shortest window as a fraction of the series, (0, 1)
+  int blocks = 40;             ///< the start is resolved to 1/(5 blocks) of the series, >= 8
+};
+
+/// The detected steady window [begin, end) (sample indices; end = series end) and its mean.
+struct SteadyWindow {
+  bool found = false;          ///< false: no window passed; begin..end is then the last min_fraction
+  std::size_t begin = 0, end = 0;
+  double mean = 0, stderr_ = 0;
+};
+
+/// Window start by MSER truncation (White 1997: minimise var(tail)/len(tail)^2 over batch means,
+/// start at most 1 - min_fraction into the series); `found` when the window's linear trend is
+/// below tolerance*|mean| plus twice the trend's own standard error.
+SteadyWindow find_steady_window(const std::vector<double>& values, const SteadyOptions& options = {});
+
+/// Mean and batch-means standard error of `values` over a window found on another series.
+BatchMeans window_stats(const std::vector<double>& values, const SteadyWindow& window);
+
+}  // namespace sphcut::sph

@@ -1,0 +1,50 @@
+// Steady-window detection and batch-means error bars on synthetic signals with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/sph/cutting/steady_state.hpp"
+
+using namespace sphcut::sph;
+
+TEST(SteadyState, FindsTheWindowAfterAnExponentialTransient) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 2.0);
+  const int n = 4000;
+  const double tau = 300, f0 = 100;  // samples, N/mm
+  std::vector<double> f(n);
+  for (int i = 0; i < n; ++i) f[i] = f0 * (1 - std::exp(-i / tau)) + noise(rng);
+  const auto w = find_steady_window(f);
+  ASSERT_TRUE(w.found);
+  EXPECT_GE(w.begin, std::size_t(2 * tau));   // the ramp is excluded
+  EXPECT_LE(w.begin, std::size_t(8 * tau));   // but the window is not needlessly short
+  EXPECT_NEAR(w.mean, f0, 1.0);
+  // noise sigma 2 over >= 2400 samples: error ~0.04 plus what is left of the transient
+  EXPECT_GT(w.stderr_, 0.01);
+  EXPECT_LT(w.stderr_, 0.3);
+}
+
+TEST(SteadyState, ARampNeverSettles) {
+  std::vector<double> f(2000);
+  for (int i = 0; i < 2000; ++i) f[i] = 10 + 0.05 * i;
+  EXPECT_FALSE(find_steady_window(f).found);
+}
+
+TEST(SteadyState, BatchMeansAccountForAutocorrelation) {
+  // AR(1) with phi = 0.9: the naive error is too small by sqrt((1+phi)/(1-phi)) = 4.36.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> e(0, 1);
+  const int n = 200000;
+  const double phi = 0.9;
+  std::vector<double> x(n);
+  x[0] = 0;
+  for (int i = 1; i < n; ++i) x[i] = phi * x[i - 1] + e(rng);
+  const double sigma_x = 1 / std::sqrt(1 - phi * phi);
+  const double naive = sigma_x / std::sqrt(double(n));
+  const double exact = naive * std::sqrt((1 + phi) / (1 - phi));
+  const auto bm = batch_means(x, 0, n, 20);
+  EXPECT_GT(bm.stderr_, 0.5 * exact);
+  EXPECT_LT(bm.stderr_, 1.6 * exact);
+  EXPECT_GT(bm.stderr_, 2.0 * naive);
+}
