@@ -1,0 +1,126 @@
+#include "server/characterization.hpp"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/common/error.hpp"
+#include "core/common/version.hpp"
+#include "server/core_bridge.hpp"
+#include "server/material_convert.hpp"
+
+#ifdef SPHCUT_HAVE_FIT
+#include "core/coeff/orthogonal_fit.hpp"
+#endif
+
+namespace sphcut::server {
+namespace {
+
+nlohmann::json to_json(const google::protobuf::Message& m) {
+  google::protobuf::util::JsonPrintOptions opts;
+  opts.always_print_primitive_fields = true;
+  opts.preserve_proto_field_names = true;
+  std::string text;
+  (void)google::protobuf::util::MessageToJsonString(m, &text, opts);
+  return nlohmann::json::parse(text);
+}
+
+// The material law itself, not just its name: a changed library entry must miss the cache.
+nlohmann::json material_json(const v1::CharacterizeSpec& spec) {
+  if (spec.material_name().empty()) return to_json(spec.custom_material());
+#ifdef SPHCUT_HAVE_MATERIALS
+  try {
+    return to_json(to_proto_material(sph::find_material(spec.material_name())));
+  } catch (const NotFound&) {  // user data (Fit) may name a material outside the library
+    return nlohmann::json{{"name", spec.material_name()}};
+  }
+#else
+  return nlohmann::json{{"name", spec.material_name()}};
+#endif
+}
+
+}  // namespace
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV offset basis
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;  // FNV prime
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+double characterization_speed_m_per_s(const v1::CharacterizeSpec& spec) {
+  return spec.speed_m_per_s() != 0.0 ? spec.speed_m_per_s() : 10.0;
+}
+
+std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, const std::string& runner) {
+  std::vector<double> feeds(spec.feeds_um().begin(), spec.feeds_um().end());
+  std::sort(feeds.begin(), feeds.end());
+  nlohmann::json j;  // nlohmann objects keep keys sorted: the dump is canonical
+  j["material"] = material_json(spec);
+  j["edge"] = to_json(spec.edge());
+  j["feeds_um"] = feeds;
+  j["speed_m_per_s"] = characterization_speed_m_per_s(spec);
+  j["solver"] = to_json(spec.solver());
+  j["solver_version"] = kSolverVersion;
+  j["runner"] = runner;
+  return j.dump();
+}
+
+std::string characterization_hash(const v1::CharacterizeSpec& spec, const std::string& runner) {
+  return fnv1a64_hex(canonical_characterization_json(spec, runner));
+}
+
+v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_um) {
+  v1::OrthogonalSpec run;
+  run.set_material_name(spec.material_name());
+  if (spec.material_name().empty()) *run.mutable_custom_material() = spec.custom_material();
+  *run.mutable_edge() = spec.edge();
+  run.set_feed_um(feed_um);
+  run.set_speed_m_per_s(characterization_speed_m_per_s(spec));
+  *run.mutable_solver() = spec.solver();
+  return run;
+}
+
+void validate_characterization(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner) {
+  const std::set<double> distinct(spec.feeds_um().begin(), spec.feeds_um().end());
+  if (distinct.size() < 2)
+    throw InvalidArgument("feeds_um", "needs at least 2 distinct feeds (um) to fit a line");
+  for (double feed : spec.feeds_um()) runner.validate(feed_run_spec(spec, feed));
+}
+
+v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg) {
+#ifdef SPHCUT_HAVE_FIT
+  std::vector<coeff::OrthogonalSample> samples;
+  for (const auto& r : runs) {
+    const double h_mm = r.feed_um() * 1e-3;
+    const double hc_mm = r.chip_thickness_um() > 0 ? r.chip_thickness_um() * 1e-3 : 0.0;
+    samples.push_back({h_mm, r.fc_n_per_mm(), r.ft_n_per_mm(), hc_mm});  // width 1 mm
+  }
+  const coeff::OrthogonalFit fit = coeff::fit_orthogonal(samples, 1.0, rake_deg);
+  v1::CoefficientSet set;
+  set.set_kte_n_per_mm(fit.kte_n_per_mm);
+  set.set_kre_n_per_mm(fit.kre_n_per_mm);
+  set.set_ktc_n_per_mm2(fit.ktc_n_per_mm2);
+  set.set_kfc_n_per_mm2(fit.kfc_n_per_mm2);
+  set.set_shear_angle_deg(fit.shear_angle_deg);
+  set.set_shear_stress_mpa(fit.shear_stress_mpa);
+  set.set_friction_angle_deg(fit.friction_angle_deg);
+  set.set_rake_deg(rake_deg);
+  for (const auto& r : runs) *set.add_samples() = r;
+  return set;
+#else
+  (void)runs;
+  (void)rake_deg;
+  throw FailedPrecondition("this build has no coefficient fit (core/coeff/orthogonal_fit.hpp missing)");
+#endif
+}
+
+}  // namespace sphcut::server

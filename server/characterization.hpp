@@ -1,0 +1,37 @@
+#pragma once
+// A characterisation = an SPH sweep over feeds + one fit. Pure functions of their inputs (the
+// job executor runs them; the coefficient service uses the hash as the cache key).
+#include <string>
+#include <vector>
+
+#include "server/orthogonal_runner.hpp"
+#include "sphcut/v1/coefficients_types.pb.h"
+#include "sphcut/v1/jobs.pb.h"
+
+namespace sphcut::server {
+
+/// 64-bit FNV-1a of `bytes`, as 16 lowercase hex digits.
+std::string fnv1a64_hex(const std::string& bytes);
+
+/// Canonical JSON (sorted keys, feeds sorted) of everything that determines the coefficients:
+/// resolved material law, edge, feeds, speed, solver settings, solver version, runner name.
+std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, const std::string& runner);
+
+/// Cache key: fnv1a64_hex(canonical_characterization_json(...)).
+std::string characterization_hash(const v1::CharacterizeSpec& spec, const std::string& runner);
+
+/// Speed with its default applied (0 -> 10 m/s).
+double characterization_speed_m_per_s(const v1::CharacterizeSpec& spec);
+
+/// The orthogonal run of the sweep at `feed_um`.
+v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_um);
+
+/// Throws InvalidArgument naming the field: >= 2 distinct feeds, each run spec valid.
+void validate_characterization(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner);
+
+/// Fits Kte, Kre, Ktc, Kfc and phi_c, tau_s, beta_a from runs at >= 2 feeds (forces per mm
+/// width). Fills values and fit statistics; the caller adds name and provenance. Throws
+/// FailedPrecondition when the core fit is not in this build.
+v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg);
+
+}  // namespace sphcut::server

@@ -1,0 +1,48 @@
+// sphcutd: the sphcut gRPC service. SPH jobs on a worker pool, coefficient cache, predictions.
+//   sphcutd --listen 0.0.0.0:50051 --data-dir /var/lib/sphcut --workers 2 --threads-per-job 4
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <iostream>
+
+#include "core/common/version.hpp"
+#include "server/service_host.hpp"
+
+int main(int argc, char** argv) {
+  // 1. Options.
+  sphcut::server::ServerOptions options;
+  CLI::App app{"sphcutd: sphcut gRPC service"};
+  app.set_version_flag("--version", std::string("sphcutd ") + sphcut::kVersion);
+  app.add_option("--listen", options.listen, "host:port to serve on (port 0 = any free port)")->capture_default_str();
+  app.add_option("--data-dir", options.data_dir, "directory for the SQLite store and HDF5 results")->capture_default_str();
+  app.add_option("--workers", options.workers, "SPH jobs run at once")->capture_default_str();
+  app.add_option("--threads-per-job", options.threads_per_job, "OpenMP threads per SPH job")->capture_default_str();
+  app.add_option("--max-queued", options.max_queued, "queued jobs before RESOURCE_EXHAUSTED")->capture_default_str();
+  app.add_option("--runner", options.runner, "orthogonal runner: sph | synthetic (test double)")->capture_default_str();
+  app.add_option("--synthetic-run-ms", options.synthetic_run_ms, "wall time of one synthetic run")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  // 2. Block SIGTERM/SIGINT in every thread; this thread waits for them below.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  // 3. Start (store, recovery, queue, services, health, reflection), announce the port.
+  try {
+    sphcut::server::ServiceHost host(options);
+    std::cout << "sphcutd listening on port " << host.port() << std::endl;  // tests read this line
+
+    // 4. Wait for a signal, then shut down cleanly (running jobs are re-queued, not lost).
+    int received = 0;
+    sigwait(&signals, &received);
+    spdlog::info("signal {} received, shutting down", received);
+    host.shutdown();
+  } catch (const std::exception& e) {
+    spdlog::error("sphcutd: {}", e.what());
+    return 1;
+  }
+  return 0;
+}
