@@ -1,0 +1,34 @@
+#pragma once
+// A small numeric CSV reader with a header row (e.g. `coefficients fit --data cuts.csv`).
+// Accepted: ',' separated (';' or tab if the header has no ','), optional "quoted" fields, '#'
+// comment lines, blank lines, CRLF line ends, a UTF-8 byte-order mark. Every data cell must be a
+// finite number. Errors are InvalidArgument whose field() is the file (source) name and whose
+// message names the line (1-based, as an editor shows it) and the column.
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sphcut::io {
+
+/// Numeric columns by header name.
+struct CsvTable {
+  std::string source;                     ///< file path (or the name given to parse_csv)
+  std::vector<std::string> column_names;  ///< in header order
+  std::map<std::string, std::vector<double>> columns;
+  /// Number of data rows.
+  std::size_t rows() const;
+  bool has(const std::string& name) const { return columns.count(name) != 0; }
+  /// Column `name`; InvalidArgument(source, ...) listing the header when absent.
+  const std::vector<double>& column(const std::string& name) const;
+};
+
+/// Reads `path`; every name in `required_columns` must be in the header (InvalidArgument otherwise).
+/// A missing or unreadable file throws NotFound naming the path.
+CsvTable read_csv(const std::string& path, const std::vector<std::string>& required_columns = {});
+
+/// The same from text in memory; `source_name` stands in for the path in messages.
+CsvTable parse_csv(const std::string& text, const std::string& source_name,
+                   const std::vector<std::string>& required_columns = {});
+
+}  // namespace sphcut::io

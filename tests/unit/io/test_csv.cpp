@@ -1,0 +1,77 @@
+// CSV reader: values land in the right columns; every malformed input names file, line and column.
+#include "core/io/csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/common/error.hpp"
+#include "io_test_paths.hpp"
+
+namespace sphcut::io {
+namespace {
+
+// Message of the InvalidArgument thrown by parse_csv, checking that its field is the source.
+std::string error_of(const std::string& text, const std::vector<std::string>& required = {}) {
+  try {
+    parse_csv(text, "cuts.csv", required);
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "cuts.csv");
+    return e.what();
+  }
+  return "<no error>";
+}
+
+TEST(Csv, ReadsColumnsByNameWithCommentsQuotesAndCrlf) {
+  const std::string text =
+      "\xEF\xBB\xBF# orthogonal cuts, AA7075-T6\r\n"
+      "h_mm, \"fc_n\" ,ft_n\r\n"
+      "\r\n"
+      "0.05, 120.5, 80\r\n"
+      "# a comment between rows\n"
+      "0.1,201.25,1.5e2\n";
+  const CsvTable t = parse_csv(text, "cuts.csv", {"h_mm", "fc_n"});
+  EXPECT_EQ(t.column_names, (std::vector<std::string>{"h_mm", "fc_n", "ft_n"}));
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.column("h_mm"), (std::vector<double>{0.05, 0.1}));
+  EXPECT_EQ(t.column("fc_n"), (std::vector<double>{120.5, 201.25}));
+  EXPECT_EQ(t.column("ft_n"), (std::vector<double>{80, 150}));
+}
+
+TEST(Csv, SemicolonAndTabSeparatedFilesAreDetected) {
+  EXPECT_EQ(parse_csv("a;b\n1;2\n", "x").column("b"), std::vector<double>{2});
+  EXPECT_EQ(parse_csv("a\tb\n1\t2\n", "x").column("b"), std::vector<double>{2});
+}
+
+TEST(Csv, BadNumberNamesLineAndColumn) {
+  const std::string msg = error_of("h_mm,fc_n\n0.1,100\n\n0.2,abc\n");
+  EXPECT_NE(msg.find("line 4"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("column 'fc_n' (2)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'abc'"), std::string::npos) << msg;
+}
+
+TEST(Csv, OtherMalformedInputsAreNamed) {
+  EXPECT_NE(error_of("a,b\n1,2,3\n").find("line 2: has 3 fields, the header has 2"), std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,\n").find("line 2: column 'b' (2) is empty"), std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,inf\n").find("not a finite number"), std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,2x\n").find("'2x'"), std::string::npos);
+  EXPECT_NE(error_of("a,a\n").find("line 1: column name 'a' appears twice"), std::string::npos);
+  EXPECT_NE(error_of("# only a comment\n").find("no header"), std::string::npos);
+  EXPECT_NE(error_of("a,\"b\n1,2\n").find("unterminated quote"), std::string::npos);
+  const std::string missing = error_of("h_mm,fc_n\n1,2\n", {"h_mm", "ft_n"});
+  EXPECT_NE(missing.find("missing required column 'ft_n'"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("h_mm, fc_n"), std::string::npos) << missing;
+}
+
+TEST(Csv, ReadsFilesAndReportsMissingOnes) {
+  const std::string path = test::output_path("cuts.csv");
+  std::ofstream(path) << "h_mm,fc_n\n0.02,55\n";
+  const CsvTable t = read_csv(path, {"fc_n"});
+  EXPECT_EQ(t.source, path);
+  EXPECT_EQ(t.column("fc_n"), std::vector<double>{55});
+  EXPECT_THROW(t.column("nope"), InvalidArgument);
+  EXPECT_THROW(read_csv(test::output_path("no_such.csv")), NotFound);
+}
+
+}  // namespace
+}  // namespace sphcut::io
