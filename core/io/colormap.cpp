@@ -19,7 +19,8 @@ constexpr std::array<Rgb, 9> kViridis{{{68, 1, 84},
 
 // Jet: dark blue, blue, cyan, yellow, red, dark red at t = 0, 1/8, 3/8, 5/8, 7/8, 1.
 constexpr std::array<double, 6> kJetT{0.0, 0.125, 0.375, 0.625, 0.875, 1.0};
-constexpr std::array<Rgb, 6> kJet{{{0, 0, 143}, {0, 0, 255}, {0, 255, 255}, {255, 255, 0}, {255, 0, 0}, {128, 0, 0}}};
+constexpr std::array<Rgb, 6> kJet{
+    {{0, 0, 143}, {0, 0, 255}, {0, 255, 255}, {255, 255, 0}, {255, 0, 0}, {128, 0, 0}}};
 
 constexpr std::array<Rgb, 10> kSeries{{{31, 119, 180},
                                        {255, 127, 14},

@@ -27,9 +27,12 @@ std::vector<std::string> split(const std::string& line, char sep, bool& ok) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
-      else if (c == '"') quoted = false;
-      else cur += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        cur += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        cur += c;
     } else if (c == '"' && trim(cur).empty()) {
       quoted = was_quoted = true;
       cur.clear();
@@ -74,7 +77,9 @@ CsvTable parse_csv(const std::string& text, const std::string& source_name,
   std::size_t line_no = 0;
   char sep = ',';
   bool have_header = false;
-  auto fail = [&](const std::string& msg) { throw InvalidArgument(source_name, "line " + std::to_string(line_no) + ": " + msg); };
+  auto fail = [&](const std::string& msg) {
+    throw InvalidArgument(source_name, "line " + std::to_string(line_no) + ": " + msg);
+  };
   while (std::getline(in, line)) {
     ++line_no;
     const std::string stripped = trim(line);
@@ -82,7 +87,9 @@ CsvTable parse_csv(const std::string& text, const std::string& source_name,
     bool ok = true;
     if (!have_header) {
       if (stripped.find(',') == std::string::npos)
-        sep = stripped.find(';') != std::string::npos ? ';' : (stripped.find('\t') != std::string::npos ? '\t' : ',');
+        sep = stripped.find(';') != std::string::npos
+                  ? ';'
+                  : (stripped.find('\t') != std::string::npos ? '\t' : ',');
       t.column_names = split(stripped, sep, ok);
       if (!ok) fail("unterminated quote in the header");
       std::set<std::string> seen;
@@ -98,7 +105,8 @@ CsvTable parse_csv(const std::string& text, const std::string& source_name,
     const auto cells = split(line, sep, ok);
     if (!ok) fail("unterminated quote");
     if (cells.size() != t.column_names.size())
-      fail("has " + std::to_string(cells.size()) + " fields, the header has " + std::to_string(t.column_names.size()));
+      fail("has " + std::to_string(cells.size()) + " fields, the header has " +
+           std::to_string(t.column_names.size()));
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const std::string& cell = cells[c];
       const std::string where = "column '" + t.column_names[c] + "' (" + std::to_string(c + 1) + ")";
@@ -111,10 +119,12 @@ CsvTable parse_csv(const std::string& text, const std::string& source_name,
       t.columns[t.column_names[c]].push_back(v);
     }
   }
-  if (!have_header) throw InvalidArgument(source_name, "no header line (expected column names, e.g. h_mm,fc_n,ft_n)");
+  if (!have_header)
+    throw InvalidArgument(source_name, "no header line (expected column names, e.g. h_mm,fc_n,ft_n)");
   for (const auto& r : required_columns)
     if (!t.has(r))
-      throw InvalidArgument(source_name, "missing required column '" + r + "'; the header has: " + list(t.column_names));
+      throw InvalidArgument(source_name,
+                            "missing required column '" + r + "'; the header has: " + list(t.column_names));
   return t;
 }
 

@@ -16,7 +16,7 @@ struct PlotSeries {
 };
 
 struct LinePlotOptions {
-  std::string title, x_label, y_label;  ///< UTF-8; ° and µ are drawn
+  std::string title, x_label, y_label;   ///< UTF-8; ° and µ are drawn
   int width_px = 1000, height_px = 600;  ///< 200..20000 each
   bool log_x = false, log_y = false;     ///< for error-vs-runtime plots; points <= 0 are skipped
   bool markers = false;                  ///< draw a dot at each point
@@ -34,8 +34,8 @@ struct ScatterPlotOptions {
   int width_px = 1000, height_px = 700;     ///< 200..20000 each
   double point_radius_px = 2.0;             ///< > 0
   // Extensions beyond the shared contract (defaults keep the contract's behaviour):
-  std::string x_label, y_label;        ///< axis titles, empty = none
-  double coordinate_scale = 1.0;       ///< multiplies x, y for tick labels only (1e3: metres shown as mm)
+  std::string x_label, y_label;   ///< axis titles, empty = none
+  double coordinate_scale = 1.0;  ///< multiplies x, y for tick labels only (1e3: metres shown as mm)
   ColorMap colormap = ColorMap::kViridis;
 };
 

@@ -85,7 +85,8 @@ void write_line_plot_png(const std::string& path, const std::vector<PlotSeries>&
   const int s = detail::text_scale_for(o.width_px, o.height_px);
   const int tick = 3 * s + 2, gap = 2 * s, cell = kGlyphCellHeight * s;
   Frame f{};
-  f.left = 4 * s + (o.y_label.empty() ? 0 : cell + 4 * s) + detail::max_label_width(yt, s) + gap + tick + 2 * s;
+  f.left =
+      4 * s + (o.y_label.empty() ? 0 : cell + 4 * s) + detail::max_label_width(yt, s) + gap + tick + 2 * s;
   f.top = o.title.empty() ? 8 * s : (kGlyphCellHeight + 3) * (s + 1) + 6 * s;
   f.right = o.width_px - std::max(8 * s, detail::max_label_width(xt, s) / 2 + 4 * s);
   f.bottom = o.height_px - (tick + gap + cell + (o.x_label.empty() ? 0 : 4 * s + cell) + 4 * s);
@@ -112,8 +113,10 @@ void write_line_plot_png(const std::string& path, const std::vector<PlotSeries>&
         continue;
       }
       const double px = xm.to_px(ser.x[k]), py = ym.to_px(ser.y[k]);
-      if (have_prev) img.draw_line(px_prev, py_prev, px, py, c, line_w);
-      else if (ser.x.size() == 1 || !o.markers) img.fill_circle(px, py, 0.5 * line_w, c);
+      if (have_prev)
+        img.draw_line(px_prev, py_prev, px, py, c, line_w);
+      else if (ser.x.size() == 1 || !o.markers)
+        img.fill_circle(px, py, 0.5 * line_w, c);
       px_prev = px, py_prev = py, have_prev = true;
     }
     if (o.markers)

@@ -77,13 +77,14 @@ void write_scatter_png(const std::string& path, const std::vector<double>& x, co
   const int bar_w = 10 * s + 4;
   const int right_area = 10 * s + bar_w + tick + gap + detail::max_label_width(vt, s) +
                          (o.colorbar_label.empty() ? 0 : 4 * s + cell) + 4 * s;
-  const int avail_left = 4 * s + (o.y_label.empty() ? 0 : cell + 4 * s) + detail::max_label_width(yt, s) + gap +
-                         tick + 2 * s;
+  const int avail_left =
+      4 * s + (o.y_label.empty() ? 0 : cell + 4 * s) + detail::max_label_width(yt, s) + gap + tick + 2 * s;
   const int avail_top = o.title.empty() ? 8 * s : (kGlyphCellHeight + 3) * (s + 1) + 6 * s;
   const int avail_right = o.width_px - right_area - detail::max_label_width(xt, s) / 2;
   const int avail_bottom = o.height_px - (tick + gap + cell + (o.x_label.empty() ? 0 : 4 * s + cell) + 4 * s);
   const int aw = avail_right - avail_left, ah = avail_bottom - avail_top;
-  if (aw < 40 || ah < 40) throw InvalidArgument("width_px", "image too small for its labels; use at least 400 x 300");
+  if (aw < 40 || ah < 40)
+    throw InvalidArgument("width_px", "image too small for its labels; use at least 400 x 300");
 
   // Equal aspect: one pixel per unit in both directions, the frame centred in the free area.
   const double k = std::min(aw / bx.span(), ah / by.span());
@@ -105,8 +106,8 @@ void write_scatter_png(const std::string& path, const std::vector<double>& x, co
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
     const double t = std::isfinite(value[i]) ? (value[i] - vlo) / vspan : NAN;
-    img.fill_circle(xm.to_px(x[i] * o.coordinate_scale), ym.to_px(y[i] * o.coordinate_scale), o.point_radius_px,
-                    colormap_color(o.colormap, t));
+    img.fill_circle(xm.to_px(x[i] * o.coordinate_scale), ym.to_px(y[i] * o.coordinate_scale),
+                    o.point_radius_px, colormap_color(o.colormap, t));
   }
   img.clear_clip();
   img.draw_rect(f.left - 1, f.top - 1, f.right + 1, f.bottom + 1, kInk);

@@ -33,7 +33,8 @@ PngImage::PngImage(int width_px, int height_px, Rgb background) : width_(width_p
 }
 
 Rgb PngImage::pixel(int x, int y) const {
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) throw std::out_of_range("PngImage::pixel outside canvas");
+  if (x < 0 || y < 0 || x >= width_ || y >= height_)
+    throw std::out_of_range("PngImage::pixel outside canvas");
   const std::size_t i = (static_cast<std::size_t>(y) * width_ + x) * 3;
   return {rgb_[i], rgb_[i + 1], rgb_[i + 2]};
 }
@@ -115,7 +116,8 @@ void PngImage::draw_text(int x, int y_top, const std::string& text, Rgb c, int s
     for (int row = 0; row < kGlyphCellHeight; ++row)
       for (int col = 0; col < kGlyphWidth; ++col)
         if (g.rows[row] & (1u << (kGlyphWidth - 1 - col)))
-          fill_rect(pen + col * scale, y_top + row * scale, pen + (col + 1) * scale, y_top + (row + 1) * scale, c);
+          fill_rect(pen + col * scale, y_top + row * scale, pen + (col + 1) * scale,
+                    y_top + (row + 1) * scale, c);
     pen += kGlyphAdvance * scale;
   }
 }
@@ -128,7 +130,8 @@ void PngImage::draw_text_up(int x_left, int y_bottom, const std::string& text, R
     for (int row = 0; row < kGlyphCellHeight; ++row)
       for (int col = 0; col < kGlyphWidth; ++col)
         if (g.rows[row] & (1u << (kGlyphWidth - 1 - col)))
-          fill_rect(x_left + row * scale, pen - (col + 1) * scale, x_left + (row + 1) * scale, pen - col * scale, c);
+          fill_rect(x_left + row * scale, pen - (col + 1) * scale, x_left + (row + 1) * scale,
+                    pen - col * scale, c);
     pen -= kGlyphAdvance * scale;
   }
 }

@@ -21,7 +21,7 @@ inline constexpr Rgb kBlack{0, 0, 0};
 Rgb mix(Rgb a, Rgb b, double t);
 
 class PngImage {
-public:
+ public:
   /// A canvas filled with `background`. Throws InvalidArgument("width_px"/"height_px") unless 1..20000.
   PngImage(int width_px, int height_px, Rgb background = kWhite);
 
@@ -59,7 +59,7 @@ public:
   /// Reads any PNG (converted to 8-bit RGB, alpha composited on white). Throws std::runtime_error.
   static PngImage read_png(const std::string& path);
 
-private:
+ private:
   int width_, height_;
   int clip_x0_, clip_y0_, clip_x1_, clip_y1_;
   std::vector<std::uint8_t> rgb_;  // row-major, 3 bytes per pixel

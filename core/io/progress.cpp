@@ -21,10 +21,14 @@ constexpr double kRedrawInterval_s = 0.1;
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label) : ProgressBar(std::move(label), std::cerr, isatty(STDERR_FILENO) != 0) {}
+ProgressBar::ProgressBar(std::string label)
+    : ProgressBar(std::move(label), std::cerr, isatty(STDERR_FILENO) != 0) {}
 
 ProgressBar::ProgressBar(std::string label, std::ostream& out, bool interactive, Clock clock)
-    : label_(std::move(label)), out_(out), interactive_(interactive), clock_(clock ? std::move(clock) : steady_now_s) {
+    : label_(std::move(label)),
+      out_(out),
+      interactive_(interactive),
+      clock_(clock ? std::move(clock) : steady_now_s) {
   start_s_ = clock_();
 }
 
@@ -40,9 +44,12 @@ std::string ProgressBar::format_duration(double seconds) {
   if (!(seconds >= 0.0) || !std::isfinite(seconds)) return "--";
   const long s = std::lround(seconds);
   char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%lds", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%lds", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
   return buf;
 }
 

@@ -10,7 +10,7 @@
 namespace sphcut::io {
 
 class ProgressBar {
-public:
+ public:
   /// Seconds on a monotonic clock; replaceable for tests.
   using Clock = std::function<double()>;
 
@@ -32,7 +32,7 @@ public:
   /// "12s", "3m05s", "2h07m": a compact duration for ETA and elapsed time; "--" if negative or NaN.
   static std::string format_duration(double seconds);
 
-private:
+ private:
   void draw_line(double fraction, const std::string& note, bool final_line);
 
   std::string label_;

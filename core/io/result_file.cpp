@@ -68,7 +68,8 @@ ResultFile::ResultFile(const std::string& path, OpenMode mode) : impl_(std::make
     if (mode == OpenMode::kAppend) {
       if (!std::filesystem::exists(path)) throw NotFound("result file '" + path + "' does not exist");
       impl_->file_ptr = std::make_unique<H5::H5File>(path, H5F_ACC_RDWR);
-      if (!impl_->file().attrExists("format") || detail::read_string_attribute(impl_->file(), "format") != kFormat)
+      if (!impl_->file().attrExists("format") ||
+          detail::read_string_attribute(impl_->file(), "format") != kFormat)
         throw std::runtime_error("'" + path + "' is not a sphcut result file");
       impl_->scan_existing();
     } else {
@@ -113,9 +114,9 @@ void ResultFile::write_time_series(const std::string& name, const std::vector<st
     if (!seen.insert(column_names[i]).second)
       throw InvalidArgument("column_names", "'" + column_names[i] + "' appears twice");
     if (columns[i].size() != columns[0].size())
-      throw InvalidArgument("columns", "column '" + column_names[i] + "' has " + std::to_string(columns[i].size()) +
-                                           " values, '" + column_names[0] + "' has " +
-                                           std::to_string(columns[0].size()));
+      throw InvalidArgument("columns", "column '" + column_names[i] + "' has " +
+                                           std::to_string(columns[i].size()) + " values, '" +
+                                           column_names[0] + "' has " + std::to_string(columns[0].size()));
     joined += (i ? "\n" : "") + column_names[i];
   }
   std::lock_guard lock(detail::hdf5_mutex());
@@ -131,20 +132,22 @@ void ResultFile::write_time_series(const std::string& name, const std::vector<st
   }
 }
 
-void ResultFile::append_snapshot(double time_s, const std::vector<double>& x_m, const std::vector<double>& y_m,
+void ResultFile::append_snapshot(double time_s, const std::vector<double>& x_m,
+                                 const std::vector<double>& y_m,
                                  const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
   require_finite("time_s", time_s);
   const std::size_t n = x_m.size();
   if (y_m.size() != n)
-    throw InvalidArgument("y_m", "has " + std::to_string(y_m.size()) + " values, x_m has " + std::to_string(n));
+    throw InvalidArgument("y_m",
+                          "has " + std::to_string(y_m.size()) + " values, x_m has " + std::to_string(n));
   std::set<std::string> seen;
   for (const auto& [fname, values] : fields) {
     require_name("fields", fname);
     if (fname == "x" || fname == "y" || fname == "xy" || !seen.insert(fname).second)
       throw InvalidArgument("fields", "'" + fname + "' is reserved or appears twice");
     if (values.size() != n)
-      throw InvalidArgument("fields", "'" + fname + "' has " + std::to_string(values.size()) + " values for " +
-                                          std::to_string(n) + " points");
+      throw InvalidArgument("fields", "'" + fname + "' has " + std::to_string(values.size()) +
+                                          " values for " + std::to_string(n) + " points");
   }
   std::vector<double> xy(2 * n);
   for (std::size_t i = 0; i < n; ++i) xy[2 * i] = x_m[i], xy[2 * i + 1] = y_m[i];

@@ -24,7 +24,7 @@ namespace sphcut::io {
 enum class OpenMode { kTruncate, kAppend };
 
 class ResultFile {
-public:
+ public:
   /// Creates/truncates `path` (kTruncate) or opens it to add snapshots (kAppend; the file must be a
   /// ResultFile, else std::runtime_error). Writes the (possibly empty) XDMF sidecar at once.
   /// Throws std::runtime_error naming the path when the file cannot be created or opened.
@@ -55,7 +55,7 @@ public:
   /// Path of the XDMF sidecar.
   const std::string& xdmf_path() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

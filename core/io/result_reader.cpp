@@ -37,8 +37,8 @@ Snapshot read_snapshot(const std::string& path, std::size_t index) {
   return with_file(path, [&](H5::H5File& f) {
     const std::size_t n = count_in(f);
     if (index >= n)
-      throw NotFound("snapshot " + std::to_string(index) + " not in '" + path + "' (it has " + std::to_string(n) +
-                     ")");
+      throw NotFound("snapshot " + std::to_string(index) + " not in '" + path + "' (it has " +
+                     std::to_string(n) + ")");
     H5::Group g = f.openGroup("/snapshots/" + std::to_string(index));
     Snapshot s;
     s.time_s = detail::read_double_attribute(g, "time_s");
@@ -84,7 +84,8 @@ TimeSeries read_time_series(const std::string& path, const std::string& name) {
 
 std::vector<std::string> time_series_names(const std::string& path) {
   return with_file(path, [](H5::H5File& f) {
-    return detail::has_link(f, "series") ? detail::member_names(f.openGroup("/series")) : std::vector<std::string>{};
+    return detail::has_link(f, "series") ? detail::member_names(f.openGroup("/series"))
+                                         : std::vector<std::string>{};
   });
 }
 

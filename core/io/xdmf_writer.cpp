@@ -14,12 +14,23 @@ std::string escape_xml(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -33,8 +44,8 @@ std::string full_precision(double v) {
 
 void data_item(std::ostringstream& x, const std::string& indent, const std::string& dims, const char* type,
                int precision, const std::string& h5, const std::string& dataset) {
-  x << indent << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << precision
-    << "\" Format=\"HDF\">" << escape_xml(h5) << ':' << escape_xml(dataset) << "</DataItem>\n";
+  x << indent << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
+    << precision << "\" Format=\"HDF\">" << escape_xml(h5) << ':' << escape_xml(dataset) << "</DataItem>\n";
 }
 
 }  // namespace
@@ -51,7 +62,8 @@ std::string xdmf_document(const std::string& h5_file_name, const std::vector<Xdm
     const std::string n = std::to_string(s.points);
     x << "      <Grid Name=\"snapshot_" << k << "\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << full_precision(s.time_s) << "\"/>\n"
-      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n";
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
+      << "\" NodesPerElement=\"1\">\n";
     data_item(x, "          ", n, "Int", 4, h5_file_name, s.connectivity_dataset);
     x << "        </Topology>\n"
       << "        <Geometry GeometryType=\"XY\">\n";

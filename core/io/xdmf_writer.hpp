@@ -9,11 +9,11 @@ namespace sphcut::io {
 
 /// Where one snapshot lives in the HDF5 file and what it holds.
 struct XdmfSnapshotRef {
-  double time_s = 0.0;                ///< simulation time of the snapshot
-  std::size_t points = 0;             ///< number of particles
-  std::string group;                  ///< HDF5 group, e.g. "/snapshots/3", holding "xy" (N x 2) and fields
-  std::string connectivity_dataset;   ///< int dataset 0..N-1, e.g. "/topology/polyvertex_1000"
-  std::vector<std::string> fields;    ///< per-point double datasets of length N inside `group`
+  double time_s = 0.0;               ///< simulation time of the snapshot
+  std::size_t points = 0;            ///< number of particles
+  std::string group;                 ///< HDF5 group, e.g. "/snapshots/3", holding "xy" (N x 2) and fields
+  std::string connectivity_dataset;  ///< int dataset 0..N-1, e.g. "/topology/polyvertex_1000"
+  std::vector<std::string> fields;   ///< per-point double datasets of length N inside `group`
 };
 
 /// The XDMF document: a Temporal collection of Uniform grids with Polyvertex topology, XY geometry

@@ -30,7 +30,7 @@ struct XmlNode {
 };
 
 class MiniXml {
-public:
+ public:
   static std::unique_ptr<XmlNode> parse(const std::string& doc) {
     MiniXml p(doc);
     p.skip_prolog();
@@ -40,7 +40,7 @@ public:
     return root;
   }
 
-private:
+ private:
   explicit MiniXml(const std::string& d) : d_(d) {}
   const std::string& d_;
   std::size_t i_ = 0;
@@ -66,8 +66,8 @@ private:
   }
   std::string name() {
     const std::size_t b = i_;
-    while (i_ < d_.size() && (std::isalnum(static_cast<unsigned char>(d_[i_])) || d_[i_] == '_' || d_[i_] == ':' ||
-                              d_[i_] == '-' || d_[i_] == '.'))
+    while (i_ < d_.size() && (std::isalnum(static_cast<unsigned char>(d_[i_])) || d_[i_] == '_' ||
+                              d_[i_] == ':' || d_[i_] == '-' || d_[i_] == '.'))
       ++i_;
     if (i_ == b) fail("expected a name");
     return d_.substr(b, i_ - b);
@@ -82,7 +82,8 @@ private:
       const auto semi = s.find(';', k);
       if (semi == std::string::npos) throw std::runtime_error("bad entity");
       const std::string e = s.substr(k + 1, semi - k - 1);
-      static const std::map<std::string, char> ents{{"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
+      static const std::map<std::string, char> ents{
+          {"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
       const auto it = ents.find(e);
       if (it == ents.end()) throw std::runtime_error("unknown entity &" + e + ";");
       out += it->second;

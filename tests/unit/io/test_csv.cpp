@@ -1,11 +1,10 @@
 // CSV reader: values land in the right columns; every malformed input names file, line and column.
-#include "core/io/csv.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "core/io/csv.hpp"
 #include "io_test_paths.hpp"
 
 namespace sphcut::io {

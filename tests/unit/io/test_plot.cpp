@@ -1,12 +1,11 @@
 // Plot writers: PNG files of the requested size whose curves and points land where the data says.
-#include "core/io/plot.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/common/error.hpp"
 #include "core/io/axis_ticks.hpp"
+#include "core/io/plot.hpp"
 #include "io_test_paths.hpp"
 
 namespace sphcut::io {
@@ -166,7 +165,8 @@ TEST(ScatterPlot, ChipLikeCloudForVisualCheck) {
     }
   for (int k = 0; k < 400; ++k) {
     const double a = k * 0.01, r = 300e-6 + (k % 5) * 10e-6;
-    x.push_back(1.5e-3 + r * std::sin(a)), y.push_back(500e-6 - r * std::cos(a)), v.push_back(900e6 - 1e6 * k);
+    x.push_back(1.5e-3 + r * std::sin(a)), y.push_back(500e-6 - r * std::cos(a)),
+        v.push_back(900e6 - 1e6 * k);
   }
   ScatterPlotOptions o;
   o.title = "Chip, Al6061-T6, feed 40 µm";

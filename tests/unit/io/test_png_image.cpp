@@ -1,10 +1,9 @@
 // PngImage: drawing primitives put ink where geometry says, and PNG files round-trip through libpng.
-#include "core/io/png_image.hpp"
-
 #include <gtest/gtest.h>
 
 #include "core/common/error.hpp"
 #include "core/io/bitmap_font.hpp"
+#include "core/io/png_image.hpp"
 #include "io_test_paths.hpp"
 
 namespace sphcut::io {
@@ -67,9 +66,9 @@ TEST(PngImage, TextDrawsGlyphBitsAtScale) {
   PngImage img(40, 30);
   img.draw_text(2, 3, "L", kBlack, 2);  // 'L': left column all rows, bottom row full
   EXPECT_EQ(img.pixel(2, 3), kBlack);
-  EXPECT_EQ(img.pixel(3, 16), kBlack);        // row 6, col 0 at scale 2
+  EXPECT_EQ(img.pixel(3, 16), kBlack);          // row 6, col 0 at scale 2
   EXPECT_EQ(img.pixel(2 + 9, 3 + 12), kBlack);  // row 6, col 4
-  EXPECT_EQ(img.pixel(2 + 9, 3), kWhite);     // row 0, col 4 is empty
+  EXPECT_EQ(img.pixel(2 + 9, 3), kWhite);       // row 0, col 4 is empty
   EXPECT_EQ(text_width_px("L", 2), 10);
   EXPECT_EQ(text_width_px("20°", 1), 17);  // UTF-8 degree sign counts as one glyph
 }
@@ -80,8 +79,8 @@ TEST(PngImage, VerticalTextRunsUpwards) {
   // 'L' row 6 (its foot) becomes column 5+6 spanning glyph columns 0..4 -> y 34..30.
   EXPECT_EQ(img.pixel(11, 34), kBlack);
   EXPECT_EQ(img.pixel(11, 30), kBlack);
-  EXPECT_EQ(img.pixel(5, 34), kBlack);   // glyph column 0, row 0
-  EXPECT_EQ(img.pixel(5, 30), kWhite);   // glyph column 4, row 0 empty
+  EXPECT_EQ(img.pixel(5, 34), kBlack);  // glyph column 0, row 0
+  EXPECT_EQ(img.pixel(5, 30), kWhite);  // glyph column 4, row 0 empty
 }
 
 TEST(PngImage, WriteAndReadBackExactly) {

@@ -1,11 +1,11 @@
 // ProgressBar: plain mode prints few, ordered lines; interactive mode redraws one line with ETA.
-#include "core/io/progress.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "core/io/progress.hpp"
 
 namespace sphcut::io {
 namespace {

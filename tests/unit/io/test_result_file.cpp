@@ -1,7 +1,5 @@
 // ResultFile: exact HDF5 round trips, and an XDMF sidecar whose every data item points at an
 // existing dataset of the stated dimensions.
-#include "core/io/result_file.hpp"
-
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 
@@ -12,6 +10,7 @@
 #include <thread>
 
 #include "core/common/error.hpp"
+#include "core/io/result_file.hpp"
 #include "io_test_paths.hpp"
 #include "mini_xml.hpp"
 
@@ -211,7 +210,8 @@ TEST(ResultFile, MissingThingsAreNotFound) {
 TEST(ResultFile, TwoThreadsWritingTwoFilesDoNotInterfere) {
   auto job = [](const std::string& name, double scale) {
     ResultFile f(test::output_path(name));
-    for (int k = 0; k < 20; ++k) f.append_snapshot(k, ramp(200, k, scale), ramp(200, k, 1), {{"v", ramp(200, 0, k)}});
+    for (int k = 0; k < 20; ++k)
+      f.append_snapshot(k, ramp(200, k, scale), ramp(200, k, 1), {{"v", ramp(200, 0, k)}});
   };
   std::thread a(job, "thread_a.h5", 1.0), b(job, "thread_b.h5", 2.0);
   a.join();
