@@ -1,0 +1,46 @@
+#pragma once
+// The Z-map of seed §4.2: stock as a height field on a regular grid of square cells. The material
+// of cell (i, j) is the column below z(i, j); an empty cell holds kEmptyZ.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace sphcut::milling {
+
+class HeightField {
+public:
+  static constexpr double kEmptyZ = -1e30;
+
+  /// Grid whose cell (0, 0) has its lower-left corner at (x0_mm, y0_mm); all heights kEmptyZ.
+  HeightField(double x0_mm, double y0_mm, double cell_mm, int nx, int ny);
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  double cell_mm() const { return cell_; }
+  double center_x_mm(int i) const { return x0_ + (i + 0.5) * cell_; }
+  double center_y_mm(int j) const { return y0_ + (j + 0.5) * cell_; }
+  /// Index range of cells whose centres may lie in [lo, hi] (clamped to the grid; empty if lo > hi).
+  void x_range(double lo_mm, double hi_mm, int& first, int& last) const {
+    index_range(lo_mm, hi_mm, x0_, nx_, first, last);
+  }
+  void y_range(double lo_mm, double hi_mm, int& first, int& last) const {
+    index_range(lo_mm, hi_mm, y0_, ny_, first, last);
+  }
+
+  double& z(int i, int j) { return z_[static_cast<std::size_t>(j) * nx_ + i]; }
+  double z(int i, int j) const { return z_[static_cast<std::size_t>(j) * nx_ + i]; }
+  /// Total material volume above z_floor_mm (mm^3), for tests.
+  double volume_above_mm3(double z_floor_mm) const;
+
+private:
+  void index_range(double lo, double hi, double origin, int n, int& first, int& last) const {
+    first = std::max(0, static_cast<int>(std::ceil((lo - origin) / cell_ - 0.5)));
+    last = std::min(n - 1, static_cast<int>(std::floor((hi - origin) / cell_ - 0.5)));
+  }
+  double x0_, y0_, cell_;
+  int nx_, ny_;
+  std::vector<double> z_;
+};
+
+}  // namespace sphcut::milling

@@ -1,0 +1,198 @@
+#include "core/milling/zmap_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/common/error.hpp"
+#include "core/milling/height_field.hpp"
+
+namespace sphcut::milling {
+namespace {
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// atan2 to ~2e-6 rad (a least-squares odd polynomial for atan on [0, 1]): the step decision only
+// needs a small fraction of a degree, and libm's atan2 dominated the run time.
+inline double fast_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double big = std::max(ax, ay), small = std::min(ax, ay);
+  if (big == 0) return 0.0;
+  const double a = small / big, a2 = a * a;
+  double r = a * (0.9999798339484715 +
+                  a2 * (-0.3326554813701591 +
+                        a2 * (0.19367030833244997 +
+                              a2 * (-0.11665109828927842 + a2 * (0.05282346972220337 + a2 * -0.011770493286501453)))));
+  if (ay > ax) r = 0.5 * std::numbers::pi - r;
+  if (x < 0) r = std::numbers::pi - r;
+  return y < 0 ? -r : r;
+}
+
+struct Box {
+  double x_lo, x_hi, y_lo, y_hi;
+};
+
+// Bounding box of the annular sector r in [r0, r1], angle in [a_lo, a_hi] (clockwise from +y:
+// x = r sin a, y = r cos a).
+Box sector_box(double r0, double r1, double a_lo, double a_hi) {
+  Box b{1e300, -1e300, 1e300, -1e300};
+  auto add = [&](double r, double a) {
+    const double x = r * std::sin(a), y = r * std::cos(a);
+    b.x_lo = std::min(b.x_lo, x);
+    b.x_hi = std::max(b.x_hi, x);
+    b.y_lo = std::min(b.y_lo, y);
+    b.y_hi = std::max(b.y_hi, y);
+  };
+  add(r0, a_lo), add(r0, a_hi), add(r1, a_lo), add(r1, a_hi);
+  for (int q = 0; q < 4; ++q) {  // extreme points on the outer arc
+    const double a = q * 0.5 * std::numbers::pi;
+    const double m = std::ceil((a_lo - a) / kTwoPi);
+    if (a + kTwoPi * m <= a_hi) add(r1, a);
+  }
+  return b;
+}
+
+// The stock before the run-in: top plane (and wall) minus the envelope that the ball swept while
+// travelling the straight path up to path distance u0 (a capsule: cylinder of radius R0 about the
+// centre line, closed by the sphere at u0). Exact, so the run-in only needs one flute pitch.
+void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
+  const double R0 = g.radius_mm, fx = g.feed_x, fz = g.feed_z;
+  for (int j = 0; j < map.ny(); ++j) {
+    const double y = map.center_y_mm(j);
+    for (int i = 0; i < map.nx(); ++i) {
+      const double x = map.center_x_mm(i);
+      if (!g.inside_wall(x, y)) continue;  // stays empty
+      double z = g.stock_top_z_mm(x);
+      if (std::abs(y) < R0) {
+        const double half_chord = std::sqrt(R0 * R0 - y * y);
+        const double z_cyl = R0 + (x * fz - half_chord) / fx;
+        const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
+        double env = 1e300;
+        if (u_star <= u0) {
+          env = z_cyl;
+        } else {
+          const double dx = x - u0 * fx, rho2 = dx * dx + y * y;
+          if (rho2 < R0 * R0) env = u0 * fz + R0 - std::sqrt(R0 * R0 - rho2);
+        }
+        z = std::min(z, env);
+      }
+      map.z(i, j) = z;
+    }
+  }
+}
+}  // namespace
+
+double default_zmap_cell_mm(const Cutter& cutter) { return cutter.radius_mm() / 200.0; }
+double default_zmap_element_mm(const Cutter& cutter) { return cutter.radius_mm() / 40.0; }
+
+ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell_mm) {
+  if (cutter.type != CutterType::kBall)
+    throw InvalidArgument("cutter", "the zmap model supports ball only (use --model analytic for flat and bull)");
+  const double R0 = g.radius_mm;
+  if (g.z_top_max_mm > R0 + 1e-12)
+    throw InvalidArgument("axial_depth_mm", "zmap model needs ap + |tan(slope)| R0 <= R0 (the ball)");
+  require_in_range("zmap_cell_mm", cell_mm, 0.002, 1.0);
+
+  const int N = g.flutes, M = g.steps_per_rev;
+  const double dphi = g.step_rad, c = g.feed_per_tooth_mm, w = cell_mm, cell_area = w * w;
+  const double lag_per_mm = std::tan(cutter.helix_deg * std::numbers::pi / 180.0) / R0;
+  const double feed_per_rad = c * N / kTwoPi;  // path distance per radian of rotation
+  const auto& el = g.elements;
+  const int ne = static_cast<int>(el.size());
+
+  // Run in over one flute pitch plus the flute lag, so that every engaged angle has been cut by
+  // the previous flute before the recorded revolution starts.
+  const int n_run = static_cast<int>(std::ceil((kTwoPi / N + lag_per_mm * g.z_top_max_mm) / dphi)) + 3;
+  const double phi_first = -n_run * dphi;
+  const double u_start = feed_per_rad * (phi_first - 0.5 * dphi);
+  const double u_end = feed_per_rad * ((M - 1) * dphi + 0.5 * dphi);
+
+  // Grid: the tool's reach over the simulated travel; a cell boundary on the wall line.
+  const double margin = 2 * w;
+  const double x_lo = u_start * g.feed_x - R0 - margin, x_hi = u_end * g.feed_x + R0 + margin;
+  const double y_wall = g.wall_side == 0 ? 0.0 : g.wall_side * g.wall_y_mm;
+  const double y0 = y_wall - w * std::ceil((y_wall + R0 + margin) / w);
+  const int nx = static_cast<int>(std::ceil((x_hi - x_lo) / w));
+  const int ny = static_cast<int>(std::ceil((R0 + margin - y0) / w));
+  HeightField map(x_lo, y0, w, nx, ny);
+  initialise_stock(map, g, u_start);
+
+  // Per element: radial ring of cells it owns (by the height of the tool surface over the cell),
+  // and how far above the element the middle of a cell's cut can lie (the chip band of one pitch).
+  std::vector<double> slack(ne);
+  const double reach = 1.5 * c + 2 * w;
+  for (int k = 0; k < ne; ++k)
+    slack[k] = 0.5 * (lower_surface_z_mm(cutter, std::min(el[k].r1_mm + reach, R0)) - el[k].z0_mm + c * std::abs(g.feed_z)) + 2 * w;
+
+  ForceHistory out;
+  out.resize(M);
+  std::vector<double> volume(static_cast<size_t>(N) * ne);
+  for (int s = 0; s < n_run + M; ++s) {
+    const double phi_c = phi_first + s * dphi;  // centre of this step's sweep
+    const double u = feed_per_rad * (phi_c + 0.5 * dphi);
+    const double px = u * g.feed_x, pz = u * g.feed_z;
+    std::fill(volume.begin(), volume.end(), 0.0);
+    for (int j = 0; j < N; ++j) {
+      const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;  // sweep start of flute j at the tip
+      double* vol = &volume[static_cast<size_t>(j) * ne];
+      for (int k = 0; k < ne; ++k) {
+        const EdgeElement& e = el[k];
+        const double r0sq = e.r0_mm * e.r0_mm, r1sq = e.r1_mm * e.r1_mm;
+        const Box b = sector_box(e.r0_mm, e.r1_mm, a0 - lag_per_mm * (e.z1_mm + slack[k]), a0 + dphi - lag_per_mm * e.z0_mm);
+        int j0, j1;
+        map.y_range(b.y_lo, b.y_hi, j0, j1);
+        for (int jj = j0; jj <= j1; ++jj) {
+          const double dy = map.center_y_mm(jj), dy2 = dy * dy;
+          if (dy2 >= r1sq) continue;
+          // Only the two pieces of this row that lie in the element's ring.
+          const double outer = std::sqrt(r1sq - dy2), inner = dy2 < r0sq ? std::sqrt(r0sq - dy2) : 0.0;
+          for (int side = 0; side < 2; ++side) {
+            const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
+            int i0, i1;
+            map.x_range(px + std::max(lo_x, b.x_lo), px + std::min(hi_x, b.x_hi), i0, i1);
+            for (int ii = i0; ii <= i1; ++ii) {
+              const double dx = map.center_x_mm(ii) - px;
+              const double r2 = dx * dx + dy2;
+              if (r2 < r0sq || r2 >= r1sq) continue;
+              double& zc = map.z(ii, jj);
+              const double z_cut = pz + R0 - std::sqrt(R0 * R0 - r2);
+              if (zc <= z_cut) continue;
+              // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
+              // middle, passes the cell: the helix lag decides the step.
+              const double lo = z_cut - pz, hi = zc - pz;
+              double t = fast_atan2(dx, dy) + lag_per_mm * 0.5 * (lo + hi) - a0;
+              t -= kTwoPi * std::floor(t / kTwoPi);
+              if (t >= dphi) continue;
+              zc = z_cut;
+              // Share the erased column among the elements by height.
+              for (int m = k; m < ne; ++m) {
+                const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
+                const double bottom = std::max(lo, el[m].z0_mm);
+                if (top > bottom) vol[m] += (top - bottom) * cell_area;
+                if (hi <= el[m].z1_mm) break;
+              }
+            }
+          }
+        }
+      }
+    }
+    if (s < n_run) continue;
+    const int out_index = s - n_run;
+    double f[3] = {0, 0, 0}, torque = 0;
+    for (int j = 0; j < N; ++j) {
+      const double* vol = &volume[static_cast<size_t>(j) * ne];
+      for (int k = 0; k < ne; ++k) {
+        if (vol[k] <= 0) continue;
+        const EdgeElement& e = el[k];
+        const double psi = phi_c + j * kTwoPi / N - e.lag_rad;
+        add_element_force(e, g.coefficients[k], std::sin(psi), std::cos(psi), vol[k] / (e.r_mm * dphi), f, torque);
+      }
+    }
+    out.fx_n[out_index] = f[0];
+    out.fy_n[out_index] = f[1];
+    out.fz_n[out_index] = f[2];
+    out.torque_n_mm[out_index] = torque;
+  }
+  return out;
+}
+
+}  // namespace sphcut::milling

@@ -1,0 +1,24 @@
+#pragma once
+// Z-map engagement model (seed §4.2): the stock is a height field, the flutes are chains of
+// elementary edges. Per rotation step each elementary edge erases material from the Z-map; the
+// erased volume V gives its chip area V / (omega R dt) = V / (R dphi) (seed eq. 3) and so its
+// forces, summed after projection (seed eq. 4). Any stock surface is allowed by the method; this
+// implementation sets up a flat or inclined top and the wall of a partial radial immersion, starts
+// from the envelope the tool has already swept along its straight path, runs in until every
+// engaged angle has been cut by the previous flute, then records one revolution.
+#include "core/milling/cut_geometry.hpp"
+#include "core/milling/force_history.hpp"
+
+namespace sphcut::milling {
+
+/// Forces at rotation angles k * step (k = 0 .. steps_per_rev - 1). Ball-end cutters only, axial
+/// reach (ap + |tan slope| R0) <= R0: a single height field cannot hold the overhangs that the
+/// helix makes on a vertical side, so flat and bull-nose cutters are rejected (InvalidArgument
+/// "cutter"). Only cells under the engaged edge elements are visited.
+ForceHistory zmap_forces(const CutGeometry& geometry, const Cutter& cutter, double cell_mm);
+
+/// Default Z-map cell size (mm) and edge element length (mm) for a cutter.
+double default_zmap_cell_mm(const Cutter& cutter);
+double default_zmap_element_mm(const Cutter& cutter);
+
+}  // namespace sphcut::milling
