@@ -62,8 +62,10 @@ void write_scatter_png(const std::string& path, const std::vector<double>& x, co
   }
   if (bx.empty()) bx = {0, 1}, by = {0, 1};
   // Pad so that discs at the border stay inside; a degenerate extent borrows the other one's size.
-  const double extent = std::max({bx.span(), by.span(), 1e-300});
-  const double pad = 0.03 * extent;
+  const double extent = std::max(bx.span(), by.span());
+  const double size = std::max({std::fabs(bx.lo), std::fabs(bx.hi), std::fabs(by.lo), std::fabs(by.hi)});
+  const double pad =
+      extent > 0.0 ? 0.03 * extent : (size > 0.0 ? 0.1 * size : 1.0);  // one point: a box around it
   bx.lo -= pad, bx.hi += pad, by.lo -= pad, by.hi += pad;
   if (bv.empty()) bv = {0, 1};
   const double vmin = std::isnan(o.value_min) ? bv.lo : o.value_min;

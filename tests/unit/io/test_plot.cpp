@@ -156,6 +156,19 @@ TEST(ScatterPlot, RejectsSizeMismatchAndInvertedRange) {
   }
 }
 
+TEST(ScatterPlot, SinglePointIsCentredInItsFrame) {
+  ScatterPlotOptions o;
+  o.point_radius_px = 5.0;
+  const std::string path = test::output_path("scatter_one.png");
+  write_scatter_png(path, {2e-3}, {1e-3}, {7.0}, o);
+  const PngImage img = PngImage::read_png(path);
+  const auto c = centroid(img, colormap_color(ColorMap::kViridis, 0.5), 800);  // degenerate range: mid colour
+  ASSERT_TRUE(std::isfinite(c.first));
+  EXPECT_GT(c.first, 100.0);
+  EXPECT_GT(c.second, 100.0);
+  EXPECT_LT(c.second, 600.0);
+}
+
 TEST(ScatterPlot, ChipLikeCloudForVisualCheck) {
   // A workpiece strip plus a curled chip, coloured by a made-up stress: written for eyeballing.
   std::vector<double> x, y, v;

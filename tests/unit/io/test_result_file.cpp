@@ -176,6 +176,18 @@ TEST(ResultFile, AppendModeContinuesNumberingForRestart) {
   EXPECT_EQ(root->one("Domain").one("Grid").all("Grid").size(), 3u);
 }
 
+TEST(ResultFile, ReadersSeeFlushedSnapshotsWhileTheWriterIsOpen) {
+  // A server answering "how far is this job" reads the file its worker thread is still writing.
+  const std::string path = test::output_path("live.h5");
+  ResultFile f(path);
+  f.append_snapshot(1.0, {0, 1, 2}, {0, 0, 0}, {{"v", {1, 2, 3}}});
+  f.flush();
+  EXPECT_EQ(snapshot_count(path), 1u);
+  f.append_snapshot(2.0, {0, 1, 2}, {0, 0, 0}, {{"v", {4, 5, 6}}});
+  f.flush();
+  EXPECT_EQ(read_snapshot(path, 1).fields.at("v"), (std::vector<double>{4, 5, 6}));
+}
+
 TEST(ResultFile, BadInputNamesTheField) {
   ResultFile f(test::output_path("bad.h5"));
   auto field_of = [](auto&& fn) {
