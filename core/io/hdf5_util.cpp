@@ -29,32 +29,37 @@ bool has_link(const H5::Group& loc, const std::string& name) {
 
 namespace {
 // Chunk and deflate only where it pays: small arrays stay contiguous (fast to read, no overhead).
-H5::DSetCreatPropList creation_props(std::size_t rows, std::size_t cols) {
+// Chunks are near-equal in size so that the last one is not mostly empty padding.
+H5::DSetCreatPropList creation_props(std::size_t rows, std::size_t cols, int deflate_level) {
   H5::DSetCreatPropList props;
-  if (rows * cols >= 4096) {
-    const hsize_t chunk[2] = {std::min<hsize_t>(rows, 16384), cols};
+  if (deflate_level > 0 && rows * cols >= 4096) {
+    constexpr std::size_t kMaxChunkRows = 131072;  // ~1 MiB of doubles per column
+    const std::size_t chunks = (rows + kMaxChunkRows - 1) / kMaxChunkRows;
+    const hsize_t chunk[2] = {(rows + chunks - 1) / chunks, cols};
     props.setChunk(cols == 1 ? 1 : 2, chunk);
     props.setShuffle();
-    props.setDeflate(1);  // level 1: most of the gain at a fraction of the CPU time
+    props.setDeflate(static_cast<unsigned>(deflate_level));
   }
   return props;
 }
 }  // namespace
 
 void write_doubles(H5::Group& loc, const std::string& name, const double* data, std::size_t n,
-                   std::size_t cols) {
+                   std::size_t cols, int deflate_level) {
   const hsize_t dims[2] = {n, cols};
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
-  H5::DataSet ds = loc.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, creation_props(n, cols));
+  H5::DataSet ds =
+      loc.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, creation_props(n, cols, deflate_level));
   if (n * cols > 0) ds.write(data, H5::PredType::NATIVE_DOUBLE);
 }
 
-void write_iota_int32(H5::Group& loc, const std::string& name, std::size_t n) {
+void write_iota_int32(H5::Group& loc, const std::string& name, std::size_t n, int deflate_level) {
   std::vector<std::int32_t> idx(n);
   std::iota(idx.begin(), idx.end(), 0);
   const hsize_t dims[1] = {n};
   H5::DataSpace space(1, dims);
-  H5::DataSet ds = loc.createDataSet(name, H5::PredType::NATIVE_INT32, space, creation_props(n, 1));
+  H5::DataSet ds =
+      loc.createDataSet(name, H5::PredType::NATIVE_INT32, space, creation_props(n, 1, deflate_level));
   if (n > 0) ds.write(idx.data(), H5::PredType::NATIVE_INT32);
 }
 

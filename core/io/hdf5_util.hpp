@@ -22,11 +22,12 @@ void quiet_hdf5();
 /// Whether `name` is a link inside `loc`.
 bool has_link(const H5::Group& loc, const std::string& name);
 
-/// Rank-1 (cols == 1) or rank-2 (n x cols) double dataset; large ones chunked and deflated.
+/// Rank-1 (cols == 1) or rank-2 (n x cols) double dataset; large ones are chunked, and deflated
+/// when deflate_level (0..9) is above 0.
 void write_doubles(H5::Group& loc, const std::string& name, const double* data, std::size_t n,
-                   std::size_t cols = 1);
+                   std::size_t cols = 1, int deflate_level = 0);
 /// Rank-1 int32 dataset holding 0 .. n-1 (Polyvertex connectivity).
-void write_iota_int32(H5::Group& loc, const std::string& name, std::size_t n);
+void write_iota_int32(H5::Group& loc, const std::string& name, std::size_t n, int deflate_level = 0);
 /// All values of a double dataset, flattened row-major.
 std::vector<double> read_doubles(const H5::Group& loc, const std::string& name);
 /// Number of rows (first dimension) of a dataset.

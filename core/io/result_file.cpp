@@ -32,6 +32,7 @@ struct ResultFile::Impl {
   std::unique_ptr<H5::H5File> file_ptr;  // H5File is not assignable without warnings
   H5::H5File& file() { return *file_ptr; }
   std::vector<XdmfSnapshotRef> snapshots;
+  int deflate_level = 1;
   std::set<std::size_t> topologies;  // sizes with a /topology/polyvertex_<N> dataset
 
   // Rebuilds the sidecar's view of a file opened for appending.
@@ -58,7 +59,10 @@ struct ResultFile::Impl {
   }
 };
 
-ResultFile::ResultFile(const std::string& path, OpenMode mode) : impl_(std::make_unique<Impl>()) {
+ResultFile::ResultFile(const std::string& path, OpenMode mode, int deflate_level)
+    : impl_(std::make_unique<Impl>()) {
+  require_in_range("deflate_level", deflate_level, 0, 9);
+  impl_->deflate_level = deflate_level;
   impl_->path = path;
   impl_->xmf_path = xdmf_path_for(path);
   impl_->h5_name = std::filesystem::path(path).filename().string();
@@ -126,7 +130,8 @@ void ResultFile::write_time_series(const std::string& name, const std::vector<st
     H5::Group g = series.createGroup(name);
     detail::write_string_attribute(g, "columns", joined);
     for (std::size_t i = 0; i < columns.size(); ++i)
-      detail::write_doubles(g, column_names[i], columns[i].data(), columns[i].size());
+      detail::write_doubles(g, column_names[i], columns[i].data(), columns[i].size(), 1,
+                            impl_->deflate_level);
   } catch (const H5::Exception& e) {
     detail::throw_h5(e, impl_->path, "cannot write series '" + name + "' to");
   }
@@ -158,16 +163,16 @@ void ResultFile::append_snapshot(double time_s, const std::vector<double>& x_m,
   try {
     H5::Group g = impl_->file().openGroup("/snapshots").createGroup(k);
     detail::write_double_attribute(g, "time_s", time_s);
-    detail::write_doubles(g, "x", x_m.data(), n);
-    detail::write_doubles(g, "y", y_m.data(), n);
-    detail::write_doubles(g, "xy", xy.data(), n, 2);
+    detail::write_doubles(g, "x", x_m.data(), n, 1, impl_->deflate_level);
+    detail::write_doubles(g, "y", y_m.data(), n, 1, impl_->deflate_level);
+    detail::write_doubles(g, "xy", xy.data(), n, 2, impl_->deflate_level);
     for (const auto& [fname, values] : fields) {
-      detail::write_doubles(g, fname, values.data(), n);
+      detail::write_doubles(g, fname, values.data(), n, 1, impl_->deflate_level);
       ref.fields.push_back(fname);
     }
     if (impl_->topologies.insert(n).second) {
       H5::Group topo = impl_->file().openGroup("/topology");
-      detail::write_iota_int32(topo, topology_name(n), n);
+      detail::write_iota_int32(topo, topology_name(n), n, impl_->deflate_level);
     }
   } catch (const H5::Exception& e) {
     detail::throw_h5(e, impl_->path, "cannot append snapshot " + k + " to");

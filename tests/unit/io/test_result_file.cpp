@@ -100,6 +100,27 @@ TEST(ResultFile, SnapshotsRoundTripExactlyIncludingLargeCompressedOnes) {
   EXPECT_THROW(read_snapshot(path, 2), NotFound);
 }
 
+TEST(ResultFile, DeflateShrinksRedundantDataAndStaysExact) {
+  // Particle kinds and untouched fields are highly redundant: compression must pay off there.
+  const std::size_t n = 50000;
+  std::vector<double> kind(n, 0.0), x = ramp(n, 1, 1e-3);
+  for (std::size_t i = 0; i < n; i += 7) kind[i] = 2.0;
+  std::uintmax_t bytes[2] = {};
+  for (int level : {0, 1}) {
+    const std::string path = test::output_path("deflate" + std::to_string(level) + ".h5");
+    {
+      ResultFile f(path, OpenMode::kTruncate, level);
+      f.append_snapshot(0.0, x, x, {{"kind", kind}, {"zero", std::vector<double>(n, 0.0)}});
+    }
+    bytes[level] = std::filesystem::file_size(path);
+    const Snapshot s = read_snapshot(path, 0);
+    EXPECT_EQ(s.fields.at("kind"), kind);
+    EXPECT_EQ(s.x_m, x);
+  }
+  EXPECT_LT(bytes[1], bytes[0] * 3 / 4) << bytes[1] << " vs " << bytes[0];
+  EXPECT_THROW(ResultFile(test::output_path("deflate_bad.h5"), OpenMode::kTruncate, 10), InvalidArgument);
+}
+
 TEST(ResultFile, XdmfSidecarParsesAndPointsAtExistingDatasets) {
   const std::string path = test::output_path("xdmf_run.h5");
   const std::vector<std::size_t> sizes{5, 5, 9};
