@@ -60,7 +60,8 @@ double characterization_speed_m_per_s(const v1::CharacterizeSpec& spec) {
   return spec.speed_m_per_s() != 0.0 ? spec.speed_m_per_s() : 10.0;
 }
 
-std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, const std::string& runner) {
+std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, const std::string& runner,
+                                            const std::vector<std::string>& runner_detail) {
   std::vector<double> feeds(spec.feeds_um().begin(), spec.feeds_um().end());
   std::sort(feeds.begin(), feeds.end());
   nlohmann::json j;  // nlohmann objects keep keys sorted: the dump is canonical
@@ -71,11 +72,20 @@ std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, co
   j["solver"] = to_json(spec.solver());
   j["solver_version"] = kSolverVersion;
   j["runner"] = runner;
+  j["runs"] = runner_detail;
   return j.dump();
 }
 
-std::string characterization_hash(const v1::CharacterizeSpec& spec, const std::string& runner) {
-  return fnv1a64_hex(canonical_characterization_json(spec, runner));
+std::string characterization_hash(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner) {
+  std::vector<double> feeds(spec.feeds_um().begin(), spec.feeds_um().end());
+  std::sort(feeds.begin(), feeds.end());
+  std::vector<std::string> runs;
+  for (double feed : feeds) runs.push_back(runner.canonical_json(feed_run_spec(spec, feed)));
+  return fnv1a64_hex(canonical_characterization_json(spec, runner.name(), runs));
+}
+
+std::string data_hash(const v1::CharacterizeSpec& spec, const std::string& label) {
+  return fnv1a64_hex(canonical_characterization_json(spec, label));
 }
 
 v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_um) {
@@ -110,6 +120,12 @@ v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& run
   set.set_kre_n_per_mm(fit.kre_n_per_mm);
   set.set_ktc_n_per_mm2(fit.ktc_n_per_mm2);
   set.set_kfc_n_per_mm2(fit.kfc_n_per_mm2);
+  set.set_kte_stderr(fit.kte_stderr);  // NaN with only two feeds: no degrees of freedom left
+  set.set_kre_stderr(fit.kre_stderr);
+  set.set_ktc_stderr(fit.ktc_stderr);
+  set.set_kfc_stderr(fit.kfc_stderr);
+  set.set_r2_cutting(fit.r2_cutting);
+  set.set_r2_thrust(fit.r2_thrust);
   set.set_shear_angle_deg(fit.shear_angle_deg);
   set.set_shear_stress_mpa(fit.shear_stress_mpa);
   set.set_friction_angle_deg(fit.friction_angle_deg);

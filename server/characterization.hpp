@@ -14,11 +14,16 @@ namespace sphcut::server {
 std::string fnv1a64_hex(const std::string& bytes);
 
 /// Canonical JSON (sorted keys, feeds sorted) of everything that determines the coefficients:
-/// resolved material law, edge, feeds, speed, solver settings, solver version, runner name.
-std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, const std::string& runner);
+/// resolved material law, edge, feeds, speed, solver settings, solver version, runner name,
+/// plus `runner_detail` (the runner's canonical text of each feed's run, may be empty).
+std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, const std::string& runner,
+                                            const std::vector<std::string>& runner_detail = {});
 
-/// Cache key: fnv1a64_hex(canonical_characterization_json(...)).
-std::string characterization_hash(const v1::CharacterizeSpec& spec, const std::string& runner);
+/// Cache key of a characterisation run by `runner` (its canonical run texts included).
+std::string characterization_hash(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner);
+
+/// Name-and-hash of user-supplied data (Fit): fnv1a64_hex of the canonical JSON with `label`.
+std::string data_hash(const v1::CharacterizeSpec& spec, const std::string& label);
 
 /// Speed with its default applied (0 -> 10 m/s).
 double characterization_speed_m_per_s(const v1::CharacterizeSpec& spec);

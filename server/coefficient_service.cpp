@@ -15,7 +15,7 @@ v1::Job start_characterization(ServiceDeps deps, const v1::CharacterizeSpec& spe
   validate_characterization(spec, deps.runner);
   if (!request_id.empty())
     if (auto known = deps.store.find_job_by_request_id(request_id)) return *known;
-  const std::string hash = characterization_hash(spec, deps.runner.name());
+  const std::string hash = characterization_hash(spec, deps.runner);
   v1::Job job;
   *job.mutable_characterize() = spec;
   if (auto cached = deps.store.find_coefficient_set_by_hash(hash)) {
@@ -61,7 +61,8 @@ grpc::Status CoefficientServiceImpl::Fit(grpc::ServerContext*, const v1::FitRequ
     for (const auto& r : runs) spec.add_feeds_um(r.feed_um());
     std::string data;
     for (const auto& r : runs) data += r.SerializeAsString();
-    *out = make_coefficient_set(spec, runs, "", "fit-" + fnv1a64_hex(data));
+    const std::string label = "fit-" + fnv1a64_hex(data);
+    *out = make_coefficient_set(spec, runs, "", "user-data", data_hash(spec, label));
     for (const std::string& name : req->job_names()) out->add_job_names(name);
     deps_.store.put_coefficient_set(*out);
     spdlog::info("Fit {} runs -> {}", runs.size(), out->name());

@@ -34,7 +34,7 @@ void JobExecutor::operator()(v1::Job& job, const RunContext& ctx) const {
 
 void JobExecutor::run_characterization(v1::Job& job, const RunContext& ctx) const {
   const v1::CharacterizeSpec& spec = job.characterize();
-  const std::string hash = characterization_hash(spec, runner_.name());
+  const std::string hash = characterization_hash(spec, runner_);
   if (auto cached = store_.find_coefficient_set_by_hash(hash)) {  // finished by a twin job meanwhile
     *job.mutable_coefficient_set() = *cached;
     job.set_cache_hit(true);
@@ -53,7 +53,7 @@ void JobExecutor::run_characterization(v1::Job& job, const RunContext& ctx) cons
     spdlog::info("job {}: feed {} um -> Fc {:.2f} N/mm, Ft {:.2f} N/mm", job.name(), feed,
                  runs.back().fc_n_per_mm(), runs.back().ft_n_per_mm());
   }
-  v1::CoefficientSet set = make_coefficient_set(spec, runs, job.name(), runner_.name());
+  v1::CoefficientSet set = make_coefficient_set(spec, runs, job.name(), runner_.name(), hash);
   store_.put_coefficient_set(set);
   spdlog::info("job {}: stored {} (Kte {:.2f} N/mm, Ktc {:.1f} N/mm2)", job.name(), set.name(),
                set.kte_n_per_mm(), set.ktc_n_per_mm2());
@@ -62,9 +62,9 @@ void JobExecutor::run_characterization(v1::Job& job, const RunContext& ctx) cons
 
 v1::CoefficientSet make_coefficient_set(const v1::CharacterizeSpec& spec,
                                         const std::vector<v1::OrthogonalResult>& runs,
-                                        const std::string& job_name, const std::string& runner) {
+                                        const std::string& job_name, const std::string& runner,
+                                        const std::string& hash) {
   v1::CoefficientSet set = fit_coefficients(runs, spec.edge().rake_deg());
-  const std::string hash = characterization_hash(spec, runner);
   set.set_name("coefficients/" + hash);
   set.set_material_name(spec.material_name().empty() ? spec.custom_material().name() : spec.material_name());
   *set.mutable_edge() = spec.edge();

@@ -24,9 +24,10 @@ class JobExecutor {
   std::string results_dir_;
 };
 
-/// Builds the cached coefficient set of a finished sweep: fit + name + provenance.
+/// Builds a coefficient set from runs: fit + name "coefficients/<hash>" + provenance.
 v1::CoefficientSet make_coefficient_set(const v1::CharacterizeSpec& spec,
                                         const std::vector<v1::OrthogonalResult>& runs,
-                                        const std::string& job_name, const std::string& runner);
+                                        const std::string& job_name, const std::string& runner,
+                                        const std::string& hash);
 
 }  // namespace sphcut::server

@@ -33,7 +33,7 @@ grpc::Status JobServiceImpl::CreateJob(grpc::ServerContext*, const v1::CreateJob
     } else if (req->job().has_characterize()) {
       validate_characterization(req->job().characterize(), deps_.runner);
       *job.mutable_characterize() = req->job().characterize();
-      hash = characterization_hash(job.characterize(), deps_.runner.name());
+      hash = characterization_hash(job.characterize(), deps_.runner);
     } else {
       throw InvalidArgument("job.spec", "set one of job.orthogonal or job.characterize");
     }

@@ -1,6 +1,7 @@
 // sphcutd: the sphcut gRPC service. SPH jobs on a worker pool, coefficient cache, predictions.
 //   sphcutd --listen 0.0.0.0:50051 --data-dir /var/lib/sphcut --workers 2 --threads-per-job 4
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <csignal>
@@ -22,6 +23,9 @@ int main(int argc, char** argv) {
   app.add_option("--runner", options.runner, "orthogonal runner: sph | synthetic (test double)")->capture_default_str();
   app.add_option("--synthetic-run-ms", options.synthetic_run_ms, "wall time of one synthetic run")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_default_logger(spdlog::stderr_color_mt("sphcutd"));  // stdout carries only the port line
+  std::signal(SIGPIPE, SIG_IGN);
 
   // 2. Block SIGTERM/SIGINT in every thread; this thread waits for them below.
   sigset_t signals;

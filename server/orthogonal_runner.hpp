@@ -25,6 +25,8 @@ class OrthogonalRunner {
   virtual std::string name() const = 0;
   /// Throws InvalidArgument naming the field (proto field names, e.g. "feed_um").
   virtual void validate(const v1::OrthogonalSpec& spec) const = 0;
+  /// Stable text of everything that determines this run's answer (the cache-key input).
+  virtual std::string canonical_json(const v1::OrthogonalSpec& spec) const = 0;
   /// Runs to completion (blocking), reporting progress; throws Cancelled when cancelled.
   virtual v1::OrthogonalResult run(const v1::OrthogonalSpec& spec, const RunContext& ctx) const = 0;
 };

@@ -31,6 +31,10 @@ sph::OrthogonalSpec to_core(const v1::OrthogonalSpec& p) {
   s.cut_length_mm = p.solver().cut_length_mm();
   s.contact = p.solver().contact().empty() ? "particles" : p.solver().contact();
   s.friction = p.solver().friction();
+  const std::string& kernel = p.solver().kernel();
+  if (kernel == "cubic") s.solver.kernel = sph::KernelKind::kCubicSpline;
+  else if (kernel == "wendland") s.solver.kernel = sph::KernelKind::kWendlandC2;
+  else if (!kernel.empty()) throw InvalidArgument("solver.kernel", "must be 'cubic' or 'wendland'");
   return s;
 }
 #endif
@@ -44,6 +48,14 @@ class SphRunner final : public OrthogonalRunner {
     sph::validate(to_core(spec));
 #else
     (void)spec;
+#endif
+  }
+
+  std::string canonical_json(const v1::OrthogonalSpec& spec) const override {
+#ifdef SPHCUT_HAVE_SPH_RUN
+    return sph::canonical_json(to_core(spec));  // resolved material, all solver options, version
+#else
+    return spec.SerializeAsString();
 #endif
   }
 

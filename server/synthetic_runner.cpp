@@ -21,6 +21,10 @@ class SyntheticRunner final : public OrthogonalRunner {
     require_in_open_range("edge.rake_deg", spec.edge().rake_deg(), -45.0, 45.0);
   }
 
+  std::string canonical_json(const v1::OrthogonalSpec& spec) const override {
+    return spec.SerializeAsString();  // deterministic for one build; the double has no physics
+  }
+
   v1::OrthogonalResult run(const v1::OrthogonalSpec& spec, const RunContext& ctx) const override {
     const int slices = std::max(1, run_ms_ / 10);
     for (int i = 0; i < slices; ++i) {

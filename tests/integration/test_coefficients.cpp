@@ -1,0 +1,160 @@
+// CoefficientService and MillingService against a real sphcutd (synthetic runner, real fit and
+// real milling model): characterise, cache hit, predict from the cached set, missing set.
+#include <gtest/gtest.h>
+
+#include "server_process.hpp"
+
+namespace sphcut::testing {
+namespace {
+
+class CoefficientsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    server_ = std::make_unique<ServerProcess>(fresh_data_dir(name),
+        std::vector<std::string>{"--runner", "synthetic", "--synthetic-run-ms", "100"});
+  }
+  v1::Job characterize(const v1::CharacterizeSpec& spec, grpc::Status* status = nullptr) {
+    grpc::ClientContext ctx;
+    v1::CharacterizeRequest req;
+    *req.mutable_spec() = spec;
+    v1::Job job;
+    const grpc::Status s = server_->coefficients().Characterize(&ctx, req, &job);
+    if (status) *status = s;
+    else EXPECT_TRUE(s.ok()) << s.error_message();
+    return job;
+  }
+  v1::PredictForcesRequest table6_request() {  // seed Table 6 / Lamikiz case
+    v1::PredictForcesRequest req;
+    req.set_material_name("AA7075-T6");
+    req.mutable_edge()->set_edge_radius_um(20);
+    req.mutable_cutter()->set_type("ball");
+    req.mutable_cutter()->set_diameter_mm(8);
+    req.mutable_cutter()->set_flutes(2);
+    req.mutable_cutter()->set_helix_deg(30);
+    req.set_feed_per_tooth_mm(0.15);
+    req.set_axial_depth_mm(2);
+    req.set_slope_deg(15);
+    return req;
+  }
+  std::unique_ptr<ServerProcess> server_;
+};
+
+TEST_F(CoefficientsTest, CharacterizationFitsTheRunsLinesAndIsCached) {
+  const v1::Job job = characterize(seed_characterization());
+  EXPECT_FALSE(job.cache_hit());
+  const v1::Job done = wait_terminal(server_->jobs(), job.name());
+  ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+  const v1::CoefficientSet& set = done.coefficient_set();
+  // The synthetic runs lie exactly on Fc = 15 + 1744 h, Ft = 29 + 1398 h (seed §2 lines).
+  EXPECT_NEAR(set.kte_n_per_mm(), 15.0, 1e-6);
+  EXPECT_NEAR(set.kre_n_per_mm(), 29.0, 1e-6);
+  EXPECT_NEAR(set.ktc_n_per_mm2(), 1744.0, 1e-6);
+  EXPECT_NEAR(set.kfc_n_per_mm2(), 1398.0, 1e-6);
+  EXPECT_NEAR(set.shear_angle_deg(), 33.7, 0.05);  // chip ratio 0.667 at rake 0: atan(0.667)
+  EXPECT_EQ(set.samples_size(), 3);
+  EXPECT_EQ(set.job_names(0), job.name());
+  EXPECT_EQ(set.runner(), "synthetic");
+  EXPECT_EQ(set.name(), "coefficients/" + set.spec_hash());
+
+  // Identical inputs (feeds in another order): served from the cache, no new run.
+  v1::CharacterizeSpec again = seed_characterization();
+  again.clear_feeds_um();
+  for (double f : {250.0, 50.0, 200.0}) again.add_feeds_um(f);
+  const v1::Job hit = characterize(again);
+  EXPECT_TRUE(hit.cache_hit());
+  EXPECT_EQ(hit.state(), v1::JOB_STATE_SUCCEEDED);
+  EXPECT_EQ(hit.coefficient_set().name(), set.name());
+  EXPECT_EQ(hit.attempts(), 0);  // never ran
+
+  // A different speed is a different key.
+  v1::CharacterizeSpec faster = seed_characterization();
+  faster.set_speed_m_per_s(20);
+  EXPECT_FALSE(characterize(faster).cache_hit());
+
+  grpc::ClientContext ctx;
+  v1::GetCoefficientSetRequest get;
+  get.set_name(set.name());
+  v1::CoefficientSet fetched;
+  ASSERT_TRUE(server_->coefficients().GetCoefficientSet(&ctx, get, &fetched).ok());
+  EXPECT_EQ(fetched.spec_hash(), set.spec_hash());
+}
+
+TEST_F(CoefficientsTest, PredictionFromTheCachedSetAndFailedPreconditionWithout) {
+  grpc::ClientContext c0;
+  v1::PredictForcesResponse missing;
+  const grpc::Status s0 = server_->milling().PredictForces(&c0, table6_request(), &missing);
+  EXPECT_EQ(s0.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_NE(s0.error_message().find("AA7075-T6"), std::string::npos) << s0.error_message();
+
+  const v1::Job done = wait_terminal(server_->jobs(), characterize(seed_characterization()).name());
+  ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+  grpc::ClientContext c1;
+  v1::PredictForcesResponse out;
+  const grpc::Status s1 = server_->milling().PredictForces(&c1, table6_request(), &out);
+  ASSERT_TRUE(s1.ok()) << s1.error_message();
+  EXPECT_EQ(out.coefficient_set(), done.coefficient_set().name());
+  EXPECT_EQ(out.fx_n_size(), 360);
+  EXPECT_EQ(out.angle_deg_size(), out.fx_n_size());
+  // Forces ON the tool are of order 100 N for this cut; the resultant must not vanish.
+  EXPECT_GT(out.fx().max() - out.fx().min(), 10.0);
+  EXPECT_GT(std::abs(out.fy().mean()) + std::abs(out.fx().mean()), 10.0);
+  EXPECT_LT(out.fx().max(), 2000.0);
+
+  // By name gives the same answer; an unknown name is NOT_FOUND.
+  v1::PredictForcesRequest by_name = table6_request();
+  by_name.set_coefficient_set(out.coefficient_set());
+  grpc::ClientContext c2;
+  v1::PredictForcesResponse out2;
+  ASSERT_TRUE(server_->milling().PredictForces(&c2, by_name, &out2).ok());
+  EXPECT_DOUBLE_EQ(out2.fx().max(), out.fx().max());
+  by_name.set_coefficient_set("coefficients/nope");
+  grpc::ClientContext c3;
+  EXPECT_EQ(server_->milling().PredictForces(&c3, by_name, &out2).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+TEST_F(CoefficientsTest, MissingSetStartsACharacterizationWhenAsked) {
+  v1::PredictForcesRequest req = table6_request();
+  req.set_characterize_if_missing(true);
+  for (double f : {50.0, 250.0}) req.mutable_characterize()->add_feeds_um(f);
+  grpc::ClientContext ctx;
+  v1::PredictForcesResponse out;
+  ASSERT_TRUE(server_->milling().PredictForces(&ctx, req, &out).ok());
+  ASSERT_FALSE(out.characterize_job().name().empty());
+  EXPECT_EQ(out.fx_n_size(), 0);
+  const v1::Job done = wait_terminal(server_->jobs(), out.characterize_job().name());
+  EXPECT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+  EXPECT_EQ(done.coefficient_set().material_name(), "AA7075-T6");
+}
+
+TEST_F(CoefficientsTest, InvalidRequestsNameTheField) {
+  v1::CharacterizeSpec one_feed = seed_characterization();
+  one_feed.clear_feeds_um();
+  one_feed.add_feeds_um(100);
+  grpc::Status s;
+  characterize(one_feed, &s);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(s.error_message().rfind("feeds_um", 0), 0u) << s.error_message();
+
+  wait_terminal(server_->jobs(), characterize(seed_characterization()).name());
+  v1::PredictForcesRequest bad = table6_request();
+  bad.set_axial_depth_mm(-1);
+  grpc::ClientContext ctx;
+  v1::PredictForcesResponse out;
+  s = server_->milling().PredictForces(&ctx, bad, &out);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(s.error_message().find("axial_depth_mm"), std::string::npos) << s.error_message();
+}
+
+TEST_F(CoefficientsTest, ListMaterialsHasTheLibrary) {
+  grpc::ClientContext ctx;
+  v1::ListMaterialsResponse out;
+  ASSERT_TRUE(server_->materials().ListMaterials(&ctx, {}, &out).ok());
+  bool found = false;
+  for (const auto& m : out.materials())
+    if (m.name() == "AA7075-T6") found = std::abs(m.jc_a_pa() - 496e6) < 1.0;
+  EXPECT_TRUE(found);
+}
+
+}  // namespace
+}  // namespace sphcut::testing
