@@ -1,6 +1,7 @@
 #include "core/io/csv.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -134,6 +135,43 @@ CsvTable read_csv(const std::string& path, const std::vector<std::string>& requi
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_csv(ss.str(), path, required_columns);
+}
+
+namespace {
+std::string csv_name(const std::string& n) {
+  if (n.find_first_of(",\"\n") == std::string::npos) return n;
+  std::string q = "\"";
+  for (char c : n) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
+void write_csv(std::ostream& out, const std::vector<std::string>& column_names,
+               const std::vector<std::vector<double>>& columns) {
+  if (columns.size() != column_names.size())
+    throw InvalidArgument("columns", std::to_string(columns.size()) + " columns for " +
+                                         std::to_string(column_names.size()) + " names");
+  for (const auto& c : columns)
+    if (c.size() != columns.front().size()) throw InvalidArgument("columns", "columns differ in length");
+  for (std::size_t c = 0; c < column_names.size(); ++c) out << (c ? "," : "") << csv_name(column_names[c]);
+  out << '\n';
+  const std::size_t rows = columns.empty() ? 0 : columns.front().size();
+  char buf[32];
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto res = std::to_chars(buf, buf + sizeof buf, columns[c][r]);  // shortest round-trip form
+      out << (c ? "," : "") << std::string_view(buf, static_cast<std::size_t>(res.ptr - buf));
+    }
+    out << '\n';
+  }
+}
+
+void write_csv_file(const std::string& path, const std::vector<std::string>& column_names,
+                    const std::vector<std::vector<double>>& columns) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write CSV '" + path + "'");
+  write_csv(out, column_names, columns);
+  if (!out.flush()) throw std::runtime_error("cannot write CSV '" + path + "'");
 }
 
 }  // namespace sphcut::io

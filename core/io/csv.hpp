@@ -5,6 +5,7 @@
 // finite number. Errors are InvalidArgument whose field() is the file (source) name and whose
 // message names the line (1-based, as an editor shows it) and the column.
 #include <cstddef>
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,5 +31,14 @@ CsvTable read_csv(const std::string& path, const std::vector<std::string>& requi
 /// The same from text in memory; `source_name` stands in for the path in messages.
 CsvTable parse_csv(const std::string& text, const std::string& source_name,
                    const std::vector<std::string>& required_columns = {});
+
+/// Writes a header line and one row per index, numbers in shortest round-trip form (read_csv gives
+/// back the exact doubles). Names containing ',' or '"' are quoted. InvalidArgument("columns") when
+/// counts or lengths differ.
+void write_csv(std::ostream& out, const std::vector<std::string>& column_names,
+               const std::vector<std::vector<double>>& columns);
+/// The same into a file; std::runtime_error naming the path when it cannot be written.
+void write_csv_file(const std::string& path, const std::vector<std::string>& column_names,
+                    const std::vector<std::vector<double>>& columns);
 
 }  // namespace sphcut::io

@@ -1,7 +1,9 @@
 // CSV reader: values land in the right columns; every malformed input names file, line and column.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "core/common/error.hpp"
 #include "core/io/csv.hpp"
@@ -70,6 +72,22 @@ TEST(Csv, ReadsFilesAndReportsMissingOnes) {
   EXPECT_EQ(t.column("fc_n"), std::vector<double>{55});
   EXPECT_THROW(t.column("nope"), InvalidArgument);
   EXPECT_THROW(read_csv(test::output_path("no_such.csv")), NotFound);
+}
+
+TEST(Csv, WriteThenReadGivesTheExactDoubles) {
+  const std::vector<double> angle{0.0, 0.1, 1.0 / 3.0, 359.9},
+      fx{-1e-300, 2.5e10, std::nextafter(1.0, 2.0), -0.0};
+  std::ostringstream out;
+  write_csv(out, {"angle_deg", "fx_n"}, {angle, fx});
+  EXPECT_EQ(out.str().substr(0, out.str().find('\n')), "angle_deg,fx_n");
+  const CsvTable t = parse_csv(out.str(), "mem", {"angle_deg", "fx_n"});
+  EXPECT_EQ(t.column("angle_deg"), angle);
+  EXPECT_EQ(t.column("fx_n"), fx);
+  std::ostringstream quoted;
+  write_csv(quoted, {"a,b"}, {{1.0}});
+  EXPECT_EQ(parse_csv(quoted.str(), "mem").column_names[0], "a,b");
+  std::ostringstream bad;
+  EXPECT_THROW(write_csv(bad, {"a", "b"}, {{1.0}, {1.0, 2.0}}), InvalidArgument);
 }
 
 }  // namespace
