@@ -61,6 +61,12 @@ Ticks linear_ticks(double lo, double hi, int target_count, bool expand) {
       break;
     }
   }
+  return linear_ticks_with_step(lo, hi, step, expand);
+}
+
+Ticks linear_ticks_with_step(double lo, double hi, double step, bool expand) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo) || !(step > 0.0) || (hi - lo) / step > 200.0)
+    return linear_ticks(lo, hi, 6, expand);
   Ticks t;
   const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
   t.lo = expand ? std::min(lo, std::floor(lo / step + 1e-9) * step) : lo;

@@ -17,6 +17,10 @@ struct Ticks {
 /// A degenerate or non-finite range is widened so that the result is always usable.
 Ticks linear_ticks(double lo, double hi, int target_count = 6, bool expand = true);
 
+/// Ticks at multiples of a given `step` (> 0) over [lo, hi], expanded to them with `expand`.
+/// Falls back to linear_ticks when the step would give more than 200 ticks.
+Ticks linear_ticks_with_step(double lo, double hi, double step, bool expand = true);
+
 /// Decade ticks for a log axis over [lo, hi] (both > 0; otherwise [1, 10] is used); the range grows
 /// to whole decades. Spans under two decades also get 2x and 5x ticks; long spans skip decades.
 Ticks log_ticks(double lo, double hi);

@@ -86,6 +86,57 @@ TEST(LinePlot, LogAxesSkipNonPositivePoints) {
   EXPECT_GT(count_colour(PngImage::read_png(path), series_color(0), 1000), 300);
 }
 
+TEST(AxisTicks, FixedStepForAngles) {
+  const Ticks t = linear_ticks_with_step(0.0, 360.0, 90.0, false);
+  EXPECT_EQ(t.labels, (std::vector<std::string>{"0", "90", "180", "270", "360"}));
+  EXPECT_DOUBLE_EQ(t.hi, 360.0);
+  EXPECT_EQ(linear_ticks_with_step(0.0, 1.0, 1e-9).values.size(), linear_ticks(0.0, 1.0, 6).values.size());
+}
+
+TEST(LinePlot, StylesLimitsAndShadedBand) {
+  // Same data three times: solid, dashed, points. Dashes ink less than a solid line but far more
+  // than nothing; points ink only around the samples.
+  std::vector<double> x, y;
+  for (int i = 0; i <= 360; i += 5) x.push_back(i), y.push_back(100 * std::sin(i * 3.14159265 / 180));
+  auto ink_of = [&](PlotSeries::Style st, const std::string& name) {
+    LinePlotOptions o;
+    o.x_min = 0, o.x_max = 360, o.x_tick_step = 90;
+    o.shade_x_min = 90, o.shade_x_max = 180;
+    PlotSeries ser{"", x, y, st};
+    write_line_plot_png(test::output_path(name), {ser}, o);
+    const PngImage img = PngImage::read_png(test::output_path(name));
+    EXPECT_GT(count_colour(img, {232, 240, 250}, img.width()), 10000);  // the band
+    return count_colour(img, series_color(0), img.width());
+  };
+  const int solid = ink_of(PlotSeries::Style::kLine, "style_line.png");
+  const int dashed = ink_of(PlotSeries::Style::kDashed, "style_dashed.png");
+  const int points = ink_of(PlotSeries::Style::kPoints, "style_points.png");
+  EXPECT_LT(dashed, 0.8 * solid);
+  EXPECT_GT(dashed, 0.4 * solid);
+  EXPECT_GT(points, 73 * 10);  // 73 discs of radius 4 px
+  EXPECT_NE(points, solid);
+}
+
+TEST(LinePlot, BadLimitsNameTheField) {
+  auto field_of = [](const LinePlotOptions& o) {
+    try {
+      write_line_plot_png(test::output_path("bad_limits.png"), {{"a", {1, 2}, {1, 2}}}, o);
+    } catch (const InvalidArgument& e) {
+      return e.field();
+    }
+    return std::string("<no throw>");
+  };
+  LinePlotOptions o;
+  o.y_min = 5, o.y_max = 1;
+  EXPECT_EQ(field_of(o), "y_max");
+  o = {};
+  o.log_x = true, o.x_min = 0.0;
+  EXPECT_EQ(field_of(o), "x_min");
+  o = {};
+  o.y_tick_step = -1;
+  EXPECT_EQ(field_of(o), "y_tick_step");
+}
+
 TEST(LinePlot, MismatchedSeriesNamesTheField) {
   try {
     write_line_plot_png(test::output_path("bad.png"), {{"a", {1, 2}, {1}}}, {});
