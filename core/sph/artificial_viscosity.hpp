@@ -5,11 +5,12 @@
 
 namespace sphcut::sph {
 
-/// Pi_ab (m^5/(kg s^2), like p/rho^2) for v_ab.x_ab = vdotx, r^2 = r2, mean density rho_bar.
-inline double artificial_viscosity(double vdotx, double r2, double h, double eta2, double c0, double rho_bar,
+/// Pi_ab (m^5/(kg s^2), like p/rho^2) for v_ab.x_ab = vdotx, inv_r2e = 1/(r^2 + 0.01 h^2) and
+/// inv_rho_bar = 1/mean density (the caller shares these reciprocals with other terms).
+inline double artificial_viscosity(double vdotx, double inv_r2e, double h, double c0, double inv_rho_bar,
                                    double alpha, double beta) {
-  const double mu = h * std::min(vdotx, 0.0) / (r2 + eta2);
-  return (-alpha * c0 * mu + beta * mu * mu) / rho_bar;
+  const double mu = h * std::min(vdotx, 0.0) * inv_r2e;
+  return (-alpha * c0 * mu + beta * mu * mu) * inv_rho_bar;
 }
 
 }  // namespace sphcut::sph

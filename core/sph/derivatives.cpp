@@ -23,11 +23,12 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
   const double* __restrict vx = in.vx;
   const double* __restrict vy = in.vy;
   const double* __restrict mass = in.mass;
-  const double* __restrict rho = in.rho;
+  const double* __restrict inv_rho = in.inv_rho;
   const double* __restrict vol = in.volume;
-  const double* __restrict txx = in.txx;
-  const double* __restrict txy = in.txy;
-  const double* __restrict tyy = in.tyy;
+  const double* __restrict cxx = in.cxx;
+  const double* __restrict cxy = in.cxy;
+  const double* __restrict cyx = in.cyx;
+  const double* __restrict cyy = in.cyy;
   const double* __restrict rxx = in.rxx;
   const double* __restrict rxy = in.rxy;
   const double* __restrict ryy = in.ryy;
@@ -37,8 +38,8 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
   for (std::size_t a = 0; a < n; ++a) {
     IndexRange rows[3];
     grid.rows(a, rows);
-    const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], rhoa = rho[a];
-    const double txxa = txx[a], txya = txy[a], tyya = tyy[a];
+    const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
+    const double cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const double rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
     const double ta = kHeat ? temp[a] : 0.0;
     double sax = 0, say = 0, lxx = 0, lxy = 0, lyx = 0, lyy = 0, sq = 0, sxs = 0, sys = 0, scond = 0;
@@ -52,9 +53,12 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
         const double gx = f * dx, gy = f * dy;  // grad_a W_ab
         const double dvx = vxa - vx[b], dvy = vya - vy[b];
         const double mb = mass[b], vb = vol[b];
-        const double inv_rho_bar = 2.0 / (rhoa + rho[b]);
-        const double pi_ab = artificial_viscosity(dvx * dx + dvy * dy, r2, h, eta2, c0, 1.0, alpha, beta) * inv_rho_bar;
-        double cxx = txxa + txx[b] - pi_ab, cxy = txya + txy[b], cyy = tyya + tyy[b] - pi_ab;
+        // 1/rho_bar as the mean of reciprocals: equal to 2/(rho_a + rho_b) to second order, no division
+        const double inv_rho_bar = 0.5 * (inv_rhoa + inv_rho[b]);
+        const double inv_r2e = 1.0 / (r2 + eta2);
+        const double pi_ab = artificial_viscosity(dvx * dx + dvy * dy, inv_r2e, h, c0, inv_rho_bar, alpha, beta);
+        // stress part (sigma_a/rho_a^2 B_a + sigma_b/rho_b^2 B_b): momentum-conserving corrected form
+        double pxx = cxxa + cxx[b] - pi_ab, pxy = cxya + cxy[b], pyx = cyxa + cyx[b], pyy = cyya + cyy[b] - pi_ab;
         if constexpr (kN != 0) {
           const double fw = w * inv_wdx;
           double fn;
@@ -64,12 +68,13 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
           } else {
             fn = artificial_stress_factor(fw, n_runtime);
           }
-          cxx += fn * (rxxa + rxx[b]);
-          cxy += fn * (rxya + rxy[b]);
-          cyy += fn * (ryya + ryy[b]);
+          pxx += fn * (rxxa + rxx[b]);
+          pxy += fn * (rxya + rxy[b]);
+          pyx += fn * (rxya + rxy[b]);
+          pyy += fn * (ryya + ryy[b]);
         }
-        sax += mb * (cxx * gx + cxy * gy);
-        say += mb * (cxy * gx + cyy * gy);
+        sax += mb * (pxx * gx + pxy * gy);
+        say += mb * (pyx * gx + pyy * gy);
         // raw velocity gradient sum_b V_b (v_b - v_a)_i g_j
         lxx -= vb * dvx * gx;
         lxy -= vb * dvx * gy;
@@ -79,7 +84,7 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
         const double xw = mb * inv_rho_bar * w;
         sxs -= xw * dvx;
         sys -= xw * dvy;
-        if constexpr (kHeat) scond += conduction_pair(vb, ta - temp[b], f, r2, eta2);
+        if constexpr (kHeat) scond += conduction_pair(vb, ta - temp[b], f, r2, inv_r2e);
       }
     }
     out.ax[a] = sax;

@@ -13,8 +13,8 @@ namespace sphcut::sph {
 /// Per-particle inputs (sorted order), all evaluated at the time of the pass.
 struct PassInputs {
   const double *x_m, *y_m, *vx, *vy;        ///< position, velocity
-  const double *mass, *rho, *volume;        ///< mass per width, density, mass/density
-  const double *txx, *txy, *tyy;            ///< sigma/rho^2 (total stress, tension positive)
+  const double *mass, *inv_rho, *volume;    ///< mass per width, 1/density, mass/density
+  const double *cxx, *cxy, *cyx, *cyy;      ///< (sigma/rho^2) B: stress term with the particle's own correction
   const double *rxx, *rxy, *ryy;            ///< artificial stress tensor (already /rho^2)
   const double *temperature_k;              ///< for conduction
   const double *bxx, *bxy, *byy;            ///< renormalisation matrices

@@ -4,9 +4,10 @@
 // one material here, so 4 k_a k_b/(k_a+k_b) = 2k.
 namespace sphcut::sph {
 
-/// Pair term of the conduction sum (K/m^2, before the 2k/(rho_a cp) factor): V_b T_ab F r^2/(r^2+eta^2).
-inline double conduction_pair(double volume_b, double t_ab, double f_kernel, double r2, double eta2) {
-  return volume_b * t_ab * f_kernel * r2 / (r2 + eta2);
+/// Pair term of the conduction sum (K/m^2, before the 2k/(rho_a cp) factor): V_b T_ab F r^2/(r^2+eta^2),
+/// with inv_r2e = 1/(r^2 + eta^2).
+inline double conduction_pair(double volume_b, double t_ab, double f_kernel, double r2, double inv_r2e) {
+  return volume_b * t_ab * f_kernel * r2 * inv_r2e;
 }
 
 /// Temperature rise (K) from plastic work: beta sigma_y d_eps / (rho cp).

@@ -41,7 +41,7 @@ class SolverState {
   // rates of the last pass, permuted with the particles
   std::vector<double> ax_p, ay_p, drho_p, dsxx_p, dsyy_p, dsxy_p, dszz_p, dt_p;
   // scratch, recomputed every step
-  std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, txx, txy, tyy, rxx, rxy, ryy, bxx,
+  std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, inv_rho, txx, txy, tyy, cxx, cxy, cyx, cyy, rxx, rxy, ryy, bxx,
       bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, xsx, xsy, cond;
   std::vector<std::uint8_t> rigid_mask;
   NeighbourGrid grid;
@@ -71,7 +71,7 @@ void SolverState::sort_by_cell() {
 
 void SolverState::estimates_and_stress_terms(double& vmax) {
   const std::size_t n = p.size();
-  for (auto* v : {&vx_e, &vy_e, &rho_e, &sxx_e, &syy_e, &sxy_e, &szz_e, &t_e, &vol, &txx, &txy, &tyy, &rxx, &rxy,
+  for (auto* v : {&vx_e, &vy_e, &rho_e, &sxx_e, &syy_e, &sxy_e, &szz_e, &t_e, &vol, &inv_rho, &txx, &txy, &tyy, &cxx, &cxy, &cyx, &cyy, &rxx, &rxy,
                   &ryy, &ax, &ay, &lxx, &lxy, &lyx, &lyy, &qav, &xsx, &xsy, &cond})
     v->resize(n);
   rigid_mask.resize(n);
@@ -113,6 +113,7 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
     else
       rxx[a] = ryy[a] = rxy[a] = 0.0;
     vol[a] = p.mass_kg_per_m[a] / rho;
+    inv_rho[a] = 1.0 / rho;
   }
   vmax = std::sqrt(v2max);
 }
@@ -130,6 +131,20 @@ double SolverState::step() {
     renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
                              opt.renormalise_min_det, rigid_mask.data(), bxx.data(), bxy.data(), byy.data(),
                              threads);
+  const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (correct_momentum) {
+      cxx[a] = txx[a] * bxx[a] + txy[a] * bxy[a];
+      cxy[a] = txx[a] * bxy[a] + txy[a] * byy[a];
+      cyx[a] = txy[a] * bxx[a] + tyy[a] * bxy[a];
+      cyy[a] = txy[a] * bxy[a] + tyy[a] * byy[a];
+    } else {
+      cxx[a] = txx[a];
+      cxy[a] = cyx[a] = txy[a];
+      cyy[a] = tyy[a];
+    }
+  }
 
   PassParams prm;
   prm.kernel = opt.kernel;
@@ -143,8 +158,8 @@ double SolverState::step() {
   prm.xsph_eps = opt.xsph_eps;
   prm.conduction = opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
   prm.threads = threads;
-  const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), rho_e.data(),
-                      vol.data(), txx.data(), txy.data(), tyy.data(), rxx.data(), rxy.data(), ryy.data(),
+  const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
+                      vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
                       t_e.data(), bxx.data(), bxy.data(), byy.data()};
   const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                         qav.data(), xsx.data(), xsy.data(), cond.data()};

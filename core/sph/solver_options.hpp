@@ -16,6 +16,8 @@ struct SolverOptions {
   KernelKind kernel = KernelKind::kWendlandC2;  ///< smoothing kernel
   double h_over_dx = 1.3;              ///< smoothing length / particle spacing, in [1.0, 2.0]
   bool renormalise = true;             ///< Randles-Libersky corrected gradient in the velocity gradient
+  bool renormalise_momentum = true;    ///< also in the stress term of the momentum equation (keeps
+                                       ///< bending stiffness at free surfaces); needs renormalise
   double renormalise_min_det = 0.05;   ///< below this |det M| the correction falls back to identity
   double av_alpha = 1.0;               ///< Monaghan artificial viscosity, linear term, >= 0
   double av_beta = 1.0;                ///< Monaghan artificial viscosity, quadratic term, >= 0
