@@ -1,0 +1,178 @@
+// `sphcut orthogonal run`: one virtual orthogonal cutting test (2D SPH) in-process, printing
+// forces per mm width, chip thickness and type, the steady window and run statistics.
+//   sphcut orthogonal run --material Al6061-T6 --feed-um 250 --rake-deg 5 --clearance-deg 7 \
+//     --edge-radius-um 25 --speed-m-per-s 10 --out run.h5 --png chip.png --format json
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+#include "client/cli_support.hpp"
+#include "client/command_registry.hpp"
+#include "core/common/error.hpp"
+#include "core/io/progress.hpp"
+#include "core/sph/cutting/orthogonal_run.hpp"
+
+namespace sphcut::cli {
+namespace {
+
+struct OrthogonalOptions {
+  std::string material, jc;
+  double youngs_gpa = 0, poisson = 0, density_kg_m3 = 0, cp = 500, conductivity = 50;
+  sph::OrthogonalSpec spec;
+  std::string out, png, png_field = "von_mises", restart, format = "table";
+  int snapshots = 20;
+};
+
+// Core field names ("feed_um", "jc.a_pa") as the flags a user typed ("--feed-um", "--jc").
+std::string flag_for(const std::string& field) {
+  if (field.rfind("jc", 0) == 0) return "--jc";
+  if (field == "youngs_pa") return "--youngs-gpa";
+  if (field == "cp_j_per_kg_k") return "--cp";
+  if (field == "conductivity_w_per_m_k") return "--conductivity";
+  if (field == "material") return "--material";
+  if (field.rfind("--", 0) == 0) return field;
+  std::string f = "--" + field;
+  for (auto& c : f) if (c == '_') c = '-';
+  return f;
+}
+
+sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
+  sph::OrthogonalSpec s = o.spec;
+  if (!o.material.empty() && !o.jc.empty())
+    throw InvalidArgument("--material", "give --material NAME or --jc \"...\", not both");
+  if (!o.jc.empty()) {
+    const auto kv = parse_key_values("--jc", o.jc, "a_mpa,b_mpa,n,c,m,tm_k,tr_k");
+    sph::Material m;
+    m.name = "custom";
+    m.jc.a_pa = require_key(kv, "--jc", "a_mpa") * 1e6;
+    m.jc.b_pa = require_key(kv, "--jc", "b_mpa") * 1e6;
+    m.jc.n = require_key(kv, "--jc", "n");
+    m.jc.c = require_key(kv, "--jc", "c");
+    m.jc.m = require_key(kv, "--jc", "m");
+    m.jc.tm_k = require_key(kv, "--jc", "tm_k");
+    m.jc.tr_k = require_key(kv, "--jc", "tr_k");
+    if (o.youngs_gpa <= 0) throw InvalidArgument("--youngs-gpa", "is required with --jc and must be > 0");
+    if (o.poisson <= 0) throw InvalidArgument("--poisson", "is required with --jc, in (0, 0.5)");
+    if (o.density_kg_m3 <= 0) throw InvalidArgument("--density-kg-m3", "is required with --jc and must be > 0");
+    m.youngs_pa = o.youngs_gpa * 1e9;
+    m.poisson = o.poisson;
+    m.density_kg_m3 = o.density_kg_m3;
+    m.cp_j_per_kg_k = o.cp;
+    m.conductivity_w_per_m_k = o.conductivity;
+    s.custom_material = m;
+    s.material_name.clear();
+  } else {
+    s.material_name = o.material;
+  }
+  return s;
+}
+
+nlohmann::json result_json(const sph::OrthogonalResult& r) {
+  return {{"fc_n_per_mm", r.fc_n_per_mm},
+          {"fc_stderr_n_per_mm", r.fc_stderr_n_per_mm},
+          {"ft_n_per_mm", r.ft_n_per_mm},
+          {"ft_stderr_n_per_mm", r.ft_stderr_n_per_mm},
+          {"chip_thickness_um", r.chip_thickness_um},
+          {"chip_peak_um", r.chip_peak_um},
+          {"chip_valley_um", r.chip_valley_um},
+          {"chip_ratio", r.chip_ratio},
+          {"chip_type", r.chip_type},
+          {"segment_pitch_um", r.segment_pitch_um},
+          {"steady_window_us", {r.steady_window_start_us, r.steady_window_end_us}},
+          {"steady_found", r.steady_found},
+          {"energy_imbalance", r.energy_imbalance},
+          {"particles", r.particles},
+          {"steps", r.steps},
+          {"wall_s", r.wall_s},
+          {"particle_steps_per_s", r.particle_steps_per_s},
+          {"settings", nlohmann::json::parse(r.settings_json)}};
+}
+
+void run_orthogonal_command(const OrthogonalOptions& o) {
+  const OutputFormat format = parse_format(o.format);
+  sph::OrthogonalResult r;
+  try {
+    const sph::OrthogonalSpec spec = build_spec(o);
+    sph::validate(spec);
+    sph::RunControl control;
+    control.out_h5_path = o.out;
+    control.png_path = o.png;
+    control.png_field = o.png_field;
+    control.restart_h5_path = o.restart;
+    control.snapshots = o.snapshots;
+    auto bar = std::make_shared<io::ProgressBar>("orthogonal");
+    control.on_progress = [bar](double f, const std::string& note) { bar->update(f, note); };
+    r = sph::run_orthogonal(spec, control);
+    bar->finish();
+  } catch (const InvalidArgument& e) {
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    throw InvalidArgument(flag_for(e.field()), colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+  if (format == OutputFormat::kJson) {
+    std::cout << result_json(r).dump(2) << "\n";
+    return;
+  }
+  const auto j = result_json(r);
+  if (format == OutputFormat::kCsv) {
+    std::cout << "key,value\n";
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (it.key() != "settings") std::cout << it.key() << "," << it.value().dump() << "\n";
+    return;
+  }
+  std::printf("Fc  %9.2f +- %.2f N/mm   (cutting: force on the tool against its motion)\n", r.fc_n_per_mm,
+              r.fc_stderr_n_per_mm);
+  std::printf("Ft  %9.2f +- %.2f N/mm   (thrust: normal to the machined surface)\n", r.ft_n_per_mm,
+              r.ft_stderr_n_per_mm);
+  std::printf("chip %s, thickness %.1f um (peak %.1f, valley %.1f), ratio h/hc %.3f, pitch %.1f um\n",
+              r.chip_type.c_str(), r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio,
+              r.segment_pitch_um);
+  std::printf("steady window %.2f..%.2f us%s, energy imbalance %.3f\n", r.steady_window_start_us,
+              r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
+  std::printf("%ld particles, %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles, r.steps, r.wall_s,
+              r.particle_steps_per_s);
+}
+
+void setup_orthogonal(CLI::App& app) {
+  auto* group = app.add_subcommand("orthogonal", "2D SPH orthogonal cutting tests");
+  group->require_subcommand(1);
+  auto* run = group->add_subcommand("run", "run one virtual orthogonal cutting test in-process");
+  auto o = std::make_shared<OrthogonalOptions>();
+  auto& s = o->spec;
+  run->add_option("--material", o->material, "library material (see: sphcut materials list)");
+  run->add_option("--jc", o->jc, "custom Johnson-Cook law: a_mpa=..,b_mpa=..,n=..,c=..,m=..,tm_k=..,tr_k=..");
+  run->add_option("--youngs-gpa", o->youngs_gpa, "Young's modulus with --jc (GPa)");
+  run->add_option("--poisson", o->poisson, "Poisson ratio with --jc");
+  run->add_option("--density-kg-m3", o->density_kg_m3, "density with --jc (kg/m3)");
+  run->add_option("--cp", o->cp, "specific heat with --jc (J/kg K)")->capture_default_str();
+  run->add_option("--conductivity", o->conductivity, "thermal conductivity with --jc (W/m K)")->capture_default_str();
+  run->add_option("--feed-um", s.feed_um, "uncut chip thickness h (um)")->required();
+  run->add_option("--rake-deg", s.rake_deg, "rake angle (deg)")->required();
+  run->add_option("--clearance-deg", s.clearance_deg, "clearance angle (deg)")->required();
+  run->add_option("--edge-radius-um", s.edge_radius_um, "cutting-edge radius (um, 0 = sharp)")->required();
+  run->add_option("--wear-land-um", s.wear_land_um, "flank wear land VB (um)")->capture_default_str();
+  run->add_option("--wear-angle-deg", s.wear_angle_deg, "wear-land angle to the cut direction (deg)")->capture_default_str();
+  run->add_option("--speed-m-per-s", s.speed_m_per_s, "cutting speed (m/s)")->required();
+  run->add_option("--velocity-scale", s.velocity_scale, "simulated speed = speed x K (seed: 10)")->capture_default_str();
+  run->add_option("--mass-scale", s.mass_scale, "density scaling factor (larger dt)")->capture_default_str();
+  run->add_option("--particles-per-feed", s.particles_per_feed, "resolution: particles across the feed")->capture_default_str();
+  run->add_option("--cut-length-mm", s.cut_length_mm, "tool travel (mm), 0 = auto")->capture_default_str();
+  run->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
+  run->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
+  run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
+  run->add_option("--out", o->out, "HDF5 run file (+ .xmf sidecar for ParaView)");
+  run->add_option("--png", o->png, "PNG of the chip");
+  run->add_option("--png-field", o->png_field, "von_mises | eps_p")->capture_default_str();
+  run->add_option("--snapshots", o->snapshots, "snapshots over the run")->capture_default_str();
+  run->add_option("--restart", o->restart, "continue from the last snapshot of this run file");
+  run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
+  run->callback([o]() { run_orthogonal_command(*o); });
+}
+
+CommandRegistrar reg{"orthogonal", setup_orthogonal};
+
+}  // namespace
+}  // namespace sphcut::cli

@@ -1,0 +1,134 @@
+#include "core/sph/cutting/chip_measurement.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+namespace sphcut::sph {
+namespace {
+// Buckets points on a grid of cell size `cell` for radius queries.
+struct PointGrid {
+  double cell;
+  std::unordered_map<long long, std::vector<int>> cells;
+  static long long key(long ix, long iy) { return (static_cast<long long>(ix) << 32) ^ (iy & 0xffffffffLL); }
+  PointGrid(const std::vector<Eigen::Vector2d>& p, double c) : cell(c) {
+    for (int i = 0; i < int(p.size()); ++i)
+      cells[key(long(std::floor(p[i].x() / c)), long(std::floor(p[i].y() / c)))].push_back(i);
+  }
+  template <class F> void near(const Eigen::Vector2d& q, int reach, F&& f) const {
+    const long ix = long(std::floor(q.x() / cell)), iy = long(std::floor(q.y() / cell));
+    for (long a = ix - reach; a <= ix + reach; ++a)
+      for (long b = iy - reach; b <= iy + reach; ++b) {
+        const auto it = cells.find(key(a, b));
+        if (it != cells.end()) for (int j : it->second) f(j);
+      }
+  }
+};
+}  // namespace
+
+ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& s,
+                             const Eigen::Vector2d& origin) {
+  ChipMeasurement m;
+  const double h = s.feed_m, dx = s.dx_m;
+  // Chip: workpiece material above the uncut surface.
+  std::vector<Eigen::Vector2d> p, v;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece) || ps.y_m[i] <= 0.5 * dx) continue;
+    p.emplace_back(ps.x_m[i], ps.y_m[i]);
+    v.emplace_back(ps.vx_m_per_s[i], ps.vy_m_per_s[i]);
+  }
+  m.chip_particles = p.size();
+  if (p.size() < 8) return m;
+  const PointGrid grid(p, 1.5 * dx);
+
+  // Arc length along the chip: shortest path through the particle graph (links < 1.6 dx) from
+  // the chip root (chip particles within 1.5 dx of the uncut surface).
+  const int n = int(p.size());
+  std::vector<double> s_along(n, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (int i = 0; i < n; ++i)
+    if (p[i].y() < 1.5 * dx && p[i].x() > origin.x() - 4 * h) s_along[i] = 0, queue.push({0.0, i});
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > s_along[i]) continue;
+    grid.near(p[i], 1, [&](int j) {
+      const double l = (p[j] - p[i]).norm();
+      if (l < 1.6 * dx && d + l < s_along[j]) s_along[j] = d + l, queue.push({d + l, j});
+    });
+  }
+
+  // Local flow direction: the arc-length gradient (least squares over neighbours); thickness at
+  // a particle: the contiguous run of chip particles on the line through it across the flow.
+  std::vector<double> probe_s, probe_t;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(s_along[i]) || p[i].y() < h) continue;  // still in the shear zone
+    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+    grid.near(p[i], 2, [&](int j) {
+      const Eigen::Vector2d r = p[j] - p[i];
+      if (j == i || r.norm() > 3 * dx || !std::isfinite(s_along[j])) return;
+      a += r * r.transpose();
+      b += r * (s_along[j] - s_along[i]);
+    });
+    if (std::abs(a.determinant()) < 1e-6 * std::pow(dx, 4)) continue;
+    const double det = a.determinant();
+    Eigen::Vector2d d((a(1, 1) * b.x() - a(0, 1) * b.y()) / det, (a(0, 0) * b.y() - a(1, 0) * b.x()) / det);
+    if (!(d.norm() > 0)) continue;
+    d.normalize();
+    const Eigen::Vector2d nrm(-d.y(), d.x());
+    std::vector<double> w;
+    const int reach = int(std::ceil(8 * h / grid.cell));
+    grid.near(p[i], reach, [&](int j) {
+      const Eigen::Vector2d r = p[j] - p[i];
+      if (std::abs(r.dot(d)) <= 0.75 * dx) w.push_back(r.dot(nrm));
+    });
+    std::sort(w.begin(), w.end());
+    const auto zero = std::lower_bound(w.begin(), w.end(), -1e-15) - w.begin();
+    std::size_t lo = std::size_t(std::min<long>(zero, long(w.size()) - 1)), hi = lo;
+    while (lo > 0 && w[lo] - w[lo - 1] < 2.2 * dx) --lo;
+    while (hi + 1 < w.size() && w[hi + 1] - w[hi] < 2.2 * dx) ++hi;
+    probe_s.push_back(s_along[i]);
+    probe_t.push_back(w[hi] - w[lo] + dx);
+  }
+  if (probe_t.size() < 4) return m;
+  // Profile along the chip: mean thickness per arc-length slice.
+  const double slice = std::max(2 * dx, 0.25 * h);
+  const double s_max = *std::max_element(probe_s.begin(), probe_s.end());
+  const int slices = std::max(1, int(std::ceil(s_max / slice)));
+  std::vector<double> sum(slices, 0), cnt(slices, 0);
+  for (std::size_t k = 0; k < probe_s.size(); ++k) {
+    const int b = std::min(slices - 1, int(probe_s[k] / slice));
+    sum[b] += probe_t[k], cnt[b] += 1;
+  }
+  std::vector<double> all;
+  for (int b = 0; b < slices; ++b) {
+    if (cnt[b] == 0) continue;
+    m.profile.u_m.push_back((b + 0.5) * slice);
+    m.profile.thickness_m.push_back(sum[b] / cnt[b]);
+  }
+  m.profile.particles = probe_t.size();
+  std::vector<double> sorted = m.profile.thickness_m;
+  std::sort(sorted.begin(), sorted.end());
+  double total = 0;
+  for (double t : sorted) total += t;
+  m.profile.mean_m = total / sorted.size();
+  m.profile.peak_m = sorted[std::size_t(0.9 * (sorted.size() - 1))];
+  m.profile.valley_m = sorted[std::size_t(0.1 * (sorted.size() - 1))];
+  m.thickness_m = m.profile.mean_m;
+  m.peak_m = m.profile.peak_m;
+  m.valley_m = m.profile.valley_m;
+  m.chip_ratio = h / m.thickness_m;
+  const auto seg = analyse_segments(m.profile);
+  m.segmentation_degree = seg.degree;
+  m.chip_type = seg.segmented ? "segmented" : "continuous";
+  m.segment_pitch_m = seg.segmented ? seg.pitch_m : 0;
+  return m;
+}
+
+}  // namespace sphcut::sph

@@ -1,0 +1,35 @@
+#pragma once
+// Chip measurements of a cutting scene: which material forms the chip, its thickness normal to
+// the flow along the rake face, chip ratio, type and segment pitch.
+#include <Eigen/Core>
+
+#include <string>
+
+#include "core/sph/cutting/chip_geometry.hpp"
+#include "core/sph/cutting/tool_profile.hpp"
+#include "core/sph/cutting/workpiece_scene.hpp"
+#include "core/sph/particles.hpp"
+
+namespace sphcut::sph {
+
+struct ChipMeasurement {
+  std::size_t chip_particles = 0;   ///< workpiece particles above the uncut surface (y > dx/2)
+  double thickness_m = 0;           ///< mean chip thickness hc (0 when no chip)
+  double peak_m = 0, valley_m = 0;  ///< 90th / 10th percentile thickness
+  double chip_ratio = 0;            ///< h / hc (0 when no chip)
+  std::string chip_type = "none";   ///< "continuous", "segmented" or "none"
+  double segment_pitch_m = 0;       ///< wavelength of the thickness oscillation (segmented only)
+  double segmentation_degree = 0;   ///< (peak - valley) / peak
+  ChipProfile profile;              ///< the measured thickness profile
+};
+
+/// Chip = workpiece particles above the uncut surface. Arc length along the chip is the shortest
+/// path through the particle graph from the chip root; at each chip particle more than one feed
+/// above the uncut surface the thickness is the contiguous run of chip particles on the line
+/// across the local flow (the arc-length gradient), so a curled chip is measured across itself.
+/// The profile (thickness per arc-length slice) gives mean, peak/valley and segmentation.
+/// `tool_origin_m` is the tool-frame origin in the world frame now.
+ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& layout,
+                             const Eigen::Vector2d& tool_origin_m);
+
+}  // namespace sphcut::sph

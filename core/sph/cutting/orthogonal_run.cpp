@@ -1,0 +1,216 @@
+#include "core/sph/cutting/orthogonal_run.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "core/common/error.hpp"
+#include "core/io/plot.hpp"
+#include "core/io/result_file.hpp"
+#include "core/sph/cutting/chip_measurement.hpp"
+#include "core/sph/cutting/particle_snapshot.hpp"
+#include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/steady_state.hpp"
+#include "core/sph/cutting/workpiece_scene.hpp"
+#include "core/sph/solver.hpp"
+
+namespace sphcut::sph {
+namespace {
+constexpr int kForceSamples = 1000;  // force history resolution over the whole run
+
+// The chip picture: particles near the tool, coloured by the chosen field; tool particles grey.
+void write_chip_png(const std::string& path, const ParticleSet& ps, const SceneLayout& s,
+                    const ToolProfile& tool, const Eigen::Vector2d& origin, const std::string& field) {
+  std::vector<double> x, y, v;
+  const double h = s.feed_m;
+  auto inside = [&](double px, double py) {
+    return px > origin.x() - 10 * h && px < origin.x() + 5 * h && py > -4 * h && py < 9 * h;
+  };
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!inside(ps.x_m[i], ps.y_m[i])) continue;
+    x.push_back(ps.x_m[i]);
+    y.push_back(ps.y_m[i]);
+    if (ps.kind[i] == static_cast<std::uint8_t>(ParticleKind::kTool)) v.push_back(NAN);
+    else if (field == "eps_p") v.push_back(ps.eps_p[i]);
+    else v.push_back(von_mises_pa(ps.sxx_pa[i], ps.syy_pa[i], ps.szz_pa[i], ps.sxy_pa[i]) * 1e-6);
+  }
+  for (const auto& q : tool.sample_offset_curve(0, 0.5 * s.dx_m, 12 * h)) {  // tool outline
+    const Eigen::Vector2d w = q + origin;
+    if (!inside(w.x(), w.y())) continue;
+    x.push_back(w.x()), y.push_back(w.y()), v.push_back(NAN);
+  }
+  io::ScatterPlotOptions o;
+  o.title = "orthogonal cut, feed " + std::to_string(int(std::lround(h * 1e6))) + " um";
+  o.colorbar_label = field == "eps_p" ? "equivalent plastic strain" : "von Mises stress (MPa)";
+  o.x_label = "x (mm)";
+  o.y_label = "y (mm)";
+  o.coordinate_scale = 1e3;
+  o.point_radius_px = std::max(1.5, 900.0 / (15 * h / s.dx_m) / 2);
+  io::write_scatter_png(path, x, y, v, o);
+}
+
+std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const SceneLayout& s,
+                          double v_sim, const Solver& solver, double end_time_s) {
+  nlohmann::json j;
+  j["spec"] = nlohmann::json::parse(canonical_json(spec));
+  j["derived"] = {{"dx_um", s.dx_m * 1e6},
+                  {"h_um", solver.h_m() * 1e6},
+                  {"simulated_speed_m_per_s", v_sim},
+                  {"velocity_scale", spec.velocity_scale},
+                  {"mass_scale", spec.mass_scale},
+                  {"simulated_density_kg_m3", mat.density_kg_m3},
+                  {"sound_speed_m_per_s", mat.sound_speed_m_per_s()},
+                  {"cut_length_mm", s.cut_length_m * 1e3},
+                  {"workpiece_length_mm", s.workpiece_length_m * 1e3},
+                  {"workpiece_height_mm", s.workpiece_height_m * 1e3},
+                  {"end_time_us", end_time_s * 1e6},
+                  {"threads", spec.threads},
+                  {"force_convention", "force on the tool; tool moves along -x; Fc = +x, Ft = +y; per mm width"}};
+  return j.dump();
+}
+}  // namespace
+
+OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& control) {
+  validate(spec);
+  if (control.snapshots < 1 || control.snapshots > 1000) throw InvalidArgument("snapshots", "must be in [1, 1000]");
+  if (control.png_field != "von_mises" && control.png_field != "eps_p")
+    throw InvalidArgument("png_field", "must be von_mises or eps_p");
+  const auto wall0 = std::chrono::steady_clock::now();
+  Material mat = resolve_material(spec);
+  mat.density_kg_m3 *= spec.mass_scale;  // mass scaling: heavier particles, larger stable dt
+  const ToolProfile tool(tool_geometry(spec), std::max(1e-3, 40 * spec.feed_um * 1e-6));
+  SceneOptions so;
+  so.feed_m = spec.feed_um * 1e-6;
+  so.particles_per_feed = spec.particles_per_feed;
+  so.cut_length_m = spec.cut_length_mm * 1e-3;
+  const SceneLayout scene = plan_scene(so, tool);
+  const bool tool_particles = spec.contact == "particles";
+  const double v_sim = spec.speed_m_per_s * spec.velocity_scale;
+  const double end_time_s = scene.tool_travel_m / v_sim;
+
+  // Initial state: a fresh scene, or the last snapshot of an earlier run of the same spec.
+  ParticleSet particles;
+  double t_restart = 0;
+  long steps_restart = 0;
+  std::vector<double> t_us, fc, ft;
+  if (!control.restart_h5_path.empty()) {
+    const auto old = nlohmann::json::parse(io::read_settings_json(control.restart_h5_path));
+    if (old.at("spec") != nlohmann::json::parse(canonical_json(spec)))
+      throw FailedPrecondition("restart file " + control.restart_h5_path + " belongs to a different spec");
+    const std::size_t n = io::snapshot_count(control.restart_h5_path);
+    if (n == 0) throw FailedPrecondition("restart file " + control.restart_h5_path + " has no snapshot");
+    particles = particles_from_snapshot(io::read_snapshot(control.restart_h5_path, n - 1));
+    t_restart = io::read_snapshot(control.restart_h5_path, n - 1).time_s;
+    steps_restart = old.value("steps_at_last_snapshot", 0L);
+    try {
+      const auto series = io::read_time_series(control.restart_h5_path, "forces");
+      for (std::size_t i = 0; i < series.columns.at("time_us").size(); ++i) {
+        if (series.columns.at("time_us")[i] > t_restart * 1e6) break;
+        t_us.push_back(series.columns.at("time_us")[i]);
+        fc.push_back(series.columns.at("fc_n_per_mm")[i]);
+        ft.push_back(series.columns.at("ft_n_per_mm")[i]);
+      }
+    } catch (const NotFound&) {
+    }
+  } else {
+    particles = build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, tool_particles);
+  }
+  SolverOptions opts = spec.solver;
+  if (spec.threads > 0) opts.threads = spec.threads;
+  Solver solver(std::move(particles), mat, opts, scene.dx_m);
+  if (t_restart > 0) solver.restore_time(t_restart, steps_restart);
+  solver.set_tool_velocity(-v_sim, 0);
+  if (!tool_particles) {
+    PenaltyOptions po;
+    po.friction = spec.friction;
+    auto contact = std::make_shared<PenaltyContact>(tool, scene, v_sim, mat.youngs_pa, po);
+    solver.set_external_force([contact](const ParticleSet& ps, std::vector<double>& ax, std::vector<double>& ay,
+                                        double t) { return (*contact)(ps, ax, ay, t); });
+  }
+
+  OrthogonalResult r;
+  r.settings_json = settings_json(spec, mat, scene, v_sim, solver, end_time_s);
+  std::unique_ptr<io::ResultFile> file;
+  if (!control.out_h5_path.empty()) {
+    const bool append = control.out_h5_path == control.restart_h5_path;
+    file = std::make_unique<io::ResultFile>(control.out_h5_path, append ? io::OpenMode::kAppend
+                                                                        : io::OpenMode::kTruncate);
+  }
+  auto write_snapshot = [&]() {
+    if (!file) return;
+    const ParticleSet& ps = solver.particles();
+    file->append_snapshot(solver.time_s(), ps.x_m, ps.y_m, snapshot_fields(ps));
+    auto j = nlohmann::json::parse(r.settings_json);
+    j["steps_at_last_snapshot"] = solver.steps();
+    file->write_settings_json(j.dump());
+    file->write_time_series("forces", {"time_us", "fc_n_per_mm", "ft_n_per_mm"}, {t_us, fc, ft});
+    file->flush();
+  };
+  if (t_restart == 0) write_snapshot();
+
+  // Time loop: forces are impulse-averaged over bins of end_time / kForceSamples.
+  const double bin_s = end_time_s / kForceSamples, snap_s = end_time_s / control.snapshots;
+  double bin_t0 = solver.time_s(), impulse_x = 0, impulse_y = 0;
+  double next_snap = (std::floor(solver.time_s() / snap_s + 1e-9) + 1) * snap_s;
+  const long steps0 = solver.steps();
+  while (solver.time_s() < end_time_s) {
+    const double dt = solver.step();
+    const Eigen::Vector2d f = solver.tool_force_n_per_m();
+    impulse_x += f.x() * dt, impulse_y += f.y() * dt;
+    const double t = solver.time_s();
+    if (t - bin_t0 >= bin_s || t >= end_time_s) {
+      t_us.push_back(0.5 * (t + bin_t0) * 1e6);
+      fc.push_back(impulse_x / (t - bin_t0) * 1e-3);  // N/m -> N/mm
+      ft.push_back(impulse_y / (t - bin_t0) * 1e-3);
+      bin_t0 = t, impulse_x = impulse_y = 0;
+    }
+    if (t >= next_snap && t < end_time_s) {
+      write_snapshot();
+      next_snap += snap_s;
+    }
+    if ((solver.steps() - steps0) % 16 == 0) {
+      if (control.cancel && control.cancel->load())
+        throw Cancelled("orthogonal run cancelled at t = " + std::to_string(t * 1e6) + " us");
+      if (control.on_progress) {
+        char note[96];
+        std::snprintf(note, sizeof note, "t=%.1f us Fc=%.1f Ft=%.1f N/mm", t * 1e6, fc.empty() ? 0.0 : fc.back(),
+                      ft.empty() ? 0.0 : ft.back());
+        control.on_progress(std::min(1.0, t / end_time_s), note);
+      }
+    }
+  }
+  write_snapshot();
+
+  // Measurements.
+  const SteadyWindow w = find_steady_window(fc);
+  const BatchMeans fts = window_stats(ft, w);
+  r.steady_found = w.found;
+  r.fc_n_per_mm = w.mean, r.fc_stderr_n_per_mm = w.stderr_;
+  r.ft_n_per_mm = fts.mean, r.ft_stderr_n_per_mm = fts.stderr_;
+  if (!t_us.empty()) {
+    r.steady_window_start_us = t_us[std::min(w.begin, t_us.size() - 1)];
+    r.steady_window_end_us = t_us.back();
+  }
+  const Eigen::Vector2d origin = tool_position_m(scene, v_sim, solver.time_s());
+  const ChipMeasurement chip = measure_chip(solver.particles(), tool, scene, origin);
+  r.chip_thickness_um = chip.thickness_m * 1e6;
+  r.chip_ratio = chip.chip_ratio;
+  r.chip_type = chip.chip_type;
+  r.segment_pitch_um = chip.segment_pitch_m * 1e6;
+  r.chip_peak_um = chip.peak_m * 1e6, r.chip_valley_um = chip.valley_m * 1e6;
+  r.chip_particles = chip.chip_particles;
+  r.energy_imbalance = solver.energy().imbalance;
+  r.particles = long(solver.particles().size());
+  r.steps = solver.steps();
+  r.time_us = t_us, r.fc_series_n_per_mm = fc, r.ft_series_n_per_mm = ft;
+  if (!control.png_path.empty())
+    write_chip_png(control.png_path, solver.particles(), scene, tool, origin, control.png_field);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.particle_steps_per_s = r.wall_s > 0 ? double(r.particles) * double(r.steps - steps0) / r.wall_s : 0;
+  if (control.on_progress) control.on_progress(1.0, "done");
+  return r;
+}
+
+}  // namespace sphcut::sph

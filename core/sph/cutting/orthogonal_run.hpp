@@ -1,0 +1,50 @@
+#pragma once
+// One virtual orthogonal cutting test: build the scene, run the SPH solver with the tool moving
+// at the (scaled) cutting speed, and measure forces, chip and energy. The public entry point of
+// the cutting scene for the CLI and the server.
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "core/sph/cutting/orthogonal_spec.hpp"
+
+namespace sphcut::sph {
+
+/// How a run reports and where it writes. All members optional.
+struct RunControl {
+  std::function<void(double fraction, const std::string& note)> on_progress;  ///< fraction in [0, 1]
+  const std::atomic<bool>* cancel = nullptr;  ///< checked every few steps; set -> throws Cancelled
+  std::string out_h5_path;                    ///< HDF5 run file (+ .xmf sidecar); empty = none
+  std::string png_path;                       ///< PNG of the chip coloured by von Mises stress; empty = none
+  // Extensions:
+  std::string restart_h5_path;   ///< continue from the last snapshot of this run file (same spec)
+  int snapshots = 20;            ///< snapshots written over the run (plus the last), [1, 1000]
+  std::string png_field = "von_mises";  ///< "von_mises" or "eps_p"
+};
+
+/// Cutting force Fc = force on the tool opposing its motion (the tool moves along -x, so +x);
+/// thrust Ft = force on the tool normal to the machined surface, away from it (+y). Per mm width.
+struct OrthogonalResult {
+  double fc_n_per_mm = 0, fc_stderr_n_per_mm = 0;  ///< steady mean and batch-means standard error
+  double ft_n_per_mm = 0, ft_stderr_n_per_mm = 0;
+  double chip_thickness_um = 0, chip_ratio = 0;    ///< mean hc and h / hc (0: no chip)
+  std::string chip_type;                           ///< "continuous" | "segmented" | "none"
+  double segment_pitch_um = 0;                     ///< segmented chips only
+  double steady_window_start_us = 0, steady_window_end_us = 0;  ///< simulated time
+  double energy_imbalance = 0;                     ///< solver energy ledger, relative
+  long particles = 0, steps = 0;
+  double wall_s = 0, particle_steps_per_s = 0;
+  std::string settings_json;                       ///< canonical spec plus derived scene/solver values
+  // Extensions:
+  bool steady_found = false;                       ///< false: no window passed the drift test
+  double chip_peak_um = 0, chip_valley_um = 0;
+  std::size_t chip_particles = 0;
+  std::vector<double> time_us, fc_series_n_per_mm, ft_series_n_per_mm;  ///< force histories
+};
+
+/// Runs one test. Throws InvalidArgument (bad spec), NotFound (material), Cancelled,
+/// NumericalFailure (blow-up), FailedPrecondition (restart file of another spec),
+/// std::runtime_error (I/O).
+OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& control = {});
+
+}  // namespace sphcut::sph

@@ -1,0 +1,101 @@
+#include "core/sph/cutting/orthogonal_spec.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "core/common/error.hpp"
+#include "core/common/version.hpp"
+
+namespace sphcut::sph {
+namespace {
+const char* kernel_name(KernelKind k) { return k == KernelKind::kCubicSpline ? "cubic" : "wendland"; }
+
+nlohmann::json material_json(const Material& m) {
+  return {{"name", m.name},
+          {"jc", {{"a_pa", m.jc.a_pa}, {"b_pa", m.jc.b_pa}, {"n", m.jc.n}, {"c", m.jc.c}, {"m", m.jc.m},
+                  {"tm_k", m.jc.tm_k}, {"tr_k", m.jc.tr_k}, {"eps_rate0_per_s", m.jc.eps_rate0_per_s}}},
+          {"youngs_pa", m.youngs_pa}, {"poisson", m.poisson}, {"density_kg_m3", m.density_kg_m3},
+          {"cp_j_per_kg_k", m.cp_j_per_kg_k}, {"conductivity_w_per_m_k", m.conductivity_w_per_m_k},
+          {"taylor_quinney", m.taylor_quinney},
+          {"eos", m.eos == EosKind::kLinear ? "linear" : "mie_gruneisen"}, {"mg_s", m.mg_s},
+          {"mg_gamma0", m.mg_gamma0}, {"plastic", m.plastic}};
+}
+
+nlohmann::json solver_json(const SolverOptions& s) {
+  return {{"kernel", kernel_name(s.kernel)}, {"h_over_dx", s.h_over_dx}, {"renormalise", s.renormalise},
+          {"renormalise_min_det", s.renormalise_min_det}, {"av_alpha", s.av_alpha}, {"av_beta", s.av_beta},
+          {"av_heating", s.av_heating}, {"artificial_stress_eps", s.artificial_stress_eps},
+          {"artificial_stress_n", s.artificial_stress_n}, {"xsph_eps", s.xsph_eps}, {"cfl", s.cfl},
+          {"max_dt_s", std::isfinite(s.max_dt_s) ? nlohmann::json(s.max_dt_s) : nlohmann::json("inf")},
+          {"heat_conduction", s.heat_conduction}, {"thermal_softening", s.thermal_softening},
+          {"rate_hardening", s.rate_hardening}};
+}
+}  // namespace
+
+void validate(const OrthogonalSpec& s) {
+  if (s.custom_material && !s.material_name.empty())
+    throw InvalidArgument("material", "give either a library name or a custom law (--jc), not both");
+  if (!s.custom_material && s.material_name.empty())
+    throw InvalidArgument("material", "a library name (--material) or a custom law (--jc) is required");
+  if (s.custom_material) validate(*s.custom_material);
+  require_in_range("feed_um", s.feed_um, 1, 5000);
+  require_in_open_range("speed_m_per_s", s.speed_m_per_s, 0, 1000.000001);
+  require_in_range("velocity_scale", s.velocity_scale, 1, 100);
+  require_in_range("mass_scale", s.mass_scale, 1, 1e4);
+  require_in_range("particles_per_feed", s.particles_per_feed, 2, 40);
+  require_in_range("cut_length_mm", s.cut_length_mm, 0, 50);
+  if (s.contact != "particles" && s.contact != "penalty")
+    throw InvalidArgument("contact", "must be 'particles' or 'penalty', got '" + s.contact + "'");
+  require_in_range("friction", s.friction, 0, 2);
+  if (s.friction > 0 && s.contact != "penalty")
+    throw InvalidArgument("friction", "a Coulomb coefficient applies only to --contact penalty (with tool "
+                                      "particles friction emerges from the particle interactions)");
+  require_in_range("threads", s.threads, 0, 256);
+  validate(tool_geometry(s));
+  validate(s.solver);
+  // A scene beyond a few million particles is a typo, not a run.
+  const double dx_m = s.feed_um * 1e-6 / s.particles_per_feed;
+  const double len_m = s.cut_length_mm > 0 ? s.cut_length_mm * 1e-3 : 13 * s.feed_um * 1e-6;
+  if (len_m * 4 * s.feed_um * 1e-6 / (dx_m * dx_m) > 5e6)
+    throw InvalidArgument("particles_per_feed", "scene would exceed 5 million particles; lower the resolution "
+                                                "or the cut length");
+}
+
+Material resolve_material(const OrthogonalSpec& s) {
+  return s.custom_material ? *s.custom_material : find_material(s.material_name);
+}
+
+ToolGeometry tool_geometry(const OrthogonalSpec& s) {
+  return {s.rake_deg, s.clearance_deg, s.edge_radius_um * 1e-6, s.wear_land_um * 1e-6, s.wear_angle_deg};
+}
+
+std::string canonical_json(const OrthogonalSpec& s) {
+  nlohmann::json j;
+  j["material_name"] = s.material_name;
+  // The resolved law, so a changed library entry changes the key.
+  try {
+    j["material"] = material_json(resolve_material(s));
+  } catch (const NotFound&) {
+    j["material"] = nullptr;
+  }
+  j["feed_um"] = s.feed_um;
+  j["rake_deg"] = s.rake_deg;
+  j["clearance_deg"] = s.clearance_deg;
+  j["edge_radius_um"] = s.edge_radius_um;
+  j["wear_land_um"] = s.wear_land_um;
+  j["wear_angle_deg"] = s.wear_angle_deg;
+  j["speed_m_per_s"] = s.speed_m_per_s;
+  j["velocity_scale"] = s.velocity_scale;
+  j["mass_scale"] = s.mass_scale;
+  j["particles_per_feed"] = s.particles_per_feed;
+  j["cut_length_mm"] = s.cut_length_mm;
+  j["contact"] = s.contact;
+  j["friction"] = s.friction;
+  j["solver"] = solver_json(s.solver);
+  j["solver_version"] = kSolverVersion;
+  j["sphcut_version"] = kVersion;
+  return j.dump();  // nlohmann::json objects keep keys sorted
+}
+
+}  // namespace sphcut::sph
