@@ -53,6 +53,21 @@ void write_doubles(H5::Group& loc, const std::string& name, const double* data, 
   if (n * cols > 0) ds.write(data, H5::PredType::NATIVE_DOUBLE);
 }
 
+void write_growable_doubles(H5::Group& loc, const std::string& name, const std::vector<double>& values) {
+  const hsize_t dims[1] = {values.size()};
+  H5::DataSet ds;
+  if (has_link(loc, name)) {
+    ds = loc.openDataSet(name);
+    ds.extend(dims);  // shrinking is allowed too: chunked datasets take any size up to maxdims
+  } else {
+    const hsize_t maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {4096};
+    H5::DSetCreatPropList props;
+    props.setChunk(1, chunk);
+    ds = loc.createDataSet(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims, maxdims), props);
+  }
+  if (!values.empty()) ds.write(values.data(), H5::PredType::NATIVE_DOUBLE);
+}
+
 void write_iota_int32(H5::Group& loc, const std::string& name, std::size_t n, int deflate_level) {
   std::vector<std::int32_t> idx(n);
   std::iota(idx.begin(), idx.end(), 0);

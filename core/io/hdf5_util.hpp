@@ -26,6 +26,9 @@ bool has_link(const H5::Group& loc, const std::string& name);
 /// when deflate_level (0..9) is above 0.
 void write_doubles(H5::Group& loc, const std::string& name, const double* data, std::size_t n,
                    std::size_t cols = 1, int deflate_level = 0);
+/// Rank-1 growable double dataset (chunked, unlimited, uncompressed) created or, if it exists,
+/// resized and overwritten in place: rewriting a growing history leaves no dead space in the file.
+void write_growable_doubles(H5::Group& loc, const std::string& name, const std::vector<double>& values);
 /// Rank-1 int32 dataset holding 0 .. n-1 (Polyvertex connectivity).
 void write_iota_int32(H5::Group& loc, const std::string& name, std::size_t n, int deflate_level = 0);
 /// All values of a double dataset, flattened row-major.

@@ -125,13 +125,15 @@ void ResultFile::write_time_series(const std::string& name, const std::vector<st
   }
   std::lock_guard lock(detail::hdf5_mutex());
   try {
+    // Runs rewrite their growing histories at every checkpoint: same columns -> resize in place.
     H5::Group series = impl_->file().openGroup("/series");
-    if (detail::has_link(series, name)) series.unlink(name);
-    H5::Group g = series.createGroup(name);
-    detail::write_string_attribute(g, "columns", joined);
+    const bool same = detail::has_link(series, name) &&
+                      detail::read_string_attribute(series.openGroup(name), "columns") == joined;
+    if (!same && detail::has_link(series, name)) series.unlink(name);
+    H5::Group g = same ? series.openGroup(name) : series.createGroup(name);
+    if (!same) detail::write_string_attribute(g, "columns", joined);
     for (std::size_t i = 0; i < columns.size(); ++i)
-      detail::write_doubles(g, column_names[i], columns[i].data(), columns[i].size(), 1,
-                            impl_->deflate_level);
+      detail::write_growable_doubles(g, column_names[i], columns[i]);
   } catch (const H5::Exception& e) {
     detail::throw_h5(e, impl_->path, "cannot write series '" + name + "' to");
   }

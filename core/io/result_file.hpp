@@ -40,7 +40,8 @@ class ResultFile {
   void write_settings_json(const std::string& json);
   /// Stores /series/<name>/<column>; columns must match column_names in count and share one length
   /// (InvalidArgument "columns"); names must be non-empty without '/' (InvalidArgument "name" /
-  /// "column_names"). Writing a name again replaces that series.
+  /// "column_names"). Writing a name again replaces that series; with the same columns it is resized
+  /// in place, so rewriting a growing history at every checkpoint does not bloat the file.
   void write_time_series(const std::string& name, const std::vector<std::string>& column_names,
                          const std::vector<std::vector<double>>& columns);
   /// Appends snapshot k = snapshot_count() as /snapshots/<k> with x, y (metres, Polyvertex points) and

@@ -75,6 +75,33 @@ TEST(ResultFile, SettingsAndSeriesRoundTripExactly) {
   EXPECT_THROW(read_time_series(path, "missing"), NotFound);
 }
 
+TEST(ResultFile, RewritingAGrowingSeriesDoesNotBloatTheFile) {
+  // A run rewrites its whole force history at each of many checkpoints, some after a restart
+  // (a new session on the file, where HDF5 no longer knows the space it freed before).
+  const std::string path = test::output_path("growing.h5");
+  std::vector<double> t, fc;
+  { ResultFile f(path); }
+  for (int session = 0; session < 10; ++session) {
+    ResultFile f(path, OpenMode::kAppend);
+    for (int checkpoint = 0; checkpoint < 5; ++checkpoint) {
+      for (int i = 0; i < 2000; ++i) t.push_back(t.size() * 1e-3), fc.push_back(std::sin(0.01 * t.size()));
+      f.write_time_series("forces", {"time_us", "fc_n_per_mm"}, {t, fc});
+    }
+    f.write_time_series("forces", {"time_us", "fc_n_per_mm"}, {t, fc});  // same length again
+  }
+  const TimeSeries ts = read_time_series(path, "forces");
+  EXPECT_EQ(ts.columns.at("time_us"), t);
+  EXPECT_EQ(ts.columns.at("fc_n_per_mm"), fc);
+  const double payload = 2.0 * t.size() * sizeof(double);  // 1.6 MB
+  EXPECT_LT(static_cast<double>(std::filesystem::file_size(path)), 1.3 * payload);
+  {
+    ResultFile f(path, OpenMode::kAppend);
+    f.write_time_series("forces", {"time_us"}, {{1.0, 2.0}});  // other columns: replaced
+  }
+  EXPECT_EQ(read_time_series(path, "forces").column_names, std::vector<std::string>{"time_us"});
+  EXPECT_EQ(read_time_series(path, "forces").columns.at("time_us"), (std::vector<double>{1.0, 2.0}));
+}
+
 TEST(ResultFile, SnapshotsRoundTripExactlyIncludingLargeCompressedOnes) {
   const std::string path = test::output_path("snaps.h5");
   const std::size_t n0 = 7, n1 = 20000;  // the second is chunked and deflated
