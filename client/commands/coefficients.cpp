@@ -1,0 +1,174 @@
+// `sphcut coefficients oblique|fit`: the orthogonal-to-oblique transform for one helix angle, and
+// the cutting-coefficient fit of orthogonal test data (CSV columns h_mm,fc_n,ft_n,hc_mm).
+//   sphcut coefficients oblique --shear-stress-mpa 375 --shear-angle-deg 33.7
+//     --friction-angle-deg 38.7 --rake-deg 0 --helix-deg 30 --format json
+//   sphcut coefficients fit --data tests.csv --width-mm 1 --rake-deg 0 --format json
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "client/cli_support.hpp"
+#include "client/command_registry.hpp"
+#include "client/commands/milling_flag_errors.hpp"
+#include "core/coeff/oblique.hpp"
+#include "core/coeff/orthogonal_fit.hpp"
+#include "core/common/error.hpp"
+
+namespace sphcut::cli {
+namespace {
+
+struct ObliqueOptions {
+  coeff::OrthogonalParameters p{375, 33.7, 38.7, 0};
+  double helix_deg = 0;
+  std::string format = "table";
+};
+
+struct FitOptions {
+  std::string data, format = "table";
+  double width_mm = 1, rake_deg = 0;
+};
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+void run_oblique(const ObliqueOptions& o) {
+  const OutputFormat format = parse_format(o.format);
+  const coeff::ObliqueCoefficients k = with_flag_names([&] { return coeff::oblique_coefficients(o.p, o.helix_deg); });
+  if (format == OutputFormat::kJson) {
+    nlohmann::json j = {{"ktc_n_per_mm2", k.ktc_n_per_mm2}, {"krc_n_per_mm2", k.krc_n_per_mm2},
+                        {"kac_n_per_mm2", k.kac_n_per_mm2}, {"beta_n_deg", k.beta_n_deg}};
+    std::cout << j.dump(2) << "\n";
+  } else if (format == OutputFormat::kCsv) {
+    std::printf("helix_deg,ktc_n_per_mm2,krc_n_per_mm2,kac_n_per_mm2,beta_n_deg\n%.10g,%.10g,%.10g,%.10g,%.10g\n",
+                o.helix_deg, k.ktc_n_per_mm2, k.krc_n_per_mm2, k.kac_n_per_mm2, k.beta_n_deg);
+  } else {
+    std::printf("oblique coefficients at helix %.4g deg (tau_s %.4g MPa, phi_c %.4g deg, beta_a %.4g deg, rake %.4g deg)\n",
+                o.helix_deg, o.p.shear_stress_mpa, o.p.shear_angle_deg, o.p.friction_angle_deg, o.p.rake_deg);
+    std::printf("  Ktc     %10.2f N/mm^2\n  Krc     %10.2f N/mm^2\n  Kac     %10.2f N/mm^2\n  beta_n  %10.3f deg\n",
+                k.ktc_n_per_mm2, k.krc_n_per_mm2, k.kac_n_per_mm2, k.beta_n_deg);
+  }
+}
+
+// CSV with a header naming h_mm, fc_n, ft_n, hc_mm (any order, other columns ignored).
+std::vector<coeff::OrthogonalSample> read_samples(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InvalidArgument("--data", "cannot open '" + path + "'");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) {
+      const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    return cells;
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw InvalidArgument("--data", "'" + path + "' is empty; expected header h_mm,fc_n,ft_n,hc_mm");
+  const auto header = split(line);
+  const char* names[] = {"h_mm", "fc_n", "ft_n", "hc_mm"};
+  int col[4];
+  for (int c = 0; c < 4; ++c) {
+    col[c] = -1;
+    for (size_t k = 0; k < header.size(); ++k)
+      if (header[k] == names[c]) col[c] = static_cast<int>(k);
+    if (col[c] < 0) throw InvalidArgument("--data", std::string("header lacks column '") + names[c] + "' (need h_mm,fc_n,ft_n,hc_mm)");
+  }
+  std::vector<coeff::OrthogonalSample> rows;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto cells = split(line);
+    double v[4];
+    for (int c = 0; c < 4; ++c) {
+      const std::string where = "line " + std::to_string(line_no) + " column " + names[c];
+      if (static_cast<size_t>(col[c]) >= cells.size()) throw InvalidArgument("--data", where + " is missing");
+      try {
+        size_t used = 0;
+        v[c] = std::stod(cells[col[c]], &used);
+        if (used != cells[col[c]].size()) throw std::invalid_argument("trailing");
+      } catch (const std::exception&) {
+        throw InvalidArgument("--data", where + ": '" + cells[col[c]] + "' is not a number");
+      }
+      if (!std::isfinite(v[c])) throw InvalidArgument("--data", where + " must be finite");
+    }
+    rows.push_back({v[0], v[1], v[2], v[3]});
+  }
+  return rows;
+}
+
+void run_fit(const FitOptions& o) {
+  const OutputFormat format = parse_format(o.format);
+  const auto samples = read_samples(o.data);
+  coeff::OrthogonalFit f;
+  try {
+    f = with_flag_names([&] { return coeff::fit_orthogonal(samples, o.width_mm, o.rake_deg); });
+  } catch (const InvalidArgument& e) {
+    // Row-level fields ("--data[1].hc-mm") read better as the CSV they came from.
+    if (e.field().rfind("--data", 0) == 0) throw InvalidArgument("--data", e.what());
+    throw;
+  }
+  if (format == OutputFormat::kJson) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : f.rows)
+      rows.push_back({{"h_mm", r.h_mm}, {"chip_ratio", r.chip_ratio}, {"shear_angle_deg", r.shear_angle_deg},
+                      {"shear_stress_mpa", r.shear_stress_mpa}, {"friction_angle_deg", r.friction_angle_deg}});
+    nlohmann::json j = {{"kte_n_per_mm", f.kte_n_per_mm}, {"kre_n_per_mm", f.kre_n_per_mm},
+                        {"ktc_n_per_mm2", f.ktc_n_per_mm2}, {"kfc_n_per_mm2", f.kfc_n_per_mm2},
+                        {"kte_stderr", number_or_null(f.kte_stderr)}, {"kre_stderr", number_or_null(f.kre_stderr)},
+                        {"ktc_stderr", number_or_null(f.ktc_stderr)}, {"kfc_stderr", number_or_null(f.kfc_stderr)},
+                        {"r2_cutting", f.r2_cutting}, {"r2_thrust", f.r2_thrust},
+                        {"shear_angle_deg", f.shear_angle_deg}, {"shear_stress_mpa", f.shear_stress_mpa},
+                        {"friction_angle_deg", f.friction_angle_deg}, {"rake_deg", f.rake_deg},
+                        {"width_mm", f.width_mm}, {"mean_chip_ratio", f.mean_chip_ratio}, {"rows", rows}};
+    std::cout << j.dump(2) << "\n";
+  } else if (format == OutputFormat::kCsv) {
+    std::printf("h_mm,chip_ratio,shear_angle_deg,shear_stress_mpa,friction_angle_deg\n");
+    for (const auto& r : f.rows)
+      std::printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", r.h_mm, r.chip_ratio, r.shear_angle_deg, r.shear_stress_mpa,
+                  r.friction_angle_deg);
+  } else {
+    std::printf("orthogonal fit of %zu rows (width %.4g mm, rake %.4g deg)\n", f.rows.size(), f.width_mm, f.rake_deg);
+    std::printf("  Fc/b = %.3f + %.2f h   (N/mm, h in mm)  R^2 %.5f\n", f.kte_n_per_mm, f.ktc_n_per_mm2, f.r2_cutting);
+    std::printf("  Ft/b = %.3f + %.2f h   (N/mm, h in mm)  R^2 %.5f\n", f.kre_n_per_mm, f.kfc_n_per_mm2, f.r2_thrust);
+    std::printf("  stderr: Kte %.3g  Ktc %.3g  Kre %.3g  Kfc %.3g\n", f.kte_stderr, f.ktc_stderr, f.kre_stderr, f.kfc_stderr);
+    std::printf("  shear angle %.3f deg, shear stress %.2f MPa, friction angle %.3f deg (mean h/hc %.4f)\n",
+                f.shear_angle_deg, f.shear_stress_mpa, f.friction_angle_deg, f.mean_chip_ratio);
+    std::printf("  %10s %10s %12s %12s %12s\n", "h_mm", "h/hc", "phi_c_deg", "tau_s_mpa", "beta_a_deg");
+    for (const auto& r : f.rows)
+      std::printf("  %10.4f %10.4f %12.3f %12.2f %12.3f\n", r.h_mm, r.chip_ratio, r.shear_angle_deg, r.shear_stress_mpa,
+                  r.friction_angle_deg);
+  }
+}
+
+void setup_coefficients(CLI::App& app) {
+  auto* cmd = app.add_subcommand("coefficients", "cutting coefficients: oblique transform, orthogonal fit");
+  cmd->require_subcommand(1);
+
+  auto oo = std::make_shared<ObliqueOptions>();
+  auto* ob = cmd->add_subcommand("oblique", "Ktc, Krc, Kac of an oblique edge from orthogonal parameters (seed eq. 9)");
+  ob->add_option("--shear-stress-mpa", oo->p.shear_stress_mpa, "tau_s, > 0")->required();
+  ob->add_option("--shear-angle-deg", oo->p.shear_angle_deg, "phi_c, in (0, 90)")->required();
+  ob->add_option("--friction-angle-deg", oo->p.friction_angle_deg, "beta_a, in [0, 89]")->required();
+  ob->add_option("--rake-deg", oo->p.rake_deg, "normal rake alpha_n, in (-45, 45)")->required();
+  ob->add_option("--helix-deg", oo->helix_deg, "local helix (inclination) angle i, in [0, 80]")->required();
+  ob->add_option("--format", oo->format, "table | json | csv")->capture_default_str();
+  ob->callback([oo] { run_oblique(*oo); });
+
+  auto fo = std::make_shared<FitOptions>();
+  auto* fit = cmd->add_subcommand("fit", "Kte, Kre, Ktc, Kfc, phi_c, tau_s, beta_a from orthogonal data (seed eq. 5-8)");
+  fit->add_option("--data", fo->data, "CSV with header h_mm,fc_n,ft_n,hc_mm (forces for the width)")->required();
+  fit->add_option("--width-mm", fo->width_mm, "width of cut b, > 0")->required();
+  fit->add_option("--rake-deg", fo->rake_deg, "rake angle, in (-45, 45)")->required();
+  fit->add_option("--format", fo->format, "table | json | csv")->capture_default_str();
+  fit->callback([fo] { run_fit(*fo); });
+}
+
+const CommandRegistrar reg{"coefficients", setup_coefficients};
+
+}  // namespace
+}  // namespace sphcut::cli

@@ -1,0 +1,18 @@
+#include "client/commands/milling_flag_errors.hpp"
+
+#include <algorithm>
+
+namespace sphcut::cli {
+
+std::string field_to_flag(const std::string& field) {
+  if (field.rfind("--", 0) == 0) return field;
+  std::string flag = field, key;
+  if (const auto dot = field.find('.'); dot != std::string::npos) {
+    flag = field.substr(0, dot);
+    key = field.substr(dot + 1);
+  }
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return "--" + flag + (key.empty() ? "" : " " + key);
+}
+
+}  // namespace sphcut::cli
