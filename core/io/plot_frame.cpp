@@ -19,7 +19,10 @@ double AxisMap::to_px(double v) const {
 
 bool AxisMap::usable(double v) const { return std::isfinite(v) && (!log || v > 0.0); }
 
-int text_scale_for(int width_px, int height_px) { return std::min(width_px, height_px) >= 450 ? 2 : 1; }
+int text_scale_for(int width_px, int height_px) {
+  const int m = std::min(width_px, height_px);
+  return m < 450 ? 1 : std::max(2, m / 350);  // 1000 x 600 -> 2, 2000 x 1200 -> 3
+}
 
 int max_label_width(const Ticks& t, int scale) {
   int w = 0;

@@ -21,7 +21,7 @@ struct Frame {
   int left, top, right, bottom;
 };
 
-/// Text scale that keeps labels legible for an image of this size (1 for small, 2 from ~450 px).
+/// Text scale that keeps labels legible for an image of this size (1 under 450 px, then ~1 per 350 px).
 int text_scale_for(int width_px, int height_px);
 
 /// Width in pixels of the widest label.
