@@ -27,8 +27,8 @@ class ResultFile {
  public:
   /// Creates/truncates `path` (kTruncate) or opens it to add snapshots (kAppend; the file must be a
   /// ResultFile, else std::runtime_error). Writes the (possibly empty) XDMF sidecar at once.
-  /// `deflate_level` 0..9 (InvalidArgument "deflate_level"): 0 stores raw arrays (fastest, ~10x
-  /// quicker to write), 1 (default) typically halves the file for ~10x the write time of a snapshot.
+  /// `deflate_level` 0..9 (InvalidArgument "deflate_level"): 0 stores raw arrays; 1 (default) saves
+  /// 40 % or more of the space for ~20x the write time (~0.2 s for 50 000 points x 15 fields).
   /// Throws std::runtime_error naming the path when the file cannot be created or opened.
   explicit ResultFile(const std::string& path, OpenMode mode = OpenMode::kTruncate, int deflate_level = 1);
   /// Flushes (sidecar and HDF5); errors at this point are swallowed: call flush() to see them.
