@@ -14,24 +14,37 @@ ReturnResult radial_return(Deviatoric& s, const JohnsonCook& jc, double g_pa, do
   ReturnResult out;
   const double t_k = use_thermal ? temperature_k : jc.tr_k;
   const double trial = von_mises_pa(s);
-  auto flow = [&](double d_eps) {
-    const double rate = use_rate ? d_eps / dt_s : 0.0;
-    return jc_flow_stress_pa(jc, eps_p + d_eps, rate, t_k);
+  const double rate_scale = use_rate ? 1.0 / (dt_s * jc.eps_rate0_per_s) : 0.0;
+  double thermal = 1.0;
+  if (t_k > jc.tr_k) {
+    const double t_star = (t_k - jc.tr_k) / (jc.tm_k - jc.tr_k);
+    thermal = t_star >= 1.0 ? 0.0 : 1.0 - std::pow(t_star, jc.m);
+  }
+  // sigma_y(d) and its derivative, analytic: (A + B e^n)(1 + C ln(d/(dt epsdot0)))(thermal)
+  auto flow = [&](double d, double& slope) {
+    const double e = eps_p + d;
+    const double en = e > 0 ? std::pow(e, jc.n) : 0.0;
+    const double hard = jc.a_pa + jc.b_pa * en;
+    const double dhard = e > 0 ? jc.b_pa * jc.n * en / e : 0.0;
+    const double ratio = d * rate_scale;
+    const double rate = ratio > 1.0 ? 1.0 + jc.c * std::log(ratio) : 1.0;
+    const double drate = ratio > 1.0 ? jc.c / d : 0.0;
+    slope = thermal * (dhard * rate + hard * drate);
+    return thermal * hard * rate;
   };
-  const double y0 = flow(0.0);
+  double slope = 0;
+  const double y0 = flow(0.0, slope);
   out.flow_stress_pa = y0;
   if (trial <= y0) return out;
   // f(d) = trial - 3 G d - sigma_y(d): f(0) > 0, f(trial/3G) <= 0. Newton inside the bracket,
-  // bisection when Newton leaves it. Derivative of sigma_y by a one-sided finite difference.
+  // bisection when Newton leaves it.
   double lo = 0.0, hi = trial / (3.0 * g_pa);
-  double d = (trial - y0) / (3.0 * g_pa);
-  for (int it = 0; it < 40; ++it) {
-    const double f = trial - 3.0 * g_pa * d - flow(d);
+  double d = (trial - y0) / (3.0 * g_pa + slope);
+  for (int it = 0; it < 60; ++it) {
+    const double f = trial - 3.0 * g_pa * d - flow(d, slope);
     if (f > 0) lo = d; else hi = d;
-    if (std::abs(f) <= 1e-10 * trial || hi - lo <= 1e-14 * hi) break;
-    const double step = 1e-7 * std::max(d, 1e-12);
-    const double df = -3.0 * g_pa - (flow(d + step) - flow(d)) / step;
-    double next = d - f / df;
+    if (std::abs(f) <= 1e-12 * trial || hi - lo <= 1e-15 * hi) break;
+    double next = d + f / (3.0 * g_pa + slope);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     d = next;
   }
