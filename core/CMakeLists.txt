@@ -27,5 +27,9 @@ sphcut_layer(sphcut_coeff coeff sphcut_common Eigen3::Eigen)
 sphcut_layer(sphcut_milling milling sphcut_coeff sphcut_common Eigen3::Eigen)
 sphcut_layer(sphcut_sph sph sphcut_common sphcut_io Eigen3::Eigen OpenMP::OpenMP_CXX spdlog::spdlog)
 
+# Studies (run time against error, stability matrix) drive the other layers.
+sphcut_layer(sphcut_study study sphcut_sph sphcut_milling sphcut_coeff sphcut_io sphcut_common)
+
 add_library(sphcut_core INTERFACE)
-target_link_libraries(sphcut_core INTERFACE sphcut_sph sphcut_milling sphcut_coeff sphcut_io sphcut_common)
+target_link_libraries(sphcut_core INTERFACE sphcut_study sphcut_sph sphcut_milling sphcut_coeff sphcut_io
+                      sphcut_common)
