@@ -31,10 +31,10 @@ ForceHistory analytic_forces(const CutGeometry& g) {
         const double cos_psi = c0 * cos_lag[k] + s0 * sin_lag[k];
         // Outward normal n = (sin k sin psi, sin k cos psi, -cos k); h = c f.n.
         const double h = g.feed_per_tooth_mm * (g.feed_x * e.sin_kappa * sin_psi - g.feed_z * e.cos_kappa);
-        if (h <= 0) continue;
+        if (h <= 1e-12 * g.feed_per_tooth_mm) continue;  // round-off at psi = pi is not a cut
         const double x = e.r_mm * sin_psi, y = e.r_mm * cos_psi;
         if (!g.inside_wall(x, y) || e.z_mm > g.stock_top_z_mm(x)) continue;
-        add_element_force(e, g.coefficients[k], sin_psi, cos_psi, h * e.db_mm, f, torque);
+        add_element_force(e, g.coefficients[k], sin_psi, cos_psi, h * e.db_mm, true, f, torque);
       }
     }
     out.fx_n[s] = f[0];

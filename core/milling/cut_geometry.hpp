@@ -36,12 +36,15 @@ struct CutGeometry {
 CutGeometry make_cut_geometry(const MillingRequest& request, double element_mm);
 
 /// Forces on the tool from one element at angular position psi_rad: seed eq. 1 with the chip
-/// area (h db) and the edge length, projected with seed eq. 2. Adds to f[0..2] (N) and torque (N mm).
+/// area (h db) and, when the edge touches material, the edge length; projected with seed eq. 2.
+/// Adds to f[0..2] (N) and torque (N mm).
 inline void add_element_force(const EdgeElement& e, const coeff::CuttingCoefficients& k, double sin_psi,
-                              double cos_psi, double chip_area_mm2, double f[3], double& torque_n_mm) {
-  const double ft = k.ktc_n_per_mm2 * chip_area_mm2 + k.kte_n_per_mm * e.edge_length_mm;
-  const double fr = k.krc_n_per_mm2 * chip_area_mm2 + k.kre_n_per_mm * e.edge_length_mm;
-  const double fa = k.kac_n_per_mm2 * chip_area_mm2 + k.kae_n_per_mm * e.edge_length_mm;
+                              double cos_psi, double chip_area_mm2, bool edge_in_contact, double f[3],
+                              double& torque_n_mm) {
+  const double ds = edge_in_contact ? e.edge_length_mm : 0.0;
+  const double ft = k.ktc_n_per_mm2 * chip_area_mm2 + k.kte_n_per_mm * ds;
+  const double fr = k.krc_n_per_mm2 * chip_area_mm2 + k.kre_n_per_mm * ds;
+  const double fa = k.kac_n_per_mm2 * chip_area_mm2 + k.kae_n_per_mm * ds;
   f[0] += -sin_psi * e.sin_kappa * fr - cos_psi * ft - sin_psi * e.cos_kappa * fa;
   f[1] += -cos_psi * e.sin_kappa * fr + sin_psi * ft - cos_psi * e.cos_kappa * fa;
   f[2] += e.cos_kappa * fr - e.sin_kappa * fa;

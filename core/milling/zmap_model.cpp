@@ -123,17 +123,48 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   for (int k = 0; k < ne; ++k)
     slack[k] = 0.5 * (lower_surface_z_mm(cutter, std::min(el[k].r1_mm + reach, R0)) - el[k].z0_mm + c * std::abs(g.feed_z)) + 2 * w;
 
+  // A cell is cut at one instant, but it spans w / r radians of rotation: its volume is spread
+  // over that angle (a box filter, anti-aliasing the cell grid against the rotation steps). The
+  // spread reaches H steps either side, so step m is final once step m + H has been swept.
+  const int H = 8;
+  const int K = 2 * H + 1;
+  std::vector<double> history(static_cast<size_t>(K) * N * ne, 0.0);
+  auto slot = [&](int step) { return &history[static_cast<size_t>(((step % K) + K) % K) * N * ne]; };
+  // Edge forces act where the edge touches material: probe the Z-map cell at the middle of each
+  // element's sweep, before the cut, for material above the tool surface.
+  std::vector<char> contact_history(static_cast<size_t>(K) * N * ne, 0);
+  auto contact_slot = [&](int step) {
+    return &contact_history[static_cast<size_t>(((step % K) + K) % K) * N * ne];
+  };
+
   ForceHistory out;
   out.resize(M);
-  std::vector<double> volume(static_cast<size_t>(N) * ne);
-  for (int s = 0; s < n_run + M; ++s) {
+  double share[64];
+  for (int s = 0; s < n_run + M + H; ++s) {
     const double phi_c = phi_first + s * dphi;  // centre of this step's sweep
     const double u = feed_per_rad * (phi_c + 0.5 * dphi);
     const double px = u * g.feed_x, pz = u * g.feed_z;
-    std::fill(volume.begin(), volume.end(), 0.0);
+    std::fill_n(slot(s + H), static_cast<size_t>(N) * ne, 0.0);
+    char* contact = contact_slot(s);
+    for (int j = 0; j < N; ++j) {
+      for (int k = 0; k < ne; ++k) {
+        const double psi = phi_c + j * kTwoPi / N - el[k].lag_rad;
+        const double x = px + el[k].r_mm * std::sin(psi), y = el[k].r_mm * std::cos(psi);
+        // The cell under the edge point holds material above the tool surface there.
+        int i0, i1, j0, j1;
+        map.x_range(x - 0.5 * w, x + 0.5 * w, i0, i1);
+        map.y_range(y - 0.5 * w, y + 0.5 * w, j0, j1);
+        bool touch = false;
+        if (i0 <= i1 && j0 <= j1) {
+          const double dx = map.center_x_mm(i0) - px, dy = map.center_y_mm(j0);
+          const double r2 = dx * dx + dy * dy;
+          touch = r2 < R0 * R0 && map.z(i0, j0) > pz + R0 - std::sqrt(R0 * R0 - r2);
+        }
+        contact[static_cast<size_t>(j) * ne + k] = touch;
+      }
+    }
     for (int j = 0; j < N; ++j) {
       const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;  // sweep start of flute j at the tip
-      double* vol = &volume[static_cast<size_t>(j) * ne];
       for (int k = 0; k < ne; ++k) {
         const EdgeElement& e = el[k];
         const double r0sq = e.r0_mm * e.r0_mm, r1sq = e.r1_mm * e.r1_mm;
@@ -163,28 +194,43 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               t -= kTwoPi * std::floor(t / kTwoPi);
               if (t >= dphi) continue;
               zc = z_cut;
-              // Share the erased column among the elements by height.
-              for (int m = k; m < ne; ++m) {
+              // Share the erased column among the elements by height ...
+              int m_end = k;
+              for (int m = k; m < ne && m - k < 64; ++m) {
                 const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
                 const double bottom = std::max(lo, el[m].z0_mm);
-                if (top > bottom) vol[m] += (top - bottom) * cell_area;
+                share[m - k] = top > bottom ? (top - bottom) * cell_area : 0.0;
+                m_end = m;
                 if (hi <= el[m].z1_mm) break;
+              }
+              // ... and over the steps the cell's angular width covers.
+              const double width = std::min(w / (std::sqrt(r2) * dphi) + 1e-9, 2.0 * H);
+              const double tau = t / dphi, from = tau - 0.5 * width, to = tau + 0.5 * width;
+              for (int q = static_cast<int>(std::floor(from)); q <= static_cast<int>(std::floor(to)); ++q) {
+                const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
+                if (frac <= 0) continue;
+                double* vol = slot(s + q) + static_cast<size_t>(j) * ne;
+                for (int m = k; m <= m_end; ++m) vol[m] += frac * share[m - k];
               }
             }
           }
         }
       }
     }
-    if (s < n_run) continue;
-    const int out_index = s - n_run;
+    const int done = s - H;  // this step receives nothing more
+    if (done < n_run) continue;
+    const int out_index = done - n_run;
+    const double phi_done = phi_first + done * dphi;
     double f[3] = {0, 0, 0}, torque = 0;
     for (int j = 0; j < N; ++j) {
-      const double* vol = &volume[static_cast<size_t>(j) * ne];
+      const double* vol = slot(done) + static_cast<size_t>(j) * ne;
+      const char* touch = contact_slot(done) + static_cast<size_t>(j) * ne;
       for (int k = 0; k < ne; ++k) {
-        if (vol[k] <= 0) continue;
+        if (vol[k] <= 0 && !touch[k]) continue;
         const EdgeElement& e = el[k];
-        const double psi = phi_c + j * kTwoPi / N - e.lag_rad;
-        add_element_force(e, g.coefficients[k], std::sin(psi), std::cos(psi), vol[k] / (e.r_mm * dphi), f, torque);
+        const double psi = phi_done + j * kTwoPi / N - e.lag_rad;
+        add_element_force(e, g.coefficients[k], std::sin(psi), std::cos(psi), vol[k] / (e.r_mm * dphi),
+                          touch[k] != 0, f, torque);
       }
     }
     out.fx_n[out_index] = f[0];
