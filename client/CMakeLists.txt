@@ -1,4 +1,8 @@
 # The `sphcut` CLI: one subcommand per file (client/commands/*.cpp), each registering itself.
+if(SPHCUT_BUILD_SERVER)
+  add_subdirectory(remote)  # sphcut_remote: --server / embedded service session
+  add_subdirectory(python)  # CAM example: Python stubs generated at build time, and its test
+endif()
 file(GLOB client_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(sphcut ${client_srcs})
 target_include_directories(sphcut PRIVATE ${PROJECT_SOURCE_DIR})

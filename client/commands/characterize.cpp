@@ -1,0 +1,59 @@
+// `sphcut characterize`: SPH orthogonal runs over several feeds, then the coefficient fit; the
+// set is cached by a hash of everything that determines it, so a repeat answers at once.
+//   sphcut characterize --material AA7075-T6 --rake-deg 0 --edge-radius-um 20 --feeds-um 50,200,250
+//   sphcut characterize ... --server localhost:50051 --detach
+#ifdef SPHCUT_HAVE_REMOTE
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "client/cli_support.hpp"
+#include "client/command_registry.hpp"
+#include "client/remote/cut_flags.hpp"
+#include "client/remote/printing.hpp"
+#include "client/remote/session.hpp"
+
+namespace sphcut::cli {
+namespace {
+
+struct CharacterizeOptions {
+  SessionOptions session;
+  CutFlags cut;
+  std::string feeds_um = "50,200,250", request_id, format = "table";
+  bool detach = false;
+};
+
+void run_characterize(const CharacterizeOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool json = parse_format(o.format) == OutputFormat::kJson;
+  Session session(o.session);
+  v1::CharacterizeRequest req;
+  *req.mutable_spec() = to_characterize_spec(o.cut, parse_number_list("--feeds-um", o.feeds_um));
+  req.set_request_id(o.request_id);
+  v1::Job job;
+  check(session.coefficients().Characterize(make_context().get(), req, &job));
+  if (!o.detach && job.state() != v1::JOB_STATE_SUCCEEDED) job = watch_job(session, job.name());
+  print_job(job, json);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!json) std::printf("characterisation: %.1f s wall\n", wall_s);
+}
+
+void setup_characterize(CLI::App& app) {
+  auto o = std::make_shared<CharacterizeOptions>();
+  auto* cmd = app.add_subcommand("characterize", "SPH sweep over feeds + fit -> cached cutting coefficients");
+  add_session_options(cmd, o->session);
+  add_cut_flags(cmd, o->cut);
+  cmd->add_option("--feeds-um", o->feeds_um, "uncut chip thicknesses, um (>= 2)")->capture_default_str();
+  cmd->add_option("--request-id", o->request_id, "idempotency key");
+  cmd->add_flag("--detach", o->detach, "return the job at once instead of following it");
+  cmd->add_option("--format", o->format, "table | json")->capture_default_str();
+  cmd->callback([o] { run_characterize(*o); });
+}
+
+const CommandRegistrar reg{"characterize", setup_characterize};
+
+}  // namespace
+}  // namespace sphcut::cli
+#endif  // SPHCUT_HAVE_REMOTE

@@ -1,0 +1,63 @@
+#include "client/remote/cut_flags.hpp"
+
+namespace sphcut::cli {
+namespace {
+
+void fill_edge(const CutFlags& f, v1::CuttingEdge* e) {
+  e->set_rake_deg(f.rake_deg);
+  e->set_clearance_deg(f.clearance_deg);
+  e->set_edge_radius_um(f.edge_radius_um);
+  e->set_wear_land_um(f.wear_land_um);
+  e->set_wear_angle_deg(f.wear_angle_deg);
+}
+
+void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
+  s->set_particles_per_feed(f.particles_per_feed);
+  s->set_cut_length_mm(f.cut_length_mm);
+  s->set_velocity_scale(f.velocity_scale);
+  s->set_mass_scale(f.mass_scale);
+  s->set_contact(f.contact);
+  s->set_friction(f.friction);
+  s->set_kernel(f.kernel);
+}
+
+}  // namespace
+
+void add_cut_flags(CLI::App* cmd, CutFlags& f) {
+  cmd->add_option("--material", f.material, "library material (sphcut materials)")->capture_default_str();
+  cmd->add_option("--rake-deg", f.rake_deg, "rake angle, deg")->capture_default_str();
+  cmd->add_option("--clearance-deg", f.clearance_deg, "clearance angle, deg")->capture_default_str();
+  cmd->add_option("--edge-radius-um", f.edge_radius_um, "cutting-edge radius, um")->capture_default_str();
+  cmd->add_option("--wear-land-um", f.wear_land_um, "flank wear land VB, um (0 = new tool)");
+  cmd->add_option("--wear-angle-deg", f.wear_angle_deg, "angle of the worn flank, deg");
+  cmd->add_option("--speed-m-per-s", f.speed_m_per_s, "cutting speed, m/s")->capture_default_str();
+  cmd->add_option("--particles-per-feed", f.particles_per_feed, "SPH resolution across the feed (0 = solver default)");
+  cmd->add_option("--cut-length-mm", f.cut_length_mm, "tool travel simulated, mm (0 = auto)");
+  cmd->add_option("--velocity-scale", f.velocity_scale, "velocity scaling of the seed (0 = 1)");
+  cmd->add_option("--mass-scale", f.mass_scale, "mass scaling (0 = 1)");
+  cmd->add_option("--contact", f.contact, "particles | penalty");
+  cmd->add_option("--friction", f.friction, "Coulomb friction, penalty contact only");
+  cmd->add_option("--kernel", f.kernel, "cubic | wendland");
+}
+
+v1::OrthogonalSpec to_orthogonal_spec(const CutFlags& f, double feed_um) {
+  v1::OrthogonalSpec spec;
+  spec.set_material_name(f.material);
+  fill_edge(f, spec.mutable_edge());
+  spec.set_feed_um(feed_um);
+  spec.set_speed_m_per_s(f.speed_m_per_s);
+  fill_solver(f, spec.mutable_solver());
+  return spec;
+}
+
+v1::CharacterizeSpec to_characterize_spec(const CutFlags& f, const std::vector<double>& feeds_um) {
+  v1::CharacterizeSpec spec;
+  spec.set_material_name(f.material);
+  fill_edge(f, spec.mutable_edge());
+  for (double feed : feeds_um) spec.add_feeds_um(feed);
+  spec.set_speed_m_per_s(f.speed_m_per_s);
+  fill_solver(f, spec.mutable_solver());
+  return spec;
+}
+
+}  // namespace sphcut::cli

@@ -1,0 +1,32 @@
+#pragma once
+// The CLI flags that describe an orthogonal cut (material, edge, speed, solver resolution),
+// shared by `jobs submit` and `characterize`, and their translation into proto specs.
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "sphcut/v1/jobs.pb.h"
+
+namespace sphcut::cli {
+
+struct CutFlags {
+  std::string material = "AA7075-T6";
+  double rake_deg = 0, clearance_deg = 7, edge_radius_um = 20, wear_land_um = 0, wear_angle_deg = 0;
+  double speed_m_per_s = 10;
+  double particles_per_feed = 0, cut_length_mm = 0, velocity_scale = 0, mass_scale = 0;
+  std::string contact, kernel;
+  double friction = 0;
+};
+
+/// Adds --material, --rake-deg, --clearance-deg, --edge-radius-um, --wear-land-um,
+/// --wear-angle-deg, --speed-m-per-s, --particles-per-feed, --cut-length-mm,
+/// --velocity-scale, --mass-scale, --contact, --friction, --kernel.
+void add_cut_flags(CLI::App* cmd, CutFlags& flags);
+
+/// The orthogonal run at `feed_um` these flags describe.
+v1::OrthogonalSpec to_orthogonal_spec(const CutFlags& flags, double feed_um);
+
+/// The characterisation over `feeds_um` these flags describe.
+v1::CharacterizeSpec to_characterize_spec(const CutFlags& flags, const std::vector<double>& feeds_um);
+
+}  // namespace sphcut::cli

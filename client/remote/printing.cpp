@@ -1,0 +1,110 @@
+#include "client/remote/printing.hpp"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "core/io/progress.hpp"
+
+namespace sphcut::cli {
+
+std::string to_json_text(const google::protobuf::Message& m) {
+  google::protobuf::util::JsonPrintOptions opts;
+  opts.add_whitespace = true;
+  opts.preserve_proto_field_names = true;
+  std::string text;
+  (void)google::protobuf::util::MessageToJsonString(m, &text, opts);
+  return text;
+}
+
+namespace {
+std::string what_of(const v1::Job& job) {
+  if (job.has_orthogonal())
+    return "orthogonal " + job.orthogonal().material_name() + " feed " + std::to_string(std::lround(job.orthogonal().feed_um())) + " um";
+  if (job.has_characterize()) return "characterize " + job.characterize().material_name();
+  return "";
+}
+}  // namespace
+
+void print_job_line(const v1::Job& job) {
+  std::printf("%-10s %-20s %5.1f%%  %s\n", job.name().c_str(), v1::JobState_Name(job.state()).c_str(),
+              100.0 * job.progress(), what_of(job).c_str());
+}
+
+void print_job(const v1::Job& job, bool json) {
+  if (json) {
+    std::cout << to_json_text(job);
+    return;
+  }
+  print_job_line(job);
+  if (!job.progress_note().empty()) std::printf("  note     %s\n", job.progress_note().c_str());
+  if (job.has_error()) std::printf("  error    %s\n", job.error().message().c_str());
+  if (job.cache_hit()) std::printf("  served from the coefficient cache (no SPH run)\n");
+  if (job.has_orthogonal_result()) {
+    const auto& r = job.orthogonal_result();
+    std::printf("  Fc %.2f +- %.2f N/mm, Ft %.2f +- %.2f N/mm, chip %.1f um (%s), %lld particles, %.1f s\n",
+                r.fc_n_per_mm(), r.fc_stderr_n_per_mm(), r.ft_n_per_mm(), r.ft_stderr_n_per_mm(),
+                r.chip_thickness_um(), r.chip_type().c_str(), static_cast<long long>(r.particles()), r.wall_s());
+  }
+  if (job.has_coefficient_set()) print_coefficient_set(job.coefficient_set(), false);
+}
+
+void print_coefficient_set(const v1::CoefficientSet& s, bool json) {
+  if (json) {
+    std::cout << to_json_text(s);
+    return;
+  }
+  std::printf("%s  %s, rake %.3g deg, edge radius %.3g um, %.3g m/s (runner %s, %s)\n", s.name().c_str(),
+              s.material_name().c_str(), s.edge().rake_deg(), s.edge().edge_radius_um(), s.speed_m_per_s(),
+              s.runner().c_str(), s.solver_version().c_str());
+  std::printf("  Kte %9.2f N/mm    Kre %9.2f N/mm     Kae %7.2f N/mm\n", s.kte_n_per_mm(), s.kre_n_per_mm(), s.kae_n_per_mm());
+  std::printf("  Ktc %9.1f N/mm2   Kfc %9.1f N/mm2    (R2 %.4f / %.4f)\n", s.ktc_n_per_mm2(), s.kfc_n_per_mm2(),
+              s.r2_cutting(), s.r2_thrust());
+  std::printf("  phi_c %.2f deg   tau_s %.1f MPa   beta_a %.2f deg\n", s.shear_angle_deg(), s.shear_stress_mpa(),
+              s.friction_angle_deg());
+  for (const auto& r : s.samples())
+    std::printf("    feed %7.1f um: Fc %8.2f N/mm  Ft %8.2f N/mm  hc %7.1f um\n", r.feed_um(), r.fc_n_per_mm(),
+                r.ft_n_per_mm(), r.chip_thickness_um());
+}
+
+void print_remote_prediction(const v1::PredictForcesResponse& p, bool json) {
+  if (json) {
+    std::cout << to_json_text(p);
+    return;
+  }
+  if (p.has_characterize_job()) {
+    std::printf("no coefficients cached yet; started %s (watch it with: sphcut jobs watch %s)\n",
+                p.characterize_job().name().c_str(), p.characterize_job().name().c_str());
+    return;
+  }
+  std::printf("coefficients %s, %d angles, model time %.2f ms (forces on the tool)\n", p.coefficient_set().c_str(),
+              p.angle_deg_size(), p.elapsed_ms());
+  std::printf("  %-8s %10s %10s %10s\n", "series", "min", "max", "mean");
+  auto row = [](const char* n, const v1::SeriesSummary& s) {
+    std::printf("  %-8s %10.2f %10.2f %10.2f\n", n, s.min(), s.max(), s.mean());
+  };
+  row("Fx N", p.fx());
+  row("Fy N", p.fy());
+  row("Fz N", p.fz());
+  row("T N m", p.torque());
+  row("P W", p.power());
+}
+
+v1::Job watch_job(Session& session, const std::string& name) {
+  grpc::ClientContext ctx;
+  v1::WatchJobRequest req;
+  req.set_name(name);
+  auto stream = session.jobs().WatchJob(&ctx, req);
+  io::ProgressBar bar(name);
+  v1::Job job;
+  while (stream->Read(&job)) bar.update(job.progress(), job.progress_note());
+  bar.finish();
+  check(stream->Finish());
+  if (job.state() == v1::JOB_STATE_FAILED || job.state() == v1::JOB_STATE_CANCELLED)
+    check(grpc::Status(static_cast<grpc::StatusCode>(job.error().code()), job.error().message()));
+  return job;
+}
+
+}  // namespace sphcut::cli

@@ -1,0 +1,83 @@
+#include "client/remote/session.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "core/common/error.hpp"
+#include "server/service_host.hpp"
+
+namespace sphcut::cli {
+
+std::string default_data_dir() {
+  if (const char* env = std::getenv("SPHCUT_DATA_DIR"); env && *env) return env;
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : ".") + "/.local/share/sphcut";
+}
+
+void add_session_options(CLI::App* cmd, SessionOptions& o) {
+  cmd->add_option("--server", o.server, "host:port of a sphcutd (default: run in-process)");
+  cmd->add_option("--data-dir", o.data_dir, "in-process store directory (default: $SPHCUT_DATA_DIR or ~/.local/share/sphcut)");
+  cmd->add_option("--runner", o.runner, "in-process orthogonal runner: sph | synthetic (test double)")->group("");
+}
+
+Session::Session(const SessionOptions& o) {
+  if (o.server.empty()) {
+    // The embedded service logs to stderr, warnings only: stdout stays the command's output.
+    auto logger = spdlog::get("sphcut-embedded");
+    if (!logger) logger = spdlog::stderr_color_mt("sphcut-embedded");
+    logger->set_level(spdlog::level::warn);
+    spdlog::set_default_logger(logger);
+    server::ServerOptions so;
+    so.listen = "";
+    so.data_dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
+    so.threads_per_job = o.threads_per_job > 0 ? o.threads_per_job
+                                               : std::max(1u, std::thread::hardware_concurrency());
+    so.runner = o.runner;
+    so.synthetic_run_ms = 100;
+    so.run_jobs = o.run_jobs;
+    host_ = std::make_unique<server::ServiceHost>(so);
+    channel_ = host_->in_process_channel();
+  } else {
+    channel_ = grpc::CreateChannel(o.server, grpc::InsecureChannelCredentials());
+    if (!channel_->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(10)))
+      throw std::runtime_error("cannot connect to sphcutd at " + o.server);
+  }
+  jobs_ = v1::JobService::NewStub(channel_);
+  coefficients_ = v1::CoefficientService::NewStub(channel_);
+  milling_ = v1::MillingService::NewStub(channel_);
+  materials_ = v1::MaterialService::NewStub(channel_);
+}
+
+Session::~Session() = default;
+
+void check(const grpc::Status& s) {
+  if (s.ok()) return;
+  const std::string& msg = s.error_message();
+  switch (s.error_code()) {
+    case grpc::StatusCode::INVALID_ARGUMENT: {
+      const auto colon = msg.find(": ");
+      if (colon == std::string::npos) throw InvalidArgument("request", msg);
+      throw InvalidArgument(msg.substr(0, colon), msg.substr(colon + 2));
+    }
+    case grpc::StatusCode::NOT_FOUND: throw NotFound(msg);
+    case grpc::StatusCode::FAILED_PRECONDITION: throw FailedPrecondition(msg);
+    case grpc::StatusCode::CANCELLED: throw Cancelled(msg);
+    case grpc::StatusCode::RESOURCE_EXHAUSTED: throw std::runtime_error("server busy: " + msg);
+    case grpc::StatusCode::UNAVAILABLE: throw std::runtime_error("server unavailable: " + msg);
+    default: throw std::runtime_error("server error (" + std::to_string(s.error_code()) + "): " + msg);
+  }
+}
+
+std::unique_ptr<grpc::ClientContext> make_context(double seconds) {
+  auto ctx = std::make_unique<grpc::ClientContext>();
+  if (seconds > 0)
+    ctx->set_deadline(std::chrono::system_clock::now() +
+                      std::chrono::milliseconds(static_cast<long>(seconds * 1000)));
+  return ctx;
+}
+
+}  // namespace sphcut::cli
