@@ -1,0 +1,43 @@
+// Time of one milling force prediction (one revolution at 1 deg steps, run-in included) for the
+// seed's Table 6 tool: analytic (target <= 0.5 ms) and Z-map (target <= 5 ms) on one core.
+//   build/bin/bench_milling --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "core/milling/prediction.hpp"
+
+namespace {
+using namespace sphcut;
+
+milling::MillingRequest table6(milling::MillingModel model, double slope_deg) {
+  milling::MillingRequest r;
+  r.cutter = {milling::CutterType::kBall, 8.0, 2, 30.0, 0.0, 0.0};
+  r.feed_per_tooth_mm = 0.15;
+  r.axial_depth_mm = 2.0;
+  r.slope_deg = slope_deg;
+  r.model = model;
+  r.angle_step_deg = 1.0;
+  r.coefficients = coeff::CoefficientModel::from_orthogonal({375, 33.7, 38.7, 0}, {15, 29, 0});
+  return r;
+}
+
+void run(benchmark::State& state, milling::MillingModel model, double slope_deg) {
+  const milling::MillingRequest r = table6(model, slope_deg);
+  long elements = 0;
+  for (auto _ : state) {
+    const milling::MillingPrediction p = milling::predict_milling_forces(r);
+    benchmark::DoNotOptimize(p.fx.mean);
+    elements = p.edge_elements;
+  }
+  state.counters["edge_elements"] = static_cast<double>(elements);
+}
+
+void BM_AnalyticRevolution(benchmark::State& s) { run(s, milling::MillingModel::kAnalytic, 0.0); }
+void BM_ZmapRevolution(benchmark::State& s) { run(s, milling::MillingModel::kZmap, 0.0); }
+void BM_ZmapRevolutionSlope15(benchmark::State& s) { run(s, milling::MillingModel::kZmap, 15.0); }
+BENCHMARK(BM_AnalyticRevolution)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZmapRevolution)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZmapRevolutionSlope15)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
