@@ -42,9 +42,9 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
     const double cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const double rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
     const double ta = kHeat ? temp[a] : 0.0;
-    double sax = 0, say = 0, lxx = 0, lxy = 0, lyx = 0, lyy = 0, sq = 0, sxs = 0, sys = 0, scond = 0;
+    double sax = 0, say = 0, lxx = 0, lxy = 0, lyx = 0, lyy = 0, sq = 0, sas = 0, sxs = 0, sys = 0, scond = 0;
     for (const IndexRange& row : rows) {
-#pragma omp simd reduction(+ : sax, say, lxx, lxy, lyx, lyy, sq, sxs, sys, scond)
+#pragma omp simd reduction(+ : sax, say, lxx, lxy, lyx, lyy, sq, sas, sxs, sys, scond)
       for (std::int32_t b = row.begin; b < row.end; ++b) {
         const double dx = xa - x[b], dy = ya - y[b];
         const double r2 = dx * dx + dy * dy;
@@ -68,10 +68,13 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
           } else {
             fn = artificial_stress_factor(fw, n_runtime);
           }
-          pxx += fn * (rxxa + rxx[b]);
-          pxy += fn * (rxya + rxy[b]);
-          pyx += fn * (rxya + rxy[b]);
-          pyy += fn * (ryya + ryy[b]);
+          const double qxx = fn * (rxxa + rxx[b]), qxy = fn * (rxya + rxy[b]), qyy = fn * (ryya + ryy[b]);
+          pxx += qxx;
+          pxy += qxy;
+          pyx += qxy;
+          pyy += qyy;
+          // power of the artificial-stress pair force, for the energy ledger
+          sas += mb * (dvx * (qxx * gx + qxy * gy) + dvy * (qxy * gx + qyy * gy));
         }
         sax += mb * (pxx * gx + pxy * gy);
         say += mb * (pyx * gx + pyy * gy);
@@ -95,6 +98,7 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
     out.lyx[a] = lyx * bxx + lyy * bxy;
     out.lyy[a] = lyx * bxy + lyy * byy;
     out.av_heating[a] = 0.5 * sq;
+    out.as_power[a] = 0.5 * sas;
     out.xsph_vx[a] = prm.xsph_eps * sxs;
     out.xsph_vy[a] = prm.xsph_eps * sys;
     out.conduction[a] = scond;

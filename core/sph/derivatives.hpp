@@ -25,6 +25,7 @@ struct PassOutputs {
   double *ax, *ay;                   ///< acceleration from internal forces (m/s^2)
   double *lxx, *lxy, *lyx, *lyy;     ///< corrected velocity gradient dv_i/dx_j (1/s)
   double *av_heating;                ///< artificial-viscosity dissipation rate per mass (W/kg)
+  double *as_power;                  ///< power of the artificial-stress forces per mass (W/kg), ledger only
   double *xsph_vx, *xsph_vy;         ///< XSPH velocity correction (m/s), already times eps
   double *conduction;                ///< conduction sum (K/m^2); dT/dt = 2k/(rho cp) * this
 };

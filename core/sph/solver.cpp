@@ -42,7 +42,7 @@ class SolverState {
   std::vector<double> ax_p, ay_p, drho_p, dsxx_p, dsyy_p, dsxy_p, dszz_p, dt_p;
   // scratch, recomputed every step
   std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, inv_rho, txx, txy, tyy, cxx, cxy, cyx, cyy, rxx, rxy, ryy, bxx,
-      bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, xsx, xsy, cond;
+      bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, qas, xsx, xsy, cond;
   std::vector<std::uint8_t> rigid_mask;
   NeighbourGrid grid;
   std::vector<double> scratch_d;
@@ -72,7 +72,7 @@ void SolverState::sort_by_cell() {
 void SolverState::estimates_and_stress_terms(double& vmax) {
   const std::size_t n = p.size();
   for (auto* v : {&vx_e, &vy_e, &rho_e, &sxx_e, &syy_e, &sxy_e, &szz_e, &t_e, &vol, &inv_rho, &txx, &txy, &tyy, &cxx, &cxy, &cyx, &cyy, &rxx, &rxy,
-                  &ryy, &ax, &ay, &lxx, &lxy, &lyx, &lyy, &qav, &xsx, &xsy, &cond})
+                  &ryy, &ax, &ay, &lxx, &lxy, &lyx, &lyy, &qav, &qas, &xsx, &xsy, &cond})
     v->resize(n);
   rigid_mask.resize(n);
   const double half = 0.5 * dt_prev;
@@ -162,7 +162,7 @@ double SolverState::step() {
                       vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
                       t_e.data(), bxx.data(), bxy.data(), byy.data()};
   const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
-                        qav.data(), xsx.data(), xsy.data(), cond.data()};
+                        qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
   fused_pass(grid, n, in, out, prm);
 
   // Tool force from the SPH sums, taken before the hook adds its accelerations.
@@ -210,7 +210,7 @@ double SolverState::step() {
       if (p.kind[a] == kWork) k_sum += 0.5 * m * (vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
       const double ss = sxx_e[a] * sxx_e[a] + syy_e[a] * syy_e[a] + szz_e[a] * szz_e[a] + 2.0 * sxy_e[a] * sxy_e[a];
       e_sum += vol[a] * ss * inv_4g + m * eos.volumetric_energy_j_per_kg(rho_e[a]);
-      q_sum += m * qav[a];
+      q_sum += m * (qav[a] - qas[a]);  // AV dissipation + work absorbed by the artificial stress
     }
     const double p_ext = -f_tool.dot(v_tool);
     if (!ledger_started) {

@@ -41,7 +41,8 @@ struct EnergyLedger {
   double kinetic_j_per_m = 0;             ///< current kinetic energy of workpiece particles
   double elastic_j_per_m = 0;             ///< current elastic strain energy (deviatoric + volumetric)
   double plastic_j_per_m = 0;             ///< accumulated plastic dissipation
-  double artificial_j_per_m = 0;          ///< accumulated artificial-viscosity dissipation
+  double artificial_j_per_m = 0;          ///< accumulated artificial-viscosity dissipation plus work
+                                          ///< absorbed by the artificial stress
   double external_work_j_per_m = 0;       ///< accumulated work done on the material by tool and boundaries
   double initial_kinetic_j_per_m = 0;     ///< kinetic energy at the start
   double initial_elastic_j_per_m = 0;     ///< elastic energy at the start

@@ -100,6 +100,14 @@ TEST(SolverPlasticity, ShearedLayerFollowsJohnsonCookCurve) {
   EXPECT_NEAR(tau, sigma_y / std::sqrt(3.0), 0.05 * sigma_y / std::sqrt(3.0));
   EXPECT_NEAR(eps, (gamma_local - tau / mat.shear_modulus_pa()) / std::sqrt(3.0), 0.1 * eps);
   EXPECT_GT(eps, 0.05);  // well into the plastic range
+  // Energy ledger with a moving boundary: the tool's work goes into plastic dissipation, elastic
+  // and kinetic energy and artificial dissipation.
+  const EnergyLedger e = solver.energy();
+  std::printf("ledger: W_ext %.4g, KE %.4g, E_el %.4g, W_p %.4g, W_art %.4g J/m, imbalance %.3e\n",
+              e.external_work_j_per_m, e.kinetic_j_per_m, e.elastic_j_per_m, e.plastic_j_per_m,
+              e.artificial_j_per_m, e.imbalance);
+  EXPECT_GT(e.plastic_j_per_m, 0.5 * e.external_work_j_per_m);
+  EXPECT_LT(e.imbalance, 0.035);  // measured 0.023 (XSPH and first-order terms are not in the ledger)
 }
 
 }  // namespace
