@@ -41,7 +41,8 @@ Eigen::Vector2d PenaltyContact::operator()(const ParticleSet& ps, std::vector<do
   const Eigen::Vector2d v_tool(-speed_, 0);
   double fx = 0, fy = 0;
   const long n = long(ps.size());
-#pragma omp parallel for reduction(+ : fx, fy) schedule(static)
+  // Serial: cheap next to the SPH pass, and a parallel region here would not follow the
+  // solver's thread setting.
   for (long i = 0; i < n; ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece)) continue;
     const Eigen::Vector2d p(ps.x_m[i] - origin.x(), ps.y_m[i] - origin.y());

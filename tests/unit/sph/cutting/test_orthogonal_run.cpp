@@ -1,0 +1,128 @@
+// A coarse orthogonal cut (AA7075-T6, h = 200 um, 4 particles per feed): a chip forms and the
+// forces settle to plausible values. Plus spec validation, cancellation and restart.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+#include "core/io/result_file.hpp"
+#include "core/sph/cutting/orthogonal_run.hpp"
+
+using namespace sphcut::sph;
+
+namespace {
+OrthogonalSpec coarse_spec() {
+  OrthogonalSpec s;
+  s.material_name = "AA7075-T6";
+  s.feed_um = 200;
+  s.rake_deg = 0;
+  s.clearance_deg = 7;
+  s.edge_radius_um = 20;
+  s.speed_m_per_s = 10;
+  s.particles_per_feed = 4;
+  s.cut_length_mm = 1.0;
+  s.threads = 1;
+  return s;
+}
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("sphcut_test_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+}  // namespace
+
+TEST(OrthogonalRun, CoarseCutFormsAChipWithSteadyPlausibleForces) {
+  const auto r = run_orthogonal(coarse_spec());
+  const double h_mm = 0.2, cut_mm = 1.0, dx_mm = 0.05;
+  // Mass conservation: most of the removed layer (h x cut length) now sits above the uncut surface.
+  EXPECT_GT(double(r.chip_particles) * dx_mm * dx_mm, 0.5 * h_mm * cut_mm);
+  EXPECT_NE(r.chip_type, "none");
+  // A chip is thicker than the uncut layer (shear angle < 45 deg for these conditions).
+  EXPECT_GT(r.chip_thickness_um, 200);
+  EXPECT_GT(r.chip_ratio, 0.2);
+  EXPECT_LT(r.chip_ratio, 1.0);
+  EXPECT_TRUE(r.steady_found);
+  EXPECT_GT(r.steady_window_end_us - r.steady_window_start_us, 20);
+  EXPECT_GT(r.fc_n_per_mm, 0);
+  EXPECT_GT(r.ft_n_per_mm, 0);
+  // reference §5: AA7075-T6 at h = 0.2 mm, Fc ~ 254 N/mm (+-30 %); coarse resolution: +-50 %
+  EXPECT_GT(r.fc_n_per_mm, 0.5 * 254);
+  EXPECT_LT(r.fc_n_per_mm, 1.5 * 254);
+  // the error bar is an error bar, not the whole signal
+  EXPECT_LT(r.fc_stderr_n_per_mm, 0.1 * r.fc_n_per_mm);
+  EXPECT_GT(r.particles, 500);
+  EXPECT_GT(r.steps, 1000);
+  const auto settings = nlohmann::json::parse(r.settings_json);
+  EXPECT_DOUBLE_EQ(settings["derived"]["velocity_scale"].get<double>(), 1.0);
+  EXPECT_NEAR(settings["derived"]["dx_um"].get<double>(), 50.0, 1e-9);
+}
+
+TEST(OrthogonalRun, InvalidSpecNamesTheField) {
+  auto s = coarse_spec();
+  s.feed_um = -5;
+  try {
+    run_orthogonal(s);
+    FAIL();
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "feed_um");
+  }
+  s = coarse_spec();
+  s.contact = "glue";
+  EXPECT_THROW(validate(s), sphcut::InvalidArgument);
+  s = coarse_spec();
+  s.friction = 0.3;  // friction needs the penalty contact
+  try {
+    validate(s);
+    FAIL();
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "friction");
+  }
+  s = coarse_spec();
+  s.material_name = "Unobtainium";
+  EXPECT_THROW(run_orthogonal(s), sphcut::NotFound);
+}
+
+TEST(OrthogonalRun, CanonicalJsonIsStableAndSensitive) {
+  auto a = coarse_spec(), b = coarse_spec();
+  b.threads = 2;  // no physics
+  EXPECT_EQ(canonical_json(a), canonical_json(b));
+  b.edge_radius_um = 21;
+  EXPECT_NE(canonical_json(a), canonical_json(b));
+}
+
+TEST(OrthogonalRun, CancelThenRestartFinishesTheRunFromTheLastSnapshot) {
+  auto s = coarse_spec();
+  s.feed_um = 100;
+  s.particles_per_feed = 3;
+  s.cut_length_mm = 0.4;
+  s.contact = "penalty";
+  const std::string h5 = temp_path("restart.h5");
+  std::atomic<bool> cancel{false};
+  RunControl c;
+  c.out_h5_path = h5;
+  c.snapshots = 10;
+  c.cancel = &cancel;
+  c.on_progress = [&](double f, const std::string&) { if (f > 0.55) cancel = true; };
+  EXPECT_THROW(run_orthogonal(s, c), sphcut::Cancelled);
+  const std::size_t before = sphcut::io::snapshot_count(h5);
+  EXPECT_GE(before, 5u);  // t = 0 and every tenth of the run up to the cancel
+  RunControl r;
+  r.out_h5_path = h5;
+  r.restart_h5_path = h5;
+  r.snapshots = 10;
+  const auto res = run_orthogonal(s, r);
+  EXPECT_GT(sphcut::io::snapshot_count(h5), before);
+  EXPECT_TRUE(std::filesystem::exists(sphcut::io::xdmf_path_for(h5)));
+  const auto snap = sphcut::io::read_snapshot(h5, sphcut::io::snapshot_count(h5) - 1);
+  EXPECT_EQ(long(snap.x_m.size()), res.particles);
+  // the force history spans the whole run, before and after the restart
+  ASSERT_FALSE(res.time_us.empty());
+  EXPECT_LT(res.time_us.front(), 1.0);
+  EXPECT_GT(res.fc_n_per_mm, 0);
+  // a restart with another spec is refused
+  auto other = s;
+  other.feed_um = 120;
+  EXPECT_THROW(run_orthogonal(other, r), sphcut::FailedPrecondition);
+  std::filesystem::remove(h5);
+  std::filesystem::remove(sphcut::io::xdmf_path_for(h5));
+}

@@ -1,0 +1,32 @@
+#pragma once
+// Shared helpers of the cutting validation runs: a spec builder and a one-line report.
+#include <cstdio>
+#include <string>
+
+#include "core/sph/cutting/orthogonal_run.hpp"
+
+namespace sphcut::validation {
+
+/// Resolution of the validation runs (particles per feed); SPHCUT_VALIDATION_PPF overrides it.
+inline double validation_particles_per_feed() {
+  const char* env = std::getenv("SPHCUT_VALIDATION_PPF");
+  return env ? std::atof(env) : 5.0;
+}
+
+inline int validation_threads() {
+  const char* env = std::getenv("SPHCUT_VALIDATION_THREADS");
+  return env ? std::atoi(env) : 2;
+}
+
+inline void report(const std::string& label, const sph::OrthogonalResult& r) {
+  std::printf("[cutting] %-28s Fc %7.1f +- %5.1f  Ft %7.1f +- %5.1f N/mm  hc %6.1f um (pk %6.1f vl %6.1f) "
+              "r %.3f  %s pitch %.1f um  steady %s [%.1f, %.1f] us  imbalance %.3f  %ld particles %ld steps "
+              "%.0f s  %.3g p-steps/s\n",
+              label.c_str(), r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
+              r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio, r.chip_type.c_str(),
+              r.segment_pitch_um, r.steady_found ? "yes" : "NO", r.steady_window_start_us, r.steady_window_end_us,
+              r.energy_imbalance, r.particles, r.steps, r.wall_s, r.particle_steps_per_s);
+  std::fflush(stdout);
+}
+
+}  // namespace sphcut::validation

@@ -1,0 +1,37 @@
+// Validation (label: validation): AA7075-T6, seed Table 3 (feeds 50, 200, 250 um, rake 0, edge
+// radius 20 um, 10 m/s), through the coefficient fit (seed eq. 5-8) to phi_c, tau_s, beta_a and
+// compared with seed Table 5 (33.7 deg, 375 MPa, 38.7 deg) within 10 %. Kte, Kre are reported
+// (seed: 15 and 29 N/mm).
+#include <gtest/gtest.h>
+
+#include "core/coeff/orthogonal_fit.hpp"
+#include "tests/validation/cutting_validation_common.hpp"
+
+using namespace sphcut;
+
+TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
+  std::vector<coeff::OrthogonalSample> samples;
+  for (double feed : {50.0, 200.0, 250.0}) {
+    sph::OrthogonalSpec s;
+    s.material_name = "AA7075-T6";
+    s.feed_um = feed;
+    s.rake_deg = 0;
+    s.clearance_deg = 7;
+    s.edge_radius_um = 20;
+    s.speed_m_per_s = 10;
+    s.particles_per_feed = validation::validation_particles_per_feed();
+    s.threads = validation::validation_threads();
+    const auto r = sph::run_orthogonal(s);
+    validation::report("AA7075-T6 h=" + std::to_string(int(feed)) + "um", r);
+    ASSERT_GT(r.chip_thickness_um, 0) << "no chip at feed " << feed;
+    samples.push_back({feed * 1e-3, r.fc_n_per_mm, r.ft_n_per_mm, r.chip_thickness_um * 1e-3});
+  }
+  const auto fit = coeff::fit_orthogonal(samples, 1.0, 0.0);
+  std::printf("[cutting] AA7075-T6 fit: Kte %.1f N/mm Kre %.1f N/mm Ktc %.0f Kfc %.0f N/mm2 phi_c %.1f deg "
+              "tau_s %.0f MPa beta_a %.1f deg (seed: 15, 29, 1744, 1398, 33.7, 375, 38.7)\n",
+              fit.kte_n_per_mm, fit.kre_n_per_mm, fit.ktc_n_per_mm2, fit.kfc_n_per_mm2, fit.shear_angle_deg,
+              fit.shear_stress_mpa, fit.friction_angle_deg);
+  EXPECT_NEAR(fit.shear_angle_deg, 33.7, 0.1 * 33.7);
+  EXPECT_NEAR(fit.shear_stress_mpa, 375, 0.1 * 375);
+  EXPECT_NEAR(fit.friction_angle_deg, 38.7, 0.1 * 38.7);
+}
