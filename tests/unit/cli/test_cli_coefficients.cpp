@@ -1,0 +1,76 @@
+// CLI contract of `sphcut coefficients oblique|fit` (names and JSON keys are a public contract).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "tests/unit/cli/cli_runner.hpp"
+
+namespace sphcut::cli_test {
+namespace {
+
+TEST(CliCoefficients, ObliqueJsonReproducesReferenceRow) {
+  const CliResult r = run_sphcut(
+      "coefficients oblique --shear-stress-mpa 375 --shear-angle-deg 33.7 --friction-angle-deg 38.7 "
+      "--rake-deg 0 --helix-deg 30 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.at("ktc_n_per_mm2").get<double>(), 1386.4, 1.4);  // shared/reference §3
+  EXPECT_NEAR(j.at("krc_n_per_mm2").get<double>(), 902.1, 0.9);
+  EXPECT_NEAR(j.at("kac_n_per_mm2").get<double>(), 199.1, 0.2);
+  EXPECT_NEAR(j.at("beta_n_deg").get<double>(), 34.75, 0.035);
+}
+
+TEST(CliCoefficients, ObliqueRejectsHelixOutOfRange) {
+  const CliResult r = run_sphcut(
+      "coefficients oblique --shear-stress-mpa 375 --shear-angle-deg 33.7 --friction-angle-deg 38.7 "
+      "--rake-deg 0 --helix-deg 95");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--helix-deg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[0, 80]"), std::string::npos) << r.err;
+}
+
+std::string write_csv(const std::string& name, const std::string& text) {
+  const std::string path = std::string(::testing::TempDir()) + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CliCoefficients, FitJsonGivesSeedTable5) {
+  // Rows on Fc = 15 + 1744 h, Ft = 29 + 1398 h (N/mm) for b = 1 mm, h/hc = tan(33.7 deg).
+  std::string csv = "h_mm,fc_n,ft_n,hc_mm\n";
+  const double ratio = std::tan(33.7 * std::numbers::pi / 180);
+  for (double h : {0.05, 0.2, 0.25})
+    csv += std::to_string(h) + "," + std::to_string(15 + 1744 * h) + "," + std::to_string(29 + 1398 * h) + "," +
+           std::to_string(h / ratio) + "\n";
+  const CliResult r = run_sphcut("coefficients fit --data " + write_csv("seed_fit.csv", csv) +
+                                 " --width-mm 1 --rake-deg 0 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.at("kte_n_per_mm").get<double>(), 15.0, 1e-3);
+  EXPECT_NEAR(j.at("kre_n_per_mm").get<double>(), 29.0, 1e-3);
+  EXPECT_NEAR(j.at("ktc_n_per_mm2").get<double>(), 1744.0, 1e-2);
+  EXPECT_NEAR(j.at("kfc_n_per_mm2").get<double>(), 1398.0, 1e-2);
+  EXPECT_NEAR(j.at("shear_angle_deg").get<double>(), 33.7, 1e-3);
+  EXPECT_NEAR(j.at("shear_stress_mpa").get<double>(), 375.0, 0.5);
+  EXPECT_NEAR(j.at("friction_angle_deg").get<double>(), 38.7, 0.05);
+  EXPECT_EQ(j.at("rows").size(), 3u);
+}
+
+TEST(CliCoefficients, FitRejectsMalformedCsvNamingTheLine) {
+  const CliResult r = run_sphcut("coefficients fit --data " +
+                                 write_csv("bad_fit.csv", "h_mm,fc_n,ft_n,hc_mm\n0.05,102,99,0.07\n0.2,abc,308,0.3\n") +
+                                 " --width-mm 1 --rake-deg 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--data"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("line 3"), std::string::npos) << r.err;
+  const CliResult missing = run_sphcut("coefficients fit --data " + write_csv("bad_header.csv", "h,fc\n1,2\n") +
+                                       " --width-mm 1 --rake-deg 0");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.err.find("h_mm"), std::string::npos) << missing.err;
+}
+
+}  // namespace
+}  // namespace sphcut::cli_test

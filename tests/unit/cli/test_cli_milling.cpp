@@ -1,0 +1,97 @@
+// CLI contract of `sphcut milling predict`: JSON keys, summary, plot, and bad-input messages.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "tests/unit/cli/cli_runner.hpp"
+
+namespace sphcut::cli_test {
+namespace {
+
+const std::string kTable6 =
+    "milling predict --cutter ball --diameter-mm 8 --flutes 2 --helix-deg 30 --feed-per-tooth-mm 0.15 "
+    "--axial-depth-mm 2 ";
+const std::string kSeedOrthogonal =
+    "--orthogonal \"shear_stress_mpa=375,shear_angle_deg=33.7,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29,kae=0\" ";
+
+TEST(CliMilling, JsonHasTheContractKeysAndAClosedFormMean) {
+  // Cutting terms only: the revolution-mean Fy of a slot is N c ap Ktc / 4 = 2 * 0.15 * 2 * 1000 / 4.
+  const CliResult r = run_sphcut(kTable6 + "--coefficients \"ktc=1000,krc=400,kac=0,kte=0,kre=0,kae=0\" --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"angle_deg", "fx_n", "fy_n", "fz_n", "torque_nm", "power_w"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j.at(key).size(), 360u) << key;
+  }
+  EXPECT_DOUBLE_EQ(j.at("angle_deg")[90].get<double>(), 90.0);
+  EXPECT_NEAR(j.at("summary").at("fy_n").at("mean").get<double>(), 150.0, 0.3);
+  EXPECT_TRUE(j.at("summary").at("fx_n").contains("min"));
+  EXPECT_GE(j.at("elapsed_ms").get<double>(), 0.0);
+}
+
+TEST(CliMilling, ReadmeJobPrintsTableAndWritesPlot) {
+  const std::string png = std::string(::testing::TempDir()) + "milling_cli.png";
+  std::remove(png.c_str());
+  const CliResult r = run_sphcut(kTable6 + "--slope-deg 15 " + kSeedOrthogonal + "--model zmap --format table --plot " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Fx (N)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("up-hill"), std::string::npos) << r.out;
+  std::ifstream file(png, std::ios::binary);
+  char magic[8] = {};
+  file.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(CliMilling, CsvHasOneRowPerAngle) {
+  const CliResult r = run_sphcut(kTable6 + kSeedOrthogonal + "--angle-step-deg 2 --format csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("angle_deg,fx_n,fy_n,fz_n,torque_nm,power_w\n", 0), 0u);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 181);
+}
+
+struct BadInput {
+  std::string flag, value, range;
+};
+
+// The Table 6 command with one flag set to `value` (added if the command lacks it).
+std::string table6_with(const std::string& flag, const std::string& value) {
+  std::string args = kTable6 + kSeedOrthogonal;
+  const auto at = args.find(flag + " ");
+  if (at == std::string::npos) return args + flag + " " + value;
+  const auto end = args.find(' ', at + flag.size() + 1);
+  return args.substr(0, at) + flag + " " + value + args.substr(end);
+}
+
+TEST(CliMilling, BadInputExitsNonZeroNamingFlagAndRange) {
+  const BadInput cases[] = {
+      {"--axial-depth-mm", "9", "[1e-06, 8]"},
+      {"--axial-depth-mm", "-2", "[1e-06, 8]"},
+      {"--helix-deg", "90", "[0, 70]"},
+      {"--radial-depth-mm", "9", "[0, 8]"},
+      {"--feed-per-tooth-mm", "nan", "finite"},
+      {"--diameter-mm", "0", "[0.001, 1000]"},
+      {"--flutes", "0", "[1, 16]"},
+      {"--model", "fem", "analytic, zmap"},
+      {"--milling", "sideways", "up or down"},
+  };
+  for (const auto& c : cases) {
+    const CliResult r = run_sphcut(table6_with(c.flag, c.value));
+    SCOPED_TRACE(c.flag + " " + c.value);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.err.find(c.flag), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.range), std::string::npos) << r.err;
+  }
+  const CliResult unknown = run_sphcut(kTable6 + kSeedOrthogonal + "--no-such-flag 1");
+  EXPECT_NE(unknown.exit_code, 0);
+  const CliResult both = run_sphcut(kTable6 + kSeedOrthogonal + "--coefficients \"ktc=1,krc=1,kac=1,kte=1,kre=1,kae=1\"");
+  EXPECT_NE(both.exit_code, 0);
+  const CliResult key = run_sphcut(kTable6 + "--orthogonal \"shear_stress_mpa=375,shear_angle_deg=120,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29\"");
+  EXPECT_NE(key.exit_code, 0);
+  EXPECT_NE(key.err.find("--orthogonal shear_angle_deg"), std::string::npos) << key.err;
+}
+
+}  // namespace
+}  // namespace sphcut::cli_test
