@@ -13,14 +13,16 @@ inline void artificial_stress(double sig_xx, double sig_yy, double sig_xy, doubl
   const double half_diff = 0.5 * (sig_xx - sig_yy);
   const double radius = std::sqrt(half_diff * half_diff + sig_xy * sig_xy);
   const double s1 = mean + radius, s2 = mean - radius;  // principal stresses
-  const double theta = 0.5 * std::atan2(2.0 * sig_xy, sig_xx - sig_yy);  // axis of s1
-  const double c = std::cos(theta), s = std::sin(theta);
+  // axis of s1 at angle theta: cos 2theta = half_diff / radius, sin 2theta = sig_xy / radius (no trig)
+  const double cos2 = radius > 0 ? half_diff / radius : 1.0;
+  const double sin2 = radius > 0 ? sig_xy / radius : 0.0;
+  const double cc = 0.5 * (1.0 + cos2), ss = 0.5 * (1.0 - cos2), sc = 0.5 * sin2;
   const double inv_rho2 = 1.0 / (rho * rho);
   const double r1 = s1 > 0 ? -eps * s1 * inv_rho2 : 0.0;
   const double r2 = s2 > 0 ? -eps * s2 * inv_rho2 : 0.0;
-  rxx = r1 * c * c + r2 * s * s;
-  ryy = r1 * s * s + r2 * c * c;
-  rxy = (r1 - r2) * s * c;
+  rxx = r1 * cc + r2 * ss;
+  ryy = r1 * ss + r2 * cc;
+  rxy = (r1 - r2) * sc;
 }
 
 /// f^n with f = W/W(dx), n a small positive integer.

@@ -8,7 +8,7 @@
 
 namespace sphcut::sph {
 
-void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, double cell_m) {
+void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, double support_m) {
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
     x_lo = std::min(x_lo, x_m[i]);
@@ -21,10 +21,10 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
   }
   if (!std::isfinite(x_lo + x_hi + y_lo + y_hi))
     throw NumericalFailure("particle positions are not finite (the run blew up)");
-  const double inv = 1.0 / cell_m;
-  const double nx = std::floor((x_hi - x_lo) * inv) + 1, ny = std::floor((y_hi - y_lo) * inv) + 1;
+  const double inv_w = kSubCells / support_m, inv_h = 1.0 / support_m;
+  const double nx = std::floor((x_hi - x_lo) * inv_w) + 1, ny = std::floor((y_hi - y_lo) * inv_h) + 1;
   // A stray particle far away would make a huge, mostly empty grid: treat as a blow-up.
-  if (nx * ny > 64.0 * static_cast<double>(n) + 4096.0)
+  if (nx * ny > 64.0 * kSubCells * static_cast<double>(n) + 4096.0)
     throw NumericalFailure("particles spread over " + std::to_string(nx) + " x " + std::to_string(ny) +
                            " cells (some flew off)");
   ncx_ = static_cast<std::int32_t>(nx);
@@ -33,8 +33,8 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
   cell_start_.assign(ncells + 1, 0);
   cell_of_old_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const auto cx = std::min<std::int32_t>(static_cast<std::int32_t>((x_m[i] - x_lo) * inv), ncx_ - 1);
-    const auto cy = std::min<std::int32_t>(static_cast<std::int32_t>((y_m[i] - y_lo) * inv), ncy_ - 1);
+    const auto cx = std::min<std::int32_t>(static_cast<std::int32_t>((x_m[i] - x_lo) * inv_w), ncx_ - 1);
+    const auto cy = std::min<std::int32_t>(static_cast<std::int32_t>((y_m[i] - y_lo) * inv_h), ncy_ - 1);
     const std::int32_t c = cy * ncx_ + cx;
     cell_of_old_[i] = c;
     ++cell_start_[c + 1];

@@ -1,8 +1,10 @@
 #pragma once
 // Cell grid for the neighbour search, apart from the physics (STYLE.md habit 2). build() sorts
 // particles by cell with a counting sort; after the caller applies order() to its arrays, the
-// 3x3 candidate cells of a particle are three contiguous index ranges (one per cell row), which
-// the physics passes loop over directly.
+// candidate cells of a particle are three contiguous index ranges (one per cell row), which the
+// physics passes loop over directly. Cells are one support tall and 1/kSubCells support wide;
+// narrower cells (2, 4) give up to 25 % fewer candidates but shorter rows for `omp simd`, and
+// measured no faster, so the default is square cells (3x3 neighbourhood).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -16,9 +18,11 @@ struct IndexRange {
 
 class NeighbourGrid {
  public:
-  /// Bins n particles into square cells of side cell_m (>= the kernel support 2h). Throws
+  /// Bins n particles into cells support_m tall (>= the kernel support 2h), support_m/kSubCells wide. Throws
   /// NumericalFailure on non-finite positions or a domain too large for the grid (particles flew off).
-  void build(const double* x_m, const double* y_m, std::size_t n, double cell_m);
+  void build(const double* x_m, const double* y_m, std::size_t n, double support_m);
+
+  static constexpr std::int32_t kSubCells = 1;  ///< cells per support in x
 
   /// order()[k] = the old index of the particle that goes to sorted place k.
   const std::vector<std::int32_t>& order() const { return order_; }
@@ -27,7 +31,8 @@ class NeighbourGrid {
   inline void rows(std::size_t i, IndexRange out[3]) const {
     const std::int32_t c = cell_of_sorted_[i];
     const std::int32_t cx = c % ncx_, cy = c / ncx_;
-    const std::int32_t lo_x = cx > 0 ? cx - 1 : 0, hi_x = cx + 1 < ncx_ ? cx + 1 : ncx_ - 1;
+    const std::int32_t lo_x = cx > kSubCells ? cx - kSubCells : 0;
+    const std::int32_t hi_x = cx + kSubCells < ncx_ ? cx + kSubCells : ncx_ - 1;
     for (int k = 0; k < 3; ++k) {
       const std::int32_t row = cy - 1 + k;
       if (row < 0 || row >= ncy_) {

@@ -197,6 +197,8 @@ double SolverState::step() {
     throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
   double dt = opt.cfl * h / (c0 + vmax);
   if (a2max > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
+  if (prm.conduction)  // explicit diffusion limit, only binding for very fine or very conductive cases
+    dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h * h / mat.conductivity_w_per_m_k);
   dt = std::min(dt, opt.max_dt_s);
   const double dt_avg = 0.5 * (dt_prev + dt);
 
