@@ -2,8 +2,11 @@
 // momentum, artificial viscosity and stress, XSPH, JC plasticity, heating, conduction) on a
 // ~20k-particle block of Ti6Al4V sheared by a moving rigid tool row, at 1 and 2 threads.
 // Peer figure (shared/reference §6): ETH IWF CPU code, ~4.1e5 particle-steps/s on one core.
+// particle_steps_per_s is per wall second (all threads); particle_steps_per_cpu_s per core-second.
 //   build-sph/bin/bench_sph_kernel --benchmark_min_time=2
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <cstdint>
 
@@ -42,7 +45,17 @@ Solver make_block(int threads) {
 void BM_SolverStep(benchmark::State& state) {
   Solver solver = make_block(static_cast<int>(state.range(0)));
   const double n = static_cast<double>(solver.particles().size());
+  // CPU time of all threads: on a shared machine this gives the per-core rate even when the
+  // wall clock is stretched by other processes.
+  auto cpu_s = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  };
+  const double cpu0 = cpu_s();
   for (auto _ : state) solver.step();
+  const double cpu = cpu_s() - cpu0;
+  state.counters["particle_steps_per_cpu_s"] = n * static_cast<double>(state.iterations()) / cpu;
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["peer_particle_steps_per_s"] = 4.1e5;
