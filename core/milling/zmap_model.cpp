@@ -117,11 +117,31 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   initialise_stock(map, g, u_start);
 
   // Per element: radial ring of cells it owns (by the height of the tool surface over the cell),
-  // and how far above the element the middle of a cell's cut can lie (the chip band of one pitch).
+  // and how far above the element the middle of a cell's cut can lie: a column in the ring holds
+  // at most the chip of one pitch (radially about c, so up to z_b(r + c)), plus the path's rise.
   std::vector<double> slack(ne);
-  const double reach = 1.5 * c + 2 * w;
+  const double chip_reach = 1.2 * c + w;
   for (int k = 0; k < ne; ++k)
-    slack[k] = 0.5 * (lower_surface_z_mm(cutter, std::min(el[k].r1_mm + reach, R0)) - el[k].z0_mm + c * std::abs(g.feed_z)) + 2 * w;
+    slack[k] = 0.5 * (lower_surface_z_mm(cutter, std::min(el[k].r1_mm + chip_reach, R0)) - el[k].z1_mm +
+                      c * std::abs(g.feed_z)) + 0.25 * w;
+
+  // Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
+  // path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver
+  // c^2 / (2 r) at the engagement boundaries. A sweep whose whole angular window has
+  // h < -(2 c^2 / r + 0.1 c) (the back of the tool) holds no material; near the tip (r < c) this
+  // never applies.
+  std::vector<double> skip_margin(ne);
+  for (int k = 0; k < ne; ++k) skip_margin[k] = 2 * c * c / std::max(el[k].r0_mm, c) + 0.1 * c;
+  auto never_cut = [&](double a_lo, double a_hi, int k) {
+    double max_sin = std::max(std::sin(a_lo), std::sin(a_hi));
+    const double m = std::ceil((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
+    if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
+    // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
+    const double sin_kappa = max_sin < 0 ? el[k].r0_mm / R0 : el[k].r1_mm / R0;
+    const double cos_kappa = g.feed_z < 0 ? 1 - el[k].z0_mm / R0 : 1 - el[k].z1_mm / R0;
+    const double h_max = c * (g.feed_x * sin_kappa * max_sin - g.feed_z * cos_kappa);
+    return h_max < -skip_margin[k];
+  };
 
   // A cell is cut at one instant, but it spans w / r radians of rotation: its volume is spread
   // over that angle (a box filter, anti-aliasing the cell grid against the rotation steps). The
@@ -168,7 +188,9 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
       for (int k = 0; k < ne; ++k) {
         const EdgeElement& e = el[k];
         const double r0sq = e.r0_mm * e.r0_mm, r1sq = e.r1_mm * e.r1_mm;
-        const Box b = sector_box(e.r0_mm, e.r1_mm, a0 - lag_per_mm * (e.z1_mm + slack[k]), a0 + dphi - lag_per_mm * e.z0_mm);
+        const double a_lo = a0 - lag_per_mm * (e.z1_mm + slack[k]), a_hi = a0 + dphi - lag_per_mm * e.z0_mm;
+        if (never_cut(a_lo, a_hi, k)) continue;
+        const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi);
         int j0, j1;
         map.y_range(b.y_lo, b.y_hi, j0, j1);
         for (int jj = j0; jj <= j1; ++jj) {
