@@ -6,6 +6,17 @@
 // implementation sets up a flat or inclined top and the wall of a partial radial immersion, starts
 // from the envelope the tool has already swept along its straight path, runs in until every
 // engaged angle has been cut by the previous flute, then records one revolution.
+// Details that matter for accuracy and speed:
+//  - a cell's column is cut when the flute, at the height of the column's middle, passes it (the
+//    helix lag sets the step); its volume is shared among the elements by height;
+//  - a cell spans w / r radians, so its volume is spread over that angle (anti-aliasing the grid
+//    against the rotation steps; without it the forces jitter by several percent);
+//  - edge forces act on an element when the cell under its edge point holds material above the
+//    tool surface (a contact probe), not only when it erased volume;
+//  - only the ring of cells each element owns, within its sweep window, is visited, and sweeps
+//    where the first-order chip c (f.n) is clearly negative (the back of the tool) are skipped.
+// Against the analytic model the difference is O(c / 2R(z)): the Z-map measures the true
+// trochoidal chip, the analytic model uses h = c sin(phi) sin(kappa).
 #include "core/milling/cut_geometry.hpp"
 #include "core/milling/force_history.hpp"
 
