@@ -1,5 +1,8 @@
 # The `sphcut` CLI: one subcommand per file (client/commands/*.cpp), each registering itself.
 if(SPHCUT_BUILD_SERVER)
+  if(SPHCUT_BUILD_TESTS)
+    enable_testing()  # client/ is configured before the top-level enable_testing(): python test
+  endif()
   add_subdirectory(remote)  # sphcut_remote: --server / embedded service session
   add_subdirectory(python)  # CAM example: Python stubs generated at build time, and its test
 endif()

@@ -27,3 +27,7 @@ endforeach()
 
 add_executable(sphcutd main.cpp)
 target_link_libraries(sphcutd PRIVATE sphcut_server_lib CLI11::CLI11)
+
+# Latency probe for cached predictions over loopback (a benchmark, not a test).
+add_executable(sphcut_latency bench/prediction_latency.cpp)
+target_link_libraries(sphcut_latency PRIVATE sphcut_proto CLI11::CLI11)

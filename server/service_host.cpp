@@ -62,7 +62,7 @@ ServiceHost::ServiceHost(const ServerOptions& options) {
   server_ = builder.BuildAndStart();
   if (!server_ || (!options.listen.empty() && port_ == 0))
     throw std::runtime_error("cannot listen on " + options.listen);
-  parts_->queue.start();
+  if (options.run_jobs) parts_->queue.start();
   spdlog::info("sphcut service up: listen '{}' (port {}), data dir '{}', {} worker(s) x {} thread(s), "
                "max {} queued, runner '{}'", options.listen, port_, options.data_dir, options.workers,
                options.threads_per_job, options.max_queued, options.runner);

@@ -17,6 +17,7 @@ struct ServerOptions {
   std::size_t max_queued = 64;             // queued jobs before RESOURCE_EXHAUSTED
   std::string runner = "sph";              // "sph" | "synthetic" (fast test double)
   int synthetic_run_ms = 300;              // wall time of one synthetic run
+  bool run_jobs = true;                    // false: serve requests but run no jobs (CLI read-only use)
 };
 
 /// Throws InvalidArgument naming the option ("workers", "runner", ...).

@@ -29,6 +29,7 @@ add_custom_command(OUTPUT ${outputs}
 add_custom_target(sphcut_python_stubs ALL DEPENDS ${outputs})
 
 if(SPHCUT_BUILD_TESTS)
+  enable_testing()  # this directory is configured before the top-level enable_testing()
   add_test(NAME python/cam_example
            COMMAND ${SPHCUT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cam_example.py
                    --sphcutd $<TARGET_FILE:sphcutd> --stubs ${gen})
