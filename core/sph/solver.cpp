@@ -33,7 +33,8 @@ class SolverState {
   SolverOptions opt;
   EquationOfState eos;
   double dx = 0, h = 0, c0 = 0, g_pa = 0;
-  int threads = 1;
+  int max_threads = 1;  // from the options
+  int threads = 1;      // used this step: fewer for small sets, where fork/join costs more than it saves
   double time = 0, dt_prev = 0, last_dt = 0;
   long steps = 0;
   Eigen::Vector2d v_tool{0, 0}, f_tool{0, 0};
@@ -120,6 +121,7 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
 
 double SolverState::step() {
   const std::size_t n = p.size();
+  threads = std::max(1, std::min(max_threads, static_cast<int>(n / 2048)));
   sort_by_cell();
   double vmax = 0;
   estimates_and_stress_terms(vmax);
@@ -355,7 +357,7 @@ Solver::Solver(ParticleSet particles, Material material, SolverOptions options, 
   s.h = options.h_over_dx * dx_m;
   s.c0 = s.mat.sound_speed_m_per_s();
   s.g_pa = s.mat.shear_modulus_pa();
-  s.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  s.max_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   for (auto* v : {&s.ax_p, &s.ay_p, &s.drho_p, &s.dsxx_p, &s.dsyy_p, &s.dsxy_p, &s.dszz_p, &s.dt_p})
     v->assign(n, 0.0);
   for (std::size_t a = 0; a < n; ++a)

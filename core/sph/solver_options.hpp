@@ -27,7 +27,8 @@ struct SolverOptions {
   double xsph_eps = 0.5;               ///< XSPH velocity smoothing of the position update, in [0, 1]
   double cfl = 0.3;                    ///< dt = cfl h / (c0 + |v|max), in (0, 1]
   double max_dt_s = std::numeric_limits<double>::infinity();  ///< optional upper bound on dt
-  int threads = 0;                     ///< OpenMP threads; 0 = the OpenMP default
+  int threads = 0;                     ///< OpenMP threads; 0 = the OpenMP default (at most one per
+                                       ///< 2048 particles are used)
   bool heat_conduction = false;        ///< SPH Laplacian conduction (Brookshaw/Cleary form)
   bool thermal_softening = true;       ///< temperature enters the JC law
   bool rate_hardening = true;          ///< plastic strain rate enters the JC law
