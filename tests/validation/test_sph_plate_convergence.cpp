@@ -1,6 +1,7 @@
 // Oscillating plate, converged: the period at 10 and 20 particles across the thickness and its
 // Richardson extrapolation (first order: T_inf = 2 T_20 - T_10, the error falls like 1/N) must be
-// within 5 % of the thin-plate value 0.254 s (shared/reference §4). A few minutes on 2 cores.
+// within 5 % of the thin-plate value 0.254 s (shared/reference §4). Measured: N=10 0.2775 s,
+// N=20 0.2677 s (1.054), extrapolated 0.2580 s (1.015); about 1 min of CPU.
 #include <gtest/gtest.h>
 
 #include <cstdio>

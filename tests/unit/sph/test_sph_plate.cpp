@@ -19,7 +19,8 @@ using testing::PlateRun;
 
 // Six particles across: the cheapest resolution that is stable. SPH plates run long at coarse
 // resolution (measured period / thin-plate: 1.35 at N=4, 1.18 at N=6, 1.12 at 8, 1.09 at 10, 1.07 at
-// 14: the error falls like 1/N); the 5 % check on the converged value is tests/validation/test_sph_plate_convergence.cpp.
+// 14, 1.054 at 20: about 0.016 + 0.76/N); the 5 % check on the converged value is
+// tests/validation/test_sph_plate_convergence.cpp (extrapolated 1.015).
 TEST(OscillatingPlate, PeriodConvergesTowardsThinPlateTheory) {
   const double t_ref = thin_plate_period_s();
   ASSERT_NEAR(t_ref, 0.254, 0.002);
