@@ -22,13 +22,14 @@ struct OrthogonalOptions {
   std::string material, jc;
   double youngs_gpa = 0, poisson = 0, density_kg_m3 = 0, cp = 500, conductivity = 50;
   sph::OrthogonalSpec spec;
-  std::string out, png, png_field = "von_mises", restart, format = "table";
+  std::string out, png, png_field = "von_mises", restart, format = "table", solver;
   int snapshots = 20;
 };
 
 // Core field names ("feed_um", "jc.a_pa") as the flags a user typed ("--feed-um", "--jc").
 std::string flag_for(const std::string& field) {
   if (field.rfind("jc", 0) == 0) return "--jc";
+  if (field.rfind("solver.", 0) == 0) return "--solver " + field.substr(7);
   if (field == "youngs_pa") return "--youngs-gpa";
   if (field == "cp_j_per_kg_k") return "--cp";
   if (field == "conductivity_w_per_m_k") return "--conductivity";
@@ -67,6 +68,28 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
   } else {
     s.material_name = o.material;
   }
+  if (!o.solver.empty()) {
+    const std::string keys =
+        "kernel_wendland,h_over_dx,renormalise,av_alpha,av_beta,av_heating,artificial_stress_eps,"
+        "artificial_stress_n,xsph_eps,cfl,heat_conduction,thermal_softening,rate_hardening";
+    const auto kv = parse_key_values("--solver", o.solver, keys);
+    auto flag = [](double v) { return v != 0; };
+    for (const auto& [k, v] : kv) {
+      if (k == "kernel_wendland") s.solver.kernel = flag(v) ? sph::KernelKind::kWendlandC2 : sph::KernelKind::kCubicSpline;
+      else if (k == "h_over_dx") s.solver.h_over_dx = v;
+      else if (k == "renormalise") s.solver.renormalise = flag(v);
+      else if (k == "av_alpha") s.solver.av_alpha = v;
+      else if (k == "av_beta") s.solver.av_beta = v;
+      else if (k == "av_heating") s.solver.av_heating = flag(v);
+      else if (k == "artificial_stress_eps") s.solver.artificial_stress_eps = v;
+      else if (k == "artificial_stress_n") s.solver.artificial_stress_n = int(v);
+      else if (k == "xsph_eps") s.solver.xsph_eps = v;
+      else if (k == "cfl") s.solver.cfl = v;
+      else if (k == "heat_conduction") s.solver.heat_conduction = flag(v);
+      else if (k == "thermal_softening") s.solver.thermal_softening = flag(v);
+      else if (k == "rate_hardening") s.solver.rate_hardening = flag(v);
+    }
+  }
   return s;
 }
 
@@ -84,6 +107,7 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"steady_window_us", {r.steady_window_start_us, r.steady_window_end_us}},
           {"steady_found", r.steady_found},
           {"energy_imbalance", r.energy_imbalance},
+          {"retired_particles", r.retired_particles},
           {"particles", r.particles},
           {"steps", r.steps},
           {"wall_s", r.wall_s},
@@ -97,6 +121,7 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   try {
     const sph::OrthogonalSpec spec = build_spec(o);
     sph::validate(spec);
+    (void)sph::resolve_material(spec);  // NotFound before any progress is drawn
     sph::RunControl control;
     control.out_h5_path = o.out;
     control.png_path = o.png;
@@ -132,8 +157,8 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
               r.segment_pitch_um);
   std::printf("steady window %.2f..%.2f us%s, energy imbalance %.3f\n", r.steady_window_start_us,
               r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
-  std::printf("%ld particles, %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles, r.steps, r.wall_s,
-              r.particle_steps_per_s);
+  std::printf("%ld particles (%zu runaway retired), %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles,
+              r.retired_particles, r.steps, r.wall_s, r.particle_steps_per_s);
 }
 
 void setup_orthogonal(CLI::App& app) {
@@ -168,6 +193,9 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--png-field", o->png_field, "von_mises | eps_p")->capture_default_str();
   run->add_option("--snapshots", o->snapshots, "snapshots over the run")->capture_default_str();
   run->add_option("--restart", o->restart, "continue from the last snapshot of this run file");
+  run->add_option("--solver", o->solver, "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, "
+                 "av_heating (0/1), artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, "
+                 "kernel_wendland, heat_conduction, thermal_softening, rate_hardening");
   run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
   run->callback([o]() { run_orthogonal_command(*o); });
 }

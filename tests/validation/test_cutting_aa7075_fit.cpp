@@ -21,6 +21,7 @@ TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
     s.speed_m_per_s = 10;
     s.particles_per_feed = validation::validation_particles_per_feed();
     s.threads = validation::validation_threads();
+    s.solver = validation::validation_solver_options();
     const auto r = sph::run_orthogonal(s);
     validation::report("AA7075-T6 h=" + std::to_string(int(feed)) + "um", r);
     ASSERT_GT(r.chip_thickness_um, 0) << "no chip at feed " << feed;

@@ -17,6 +17,7 @@ TEST(CuttingValidation, Al6061SeedSection31ContinuousChip) {
   s.speed_m_per_s = 10;
   s.particles_per_feed = validation::validation_particles_per_feed();
   s.threads = validation::validation_threads();
+  s.solver = validation::validation_solver_options();
   sph::RunControl c;
   c.png_path = std::string(SPHCUT_BINARY_DIR) + "/validation_al6061_chip.png";
   const auto r = sph::run_orthogonal(s, c);

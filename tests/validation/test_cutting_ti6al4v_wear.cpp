@@ -20,6 +20,7 @@ TEST(CuttingValidation, Ti6Al4VSegmentedChipAndWornFlankRaisesFeedForceMost) {
   s.velocity_scale = 10;
   s.particles_per_feed = validation::validation_particles_per_feed();
   s.threads = validation::validation_threads();
+  s.solver = validation::validation_solver_options();
   sph::RunControl c;
   c.png_path = std::string(SPHCUT_BINARY_DIR) + "/validation_ti6al4v_new_chip.png";
   const auto fresh = sph::run_orthogonal(s, c);

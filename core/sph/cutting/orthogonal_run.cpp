@@ -13,6 +13,7 @@
 #include "core/sph/cutting/particle_snapshot.hpp"
 #include "core/sph/cutting/penalty_contact.hpp"
 #include "core/sph/cutting/steady_state.hpp"
+#include "core/sph/cutting/stray_particles.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/solver.hpp"
 
@@ -155,8 +156,10 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   double bin_t0 = solver.time_s(), impulse_x = 0, impulse_y = 0;
   double next_snap = (std::floor(solver.time_s() / snap_s + 1e-9) + 1) * snap_s;
   const long steps0 = solver.steps();
+  StrayParticleGuard strays(scene, v_sim, 8.0, 2 * solver.h_m());
   while (solver.time_s() < end_time_s) {
     const double dt = solver.step();
+    strays.retire(solver.particles());
     const Eigen::Vector2d f = solver.tool_force_n_per_m();
     impulse_x += f.x() * dt, impulse_y += f.y() * dt;
     const double t = solver.time_s();
@@ -202,6 +205,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.chip_peak_um = chip.peak_m * 1e6, r.chip_valley_um = chip.valley_m * 1e6;
   r.chip_particles = chip.chip_particles;
   r.energy_imbalance = solver.energy().imbalance;
+  r.retired_particles = strays.retired();
   r.particles = long(solver.particles().size());
   r.steps = solver.steps();
   r.time_us = t_us, r.fc_series_n_per_mm = fc, r.ft_series_n_per_mm = ft;

@@ -39,6 +39,7 @@ struct OrthogonalResult {
   bool steady_found = false;                       ///< false: no window passed the drift test
   double chip_peak_um = 0, chip_valley_um = 0;
   std::size_t chip_particles = 0;
+  std::size_t retired_particles = 0;               ///< runaway particles parked (StrayParticleGuard)
   std::vector<double> time_us, fc_series_n_per_mm, ft_series_n_per_mm;  ///< force histories
 };
 

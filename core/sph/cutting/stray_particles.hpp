@@ -1,0 +1,31 @@
+#pragma once
+// Scene economy and robustness: an SPH cutting run can eject a few free-surface particles at
+// the tool tip. One runaway particle would stretch the neighbour grid over the whole flight
+// path (the solver treats that as a blow-up). The guard retires such particles: they become
+// kFixed and are parked in an isolated "graveyard" row under the workpiece (spaced beyond the
+// kernel support, so they interact with nothing). The run reports how many were retired.
+#include <cstddef>
+
+#include "core/sph/cutting/workpiece_scene.hpp"
+#include "core/sph/particles.hpp"
+
+namespace sphcut::sph {
+
+class StrayParticleGuard {
+ public:
+  /// A workpiece particle is a stray when faster than `speed_factor` x the tool speed or outside
+  /// the box around workpiece and tool reach (x in [-20 h, L + 20 h], y in [-H - 2 h, cut + 20 h]).
+  StrayParticleGuard(const SceneLayout& layout, double tool_speed_m_per_s, double speed_factor = 8.0,
+                     double support_m = 0);
+
+  /// Retires the strays of `ps` (between solver steps); returns how many it retired now.
+  std::size_t retire(ParticleSet& ps);
+  std::size_t retired() const { return retired_; }
+
+ private:
+  SceneLayout layout_;
+  double v2_max_, x_lo_, x_hi_, y_lo_, y_hi_, pitch_m_;
+  std::size_t retired_ = 0;
+};
+
+}  // namespace sphcut::sph
