@@ -4,13 +4,12 @@
 //     --friction-angle-deg 38.7 --rake-deg 0 --helix-deg 30 --format json
 //   sphcut coefficients fit --data tests.csv --width-mm 1 --rake-deg 0 --format json
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "client/cli_support.hpp"
@@ -34,23 +33,32 @@ struct FitOptions {
   double width_mm = 1, rake_deg = 0;
 };
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 void run_oblique(const ObliqueOptions& o) {
   const OutputFormat format = parse_format(o.format);
-  const coeff::ObliqueCoefficients k = with_flag_names([&] { return coeff::oblique_coefficients(o.p, o.helix_deg); });
+  const coeff::ObliqueCoefficients k =
+      with_flag_names([&] { return coeff::oblique_coefficients(o.p, o.helix_deg); });
   if (format == OutputFormat::kJson) {
-    nlohmann::json j = {{"ktc_n_per_mm2", k.ktc_n_per_mm2}, {"krc_n_per_mm2", k.krc_n_per_mm2},
-                        {"kac_n_per_mm2", k.kac_n_per_mm2}, {"beta_n_deg", k.beta_n_deg}};
+    nlohmann::json j = {{"ktc_n_per_mm2", k.ktc_n_per_mm2},
+                        {"krc_n_per_mm2", k.krc_n_per_mm2},
+                        {"kac_n_per_mm2", k.kac_n_per_mm2},
+                        {"beta_n_deg", k.beta_n_deg}};
     std::cout << j.dump(2) << "\n";
   } else if (format == OutputFormat::kCsv) {
-    std::printf("helix_deg,ktc_n_per_mm2,krc_n_per_mm2,kac_n_per_mm2,beta_n_deg\n%.10g,%.10g,%.10g,%.10g,%.10g\n",
-                o.helix_deg, k.ktc_n_per_mm2, k.krc_n_per_mm2, k.kac_n_per_mm2, k.beta_n_deg);
+    std::printf(
+        "helix_deg,ktc_n_per_mm2,krc_n_per_mm2,kac_n_per_mm2,beta_n_deg\n%.10g,%.10g,%.10g,%.10g,%.10g\n",
+        o.helix_deg, k.ktc_n_per_mm2, k.krc_n_per_mm2, k.kac_n_per_mm2, k.beta_n_deg);
   } else {
-    std::printf("oblique coefficients at helix %.4g deg (tau_s %.4g MPa, phi_c %.4g deg, beta_a %.4g deg, rake %.4g deg)\n",
-                o.helix_deg, o.p.shear_stress_mpa, o.p.shear_angle_deg, o.p.friction_angle_deg, o.p.rake_deg);
-    std::printf("  Ktc     %10.2f N/mm^2\n  Krc     %10.2f N/mm^2\n  Kac     %10.2f N/mm^2\n  beta_n  %10.3f deg\n",
-                k.ktc_n_per_mm2, k.krc_n_per_mm2, k.kac_n_per_mm2, k.beta_n_deg);
+    std::printf(
+        "oblique coefficients at helix %.4g deg (tau_s %.4g MPa, phi_c %.4g deg, beta_a %.4g deg, rake %.4g "
+        "deg)\n",
+        o.helix_deg, o.p.shear_stress_mpa, o.p.shear_angle_deg, o.p.friction_angle_deg, o.p.rake_deg);
+    std::printf(
+        "  Ktc     %10.2f N/mm^2\n  Krc     %10.2f N/mm^2\n  Kac     %10.2f N/mm^2\n  beta_n  %10.3f deg\n",
+        k.ktc_n_per_mm2, k.krc_n_per_mm2, k.kac_n_per_mm2, k.beta_n_deg);
   }
 }
 
@@ -69,7 +77,8 @@ std::vector<coeff::OrthogonalSample> read_samples(const std::string& path) {
     return cells;
   };
   std::string line;
-  if (!std::getline(in, line)) throw InvalidArgument("--data", "'" + path + "' is empty; expected header h_mm,fc_n,ft_n,hc_mm");
+  if (!std::getline(in, line))
+    throw InvalidArgument("--data", "'" + path + "' is empty; expected header h_mm,fc_n,ft_n,hc_mm");
   const auto header = split(line);
   const char* names[] = {"h_mm", "fc_n", "ft_n", "hc_mm"};
   int col[4];
@@ -77,7 +86,9 @@ std::vector<coeff::OrthogonalSample> read_samples(const std::string& path) {
     col[c] = -1;
     for (size_t k = 0; k < header.size(); ++k)
       if (header[k] == names[c]) col[c] = static_cast<int>(k);
-    if (col[c] < 0) throw InvalidArgument("--data", std::string("header lacks column '") + names[c] + "' (need h_mm,fc_n,ft_n,hc_mm)");
+    if (col[c] < 0)
+      throw InvalidArgument(
+          "--data", std::string("header lacks column '") + names[c] + "' (need h_mm,fc_n,ft_n,hc_mm)");
   }
   std::vector<coeff::OrthogonalSample> rows;
   for (int line_no = 2; std::getline(in, line); ++line_no) {
@@ -115,33 +126,49 @@ void run_fit(const FitOptions& o) {
   if (format == OutputFormat::kJson) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : f.rows)
-      rows.push_back({{"h_mm", r.h_mm}, {"chip_ratio", r.chip_ratio}, {"shear_angle_deg", r.shear_angle_deg},
-                      {"shear_stress_mpa", r.shear_stress_mpa}, {"friction_angle_deg", r.friction_angle_deg}});
-    nlohmann::json j = {{"kte_n_per_mm", f.kte_n_per_mm}, {"kre_n_per_mm", f.kre_n_per_mm},
-                        {"ktc_n_per_mm2", f.ktc_n_per_mm2}, {"kfc_n_per_mm2", f.kfc_n_per_mm2},
-                        {"kte_stderr", number_or_null(f.kte_stderr)}, {"kre_stderr", number_or_null(f.kre_stderr)},
-                        {"ktc_stderr", number_or_null(f.ktc_stderr)}, {"kfc_stderr", number_or_null(f.kfc_stderr)},
-                        {"r2_cutting", f.r2_cutting}, {"r2_thrust", f.r2_thrust},
-                        {"shear_angle_deg", f.shear_angle_deg}, {"shear_stress_mpa", f.shear_stress_mpa},
-                        {"friction_angle_deg", f.friction_angle_deg}, {"rake_deg", f.rake_deg},
-                        {"width_mm", f.width_mm}, {"mean_chip_ratio", f.mean_chip_ratio}, {"rows", rows}};
+      rows.push_back({{"h_mm", r.h_mm},
+                      {"chip_ratio", r.chip_ratio},
+                      {"shear_angle_deg", r.shear_angle_deg},
+                      {"shear_stress_mpa", r.shear_stress_mpa},
+                      {"friction_angle_deg", r.friction_angle_deg}});
+    nlohmann::json j = {{"kte_n_per_mm", f.kte_n_per_mm},
+                        {"kre_n_per_mm", f.kre_n_per_mm},
+                        {"ktc_n_per_mm2", f.ktc_n_per_mm2},
+                        {"kfc_n_per_mm2", f.kfc_n_per_mm2},
+                        {"kte_stderr", number_or_null(f.kte_stderr)},
+                        {"kre_stderr", number_or_null(f.kre_stderr)},
+                        {"ktc_stderr", number_or_null(f.ktc_stderr)},
+                        {"kfc_stderr", number_or_null(f.kfc_stderr)},
+                        {"r2_cutting", f.r2_cutting},
+                        {"r2_thrust", f.r2_thrust},
+                        {"shear_angle_deg", f.shear_angle_deg},
+                        {"shear_stress_mpa", f.shear_stress_mpa},
+                        {"friction_angle_deg", f.friction_angle_deg},
+                        {"rake_deg", f.rake_deg},
+                        {"width_mm", f.width_mm},
+                        {"mean_chip_ratio", f.mean_chip_ratio},
+                        {"rows", rows}};
     std::cout << j.dump(2) << "\n";
   } else if (format == OutputFormat::kCsv) {
     std::printf("h_mm,chip_ratio,shear_angle_deg,shear_stress_mpa,friction_angle_deg\n");
     for (const auto& r : f.rows)
-      std::printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", r.h_mm, r.chip_ratio, r.shear_angle_deg, r.shear_stress_mpa,
-                  r.friction_angle_deg);
+      std::printf("%.10g,%.10g,%.10g,%.10g,%.10g\n", r.h_mm, r.chip_ratio, r.shear_angle_deg,
+                  r.shear_stress_mpa, r.friction_angle_deg);
   } else {
-    std::printf("orthogonal fit of %zu rows (width %.4g mm, rake %.4g deg)\n", f.rows.size(), f.width_mm, f.rake_deg);
-    std::printf("  Fc/b = %.3f + %.2f h   (N/mm, h in mm)  R^2 %.5f\n", f.kte_n_per_mm, f.ktc_n_per_mm2, f.r2_cutting);
-    std::printf("  Ft/b = %.3f + %.2f h   (N/mm, h in mm)  R^2 %.5f\n", f.kre_n_per_mm, f.kfc_n_per_mm2, f.r2_thrust);
-    std::printf("  stderr: Kte %.3g  Ktc %.3g  Kre %.3g  Kfc %.3g\n", f.kte_stderr, f.ktc_stderr, f.kre_stderr, f.kfc_stderr);
+    std::printf("orthogonal fit of %zu rows (width %.4g mm, rake %.4g deg)\n", f.rows.size(), f.width_mm,
+                f.rake_deg);
+    std::printf("  Fc/b = %.3f + %.2f h   (N/mm, h in mm)  R^2 %.5f\n", f.kte_n_per_mm, f.ktc_n_per_mm2,
+                f.r2_cutting);
+    std::printf("  Ft/b = %.3f + %.2f h   (N/mm, h in mm)  R^2 %.5f\n", f.kre_n_per_mm, f.kfc_n_per_mm2,
+                f.r2_thrust);
+    std::printf("  stderr: Kte %.3g  Ktc %.3g  Kre %.3g  Kfc %.3g\n", f.kte_stderr, f.ktc_stderr,
+                f.kre_stderr, f.kfc_stderr);
     std::printf("  shear angle %.3f deg, shear stress %.2f MPa, friction angle %.3f deg (mean h/hc %.4f)\n",
                 f.shear_angle_deg, f.shear_stress_mpa, f.friction_angle_deg, f.mean_chip_ratio);
     std::printf("  %10s %10s %12s %12s %12s\n", "h_mm", "h/hc", "phi_c_deg", "tau_s_mpa", "beta_a_deg");
     for (const auto& r : f.rows)
-      std::printf("  %10.4f %10.4f %12.3f %12.2f %12.3f\n", r.h_mm, r.chip_ratio, r.shear_angle_deg, r.shear_stress_mpa,
-                  r.friction_angle_deg);
+      std::printf("  %10.4f %10.4f %12.3f %12.2f %12.3f\n", r.h_mm, r.chip_ratio, r.shear_angle_deg,
+                  r.shear_stress_mpa, r.friction_angle_deg);
   }
 }
 
@@ -150,7 +177,8 @@ void setup_coefficients(CLI::App& app) {
   cmd->require_subcommand(1);
 
   auto oo = std::make_shared<ObliqueOptions>();
-  auto* ob = cmd->add_subcommand("oblique", "Ktc, Krc, Kac of an oblique edge from orthogonal parameters (seed eq. 9)");
+  auto* ob = cmd->add_subcommand("oblique",
+                                 "Ktc, Krc, Kac of an oblique edge from orthogonal parameters (seed eq. 9)");
   ob->add_option("--shear-stress-mpa", oo->p.shear_stress_mpa, "tau_s, > 0")->required();
   ob->add_option("--shear-angle-deg", oo->p.shear_angle_deg, "phi_c, in (0, 90)")->required();
   ob->add_option("--friction-angle-deg", oo->p.friction_angle_deg, "beta_a, in [0, 89]")->required();
@@ -160,8 +188,10 @@ void setup_coefficients(CLI::App& app) {
   ob->callback([oo] { run_oblique(*oo); });
 
   auto fo = std::make_shared<FitOptions>();
-  auto* fit = cmd->add_subcommand("fit", "Kte, Kre, Ktc, Kfc, phi_c, tau_s, beta_a from orthogonal data (seed eq. 5-8)");
-  fit->add_option("--data", fo->data, "CSV with header h_mm,fc_n,ft_n,hc_mm (forces for the width)")->required();
+  auto* fit = cmd->add_subcommand(
+      "fit", "Kte, Kre, Ktc, Kfc, phi_c, tau_s, beta_a from orthogonal data (seed eq. 5-8)");
+  fit->add_option("--data", fo->data, "CSV with header h_mm,fc_n,ft_n,hc_mm (forces for the width)")
+      ->required();
   fit->add_option("--width-mm", fo->width_mm, "width of cut b, > 0")->required();
   fit->add_option("--rake-deg", fo->rake_deg, "rake angle, in (-45, 45)")->required();
   fit->add_option("--format", fo->format, "table | json | csv")->capture_default_str();

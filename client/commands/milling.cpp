@@ -2,10 +2,10 @@
 // from constant coefficients or orthogonal parameters (oblique transform per helix angle).
 //   sphcut milling predict --cutter ball --diameter-mm 8 --flutes 2 --helix-deg 30
 //     --feed-per-tooth-mm 0.15 --axial-depth-mm 2 --slope-deg 15
-//     --orthogonal "shear_stress_mpa=375,shear_angle_deg=33.7,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29,kae=0"
+//     --orthogonal
+//     "shear_stress_mpa=375,shear_angle_deg=33.7,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29,kae=0"
 //     --model zmap --format table --plot milling.png
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <memory>
 
@@ -27,7 +27,8 @@ void run_milling_predict(const MillingOptions& o) {
 }
 
 void setup_milling(CLI::App& app) {
-  auto* cmd = app.add_subcommand("milling", "3D milling force prediction (mechanistic model, analytic or Z-map)");
+  auto* cmd =
+      app.add_subcommand("milling", "3D milling force prediction (mechanistic model, analytic or Z-map)");
   cmd->require_subcommand(1);
   auto options = std::make_shared<MillingOptions>();
   auto* predict = cmd->add_subcommand("predict", "forces, torque and power over one revolution");

@@ -21,15 +21,20 @@ void add_milling_options(CLI::App* cmd, MillingOptions& o) {
   cmd->add_option("--radial-depth-mm", o.radial_depth_mm, "radial depth AE, in [0, D]; 0 = full slot")
       ->capture_default_str();
   cmd->add_option("--milling", o.milling, "up | down (side of the stock when AE < D)")->capture_default_str();
-  cmd->add_option("--spindle-rpm", o.spindle_rpm, "spindle speed (for power), in (0, 1e6]")->capture_default_str();
-  cmd->add_option("--slope-deg", o.slope_deg, "surface and path inclination, in (-45, 45): > 0 up-hill, < 0 down-hill")
+  cmd->add_option("--spindle-rpm", o.spindle_rpm, "spindle speed (for power), in (0, 1e6]")
       ->capture_default_str();
-  auto* k = cmd->add_option("--coefficients", o.coefficients, "constant \"ktc=..,krc=..,kac=..,kte=..,kre=..,kae=..\"");
-  auto* orth = cmd->add_option("--orthogonal", o.orthogonal,
-                               "\"shear_stress_mpa=..,shear_angle_deg=..,friction_angle_deg=..,rake_deg=..,kte=..,kre=..,kae=..\"");
+  cmd->add_option("--slope-deg", o.slope_deg,
+                  "surface and path inclination, in (-45, 45): > 0 up-hill, < 0 down-hill")
+      ->capture_default_str();
+  auto* k = cmd->add_option("--coefficients", o.coefficients,
+                            "constant \"ktc=..,krc=..,kac=..,kte=..,kre=..,kae=..\"");
+  auto* orth = cmd->add_option(
+      "--orthogonal", o.orthogonal,
+      "\"shear_stress_mpa=..,shear_angle_deg=..,friction_angle_deg=..,rake_deg=..,kte=..,kre=..,kae=..\"");
   k->excludes(orth);
   cmd->add_option("--model", o.model, "analytic | zmap")->capture_default_str();
-  cmd->add_option("--angle-step-deg", o.angle_step_deg, "rotation step, in [0.05, 10]")->capture_default_str();
+  cmd->add_option("--angle-step-deg", o.angle_step_deg, "rotation step, in [0.05, 10]")
+      ->capture_default_str();
   cmd->add_option("--zmap-cell-mm", o.zmap_cell_mm, "Z-map cell size, 0 = R0/200");
   cmd->add_option("--edge-element-mm", o.edge_element_mm, "edge element length, 0 = model default");
   cmd->add_option("--format", o.format, "table | json | csv")->capture_default_str();
@@ -63,12 +68,12 @@ milling::MillingRequest to_milling_request(const MillingOptions& o) {
       const std::string f = "--coefficients";
       const auto kv = parse_key_values(f, o.coefficients, "ktc,krc,kac,kte,kre,kae");
       r.coefficients = coeff::CoefficientModel::constant(
-          {require_key(kv, f, "ktc"), require_key(kv, f, "krc"), require_key(kv, f, "kac"), require_key(kv, f, "kte"),
-           require_key(kv, f, "kre"), require_key(kv, f, "kae")});
+          {require_key(kv, f, "ktc"), require_key(kv, f, "krc"), require_key(kv, f, "kac"),
+           require_key(kv, f, "kte"), require_key(kv, f, "kre"), require_key(kv, f, "kae")});
     } else {
       const std::string f = "--orthogonal";
-      const auto kv = parse_key_values(f, o.orthogonal,
-                                       "shear_stress_mpa,shear_angle_deg,friction_angle_deg,rake_deg,kte,kre,kae");
+      const auto kv = parse_key_values(
+          f, o.orthogonal, "shear_stress_mpa,shear_angle_deg,friction_angle_deg,rake_deg,kte,kre,kae");
       const auto get_or_zero = [&](const char* key) { return kv.count(key) ? kv.at(key) : 0.0; };
       r.coefficients = coeff::CoefficientModel::from_orthogonal(
           {require_key(kv, f, "shear_stress_mpa"), require_key(kv, f, "shear_angle_deg"),
@@ -102,8 +107,8 @@ nlohmann::json prediction_to_json(const milling::MillingPrediction& p) {
           {"elapsed_ms", p.elapsed_ms}};
 }
 
-void print_prediction(const milling::MillingPrediction& p, const milling::MillingRequest& r, OutputFormat format,
-                      std::ostream& out) {
+void print_prediction(const milling::MillingPrediction& p, const milling::MillingRequest& r,
+                      OutputFormat format, std::ostream& out) {
   char line[256];
   if (format == OutputFormat::kJson) {
     out << prediction_to_json(p).dump() << "\n";
@@ -112,34 +117,41 @@ void print_prediction(const milling::MillingPrediction& p, const milling::Millin
   if (format == OutputFormat::kCsv) {
     out << "angle_deg,fx_n,fy_n,fz_n,torque_nm,power_w\n";
     for (size_t k = 0; k < p.angle_deg.size(); ++k) {
-      std::snprintf(line, sizeof line, "%.6g,%.8g,%.8g,%.8g,%.8g,%.8g\n", p.angle_deg[k], p.fx_n[k], p.fy_n[k],
-                    p.fz_n[k], p.torque_nm[k], p.power_w[k]);
+      std::snprintf(line, sizeof line, "%.6g,%.8g,%.8g,%.8g,%.8g,%.8g\n", p.angle_deg[k], p.fx_n[k],
+                    p.fy_n[k], p.fz_n[k], p.torque_nm[k], p.power_w[k]);
       out << line;
     }
     return;
   }
   const auto& c = r.cutter;
-  std::snprintf(line, sizeof line, "milling forces on the tool, %s model, %ld edge elements per flute", p.model.c_str(),
-                p.edge_elements);
+  std::snprintf(line, sizeof line, "milling forces on the tool, %s model, %ld edge elements per flute",
+                p.model.c_str(), p.edge_elements);
   out << line;
   if (p.model == "zmap") {
     std::snprintf(line, sizeof line, ", Z-map cell %.4g mm", p.zmap_cell_mm);
     out << line;
   }
   out << "\n";
-  std::snprintf(line, sizeof line, "  cutter   %s D %.4g mm, %d flutes, helix %.4g deg", milling::to_string(c.type).c_str(),
-                c.diameter_mm, c.flutes, c.helix_deg);
-  out << line << (c.type == milling::CutterType::kBullNose ? ", corner radius " + std::to_string(c.corner_radius_mm) + " mm" : "")
+  std::snprintf(line, sizeof line, "  cutter   %s D %.4g mm, %d flutes, helix %.4g deg",
+                milling::to_string(c.type).c_str(), c.diameter_mm, c.flutes, c.helix_deg);
+  out << line
+      << (c.type == milling::CutterType::kBullNose
+              ? ", corner radius " + std::to_string(c.corner_radius_mm) + " mm"
+              : "")
       << "\n";
   const bool slot = r.radial_depth_mm <= 0 || r.radial_depth_mm >= c.diameter_mm;
-  std::snprintf(line, sizeof line, "  cut      c %.4g mm/tooth, ap %.4g mm, %s, slope %.4g deg (%s), %.6g rpm\n",
-                r.feed_per_tooth_mm, r.axial_depth_mm,
-                slot ? "full slot" : (std::string("AE ") + std::to_string(r.radial_depth_mm) + " mm " +
-                                      (r.up_milling ? "up" : "down") + " milling").c_str(),
-                r.slope_deg, r.slope_deg > 0 ? "up-hill" : (r.slope_deg < 0 ? "down-hill" : "flat"), r.spindle_rpm);
+  std::snprintf(
+      line, sizeof line, "  cut      c %.4g mm/tooth, ap %.4g mm, %s, slope %.4g deg (%s), %.6g rpm\n",
+      r.feed_per_tooth_mm, r.axial_depth_mm,
+      slot ? "full slot"
+           : (std::string("AE ") + std::to_string(r.radial_depth_mm) + " mm " +
+              (r.up_milling ? "up" : "down") + " milling")
+                 .c_str(),
+      r.slope_deg, r.slope_deg > 0 ? "up-hill" : (r.slope_deg < 0 ? "down-hill" : "flat"), r.spindle_rpm);
   out << line;
   out << "  coeffs   " << r.coefficients.describe() << "\n";
-  std::snprintf(line, sizeof line, "  %-12s %12s %12s %12s %14s\n", "series", "min", "max", "mean", "at max (deg)");
+  std::snprintf(line, sizeof line, "  %-12s %12s %12s %12s %14s\n", "series", "min", "max", "mean",
+                "at max (deg)");
   out << line;
   auto row = [&](const char* name, const std::vector<double>& v, const milling::SeriesSummary& s) {
     size_t at = 0;
@@ -155,9 +167,11 @@ void print_prediction(const milling::MillingPrediction& p, const milling::Millin
   row("torque (N m)", p.torque_nm, p.torque);
   row("power (W)", p.power_w, p.power);
   double peak = 0;
-  for (size_t k = 0; k < p.fx_n.size(); ++k) peak = std::max(peak, std::hypot(p.fx_n[k], p.fy_n[k], p.fz_n[k]));
-  std::snprintf(line, sizeof line, "  peak |F| %.3f N over %zu angles of %.4g deg; computed in %.3f ms\n", peak,
-                p.angle_deg.size(), p.angle_deg.size() > 1 ? p.angle_deg[1] - p.angle_deg[0] : 360.0, p.elapsed_ms);
+  for (size_t k = 0; k < p.fx_n.size(); ++k)
+    peak = std::max(peak, std::hypot(p.fx_n[k], p.fy_n[k], p.fz_n[k]));
+  std::snprintf(line, sizeof line, "  peak |F| %.3f N over %zu angles of %.4g deg; computed in %.3f ms\n",
+                peak, p.angle_deg.size(), p.angle_deg.size() > 1 ? p.angle_deg[1] - p.angle_deg[0] : 360.0,
+                p.elapsed_ms);
   out << line;
 }
 
@@ -174,8 +188,8 @@ void write_prediction_plot(const std::string& path, const milling::MillingPredic
   io::LinePlotOptions options;
   char title[200];
   std::snprintf(title, sizeof title, "%s D%.3g z%d i%.3g°, c %.3g, ap %.3g mm, slope %.3g° (%s)",
-                milling::to_string(r.cutter.type).c_str(), r.cutter.diameter_mm, r.cutter.flutes, r.cutter.helix_deg,
-                r.feed_per_tooth_mm, r.axial_depth_mm, r.slope_deg, p.model.c_str());
+                milling::to_string(r.cutter.type).c_str(), r.cutter.diameter_mm, r.cutter.flutes,
+                r.cutter.helix_deg, r.feed_per_tooth_mm, r.axial_depth_mm, r.slope_deg, p.model.c_str());
   options.title = title;
   options.x_label = "rotation angle of flute 1 (°)";
   options.y_label = "force on the tool (N)";

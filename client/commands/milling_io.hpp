@@ -3,7 +3,6 @@
 // flags -> MillingOptions -> milling::MillingRequest, and MillingPrediction -> table/JSON/CSV/PNG.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-
 #include <ostream>
 #include <string>
 
@@ -36,8 +35,8 @@ milling::MillingRequest to_milling_request(const MillingOptions& o);
 nlohmann::json prediction_to_json(const milling::MillingPrediction& p);
 
 /// Writes the prediction in `format` (table = readable summary, csv = one row per angle).
-void print_prediction(const milling::MillingPrediction& p, const milling::MillingRequest& r, OutputFormat format,
-                      std::ostream& out);
+void print_prediction(const milling::MillingPrediction& p, const milling::MillingRequest& r,
+                      OutputFormat format, std::ostream& out);
 
 /// PNG of Fx, Fy, Fz against the rotation angle (like seed Fig. 12 / 16).
 void write_prediction_plot(const std::string& path, const milling::MillingPrediction& p,

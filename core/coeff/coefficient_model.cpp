@@ -14,7 +14,8 @@ CoefficientModel CoefficientModel::constant(const CuttingCoefficients& k) {
   return m;
 }
 
-CoefficientModel CoefficientModel::from_orthogonal(const OrthogonalParameters& p, const EdgeCoefficients& edge) {
+CoefficientModel CoefficientModel::from_orthogonal(const OrthogonalParameters& p,
+                                                   const EdgeCoefficients& edge) {
   CoefficientModel m;
   m.constant_ = false;
   m.orthogonal_ = p;
@@ -47,8 +48,8 @@ void CoefficientModel::validate() const {
 CuttingCoefficients CoefficientModel::at_helix_deg(double helix_deg) const {
   if (constant_) return constant_values_;
   const ObliqueCoefficients o = oblique_coefficients(orthogonal_, helix_deg);
-  return {o.ktc_n_per_mm2, o.krc_n_per_mm2, o.kac_n_per_mm2, edge_.kte_n_per_mm, edge_.kre_n_per_mm,
-          edge_.kae_n_per_mm};
+  return {o.ktc_n_per_mm2,    o.krc_n_per_mm2,    o.kac_n_per_mm2,
+          edge_.kte_n_per_mm, edge_.kre_n_per_mm, edge_.kae_n_per_mm};
 }
 
 std::string CoefficientModel::describe() const {
@@ -56,12 +57,14 @@ std::string CoefficientModel::describe() const {
   if (constant_) {
     const auto& k = constant_values_;
     s << "constant(ktc=" << k.ktc_n_per_mm2 << ", krc=" << k.krc_n_per_mm2 << ", kac=" << k.kac_n_per_mm2
-      << " N/mm^2; kte=" << k.kte_n_per_mm << ", kre=" << k.kre_n_per_mm << ", kae=" << k.kae_n_per_mm << " N/mm)";
+      << " N/mm^2; kte=" << k.kte_n_per_mm << ", kre=" << k.kre_n_per_mm << ", kae=" << k.kae_n_per_mm
+      << " N/mm)";
   } else {
     const auto& p = orthogonal_;
     s << "orthogonal(tau_s=" << p.shear_stress_mpa << " MPa, phi_c=" << p.shear_angle_deg
-      << " deg, beta_a=" << p.friction_angle_deg << " deg, rake=" << p.rake_deg << " deg; kte=" << edge_.kte_n_per_mm
-      << ", kre=" << edge_.kre_n_per_mm << ", kae=" << edge_.kae_n_per_mm << " N/mm) + oblique transform per i(z)";
+      << " deg, beta_a=" << p.friction_angle_deg << " deg, rake=" << p.rake_deg
+      << " deg; kte=" << edge_.kte_n_per_mm << ", kre=" << edge_.kre_n_per_mm
+      << ", kae=" << edge_.kae_n_per_mm << " N/mm) + oblique transform per i(z)";
   }
   return s.str();
 }

@@ -20,7 +20,7 @@ struct EdgeCoefficients {
 };
 
 class CoefficientModel {
-public:
+ public:
   /// Default: constant zero coefficients (predicts zero force); use the factories.
   CoefficientModel() = default;
   /// The same six numbers at every helix angle. All must be finite.
@@ -42,7 +42,7 @@ public:
   /// One line for reports, e.g. "orthogonal(tau_s=375 MPa, phi_c=33.7 deg, ...)".
   std::string describe() const;
 
-private:
+ private:
   bool constant_ = true;
   CuttingCoefficients constant_values_{};
   OrthogonalParameters orthogonal_{};

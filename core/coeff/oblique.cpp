@@ -26,8 +26,8 @@ ObliqueCoefficients oblique_coefficients(const OrthogonalParameters& p, double h
   const double eta = i;  // Stabler's rule: chip flow angle = inclination
   const double beta_n = std::atan(std::tan(p.friction_angle_deg * kDeg) * std::cos(eta));
   const double tan_i = std::tan(i), tan_eta = std::tan(eta);
-  const double d = std::sqrt(std::pow(std::cos(phi + beta_n - alpha), 2) +
-                             std::pow(tan_eta * std::sin(beta_n), 2));
+  const double d =
+      std::sqrt(std::pow(std::cos(phi + beta_n - alpha), 2) + std::pow(tan_eta * std::sin(beta_n), 2));
   const double base = p.shear_stress_mpa / std::sin(phi) / d;
   ObliqueCoefficients k{};
   k.ktc_n_per_mm2 = base * (std::cos(beta_n - alpha) + tan_i * tan_eta * std::sin(beta_n));

@@ -26,8 +26,8 @@ LineFit fit_line(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   const Eigen::VectorXd residual = y - a * p;
   const double ss_res = residual.squaredNorm();
   const double ss_tot = (y.array() - y.mean()).matrix().squaredNorm();
-  LineFit fit{p(0), p(1), std::numeric_limits<double>::quiet_NaN(),
-              std::numeric_limits<double>::quiet_NaN(), ss_tot > 0 ? 1.0 - ss_res / ss_tot : 1.0};
+  LineFit fit{p(0), p(1), std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+              ss_tot > 0 ? 1.0 - ss_res / ss_tot : 1.0};
   if (n > 2) {
     const double sigma2 = ss_res / static_cast<double>(n - 2);
     const Eigen::Matrix2d cov = sigma2 * (a.transpose() * a).inverse();
@@ -57,7 +57,8 @@ double shear_angle_from_chip_ratio_deg(double chip_ratio, double rake_deg) {
 OrthogonalFit fit_orthogonal(const std::vector<OrthogonalSample>& samples, double width_mm, double rake_deg) {
   require_positive("width_mm", width_mm);
   require_in_open_range("rake_deg", rake_deg, -45.0, 45.0);
-  if (samples.size() < 2) throw InvalidArgument("data", "needs at least 2 rows, got " + std::to_string(samples.size()));
+  if (samples.size() < 2)
+    throw InvalidArgument("data", "needs at least 2 rows, got " + std::to_string(samples.size()));
   const auto n = static_cast<Eigen::Index>(samples.size());
   Eigen::VectorXd h(n), fc(n), ft(n);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -98,8 +99,8 @@ OrthogonalFit fit_orthogonal(const std::vector<OrthogonalSample>& samples, doubl
     row.chip_ratio = s.h_mm / s.hc_mm;
     row.shear_angle_deg = shear_angle_from_chip_ratio_deg(row.chip_ratio, rake_deg);
     // The row's shearing forces: measured minus the fitted edge part (eq. 5).
-    shear_and_friction(fc(i) - out.kte_n_per_mm, ft(i) - out.kre_n_per_mm, s.h_mm, row.shear_angle_deg, rake_deg,
-                       row.shear_stress_mpa, row.friction_angle_deg);
+    shear_and_friction(fc(i) - out.kte_n_per_mm, ft(i) - out.kre_n_per_mm, s.h_mm, row.shear_angle_deg,
+                       rake_deg, row.shear_stress_mpa, row.friction_angle_deg);
     ratio_sum += row.chip_ratio;
     out.rows.push_back(row);
   }

@@ -6,7 +6,9 @@
 
 namespace sphcut::milling {
 
-double default_analytic_element_mm(const Cutter& cutter) { return std::min(0.02, cutter.radius_mm() / 200.0); }
+double default_analytic_element_mm(const Cutter& cutter) {
+  return std::min(0.02, cutter.radius_mm() / 200.0);
+}
 
 ForceHistory analytic_forces(const CutGeometry& g) {
   ForceHistory out;

@@ -21,7 +21,8 @@ CutGeometry make_cut_geometry(const MillingRequest& r, double element_mm) {
     g.wall_y_mm = g.radius_mm - ae;
   }
   // On a slope the stock top rises to ap + |tan| R0 on one side of the tool.
-  g.z_top_max_mm = std::min(r.cutter.effective_flute_length_mm(), r.axial_depth_mm + std::abs(g.top_slope) * g.radius_mm);
+  g.z_top_max_mm =
+      std::min(r.cutter.effective_flute_length_mm(), r.axial_depth_mm + std::abs(g.top_slope) * g.radius_mm);
   g.steps_per_rev = std::max(1, static_cast<int>(std::lround(360.0 / r.angle_step_deg)));
   g.step_rad = 2 * std::numbers::pi / g.steps_per_rev;
   g.elements = discretize_flute(r.cutter, g.z_top_max_mm, element_mm);

@@ -17,10 +17,10 @@ struct CutGeometry {
   double feed_x = 1, feed_z = 0;  ///< unit feed direction (cos slope, sin slope)
   double top_slope = 0;           ///< tan(slope): stock top z = ap + top_slope * x (tool frame)
   double axial_depth_mm = 1;
-  int wall_side = 0;              ///< 0 slot, +1 stock at y >= wall_y (up milling), -1 at y <= -wall_y (down)
-  double wall_y_mm = 0;           ///< R0 - AE
-  double z_top_max_mm = 1;        ///< highest stock point the flute can meet (top of the elements)
-  double step_rad = 0;            ///< rotation step
+  int wall_side = 0;        ///< 0 slot, +1 stock at y >= wall_y (up milling), -1 at y <= -wall_y (down)
+  double wall_y_mm = 0;     ///< R0 - AE
+  double z_top_max_mm = 1;  ///< highest stock point the flute can meet (top of the elements)
+  double step_rad = 0;      ///< rotation step
   int steps_per_rev = 360;
   std::vector<EdgeElement> elements;
   std::vector<coeff::CuttingCoefficients> coefficients;  ///< one per element

@@ -11,7 +11,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kFar = 1e30;
 
-EdgeElement make_element(const Cutter& c, double r0, double z0, double r1, double z1, double kappa, double db) {
+EdgeElement make_element(const Cutter& c, double r0, double z0, double r1, double z1, double kappa,
+                         double db) {
   const double R0 = c.radius_mm(), tan_i0 = std::tan(c.helix_deg * kDeg);
   EdgeElement e{};
   e.r0_mm = r0;
@@ -41,18 +42,24 @@ CutterType parse_cutter_type(const std::string& text) {
 
 std::string to_string(CutterType type) {
   switch (type) {
-    case CutterType::kBall: return "ball";
-    case CutterType::kFlat: return "flat";
-    case CutterType::kBullNose: return "bull";
+    case CutterType::kBall:
+      return "ball";
+    case CutterType::kFlat:
+      return "flat";
+    case CutterType::kBullNose:
+      return "bull";
   }
   return "?";
 }
 
 double Cutter::profile_corner_radius_mm() const {
   switch (type) {
-    case CutterType::kBall: return radius_mm();
-    case CutterType::kFlat: return 0.0;
-    case CutterType::kBullNose: return corner_radius_mm;
+    case CutterType::kBall:
+      return radius_mm();
+    case CutterType::kFlat:
+      return 0.0;
+    case CutterType::kBullNose:
+      return corner_radius_mm;
   }
   return 0.0;
 }
@@ -66,7 +73,8 @@ void validate(const Cutter& c) {
     require_in_open_range("corner_radius_mm", c.corner_radius_mm, 0.0, c.radius_mm());
   else
     require_finite("corner_radius_mm", c.corner_radius_mm);
-  if (c.flute_length_mm != 0) require_in_range("flute_length_mm", c.flute_length_mm, 1e-3, 100 * c.diameter_mm);
+  if (c.flute_length_mm != 0)
+    require_in_range("flute_length_mm", c.flute_length_mm, 1e-3, 100 * c.diameter_mm);
 }
 
 double lower_surface_z_mm(const Cutter& c, double r_mm) {
@@ -96,8 +104,9 @@ std::vector<EdgeElement> discretize_flute(const Cutter& c, double z_top_mm, doub
     const int n = std::max(1, static_cast<int>(std::ceil(rc * kappa_top / element_mm)));
     for (int k = 0; k < n; ++k) {
       const double ka = kappa_top * k / n, kb = kappa_top * (k + 1) / n;
-      out.push_back(make_element(c, flat + rc * std::sin(ka), rc * (1 - std::cos(ka)), flat + rc * std::sin(kb),
-                                 rc * (1 - std::cos(kb)), 0.5 * (ka + kb), rc * (kb - ka)));
+      out.push_back(make_element(c, flat + rc * std::sin(ka), rc * (1 - std::cos(ka)),
+                                 flat + rc * std::sin(kb), rc * (1 - std::cos(kb)), 0.5 * (ka + kb),
+                                 rc * (kb - ka)));
     }
   }
   // 3. Cylindrical side above the corner.
@@ -105,7 +114,8 @@ std::vector<EdgeElement> discretize_flute(const Cutter& c, double z_top_mm, doub
     const double len = z_top_mm - rc;
     const int n = std::max(1, static_cast<int>(std::ceil(len / element_mm)));
     for (int k = 0; k < n; ++k)
-      out.push_back(make_element(c, R0, rc + len * k / n, R0, rc + len * (k + 1) / n, 0.5 * std::numbers::pi, len / n));
+      out.push_back(
+          make_element(c, R0, rc + len * k / n, R0, rc + len * (k + 1) / n, 0.5 * std::numbers::pi, len / n));
   }
   return out;
 }

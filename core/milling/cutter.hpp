@@ -38,13 +38,13 @@ double lower_surface_z_mm(const Cutter& cutter, double r_mm);
 /// One elementary cutting edge ("elementary tool") of one flute: a short piece of the flute
 /// curve, with everything the force models need precomputed.
 struct EdgeElement {
-  double r_mm, z_mm;                ///< mid point: radius from the axis, height above the tip
+  double r_mm, z_mm;                  ///< mid point: radius from the axis, height above the tip
   double r0_mm, r1_mm, z0_mm, z1_mm;  ///< extent of the piece (increasing along the flute)
-  double sin_kappa, cos_kappa;      ///< kappa: angle of the surface normal from -z (0 at the tip)
-  double db_mm;                     ///< length in the meridian plane (the "db" of seed eq. 1)
-  double edge_length_mm;            ///< true flute length dS, helix included
-  double lag_rad;                   ///< psi(z) = z tan(i0) / R0
-  double local_helix_deg;           ///< i(z) = atan(R(z) tan(i0) / R0); 0 on a flat bottom
+  double sin_kappa, cos_kappa;        ///< kappa: angle of the surface normal from -z (0 at the tip)
+  double db_mm;                       ///< length in the meridian plane (the "db" of seed eq. 1)
+  double edge_length_mm;              ///< true flute length dS, helix included
+  double lag_rad;                     ///< psi(z) = z tan(i0) / R0
+  double local_helix_deg;             ///< i(z) = atan(R(z) tan(i0) / R0); 0 on a flat bottom
 };
 
 /// The flute from the tip up to z_top_mm (<= flute length), cut into pieces no longer than

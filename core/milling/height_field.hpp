@@ -9,7 +9,7 @@
 namespace sphcut::milling {
 
 class HeightField {
-public:
+ public:
   static constexpr double kEmptyZ = -1e30;
 
   /// Grid whose cell (0, 0) has its lower-left corner at (x0_mm, y0_mm); all heights kEmptyZ.
@@ -33,7 +33,7 @@ public:
   /// Total material volume above z_floor_mm (mm^3), for tests.
   double volume_above_mm3(double z_floor_mm) const;
 
-private:
+ private:
   void index_range(double lo, double hi, double origin, int n, int& first, int& last) const {
     first = std::max(0, static_cast<int>(std::ceil((lo - origin) / cell_ - 0.5)));
     last = std::min(n - 1, static_cast<int>(std::floor((hi - origin) / cell_ - 0.5)));

@@ -34,11 +34,14 @@ void validate(const MillingRequest& r) {
   r.coefficients.validate();
   if (r.model == MillingModel::kZmap) {
     if (r.cutter.type != CutterType::kBall)
-      throw InvalidArgument("cutter", "the zmap model supports ball only (use model analytic for flat and bull)");
-    const double reach = r.axial_depth_mm + std::abs(std::tan(r.slope_deg * std::numbers::pi / 180)) * r.cutter.radius_mm();
+      throw InvalidArgument("cutter",
+                            "the zmap model supports ball only (use model analytic for flat and bull)");
+    const double reach =
+        r.axial_depth_mm + std::abs(std::tan(r.slope_deg * std::numbers::pi / 180)) * r.cutter.radius_mm();
     if (reach > r.cutter.radius_mm() + 1e-12)
-      throw InvalidArgument("axial_depth_mm", "with the zmap model ap + |tan(slope_deg)| R0 must be <= R0 = " +
-                                                  std::to_string(r.cutter.radius_mm()) + " mm");
+      throw InvalidArgument("axial_depth_mm",
+                            "with the zmap model ap + |tan(slope_deg)| R0 must be <= R0 = " +
+                                std::to_string(r.cutter.radius_mm()) + " mm");
   }
 }
 

@@ -27,9 +27,9 @@ struct MillingRequest {
   /// > 0 up-hill (path rises along +x), < 0 down-hill. The depth ap stays constant along the path.
   double slope_deg = 0.0;
   MillingModel model = MillingModel::kAnalytic;
-  double angle_step_deg = 1.0;     ///< rotation step, in [0.05, 10]; rounded so 360/step is whole
-  double zmap_cell_mm = 0.0;       ///< Z-map cell size, 0 = default (R0 / 200); else [0.002, 1]
-  double edge_element_mm = 0.0;    ///< edge element length, 0 = default per model; else [0.001, 1]
+  double angle_step_deg = 1.0;   ///< rotation step, in [0.05, 10]; rounded so 360/step is whole
+  double zmap_cell_mm = 0.0;     ///< Z-map cell size, 0 = default (R0 / 200); else [0.002, 1]
+  double edge_element_mm = 0.0;  ///< edge element length, 0 = default per model; else [0.001, 1]
   coeff::CoefficientModel coefficients;
 };
 
@@ -45,9 +45,9 @@ struct MillingPrediction {
   std::vector<double> angle_deg;  ///< rotation of flute 1 at the tip, one revolution
   std::vector<double> fx_n, fy_n, fz_n, torque_nm, power_w;
   SeriesSummary fx, fy, fz, torque, power;
-  double elapsed_ms = 0;  ///< compute time of the model (wall clock)
-  std::string model;      ///< "analytic" | "zmap"
-  long edge_elements = 0;  ///< elements per flute used
+  double elapsed_ms = 0;    ///< compute time of the model (wall clock)
+  std::string model;        ///< "analytic" | "zmap"
+  long edge_elements = 0;   ///< elements per flute used
   double zmap_cell_mm = 0;  ///< cell size used (zmap only)
 };
 

@@ -18,10 +18,12 @@ inline double fast_atan2(double y, double x) {
   const double big = std::max(ax, ay), small = std::min(ax, ay);
   if (big == 0) return 0.0;
   const double a = small / big, a2 = a * a;
-  double r = a * (0.9999798339484715 +
-                  a2 * (-0.3326554813701591 +
-                        a2 * (0.19367030833244997 +
-                              a2 * (-0.11665109828927842 + a2 * (0.05282346972220337 + a2 * -0.011770493286501453)))));
+  double r =
+      a *
+      (0.9999798339484715 +
+       a2 * (-0.3326554813701591 +
+             a2 * (0.19367030833244997 +
+                   a2 * (-0.11665109828927842 + a2 * (0.05282346972220337 + a2 * -0.011770493286501453)))));
   if (ay > ax) r = 0.5 * std::numbers::pi - r;
   if (x < 0) r = std::numbers::pi - r;
   return y < 0 ? -r : r;
@@ -86,7 +88,8 @@ double default_zmap_element_mm(const Cutter& cutter) { return cutter.radius_mm()
 
 ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell_mm) {
   if (cutter.type != CutterType::kBall)
-    throw InvalidArgument("cutter", "the zmap model supports ball only (use --model analytic for flat and bull)");
+    throw InvalidArgument("cutter",
+                          "the zmap model supports ball only (use --model analytic for flat and bull)");
   const double R0 = g.radius_mm;
   if (g.z_top_max_mm > R0 + 1e-12)
     throw InvalidArgument("axial_depth_mm", "zmap model needs ap + |tan(slope)| R0 <= R0 (the ball)");
@@ -123,7 +126,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   const double chip_reach = 1.2 * c + w;
   for (int k = 0; k < ne; ++k)
     slack[k] = 0.5 * (lower_surface_z_mm(cutter, std::min(el[k].r1_mm + chip_reach, R0)) - el[k].z1_mm +
-                      c * std::abs(g.feed_z)) + 0.25 * w;
+                      c * std::abs(g.feed_z)) +
+               0.25 * w;
 
   // Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
   // path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver

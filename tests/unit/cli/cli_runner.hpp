@@ -18,7 +18,8 @@ struct CliResult {
 
 inline CliResult run_sphcut(const std::string& args) {
   static int counter = 0;
-  const std::string err_path = std::string(::testing::TempDir()) + "sphcut_cli_err_" + std::to_string(counter++) + ".txt";
+  const std::string err_path =
+      std::string(::testing::TempDir()) + "sphcut_cli_err_" + std::to_string(counter++) + ".txt";
   const std::string command = std::string(SPHCUT_BINARY_DIR) + "/bin/sphcut " + args + " 2>" + err_path;
   CliResult r;
   FILE* pipe = popen(command.c_str(), "r");

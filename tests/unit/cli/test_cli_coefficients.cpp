@@ -1,9 +1,9 @@
 // CLI contract of `sphcut coefficients oblique|fit` (names and JSON keys are a public contract).
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "tests/unit/cli/cli_runner.hpp"
@@ -43,8 +43,8 @@ TEST(CliCoefficients, FitJsonGivesSeedTable5) {
   std::string csv = "h_mm,fc_n,ft_n,hc_mm\n";
   const double ratio = std::tan(33.7 * std::numbers::pi / 180);
   for (double h : {0.05, 0.2, 0.25})
-    csv += std::to_string(h) + "," + std::to_string(15 + 1744 * h) + "," + std::to_string(29 + 1398 * h) + "," +
-           std::to_string(h / ratio) + "\n";
+    csv += std::to_string(h) + "," + std::to_string(15 + 1744 * h) + "," + std::to_string(29 + 1398 * h) +
+           "," + std::to_string(h / ratio) + "\n";
   const CliResult r = run_sphcut("coefficients fit --data " + write_csv("seed_fit.csv", csv) +
                                  " --width-mm 1 --rake-deg 0 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -60,14 +60,15 @@ TEST(CliCoefficients, FitJsonGivesSeedTable5) {
 }
 
 TEST(CliCoefficients, FitRejectsMalformedCsvNamingTheLine) {
-  const CliResult r = run_sphcut("coefficients fit --data " +
-                                 write_csv("bad_fit.csv", "h_mm,fc_n,ft_n,hc_mm\n0.05,102,99,0.07\n0.2,abc,308,0.3\n") +
-                                 " --width-mm 1 --rake-deg 0");
+  const CliResult r =
+      run_sphcut("coefficients fit --data " +
+                 write_csv("bad_fit.csv", "h_mm,fc_n,ft_n,hc_mm\n0.05,102,99,0.07\n0.2,abc,308,0.3\n") +
+                 " --width-mm 1 --rake-deg 0");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("--data"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("line 3"), std::string::npos) << r.err;
-  const CliResult missing = run_sphcut("coefficients fit --data " + write_csv("bad_header.csv", "h,fc\n1,2\n") +
-                                       " --width-mm 1 --rake-deg 0");
+  const CliResult missing = run_sphcut(
+      "coefficients fit --data " + write_csv("bad_header.csv", "h,fc\n1,2\n") + " --width-mm 1 --rake-deg 0");
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_NE(missing.err.find("h_mm"), std::string::npos) << missing.err;
 }

@@ -1,10 +1,10 @@
 // CLI contract of `sphcut milling predict`: JSON keys, summary, plot, and bad-input messages.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "tests/unit/cli/cli_runner.hpp"
 
@@ -15,11 +15,13 @@ const std::string kTable6 =
     "milling predict --cutter ball --diameter-mm 8 --flutes 2 --helix-deg 30 --feed-per-tooth-mm 0.15 "
     "--axial-depth-mm 2 ";
 const std::string kSeedOrthogonal =
-    "--orthogonal \"shear_stress_mpa=375,shear_angle_deg=33.7,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29,kae=0\" ";
+    "--orthogonal "
+    "\"shear_stress_mpa=375,shear_angle_deg=33.7,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29,kae=0\" ";
 
 TEST(CliMilling, JsonHasTheContractKeysAndAClosedFormMean) {
   // Cutting terms only: the revolution-mean Fy of a slot is N c ap Ktc / 4 = 2 * 0.15 * 2 * 1000 / 4.
-  const CliResult r = run_sphcut(kTable6 + "--coefficients \"ktc=1000,krc=400,kac=0,kte=0,kre=0,kae=0\" --format json");
+  const CliResult r =
+      run_sphcut(kTable6 + "--coefficients \"ktc=1000,krc=400,kac=0,kte=0,kre=0,kae=0\" --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"angle_deg", "fx_n", "fy_n", "fz_n", "torque_nm", "power_w"}) {
@@ -35,7 +37,8 @@ TEST(CliMilling, JsonHasTheContractKeysAndAClosedFormMean) {
 TEST(CliMilling, ReadmeJobPrintsTableAndWritesPlot) {
   const std::string png = std::string(::testing::TempDir()) + "milling_cli.png";
   std::remove(png.c_str());
-  const CliResult r = run_sphcut(kTable6 + "--slope-deg 15 " + kSeedOrthogonal + "--model zmap --format table --plot " + png);
+  const CliResult r =
+      run_sphcut(kTable6 + "--slope-deg 15 " + kSeedOrthogonal + "--model zmap --format table --plot " + png);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Fx (N)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("up-hill"), std::string::npos) << r.out;
@@ -86,9 +89,13 @@ TEST(CliMilling, BadInputExitsNonZeroNamingFlagAndRange) {
   }
   const CliResult unknown = run_sphcut(kTable6 + kSeedOrthogonal + "--no-such-flag 1");
   EXPECT_NE(unknown.exit_code, 0);
-  const CliResult both = run_sphcut(kTable6 + kSeedOrthogonal + "--coefficients \"ktc=1,krc=1,kac=1,kte=1,kre=1,kae=1\"");
+  const CliResult both =
+      run_sphcut(kTable6 + kSeedOrthogonal + "--coefficients \"ktc=1,krc=1,kac=1,kte=1,kre=1,kae=1\"");
   EXPECT_NE(both.exit_code, 0);
-  const CliResult key = run_sphcut(kTable6 + "--orthogonal \"shear_stress_mpa=375,shear_angle_deg=120,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29\"");
+  const CliResult key = run_sphcut(
+      kTable6 +
+      "--orthogonal "
+      "\"shear_stress_mpa=375,shear_angle_deg=120,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29\"");
   EXPECT_NE(key.exit_code, 0);
   EXPECT_NE(key.err.find("--orthogonal shear_angle_deg"), std::string::npos) << key.err;
 }

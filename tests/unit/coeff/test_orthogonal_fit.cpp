@@ -47,13 +47,15 @@ TEST(OrthogonalFit, StandardErrorsMatchTheClosedFormForNoisyData) {
   const double e = 2.0;
   std::vector<OrthogonalSample> rows;
   const double hs[] = {0.1, 0.2, 0.3, 0.4}, sign[] = {1, -1, -1, 1};
-  for (int i = 0; i < 4; ++i) rows.push_back({hs[i], 10 + 1000 * hs[i] + sign[i] * e, 5 + 500 * hs[i], hs[i] * 2});
+  for (int i = 0; i < 4; ++i)
+    rows.push_back({hs[i], 10 + 1000 * hs[i] + sign[i] * e, 5 + 500 * hs[i], hs[i] * 2});
   const OrthogonalFit fit = fit_orthogonal(rows, 1.0, 0.0);
   // Symmetric residuals leave the slope unchanged; intercept shifts by 0 as well (mean residual 0,
   // residuals orthogonal to h - mean h).
   EXPECT_NEAR(fit.ktc_n_per_mm2, 1000.0, 1e-9);
   EXPECT_NEAR(fit.kte_n_per_mm, 10.0, 1e-9);
-  // sigma^2 = 4 e^2 / 2; Sxx = 0.05; se(slope) = sqrt(sigma^2 / Sxx); se(icpt) = sigma sqrt(1/n + xbar^2/Sxx).
+  // sigma^2 = 4 e^2 / 2; Sxx = 0.05; se(slope) = sqrt(sigma^2 / Sxx); se(icpt) = sigma sqrt(1/n +
+  // xbar^2/Sxx).
   const double sigma2 = 4 * e * e / 2, sxx = 0.05;
   EXPECT_NEAR(fit.ktc_stderr, std::sqrt(sigma2 / sxx), 1e-9);
   EXPECT_NEAR(fit.kte_stderr, std::sqrt(sigma2 * (0.25 + 0.0625 / sxx)), 1e-9);
@@ -65,8 +67,8 @@ TEST(OrthogonalFit, StandardErrorsMatchTheClosedFormForNoisyData) {
 TEST(OrthogonalFit, ShearAngleWithRake) {
   // eq. 6: tan phi = r cos a / (1 - r sin a).
   const double r = 0.5, a = 10 * kDeg;
-  EXPECT_NEAR(shear_angle_from_chip_ratio_deg(r, 10.0), std::atan(r * std::cos(a) / (1 - r * std::sin(a))) / kDeg,
-              1e-12);
+  EXPECT_NEAR(shear_angle_from_chip_ratio_deg(r, 10.0),
+              std::atan(r * std::cos(a) / (1 - r * std::sin(a))) / kDeg, 1e-12);
 }
 
 TEST(OrthogonalFit, RejectsBadInputNamingTheField) {

@@ -32,7 +32,8 @@ inline double rms_error_of_peak(const MillingPrediction& a, const MillingPredict
   double peak = 0, sum = 0;
   for (size_t k = 0; k < a.fx_n.size(); ++k) {
     peak = std::max(peak, std::hypot(a.fx_n[k], a.fy_n[k], a.fz_n[k]));
-    sum += std::pow(a.fx_n[k] - b.fx_n[k], 2) + std::pow(a.fy_n[k] - b.fy_n[k], 2) + std::pow(a.fz_n[k] - b.fz_n[k], 2);
+    sum += std::pow(a.fx_n[k] - b.fx_n[k], 2) + std::pow(a.fy_n[k] - b.fy_n[k], 2) +
+           std::pow(a.fz_n[k] - b.fz_n[k], 2);
   }
   return std::sqrt(sum / static_cast<double>(a.fx_n.size())) / peak;
 }

@@ -87,8 +87,10 @@ TEST(AnalyticModel, CuttingTermMeanDoesNotDependOnHelix) {
 
 TEST(AnalyticModel, FlatEndMillHalfImmersionMatchesAltintasClosedForm) {
   // Flat end mill, helix 0, AE = R0: up milling engages psi in (0, pi/2), down in (pi/2, pi).
-  // Means per unit depth (cutting terms): up:  Fx = -N c/(2pi) (Krc pi/4 + Ktc/2), Fy = N c/(2pi) (Ktc pi/4 - Krc/2)
-  //                                       down: Fx = -N c/(2pi) (Krc pi/4 - Ktc/2), Fy = N c/(2pi) (Ktc pi/4 + Krc/2)
+  // Means per unit depth (cutting terms): up:  Fx = -N c/(2pi) (Krc pi/4 + Ktc/2), Fy = N c/(2pi) (Ktc pi/4 -
+  // Krc/2)
+  //                                       down: Fx = -N c/(2pi) (Krc pi/4 - Ktc/2), Fy = N c/(2pi) (Ktc pi/4
+  //                                       + Krc/2)
   MillingRequest r;
   r.cutter = {CutterType::kFlat, 10.0, 3, 0.0, 0.0, 0.0};
   r.feed_per_tooth_mm = 0.1;

@@ -17,9 +17,11 @@ TEST(Cutter, BallElementsFollowLeeAltintasGeometry) {
   for (const auto& e : el) {
     const double kappa = std::atan2(e.sin_kappa, e.cos_kappa);
     meridian += e.db_mm;
-    EXPECT_NEAR(e.z1_mm - e.z0_mm, 4.0 * (std::cos(kappa - 0.5 * e.db_mm / 4) - std::cos(kappa + 0.5 * e.db_mm / 4)), 1e-12);
+    EXPECT_NEAR(e.z1_mm - e.z0_mm,
+                4.0 * (std::cos(kappa - 0.5 * e.db_mm / 4) - std::cos(kappa + 0.5 * e.db_mm / 4)), 1e-12);
     EXPECT_NEAR(e.lag_rad, e.z_mm * std::tan(30 * std::numbers::pi / 180) / 4.0, 1e-12);
-    EXPECT_NEAR(std::tan(e.local_helix_deg * std::numbers::pi / 180), e.r_mm * std::tan(30 * std::numbers::pi / 180) / 4, 1e-12);
+    EXPECT_NEAR(std::tan(e.local_helix_deg * std::numbers::pi / 180),
+                e.r_mm * std::tan(30 * std::numbers::pi / 180) / 4, 1e-12);
     EXPECT_GE(e.edge_length_mm, e.db_mm);
   }
   EXPECT_NEAR(el.back().z1_mm, 2.0, 1e-12);
