@@ -1,0 +1,194 @@
+// `sphcut study ...`: run time against error, stability under stress and scene economy.
+//   sphcut study convergence --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20
+//     --speed-m-per-s 10 --particles-per-feed 4,6,8,12,16 --png err.png
+//   sphcut study stability --cases 200 --seed 1 --out failures.json
+//   sphcut study milling-convergence --png zmap.png
+//   sphcut study skips --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s 10
+//   sphcut study characterisation --particles-per-feed 4
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "client/cli_support.hpp"
+#include "client/command_registry.hpp"
+#include "core/common/error.hpp"
+#include "core/study/characterisation.hpp"
+#include "core/study/convergence_study.hpp"
+#include "core/study/milling_convergence.hpp"
+#include "core/study/skip_study.hpp"
+#include "core/study/stability_matrix.hpp"
+#include "core/study/stability_run.hpp"
+
+namespace sphcut::cli {
+namespace {
+
+// The orthogonal-run flags the studies share (a subset of `sphcut orthogonal run`: library
+// materials only).
+void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required) {
+  auto req = [&](CLI::Option* o) { return required ? o->required() : o->capture_default_str(); };
+  req(cmd->add_option("--material", s.material_name, "library material (see: sphcut materials list)"));
+  req(cmd->add_option("--feed-um", s.feed_um, "uncut chip thickness h (um)"));
+  req(cmd->add_option("--rake-deg", s.rake_deg, "rake angle (deg)"));
+  cmd->add_option("--clearance-deg", s.clearance_deg, "clearance angle (deg)")->capture_default_str();
+  req(cmd->add_option("--edge-radius-um", s.edge_radius_um, "cutting-edge radius (um)"));
+  req(cmd->add_option("--speed-m-per-s", s.speed_m_per_s, "cutting speed (m/s)"));
+  cmd->add_option("--velocity-scale", s.velocity_scale, "simulated speed = speed x K")->capture_default_str();
+  cmd->add_option("--mass-scale", s.mass_scale, "density scaling factor")->capture_default_str();
+  cmd->add_option("--cut-length-mm", s.cut_length_mm, "tool travel (mm), 0 = auto")->capture_default_str();
+  cmd->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
+  cmd->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
+  cmd->add_option("--cfl", s.solver.cfl, "time-step factor")->capture_default_str();
+  cmd->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
+}
+
+void print_progress(const char* what, const std::string& line) { std::fprintf(stderr, "%s: %s\n", what, line.c_str()); }
+
+// ---- convergence ----
+struct ConvergenceOptions {
+  sph::OrthogonalSpec spec;
+  std::string levels = "4,6,8,12,16", png, format = "table";
+  double tolerance_pct = 5;
+};
+
+void run_convergence_command(const ConvergenceOptions& o) {
+  const auto format = parse_format(o.format);
+  const auto levels = parse_number_list("--particles-per-feed", o.levels);
+  const auto t = study::run_convergence(o.spec, levels, o.tolerance_pct / 100, {}, [](const study::ConvergenceRow& r) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "ppf %.1f %s %.1f s Fc %.2f Ft %.2f hc %.2f", r.particles_per_feed,
+                  r.ok ? "ok" : "FAILED", r.wall_s, r.fc_n_per_mm, r.ft_n_per_mm, r.chip_thickness_um);
+    print_progress("convergence", buf);
+  });
+  if (!o.png.empty()) study::write_convergence_png(o.png, t);
+  std::cout << (format == OutputFormat::kJson ? study::convergence_table_json(t) + "\n"
+                                              : study::convergence_table_text(t));
+}
+
+// ---- stability ----
+struct StabilityOptions {
+  int cases = 200, max_steps = 800;
+  unsigned long long seed = 1;
+  std::string out, format = "table";
+  bool defaults_only = false;
+};
+
+void run_stability_command(const StabilityOptions& o) {
+  const auto format = parse_format(o.format);
+  study::StabilityRunOptions ro;
+  ro.max_steps = o.max_steps;
+  const auto specs = o.defaults_only ? study::default_settings_cases(o.cases) : study::stability_matrix(o.cases, o.seed);
+  const auto outcomes = study::run_stability_matrix(specs, ro, [&](int i, const study::StabilityOutcome& c) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%d/%zu %s %s v=%.3g feed=%.0f ppf=%.0f cfl=%.2f %s: %s, %ld steps, %.2f dx, imb %.3f",
+                  i + 1, specs.size(), c.spec.material_name.c_str(), c.spec.contact.c_str(), c.spec.speed_m_per_s,
+                  c.spec.feed_um, c.spec.particles_per_feed, c.spec.solver.cfl,
+                  c.spec.solver.renormalise ? "corr" : "nocorr", study::to_string(c.verdict).c_str(), c.steps,
+                  c.travel_dx, c.energy_imbalance);
+    print_progress("stability", buf);
+  });
+  const std::string failed = study::failed_cases_json(outcomes);
+  if (!o.out.empty()) {
+    std::ofstream f(o.out);
+    if (!(f << failed << "\n")) throw std::runtime_error("cannot write " + o.out);
+  }
+  if (format == OutputFormat::kJson) {
+    const auto s = study::summarize(outcomes);
+    std::printf("{\"cases\": %d, \"finished\": %d, \"non_finite\": %d, \"blown_up\": %d, "
+                "\"median_energy_imbalance\": %.6g, \"max_energy_imbalance\": %.6g, \"failed\": %s}\n",
+                s.cases, s.finished, s.non_finite, s.blown_up, s.median_energy_imbalance, s.max_energy_imbalance,
+                failed.c_str());
+  } else {
+    std::cout << study::stability_summary_text(outcomes);
+  }
+}
+
+// ---- milling convergence ----
+struct MillingConvergenceOptions {
+  std::string cells = "0.16,0.08,0.04,0.02,0.01", steps = "4,2,1,0.5", elements = "0.1,0.05,0.02", png, format = "table";
+  double slope_deg = 0;
+};
+
+void run_milling_convergence_command(const MillingConvergenceOptions& o) {
+  const auto format = parse_format(o.format);
+  auto base = study::reference_milling_request();
+  base.slope_deg = o.slope_deg;
+  const auto cells = parse_number_list("--cells-mm", o.cells);
+  const auto steps = parse_number_list("--angle-steps-deg", o.steps);
+  const auto elements = o.elements.empty() ? std::vector<double>{} : parse_number_list("--elements-mm", o.elements);
+  const auto rows = study::run_milling_convergence(base, cells, steps, elements);
+  if (!o.png.empty()) study::write_milling_convergence_png(o.png, rows, cells.size(), steps.size());
+  std::cout << (format == OutputFormat::kJson ? study::milling_convergence_json(rows) + "\n"
+                                              : study::milling_convergence_text(rows));
+}
+
+// ---- skips and characterisation ----
+struct SkipsOptions {
+  sph::OrthogonalSpec spec;
+};
+
+struct CharacterisationOptions {
+  sph::OrthogonalSpec spec = study::seed_characterisation_spec();
+  std::string feeds = "50,200,250";
+};
+
+void setup_study(CLI::App& app) {
+  auto* group = app.add_subcommand("study", "run time against error, stability matrix, scene economy");
+  group->require_subcommand(1);
+
+  auto c = std::make_shared<ConvergenceOptions>();
+  auto* conv = group->add_subcommand("convergence", "orthogonal run at several resolutions, Richardson error");
+  add_cut_flags(conv, c->spec, true);
+  conv->add_option("--particles-per-feed", c->levels, "resolutions to run")->capture_default_str();
+  conv->add_option("--tolerance-pct", c->tolerance_pct, "error target for the recommendation (%)")->capture_default_str();
+  conv->add_option("--png", c->png, "PNG of error against run time");
+  conv->add_option("--format", c->format, "table | json")->capture_default_str();
+  conv->callback([c]() { run_convergence_command(*c); });
+
+  auto s = std::make_shared<StabilityOptions>();
+  auto* stab = group->add_subcommand("stability", "matrix of short stress cases: finished / non-finite / blown-up");
+  stab->add_option("--cases", s->cases, "number of cases")->capture_default_str();
+  stab->add_option("--seed", s->seed, "matrix seed")->capture_default_str();
+  stab->add_option("--max-steps", s->max_steps, "step cap per case")->capture_default_str();
+  stab->add_flag("--defaults-only", s->defaults_only, "cases at default solver settings only");
+  stab->add_option("--out", s->out, "JSON file of the failed cases with their full spec");
+  stab->add_option("--format", s->format, "table | json")->capture_default_str();
+  stab->callback([s]() { run_stability_command(*s); });
+
+  auto m = std::make_shared<MillingConvergenceOptions>();
+  auto* mc = group->add_subcommand("milling-convergence", "Z-map cell size and angle step vs the analytic model");
+  mc->add_option("--cells-mm", m->cells, "Z-map cell sizes (mm)")->capture_default_str();
+  mc->add_option("--angle-steps-deg", m->steps, "rotation steps (deg)")->capture_default_str();
+  mc->add_option("--elements-mm", m->elements, "edge element lengths (mm), same in both models")->capture_default_str();
+  mc->add_option("--slope-deg", m->slope_deg, "surface inclination (deg)")->capture_default_str();
+  mc->add_option("--png", m->png, "PNG of error against time per revolution");
+  mc->add_option("--format", m->format, "table | json")->capture_default_str();
+  mc->callback([m]() { run_milling_convergence_command(*m); });
+
+  auto k = std::make_shared<SkipsOptions>();
+  k->spec.particles_per_feed = 4;
+  auto* sk = group->add_subcommand("skips", "saving and effect of each scene economy option");
+  add_cut_flags(sk, k->spec, true);
+  sk->add_option("--particles-per-feed", k->spec.particles_per_feed, "resolution")->capture_default_str();
+  sk->callback([k]() {
+    auto variants = study::run_skip_study(study::default_skip_variants(k->spec));
+    std::cout << study::skip_study_text(variants);
+  });
+
+  auto h = std::make_shared<CharacterisationOptions>();
+  auto* ch = group->add_subcommand("characterisation", "time a full orthogonal characterisation (runs + fit)");
+  add_cut_flags(ch, h->spec, false);
+  ch->add_option("--particles-per-feed", h->spec.particles_per_feed, "resolution")->capture_default_str();
+  ch->add_option("--feeds-um", h->feeds, "feeds to run (um)")->capture_default_str();
+  ch->callback([h]() {
+    const auto t = study::time_characterisation(h->spec, parse_number_list("--feeds-um", h->feeds));
+    std::cout << study::characterisation_text(t);
+  });
+}
+
+CommandRegistrar reg{"study", setup_study};
+
+}  // namespace
+}  // namespace sphcut::cli

@@ -1,0 +1,146 @@
+#include "core/study/stability_run.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "core/common/error.hpp"
+#include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/workpiece_scene.hpp"
+#include "core/sph/solver.hpp"
+
+namespace sphcut::study {
+namespace {
+void validate(const StabilityRunOptions& o) {
+  require_in_range("max_steps", double(o.max_steps), 10, 1e7);
+  require_in_range("travel_feeds", o.travel_feeds, 1e-9, 100);
+  require_in_range("check_every_steps", o.check_every_steps, 1, 1e6);
+  require_non_negative("max_penetration_fraction", o.max_penetration_fraction);
+}
+}  // namespace
+
+StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const StabilityRunOptions& options) {
+  sph::validate(spec);
+  validate(options);
+  const auto wall0 = std::chrono::steady_clock::now();
+  StabilityOutcome out;
+  out.spec = spec;
+  // The scene exactly as run_orthogonal builds it (public scene API), so the verdict is about
+  // the same numerical set-up.
+  sph::Material mat = sph::resolve_material(spec);
+  mat.density_kg_m3 *= spec.mass_scale;
+  const sph::ToolProfile tool(sph::tool_geometry(spec), std::max(1e-3, 40 * spec.feed_um * 1e-6));
+  sph::SceneOptions so;
+  so.feed_m = spec.feed_um * 1e-6;
+  so.particles_per_feed = spec.particles_per_feed;
+  so.cut_length_m = spec.cut_length_mm * 1e-3;
+  const sph::SceneLayout scene = sph::plan_scene(so, tool);
+  const bool tool_particles = spec.contact == "particles";
+  const double v = spec.speed_m_per_s * spec.velocity_scale;
+  const double end_travel = std::min(scene.tool_travel_m, options.travel_feeds * scene.feed_m);
+  const double margin = 5 * scene.feed_m + 20 * scene.dx_m + end_travel;
+  StabilityLimits limits = stability_limits(0, scene.workpiece_length_m, -scene.workpiece_height_m, 0, margin, v,
+                                            mat.sound_speed_m_per_s(), mat.density_kg_m3, scene.dx_m);
+  limits.max_penetration_fraction = options.max_penetration_fraction;
+
+  auto finish = [&](const sph::Solver* solver) {
+    if (solver) {
+      out.steps = solver->steps();
+      out.travel_dx = v * solver->time_s() / scene.dx_m;
+      const auto e = solver->energy();
+      out.energy_imbalance = e.imbalance;
+    }
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return out;
+  };
+  auto record = [&](const StabilityReport& r) {
+    out.verdict = r.verdict;
+    out.reasons = r.reasons;
+    out.max_speed_ratio = r.max_speed_m_per_s / v;
+    out.min_density_ratio = r.min_density_ratio, out.max_density_ratio = r.max_density_ratio;
+    out.max_penetration_dx = r.max_penetration_dx;
+  };
+
+  sph::ParticleSet ps = sph::build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, tool_particles);
+  out.particles = long(ps.size());
+  sph::SolverOptions opts = spec.solver;
+  if (spec.threads > 0) opts.threads = spec.threads;
+  std::unique_ptr<sph::Solver> solver;
+  try {
+    solver = std::make_unique<sph::Solver>(std::move(ps), mat, opts, scene.dx_m);
+  } catch (const NumericalFailure& e) {
+    out.verdict = Verdict::kBlownUp;
+    out.reasons = {std::string("solver set-up: ") + e.what()};
+    return finish(nullptr);
+  }
+  solver->set_tool_velocity(-v, 0);
+  if (!tool_particles) {
+    sph::PenaltyOptions po;
+    po.friction = spec.friction;
+    auto contact = std::make_shared<sph::PenaltyContact>(tool, scene, v, mat.youngs_pa, po);
+    solver->set_external_force([contact](const sph::ParticleSet& p, std::vector<double>& ax,
+                                         std::vector<double>& ay, double t) { return (*contact)(p, ax, ay, t); });
+  }
+  auto tool_distance = [&](double x, double y) {
+    const Eigen::Vector2d origin = sph::tool_position_m(scene, v, solver->time_s());
+    return tool.signed_distance_m(Eigen::Vector2d(x, y) - origin);
+  };
+  auto classify = [&]() { return classify_state(solver->particles(), limits, tool_distance); };
+  try {
+    while (solver->steps() < options.max_steps && v * solver->time_s() < end_travel) {
+      solver->step();
+      if (solver->steps() % options.check_every_steps == 0) {
+        const auto r = classify();
+        record(r);
+        if (r.verdict != Verdict::kFinished) return finish(solver.get());
+      }
+    }
+    record(classify());
+  } catch (const NumericalFailure& e) {
+    const std::string what = e.what();
+    const bool nonfinite = what.find("finite") != std::string::npos;
+    out.verdict = nonfinite ? Verdict::kNonFinite : Verdict::kBlownUp;
+    out.reasons = {"solver: " + what};
+  }
+  return finish(solver.get());
+}
+
+std::vector<StabilityOutcome> run_stability_matrix(const std::vector<sph::OrthogonalSpec>& specs,
+                                                   const StabilityRunOptions& options,
+                                                   const std::function<void(int, const StabilityOutcome&)>& on_case) {
+  std::vector<StabilityOutcome> out;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    out.push_back(run_stability_case(specs[i], options));
+    if (on_case) on_case(int(i), out.back());
+  }
+  return out;
+}
+
+StabilitySummary summarize(const std::vector<StabilityOutcome>& outcomes) {
+  StabilitySummary s;
+  std::vector<double> imb;
+  for (const auto& o : outcomes) {
+    ++s.cases;
+    s.wall_s += o.wall_s;
+    switch (o.verdict) {
+      case Verdict::kFinished:
+        ++s.finished;
+        imb.push_back(o.energy_imbalance);
+        if (o.energy_imbalance > 0.02) ++s.imbalance_over_2pct;
+        break;
+      case Verdict::kNonFinite: ++s.non_finite; break;
+      case Verdict::kBlownUp: ++s.blown_up; break;
+    }
+  }
+  if (!imb.empty()) {
+    std::sort(imb.begin(), imb.end());
+    s.max_energy_imbalance = imb.back();
+    s.median_energy_imbalance = imb[imb.size() / 2];
+  }
+  return s;
+}
+
+}  // namespace sphcut::study

@@ -1,0 +1,45 @@
+// Six short cutting cases at default solver settings (six materials, speed 0.5-100 m/s, feed
+// 20-300 um, rake -10..20 deg, edge radius 0-50 um) must all finish healthy. The 200-case
+// matrix is in tests/validation/test_study_stability.cpp.
+#include <gtest/gtest.h>
+
+#include "core/study/stability_matrix.hpp"
+#include "core/study/stability_run.hpp"
+
+using namespace sphcut;
+using namespace sphcut::study;
+
+TEST(StabilitySubset, NoFailuresAtDefaultSettings) {
+  StabilityRunOptions o;
+  o.max_steps = 300;
+  const auto outcomes = run_stability_matrix(default_settings_cases(6), o);
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const auto& c = outcomes[i];
+    EXPECT_EQ(c.verdict, Verdict::kFinished)
+        << "case " << i << " " << c.spec.material_name << " v=" << c.spec.speed_m_per_s << ": "
+        << (c.reasons.empty() ? "" : c.reasons.front());
+    EXPECT_GT(c.steps, 0);
+    EXPECT_GT(c.travel_dx, 0);
+    // Healthy cutting keeps particle speeds near the tool speed and densities near rho0.
+    EXPECT_LT(c.max_speed_ratio, 10.0);
+    EXPECT_GT(c.min_density_ratio, 0.8);
+    EXPECT_LT(c.max_density_ratio, 1.25);
+  }
+  std::printf("%s", stability_summary_text(outcomes).c_str());
+}
+
+TEST(StabilitySubset, AnUnstableTimeStepIsCaughtAndReported) {
+  // CFL 1 without artificial viscosity on a fast cut: the classifier (or the solver) must flag it.
+  auto spec = default_settings_cases(1).front();
+  spec.speed_m_per_s = 100;
+  spec.solver.cfl = 1.0;
+  spec.solver.av_alpha = 0, spec.solver.av_beta = 0, spec.solver.xsph_eps = 0;
+  spec.solver.artificial_stress_eps = 0;
+  StabilityRunOptions o;
+  o.max_steps = 1500;
+  o.check_every_steps = 10;
+  const auto c = run_stability_case(spec, o);
+  EXPECT_NE(c.verdict, Verdict::kFinished) << "max speed ratio " << c.max_speed_ratio;
+  EXPECT_FALSE(c.reasons.empty());
+  EXPECT_NE(failed_cases_json({c}).find("\"verdict\""), std::string::npos);
+}
