@@ -96,6 +96,10 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   require_in_range("zmap_cell_mm", cell_mm, 0.002, 1.0);
 
   const int N = g.flutes, M = g.steps_per_rev;
+  // In the steady cut of a straight path every flute meets the same chip: the force repeats with
+  // the tooth period, so one period is simulated and tiled over the revolution (when the steps
+  // divide it).
+  const int M_sim = M % N == 0 ? M / N : M;
   const double dphi = g.step_rad, c = g.feed_per_tooth_mm, w = cell_mm, cell_area = w * w;
   const double lag_per_mm = std::tan(cutter.helix_deg * std::numbers::pi / 180.0) / R0;
   const double feed_per_rad = c * N / kTwoPi;  // path distance per radian of rotation
@@ -107,7 +111,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   const int n_run = static_cast<int>(std::ceil((kTwoPi / N + lag_per_mm * g.z_top_max_mm) / dphi)) + 3;
   const double phi_first = -n_run * dphi;
   const double u_start = feed_per_rad * (phi_first - 0.5 * dphi);
-  const double u_end = feed_per_rad * ((M - 1) * dphi + 0.5 * dphi);
+  const double u_end = feed_per_rad * ((M_sim - 1) * dphi + 0.5 * dphi);
 
   // Grid: the tool's reach over the simulated travel; a cell boundary on the wall line.
   const double margin = 2 * w;
@@ -164,7 +168,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   ForceHistory out;
   out.resize(M);
   double share[64];
-  for (int s = 0; s < n_run + M + H; ++s) {
+  for (int s = 0; s < n_run + M_sim + H; ++s) {
     const double phi_c = phi_first + s * dphi;  // centre of this step's sweep
     const double u = feed_per_rad * (phi_c + 0.5 * dphi);
     const double px = u * g.feed_x, pz = u * g.feed_z;
@@ -263,6 +267,12 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     out.fy_n[out_index] = f[1];
     out.fz_n[out_index] = f[2];
     out.torque_n_mm[out_index] = torque;
+  }
+  for (int k = M_sim; k < M; ++k) {
+    out.fx_n[k] = out.fx_n[k % M_sim];
+    out.fy_n[k] = out.fy_n[k % M_sim];
+    out.fz_n[k] = out.fz_n[k % M_sim];
+    out.torque_n_mm[k] = out.torque_n_mm[k % M_sim];
   }
   return out;
 }
