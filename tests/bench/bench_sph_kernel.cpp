@@ -4,6 +4,8 @@
 // Peer figure (shared/reference §6): ETH IWF CPU code, ~4.1e5 particle-steps/s on one core.
 // particle_steps_per_s is per wall second (all threads); particle_steps_per_cpu_s per core-second.
 //   build-sph/bin/bench_sph_kernel --benchmark_min_time=2
+// On a shared (oversubscribed) machine set OMP_WAIT_POLICY=passive, or spinning threads waste the
+// CPU the other thread is waiting for.
 #include <benchmark/benchmark.h>
 
 #include <time.h>

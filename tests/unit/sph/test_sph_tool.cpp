@@ -19,8 +19,9 @@ Eigen::Vector2d workpiece_momentum(const ParticleSet& p) {
 }
 
 // A free aluminium block (no fixed particles) struck from the left by a tool block at 20 m/s.
-Solver make_impact() {
-  const Material mat = find_material("Al6061-T6");
+Solver make_impact(EosKind eos = EosKind::kLinear) {
+  Material mat = find_material("Al6061-T6");
+  mat.eos = eos;
   const double dx = 1e-5;
   ParticleSet p;
   testing::add_block(p, 20, 10, dx, 0.0, 0.0, mat.density_kg_m3, ParticleKind::kWorkpiece);
@@ -32,8 +33,10 @@ Solver make_impact() {
   return s;
 }
 
-TEST(ToolParticles, ForceOnToolBalancesMaterialMomentum) {
-  Solver solver = make_impact();
+class ToolParticles : public ::testing::TestWithParam<EosKind> {};
+
+TEST_P(ToolParticles, ForceOnToolBalancesMaterialMomentum) {
+  Solver solver = make_impact(GetParam());
   for (int k = 0; k < 60; ++k) solver.step();
   // one more step: the leapfrog kick uses dt_avg = (dt_prev + dt) / 2
   const double dt_prev = solver.last_dt_s();
@@ -52,6 +55,8 @@ TEST(ToolParticles, ForceOnToolBalancesMaterialMomentum) {
       EXPECT_DOUBLE_EQ(s.sxx_pa[i], 0.0);
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Eos, ToolParticles, ::testing::Values(EosKind::kLinear, EosKind::kMieGruneisen));
 
 TEST(ExternalForce, HookAccelerationsAndToolForceAreApplied) {
   Solver solver = make_impact();
