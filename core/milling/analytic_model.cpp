@@ -22,7 +22,10 @@ ForceHistory analytic_forces(const CutGeometry& g) {
     sin_lag[k] = std::sin(g.elements[k].lag_rad);
   }
   const double pitch = 2 * std::numbers::pi / g.flutes;
-  for (int s = 0; s < g.steps_per_rev; ++s) {
+  // Every flute sees the same cut: the forces repeat with the tooth period. Compute one period
+  // (when the steps divide it) and tile it.
+  const int period = g.steps_per_rev % g.flutes == 0 ? g.steps_per_rev / g.flutes : g.steps_per_rev;
+  for (int s = 0; s < period; ++s) {
     double f[3] = {0, 0, 0}, torque = 0;
     for (int j = 0; j < g.flutes; ++j) {
       const double phi = s * g.step_rad + j * pitch;
@@ -43,6 +46,12 @@ ForceHistory analytic_forces(const CutGeometry& g) {
     out.fy_n[s] = f[1];
     out.fz_n[s] = f[2];
     out.torque_n_mm[s] = torque;
+  }
+  for (int s = period; s < g.steps_per_rev; ++s) {
+    out.fx_n[s] = out.fx_n[s % period];
+    out.fy_n[s] = out.fy_n[s % period];
+    out.fz_n[s] = out.fz_n[s % period];
+    out.torque_n_mm[s] = out.torque_n_mm[s % period];
   }
   return out;
 }
