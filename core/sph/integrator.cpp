@@ -1,0 +1,274 @@
+// The leapfrog integrator of the Solver: x at whole steps; v, rho, s, T at half steps, with
+// estimates at the whole step (from the last rates) feeding one fused derivative pass per step.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/common/error.hpp"
+#include "core/sph/artificial_stress.hpp"
+#include "core/sph/derivatives.hpp"
+#include "core/sph/heat.hpp"
+#include "core/sph/kernel.hpp"
+#include "core/sph/plasticity.hpp"
+#include "core/sph/renormalisation.hpp"
+#include "core/sph/solver_state.hpp"
+
+namespace sphcut::sph {
+
+using detail::kFix;
+using detail::kRigid;
+using detail::kWork;
+
+void SolverState::sort_by_cell() {
+  const std::size_t n = p.size();
+  grid.build(p.x_m.data(), p.y_m.data(), n, 2.0 * h);
+  const auto& order = grid.order();
+  for (auto* v : {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3, &p.p_pa,
+                  &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p, &p.eps_p_rate_per_s, &p.temperature_k,
+                  &ax_p, &ay_p, &drho_p, &dsxx_p, &dsyy_p, &dsxy_p, &dszz_p, &dt_p})
+    apply_order(*v, order, scratch_d);
+  apply_order(p.kind, order, scratch_u8);
+  apply_order(p.id, order, scratch_i32);
+}
+
+void SolverState::estimates_and_stress_terms(double& vmax) {
+  const std::size_t n = p.size();
+  for (auto* v : {&vx_e, &vy_e, &rho_e, &sxx_e, &syy_e, &sxy_e, &szz_e, &t_e, &vol, &inv_rho, &txx, &txy, &tyy, &cxx, &cxy, &cyx, &cyy, &rxx, &rxy,
+                  &ryy, &ax, &ay, &lxx, &lxy, &lyx, &lyy, &qav, &qas, &xsx, &xsy, &cond})
+    v->resize(n);
+  rigid_mask.resize(n);
+  const double half = 0.5 * dt_prev;
+  const double as_eps = opt.artificial_stress_eps;
+  double v2max = v_tool.squaredNorm();
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : v2max)
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::uint8_t k = p.kind[a];
+    rigid_mask[a] = k == kRigid;
+    rho_e[a] = p.rho_kg_per_m3[a] + half * drho_p[a];
+    t_e[a] = p.temperature_k[a] + half * dt_p[a];
+    if (k == kRigid) {
+      vx_e[a] = v_tool.x();
+      vy_e[a] = v_tool.y();
+      sxx_e[a] = syy_e[a] = sxy_e[a] = szz_e[a] = 0.0;
+    } else {
+      if (k == kFix) {
+        vx_e[a] = vy_e[a] = 0.0;
+      } else {
+        vx_e[a] = p.vx_m_per_s[a] + half * ax_p[a];
+        vy_e[a] = p.vy_m_per_s[a] + half * ay_p[a];
+      }
+      sxx_e[a] = p.sxx_pa[a] + half * dsxx_p[a];
+      syy_e[a] = p.syy_pa[a] + half * dsyy_p[a];
+      sxy_e[a] = p.sxy_pa[a] + half * dsxy_p[a];
+      szz_e[a] = p.szz_pa[a] + half * dszz_p[a];
+    }
+    v2max = std::max(v2max, vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
+    const double rho = rho_e[a];
+    const double pres = eos.pressure_pa(rho, t_e[a]);
+    const double inv_rho2 = 1.0 / (rho * rho);
+    const double sig_xx = sxx_e[a] - pres, sig_yy = syy_e[a] - pres, sig_xy = sxy_e[a];
+    txx[a] = sig_xx * inv_rho2;
+    txy[a] = sig_xy * inv_rho2;
+    tyy[a] = sig_yy * inv_rho2;
+    if (as_eps > 0)
+      artificial_stress(sig_xx, sig_yy, sig_xy, rho, as_eps, rxx[a], ryy[a], rxy[a]);
+    else
+      rxx[a] = ryy[a] = rxy[a] = 0.0;
+    vol[a] = p.mass_kg_per_m[a] / rho;
+    inv_rho[a] = 1.0 / rho;
+  }
+  vmax = std::sqrt(v2max);
+}
+
+double SolverState::step() {
+  const std::size_t n = p.size();
+  threads = std::max(1, std::min(max_threads, static_cast<int>(n / 2048)));
+  sort_by_cell();
+  double vmax = 0;
+  estimates_and_stress_terms(vmax);
+
+  bxx.assign(n, 1.0);
+  bxy.assign(n, 0.0);
+  byy.assign(n, 1.0);
+  if (opt.renormalise)
+    renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
+                             opt.renormalise_min_det, rigid_mask.data(), bxx.data(), bxy.data(), byy.data(),
+                             threads);
+  const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (correct_momentum) {
+      cxx[a] = txx[a] * bxx[a] + txy[a] * bxy[a];
+      cxy[a] = txx[a] * bxy[a] + txy[a] * byy[a];
+      cyx[a] = txy[a] * bxx[a] + tyy[a] * bxy[a];
+      cyy[a] = txy[a] * bxy[a] + tyy[a] * byy[a];
+    } else {
+      cxx[a] = txx[a];
+      cxy[a] = cyx[a] = txy[a];
+      cyy[a] = tyy[a];
+    }
+  }
+
+  PassParams prm;
+  prm.kernel = opt.kernel;
+  prm.h_m = h;
+  prm.c0_m_per_s = c0;
+  prm.av_alpha = opt.av_alpha;
+  prm.av_beta = opt.av_beta;
+  prm.inv_w_dx = 1.0 / kernel_value(opt.kernel, h, dx);
+  prm.artificial_stress_n = opt.artificial_stress_n;
+  prm.artificial_stress = opt.artificial_stress_eps > 0;
+  prm.xsph_eps = opt.xsph_eps;
+  prm.conduction = opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
+  prm.threads = threads;
+  const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
+                      vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
+                      t_e.data(), bxx.data(), bxy.data(), byy.data()};
+  const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
+                        qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
+  fused_pass(grid, n, in, out, prm);
+
+  // Tool force from the SPH sums, taken before the hook adds its accelerations.
+  double fx = 0, fy = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    if (rigid_mask[a]) {
+      fx += p.mass_kg_per_m[a] * ax[a];
+      fy += p.mass_kg_per_m[a] * ay[a];
+    }
+  Eigen::Vector2d f_hook(0, 0);
+  if (external) {
+    // The hook sees the velocities at the evaluation time, not the stored half-step ones.
+    p.vx_m_per_s.swap(vx_e);
+    p.vy_m_per_s.swap(vy_e);
+    try {
+      f_hook = external(p, ax, ay, time);
+    } catch (...) {
+      p.vx_m_per_s.swap(vx_e);
+      p.vy_m_per_s.swap(vy_e);
+      throw;
+    }
+    p.vx_m_per_s.swap(vx_e);
+    p.vy_m_per_s.swap(vy_e);
+  }
+  f_tool = Eigen::Vector2d(fx, fy) + f_hook;
+
+  // Time step: sound crossing plus an acceleration bound (contact impacts).
+  double a2max = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    if (p.kind[a] == kWork) a2max = std::max(a2max, ax[a] * ax[a] + ay[a] * ay[a]);
+  if (!std::isfinite(a2max) || !std::isfinite(vmax))
+    throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
+  double dt = opt.cfl * h / (c0 + vmax);
+  if (a2max > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
+  if (prm.conduction)  // explicit diffusion limit, only binding for very fine or very conductive cases
+    dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h * h / mat.conductivity_w_per_m_k);
+  dt = std::min(dt, opt.max_dt_s);
+  const double dt_avg = 0.5 * (dt_prev + dt);
+
+  // Energy ledger at the evaluation time.
+  {
+    double k_sum = 0, e_sum = 0, q_sum = 0;
+    const double inv_4g = 1.0 / (4.0 * g_pa);
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : k_sum, e_sum, q_sum)
+    for (std::size_t a = 0; a < n; ++a) {
+      const double m = p.mass_kg_per_m[a];
+      if (p.kind[a] == kWork) k_sum += 0.5 * m * (vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
+      const double ss = sxx_e[a] * sxx_e[a] + syy_e[a] * syy_e[a] + szz_e[a] * szz_e[a] + 2.0 * sxy_e[a] * sxy_e[a];
+      e_sum += vol[a] * ss * inv_4g + m * eos.volumetric_energy_j_per_kg(rho_e[a]);
+      q_sum += m * (qav[a] - qas[a]);  // AV dissipation + work absorbed by the artificial stress
+    }
+    const double p_ext = -f_tool.dot(v_tool);
+    if (!ledger_started) {
+      ke0 = k_sum;
+      eel0 = e_sum;
+      ledger_started = true;
+    } else {
+      w_ext += 0.5 * (p_ext_prev + p_ext) * dt_prev;
+      w_art += 0.5 * (q_art_prev + q_sum) * dt_prev;
+    }
+    ke = k_sum;
+    eel = e_sum;
+    p_ext_prev = p_ext;
+    q_art_prev = q_sum;
+  }
+
+  // Leapfrog update: v, rho, s, T to the next half step; x to the next full step.
+  const double two_g = 2.0 * g_pa;
+  const double cp = mat.cp_j_per_kg_k;
+  const double cond_factor = 2.0 * mat.conductivity_w_per_m_k / cp;
+  const bool plastic = mat.plastic;
+  const bool av_heat = opt.av_heating;
+  double wp_sum = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum)
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::uint8_t k = p.kind[a];
+    const double rho_e_a = rho_e[a];
+    const double drho = -rho_e_a * (lxx[a] + lyy[a]);
+    p.rho_kg_per_m3[a] += dt_avg * drho;
+    drho_p[a] = drho;
+    ax_p[a] = ax[a];
+    ay_p[a] = ay[a];
+    if (k == kRigid) {
+      p.vx_m_per_s[a] = v_tool.x();
+      p.vy_m_per_s[a] = v_tool.y();
+      p.x_m[a] += dt * v_tool.x();
+      p.y_m[a] += dt * v_tool.y();
+      dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
+      p.sxx_pa[a] = p.syy_pa[a] = p.sxy_pa[a] = p.szz_pa[a] = 0.0;
+      p.p_pa[a] = eos.pressure_pa(p.rho_kg_per_m3[a], p.temperature_k[a]);
+      continue;
+    }
+    // Jaumann rate of the deviatoric stress, evaluated with the estimated stress at this time.
+    const double tr3 = (lxx[a] + lyy[a]) / 3.0;
+    const double spin = 0.5 * (lxy[a] - lyx[a]);
+    const double dxy = 0.5 * (lxy[a] + lyx[a]);
+    const double ds_xx = two_g * (lxx[a] - tr3) + 2.0 * sxy_e[a] * spin;
+    const double ds_yy = two_g * (lyy[a] - tr3) - 2.0 * sxy_e[a] * spin;
+    const double ds_xy = two_g * dxy + spin * (syy_e[a] - sxx_e[a]);
+    const double ds_zz = -two_g * tr3;
+    dsxx_p[a] = ds_xx;
+    dsyy_p[a] = ds_yy;
+    dsxy_p[a] = ds_xy;
+    dszz_p[a] = ds_zz;
+    Deviatoric s{p.sxx_pa[a] + dt_avg * ds_xx, p.syy_pa[a] + dt_avg * ds_yy, p.szz_pa[a] + dt_avg * ds_zz,
+                 p.sxy_pa[a] + dt_avg * ds_xy};
+    double dtemp = (av_heat ? qav[a] / cp : 0.0) + cond_factor * cond[a] / rho_e_a;
+    dt_p[a] = dtemp;
+    double t_new = p.temperature_k[a] + dt_avg * dtemp;
+    if (plastic && dt_avg > 0) {
+      const ReturnResult r = radial_return(s, mat.jc, g_pa, p.eps_p[a], p.temperature_k[a], dt_avg,
+                                           opt.rate_hardening, opt.thermal_softening);
+      if (r.d_eps_p > 0) {
+        p.eps_p[a] += r.d_eps_p;
+        const double heat = plastic_heating_k(mat.taylor_quinney, r.flow_stress_pa, r.d_eps_p,
+                                              p.rho_kg_per_m3[a], cp);
+        t_new += heat;
+        wp_sum += vol[a] * r.flow_stress_pa * r.d_eps_p;
+      }
+      p.eps_p_rate_per_s[a] = r.d_eps_p / dt_avg;
+    }
+    p.sxx_pa[a] = s.sxx;
+    p.syy_pa[a] = s.syy;
+    p.szz_pa[a] = s.szz;
+    p.sxy_pa[a] = s.sxy;
+    p.temperature_k[a] = t_new;
+    p.p_pa[a] = eos.pressure_pa(p.rho_kg_per_m3[a], t_new);
+    if (k == kWork) {
+      p.vx_m_per_s[a] += dt_avg * ax[a];
+      p.vy_m_per_s[a] += dt_avg * ay[a];
+      p.x_m[a] += dt * (p.vx_m_per_s[a] + xsx[a]);
+      p.y_m[a] += dt * (p.vy_m_per_s[a] + xsy[a]);
+    } else {
+      p.vx_m_per_s[a] = p.vy_m_per_s[a] = 0.0;
+      ax_p[a] = ay_p[a] = 0.0;
+    }
+  }
+  w_p += wp_sum;
+  time += dt;
+  dt_prev = dt;
+  last_dt = dt;
+  ++steps;
+  return dt;
+}
+
+}  // namespace sphcut::sph

@@ -1,0 +1,55 @@
+#pragma once
+// Internal state of the Solver (not a public header): particles, rates of the last pass for the
+// leapfrog estimates, per-step scratch arrays in sorted order, and the energy ledger sums.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/sph/equation_of_state.hpp"
+#include "core/sph/neighbour_grid.hpp"
+#include "core/sph/solver.hpp"
+
+namespace sphcut::sph {
+
+namespace detail {
+inline constexpr std::uint8_t kWork = static_cast<std::uint8_t>(ParticleKind::kWorkpiece);
+inline constexpr std::uint8_t kFix = static_cast<std::uint8_t>(ParticleKind::kFixed);
+inline constexpr std::uint8_t kRigid = static_cast<std::uint8_t>(ParticleKind::kTool);
+}  // namespace detail
+
+/// Internal state: the particles (half-step v, rho, s, T; integer-step x), the rates of the last
+/// pass (for the leapfrog estimates), and per-step scratch arrays in sorted order.
+class SolverState {
+ public:
+  ParticleSet p;
+  Material mat;
+  SolverOptions opt;
+  EquationOfState eos;
+  double dx = 0, h = 0, c0 = 0, g_pa = 0;
+  int max_threads = 1;  // from the options
+  int threads = 1;      // used this step: fewer for small sets, where fork/join costs more than it saves
+  double time = 0, dt_prev = 0, last_dt = 0;
+  long steps = 0;
+  Eigen::Vector2d v_tool{0, 0}, f_tool{0, 0};
+  Solver::ExternalForce external;
+  // rates of the last pass, permuted with the particles
+  std::vector<double> ax_p, ay_p, drho_p, dsxx_p, dsyy_p, dsxy_p, dszz_p, dt_p;
+  // scratch, recomputed every step
+  std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, inv_rho, txx, txy, tyy, cxx, cxy, cyx, cyy, rxx, rxy, ryy, bxx,
+      bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, qas, xsx, xsy, cond;
+  std::vector<std::uint8_t> rigid_mask;
+  NeighbourGrid grid;
+  std::vector<double> scratch_d;
+  std::vector<std::uint8_t> scratch_u8;
+  std::vector<std::int32_t> scratch_i32;
+  // ledger
+  bool ledger_started = false;
+  double ke0 = 0, eel0 = 0, ke = 0, eel = 0, w_ext = 0, w_p = 0, w_art = 0, p_ext_prev = 0, q_art_prev = 0;
+
+  void sort_by_cell();
+  void estimates_and_stress_terms(double& vmax);
+  double step();
+};
+
+}  // namespace sphcut::sph
