@@ -24,6 +24,9 @@ std::string stability_summary_text(const std::vector<StabilityOutcome>& outcomes
                 s.cases, s.finished, s.non_finite, s.blown_up, 100 * s.median_energy_imbalance,
                 100 * s.max_energy_imbalance, s.imbalance_over_2pct, s.wall_s);
   out += buf;
+  std::snprintf(buf, sizeof buf, "finished with tool travel >= 1 dx: %d, energy imbalance median %.2f %%, max %.2f %%\n",
+                s.engaged, 100 * s.median_engaged_imbalance, 100 * s.max_engaged_imbalance);
+  out += buf;
   // Failure rate per value of each axis: where the trouble lives.
   std::map<std::string, std::pair<int, int>> buckets;  // key -> (cases, failures)
   for (const auto& o : outcomes) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 
@@ -19,6 +20,7 @@ void validate(const StabilityRunOptions& o) {
   require_in_range("travel_feeds", o.travel_feeds, 1e-9, 100);
   require_in_range("check_every_steps", o.check_every_steps, 1, 1e6);
   require_non_negative("max_penetration_fraction", o.max_penetration_fraction);
+  require_positive("max_energy_imbalance", o.max_energy_imbalance);
 }
 }  // namespace
 
@@ -99,6 +101,14 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
       }
     }
     record(classify());
+    const double imbalance = solver->energy().imbalance;
+    if (out.verdict == Verdict::kFinished && !(imbalance <= options.max_energy_imbalance)) {
+      out.verdict = Verdict::kBlownUp;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "energy imbalance %.3g > %.3g: energy created by the integration", imbalance,
+                    options.max_energy_imbalance);
+      out.reasons = {buf};
+    }
   } catch (const NumericalFailure& e) {
     const std::string what = e.what();
     const bool nonfinite = what.find("finite") != std::string::npos;
@@ -121,7 +131,7 @@ std::vector<StabilityOutcome> run_stability_matrix(const std::vector<sph::Orthog
 
 StabilitySummary summarize(const std::vector<StabilityOutcome>& outcomes) {
   StabilitySummary s;
-  std::vector<double> imb;
+  std::vector<double> imb, engaged;
   for (const auto& o : outcomes) {
     ++s.cases;
     s.wall_s += o.wall_s;
@@ -129,6 +139,7 @@ StabilitySummary summarize(const std::vector<StabilityOutcome>& outcomes) {
       case Verdict::kFinished:
         ++s.finished;
         imb.push_back(o.energy_imbalance);
+        if (o.travel_dx >= 1) engaged.push_back(o.energy_imbalance);
         if (o.energy_imbalance > 0.02) ++s.imbalance_over_2pct;
         break;
       case Verdict::kNonFinite: ++s.non_finite; break;
@@ -139,6 +150,12 @@ StabilitySummary summarize(const std::vector<StabilityOutcome>& outcomes) {
     std::sort(imb.begin(), imb.end());
     s.max_energy_imbalance = imb.back();
     s.median_energy_imbalance = imb[imb.size() / 2];
+  }
+  s.engaged = int(engaged.size());
+  if (!engaged.empty()) {
+    std::sort(engaged.begin(), engaged.end());
+    s.max_engaged_imbalance = engaged.back();
+    s.median_engaged_imbalance = engaged[engaged.size() / 2];
   }
   return s;
 }

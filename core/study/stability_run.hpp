@@ -17,6 +17,9 @@ struct StabilityRunOptions {
   double travel_feeds = 3;        ///< (0, 100]
   int check_every_steps = 50;     ///< classifier period, [1, 1e6]
   double max_penetration_fraction = 0.5;  ///< in dx, see StabilityLimits
+  /// A state that passes the classifier but whose energy ledger created more than this fraction
+  /// of the external work from nothing is an instability in progress: blown-up. (0, inf].
+  double max_energy_imbalance = 1.0;
 };
 
 struct StabilityOutcome {
@@ -40,6 +43,10 @@ struct StabilitySummary {
   int cases = 0, finished = 0, non_finite = 0, blown_up = 0;
   double max_energy_imbalance = 0, median_energy_imbalance = 0;  ///< finished cases
   int imbalance_over_2pct = 0;                                   ///< finished cases with imbalance > 0.02
+  /// The same over finished cases whose tool travelled >= 1 dx (below that the external work is
+  /// too small for the ratio to mean much).
+  int engaged = 0;
+  double median_engaged_imbalance = 0, max_engaged_imbalance = 0;
   double wall_s = 0;
 };
 StabilitySummary summarize(const std::vector<StabilityOutcome>& outcomes);

@@ -43,3 +43,20 @@ TEST(StabilitySubset, AnUnstableTimeStepIsCaughtAndReported) {
   EXPECT_FALSE(c.reasons.empty());
   EXPECT_NE(failed_cases_json({c}).find("\"verdict\""), std::string::npos);
 }
+
+TEST(StabilitySummary, CountsVerdictsAndEngagedImbalance) {
+  std::vector<StabilityOutcome> o(4);
+  o[0].energy_imbalance = 0.01, o[0].travel_dx = 2;
+  o[1].energy_imbalance = 0.03, o[1].travel_dx = 0.1;
+  o[2].verdict = Verdict::kBlownUp;
+  o[3].verdict = Verdict::kNonFinite;
+  const auto s = summarize(o);
+  EXPECT_EQ(s.cases, 4);
+  EXPECT_EQ(s.finished, 2);
+  EXPECT_EQ(s.blown_up, 1);
+  EXPECT_EQ(s.non_finite, 1);
+  EXPECT_EQ(s.imbalance_over_2pct, 1);
+  EXPECT_DOUBLE_EQ(s.max_energy_imbalance, 0.03);
+  EXPECT_EQ(s.engaged, 1);
+  EXPECT_DOUBLE_EQ(s.max_engaged_imbalance, 0.01);
+}
