@@ -20,6 +20,7 @@ milling::MillingRequest to_core(const v1::CoefficientSet& set, const v1::Predict
   r.cutter.flutes = req.cutter().flutes();
   r.cutter.helix_deg = req.cutter().helix_deg();
   r.cutter.corner_radius_mm = req.cutter().corner_radius_mm();
+  r.cutter.flute_length_mm = req.cutter().flute_length_mm();
   r.feed_per_tooth_mm = req.feed_per_tooth_mm();
   r.axial_depth_mm = req.axial_depth_mm();
   r.radial_depth_mm = req.radial_depth_mm();
@@ -28,6 +29,8 @@ milling::MillingRequest to_core(const v1::CoefficientSet& set, const v1::Predict
   r.slope_deg = req.slope_deg();
   r.model = milling::parse_model(req.model().empty() ? "analytic" : req.model());
   r.angle_step_deg = or_default(req.angle_step_deg(), 1.0);
+  r.zmap_cell_mm = req.zmap_cell_mm();
+  r.edge_element_mm = req.edge_element_mm();
   // Shearing coefficients per edge element from the oblique transform at its local helix.
   r.coefficients = coeff::CoefficientModel::from_orthogonal(
       {set.shear_stress_mpa(), set.shear_angle_deg(), set.friction_angle_deg(), set.rake_deg()},
