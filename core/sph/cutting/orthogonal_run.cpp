@@ -156,7 +156,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   double bin_t0 = solver.time_s(), impulse_x = 0, impulse_y = 0;
   double next_snap = (std::floor(solver.time_s() / snap_s + 1e-9) + 1) * snap_s;
   const long steps0 = solver.steps();
-  StrayParticleGuard strays(scene, v_sim, 8.0, 2 * solver.h_m());
+  StrayParticleGuard strays(scene, v_sim, 30.0, 2 * solver.h_m());
   while (solver.time_s() < end_time_s) {
     const double dt = solver.step();
     strays.retire(solver.particles());

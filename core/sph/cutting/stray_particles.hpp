@@ -13,9 +13,12 @@ namespace sphcut::sph {
 
 class StrayParticleGuard {
  public:
-  /// A workpiece particle is a stray when faster than `speed_factor` x the tool speed or outside
-  /// the box around workpiece and tool reach (x in [-20 h, L + 20 h], y in [-H - 2 h, cut + 20 h]).
-  StrayParticleGuard(const SceneLayout& layout, double tool_speed_m_per_s, double speed_factor = 8.0,
+  /// A workpiece particle is a stray when outside the box around workpiece and chip reach
+  /// (x in [-20 h, L + 20 h], y in [-H - 2 h, cut + 20 h]; this bounds the neighbour grid) or
+  /// faster than `speed_factor` x the tool speed (it would leave the box within a few steps).
+  /// The factor is high on purpose: particles inside a coarse chip jitter at up to ~8x the tool
+  /// speed and must not be removed, that would take mass out of the chip.
+  StrayParticleGuard(const SceneLayout& layout, double tool_speed_m_per_s, double speed_factor = 30.0,
                      double support_m = 0);
 
   /// Retires the strays of `ps` (between solver steps); returns how many it retired now.

@@ -20,7 +20,7 @@ TEST(StrayParticles, RunawayParticlesAreParkedApartUnderTheWorkpiece) {
   ASSERT_EQ(ps.kind[10], std::uint8_t(ParticleKind::kWorkpiece));
   ps.vx_m_per_s[n - 1] = 500;                 // 50x the tool speed
   ps.y_m[n - 2] = 1.0;                        // a metre away
-  ps.vx_m_per_s[n - 3] = 30;                  // fast but plausible: stays
+  ps.vx_m_per_s[n - 3] = 80;                  // fast jitter (8x): stays
   StrayParticleGuard guard(s, 10.0);
   EXPECT_EQ(guard.retire(ps), 2u);
   EXPECT_EQ(guard.retire(ps), 0u);            // parked particles are kFixed: not retired again
