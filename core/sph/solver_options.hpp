@@ -18,7 +18,10 @@ struct SolverOptions {
   bool renormalise = true;             ///< Randles-Libersky corrected gradient in the velocity gradient
   bool renormalise_momentum = true;    ///< also in the stress term of the momentum equation (keeps
                                        ///< bending stiffness at free surfaces); needs renormalise
-  double renormalise_min_det = 0.05;   ///< below this |det M| the correction falls back to identity
+  double renormalise_min_det = 0.05;   ///< below this |det M| the correction falls back to identity.
+                                       ///< 0.6 leaves the outermost surface layer uncorrected: needed
+                                       ///< for colliding free surfaces (rubber rings gain energy at
+                                       ///< 0.05 and 0.3), but the plate then runs 13 % longer at N=6
   double av_alpha = 1.0;               ///< Monaghan artificial viscosity, linear term, >= 0
   double av_beta = 1.0;                ///< Monaghan artificial viscosity, quadratic term, >= 0
   bool av_heating = true;              ///< artificial-viscosity dissipation heats the particles
