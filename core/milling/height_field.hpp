@@ -34,11 +34,16 @@ class HeightField {
   double volume_above_mm3(double z_floor_mm) const;
 
  private:
+  // The index bounds via clamped integer truncation: std::ceil / std::floor are not single
+  // instructions on baseline x86-64, and this is called for every row of every element's sweep.
   void index_range(double lo, double hi, double origin, int n, int& first, int& last) const {
-    first = std::max(0, static_cast<int>(std::ceil((lo - origin) / cell_ - 0.5)));
-    last = std::min(n - 1, static_cast<int>(std::floor((hi - origin) / cell_ - 0.5)));
+    const double f = std::clamp((lo - origin) * inv_cell_ - 0.5, -1.0, static_cast<double>(n));
+    const double l = std::clamp((hi - origin) * inv_cell_ - 0.5, -1.0, static_cast<double>(n));
+    const int fi = static_cast<int>(f), li = static_cast<int>(l);
+    first = std::max(0, fi + (f > fi ? 1 : 0));  // ceil
+    last = std::min(n - 1, li - (l < li ? 1 : 0));  // floor
   }
-  double x0_, y0_, cell_;
+  double x0_, y0_, cell_, inv_cell_;
   int nx_, ny_;
   std::vector<double> z_;
 };

@@ -33,22 +33,29 @@ struct Box {
   double x_lo, x_hi, y_lo, y_hi;
 };
 
+// sin and cos of an angle offset, precomputed per element so that the per-step angles come from
+// one sin/cos per flute by the addition theorem (libm trig dominated the per-element work).
+struct Rotation {
+  double s = 0, c = 1;
+  explicit Rotation(double a = 0) : s(std::sin(a)), c(std::cos(a)) {}
+  Rotation(double sin_a, double cos_a) : s(sin_a), c(cos_a) {}
+  Rotation operator+(const Rotation& o) const { return {s * o.c + c * o.s, c * o.c - s * o.s}; }
+};
+
 // Bounding box of the annular sector r in [r0, r1], angle in [a_lo, a_hi] (clockwise from +y:
-// x = r sin a, y = r cos a).
-Box sector_box(double r0, double r1, double a_lo, double a_hi) {
-  Box b{1e300, -1e300, 1e300, -1e300};
-  auto add = [&](double r, double a) {
-    const double x = r * std::sin(a), y = r * std::cos(a);
-    b.x_lo = std::min(b.x_lo, x);
-    b.x_hi = std::max(b.x_hi, x);
-    b.y_lo = std::min(b.y_lo, y);
-    b.y_hi = std::max(b.y_hi, y);
-  };
-  add(r0, a_lo), add(r0, a_hi), add(r1, a_lo), add(r1, a_hi);
-  for (int q = 0; q < 4; ++q) {  // extreme points on the outer arc
-    const double a = q * 0.5 * std::numbers::pi;
-    const double m = std::ceil((a_lo - a) / kTwoPi);
-    if (a + kTwoPi * m <= a_hi) add(r1, a);
+// x = r sin a, y = r cos a), given the sines and cosines of its end angles.
+Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& lo, const Rotation& hi) {
+  Box b{std::min({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}), std::max({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
+        std::min({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c}), std::max({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c})};
+  // Extreme points of the outer arc inside the window (a = 0: +y, pi/2: +x, pi: -y, 3 pi/2: -x).
+  const int q0 = static_cast<int>(std::ceil(a_lo / (0.5 * std::numbers::pi)));
+  for (int q = q0; q * 0.5 * std::numbers::pi <= a_hi && q < q0 + 4; ++q) {
+    switch (((q % 4) + 4) % 4) {
+      case 0: b.y_hi = std::max(b.y_hi, r1); break;
+      case 1: b.x_hi = std::max(b.x_hi, r1); break;
+      case 2: b.y_lo = std::min(b.y_lo, -r1); break;
+      default: b.x_lo = std::min(b.x_lo, -r1); break;
+    }
   }
   return b;
 }
@@ -140,8 +147,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   // never applies.
   std::vector<double> skip_margin(ne);
   for (int k = 0; k < ne; ++k) skip_margin[k] = 2 * c * c / std::max(el[k].r0_mm, c) + 0.1 * c;
-  auto never_cut = [&](double a_lo, double a_hi, int k) {
-    double max_sin = std::max(std::sin(a_lo), std::sin(a_hi));
+  auto never_cut = [&](double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
+    double max_sin = std::max(sin_lo, sin_hi);
     const double m = std::ceil((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
     if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
     // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
@@ -150,6 +157,18 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     const double h_max = c * (g.feed_x * sin_kappa * max_sin - g.feed_z * cos_kappa);
     return h_max < -skip_margin[k];
   };
+
+  // Per element, the offsets from a flute's sweep start a0 (at the tip) of its sweep window ends
+  // and of its edge point psi.
+  std::vector<double> off_lo(ne), off_hi(ne);
+  std::vector<Rotation> rot_lo(ne), rot_hi(ne), rot_psi(ne);
+  for (int k = 0; k < ne; ++k) {
+    off_lo[k] = -lag_per_mm * (el[k].z1_mm + slack[k]);
+    off_hi[k] = dphi - lag_per_mm * el[k].z0_mm;
+    rot_lo[k] = Rotation(off_lo[k]);
+    rot_hi[k] = Rotation(off_hi[k]);
+    rot_psi[k] = Rotation(0.5 * dphi - el[k].lag_rad);
+  }
 
   // A cell is cut at one instant, but it spans w / r radians of rotation: its volume is spread
   // over that angle (a box filter, anti-aliasing the cell grid against the rotation steps). The
@@ -173,11 +192,16 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     const double u = feed_per_rad * (phi_c + 0.5 * dphi);
     const double px = u * g.feed_x, pz = u * g.feed_z;
     std::fill_n(slot(s + H), static_cast<size_t>(N) * ne, 0.0);
+    double* spread_slot[K];  // spread_slot[H + q]: the volumes of step s + q
+    for (int q = -H; q <= H; ++q) spread_slot[H + q] = slot(s + q);
     char* contact = contact_slot(s);
-    for (int j = 0; j < N; ++j) {
+    // Steps before s = n_run - H only shape the stock: no volume or contact of theirs is recorded.
+    const bool recording = s + H >= n_run;
+    for (int j = 0; j < N && s >= n_run; ++j) {
+      const Rotation a0(phi_c + j * kTwoPi / N - 0.5 * dphi);
       for (int k = 0; k < ne; ++k) {
-        const double psi = phi_c + j * kTwoPi / N - el[k].lag_rad;
-        const double x = px + el[k].r_mm * std::sin(psi), y = el[k].r_mm * std::cos(psi);
+        const Rotation psi = a0 + rot_psi[k];
+        const double x = px + el[k].r_mm * psi.s, y = el[k].r_mm * psi.c;
         // The cell under the edge point holds material above the tool surface there.
         int i0, i1, j0, j1;
         map.x_range(x - 0.5 * w, x + 0.5 * w, i0, i1);
@@ -193,12 +217,15 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     }
     for (int j = 0; j < N; ++j) {
       const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;  // sweep start of flute j at the tip
+      const Rotation rot_a0(a0);
+      const double a0_wrapped = a0 - kTwoPi * std::floor(a0 / kTwoPi);  // in [0, 2 pi)
       for (int k = 0; k < ne; ++k) {
         const EdgeElement& e = el[k];
         const double r0sq = e.r0_mm * e.r0_mm, r1sq = e.r1_mm * e.r1_mm;
-        const double a_lo = a0 - lag_per_mm * (e.z1_mm + slack[k]), a_hi = a0 + dphi - lag_per_mm * e.z0_mm;
-        if (never_cut(a_lo, a_hi, k)) continue;
-        const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi);
+        const double a_lo = a0 + off_lo[k], a_hi = a0 + off_hi[k];
+        const Rotation lo = rot_a0 + rot_lo[k], hi = rot_a0 + rot_hi[k];
+        if (never_cut(a_lo, a_hi, lo.s, hi.s, k)) continue;
+        const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
         int j0, j1;
         map.y_range(b.y_lo, b.y_hi, j0, j1);
         for (int jj = j0; jj <= j1; ++jj) {
@@ -215,15 +242,21 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               const double r2 = dx * dx + dy2;
               if (r2 < r0sq || r2 >= r1sq) continue;
               double& zc = map.z(ii, jj);
+              // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
+              const double d = pz + R0 - zc;
+              if (d >= 0 && d * d >= R0 * R0 - r2) continue;
               const double z_cut = pz + R0 - std::sqrt(R0 * R0 - r2);
               if (zc <= z_cut) continue;
               // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
               // middle, passes the cell: the helix lag decides the step.
               const double lo = z_cut - pz, hi = zc - pz;
-              double t = fast_atan2(dx, dy) + lag_per_mm * 0.5 * (lo + hi) - a0;
-              t -= kTwoPi * std::floor(t / kTwoPi);
+              // atan2 in [-pi, pi], the lag below 2 pi (helix <= 70 deg, z <= R0): t > -3 pi here.
+              double t = fast_atan2(dx, dy) + lag_per_mm * 0.5 * (lo + hi) - a0_wrapped;
+              while (t < 0) t += kTwoPi;
+              while (t >= kTwoPi) t -= kTwoPi;
               if (t >= dphi) continue;
               zc = z_cut;
+              if (!recording) continue;
               // Share the erased column among the elements by height ...
               int m_end = k;
               for (int m = k; m < ne && m - k < 64; ++m) {
@@ -236,10 +269,13 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               // ... and over the steps the cell's angular width covers.
               const double width = std::min(w / (std::sqrt(r2) * dphi) + 1e-9, 2.0 * H);
               const double tau = t / dphi, from = tau - 0.5 * width, to = tau + 0.5 * width;
-              for (int q = static_cast<int>(std::floor(from)); q <= static_cast<int>(std::floor(to)); ++q) {
+              // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
+              const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
+              const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
+              for (int q = q_from; q <= q_to; ++q) {
                 const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
                 if (frac <= 0) continue;
-                double* vol = slot(s + q) + static_cast<size_t>(j) * ne;
+                double* vol = spread_slot[H + q] + static_cast<size_t>(j) * ne;
                 for (int m = k; m <= m_end; ++m) vol[m] += frac * share[m - k];
               }
             }
@@ -253,13 +289,14 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     const double phi_done = phi_first + done * dphi;
     double f[3] = {0, 0, 0}, torque = 0;
     for (int j = 0; j < N; ++j) {
+      const Rotation a0(phi_done + j * kTwoPi / N - 0.5 * dphi);
       const double* vol = slot(done) + static_cast<size_t>(j) * ne;
       const char* touch = contact_slot(done) + static_cast<size_t>(j) * ne;
       for (int k = 0; k < ne; ++k) {
         if (vol[k] <= 0 && !touch[k]) continue;
         const EdgeElement& e = el[k];
-        const double psi = phi_done + j * kTwoPi / N - e.lag_rad;
-        add_element_force(e, g.coefficients[k], std::sin(psi), std::cos(psi), vol[k] / (e.r_mm * dphi),
+        const Rotation psi = a0 + rot_psi[k];
+        add_element_force(e, g.coefficients[k], psi.s, psi.c, vol[k] / (e.r_mm * dphi),
                           touch[k] != 0, f, torque);
       }
     }
