@@ -129,6 +129,11 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   const int ny = static_cast<int>(std::ceil((R0 + margin - y0) / w));
   HeightField map(x_lo, y0, w, nx, ny);
   initialise_stock(map, g, u_start);
+  // Per cell, who cut it last: step * 16 + flute. A flute cuts a cell once per pass; what the
+  // tool's advance during the pass leaves above it (a sliver of the next chip) is the next flute's.
+  // Skipping those revisits saves most of the angle computations.
+  std::vector<int> last_cut(static_cast<size_t>(nx) * ny, -(1 << 30));
+  const int revisit_steps = std::max(1, M / (2 * N));  // half a tooth pitch
 
   // Per element: radial ring of cells it owns (by the height of the tool surface over the cell),
   // and how far above the element the middle of a cell's cut can lie: a column in the ring holds
@@ -247,6 +252,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               if (d >= 0 && d * d >= R0 * R0 - r2) continue;
               const double z_cut = pz + R0 - std::sqrt(R0 * R0 - r2);
               if (zc <= z_cut) continue;
+              int& cut_by = last_cut[static_cast<size_t>(jj) * nx + ii];
+              if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
               // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
               // middle, passes the cell: the helix lag decides the step.
               const double lo = z_cut - pz, hi = zc - pz;
@@ -256,6 +263,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               while (t >= kTwoPi) t -= kTwoPi;
               if (t >= dphi) continue;
               zc = z_cut;
+              cut_by = s * 16 + j;
               if (!recording) continue;
               // Share the erased column among the elements by height ...
               int m_end = k;
