@@ -96,8 +96,9 @@ void write_convergence_png(const std::string& path, const ConvergenceTable& t) {
   io::PlotSeries fc{"Fc", {}, {}}, ft{"Ft", {}, {}}, hc{"chip thickness", {}, {}};
   for (const auto& r : t.rows) {
     if (!r.ok) continue;
-    // Log axes skip points <= 0 (the finest level against itself); floor at 0.01 % keeps them.
-    auto pct = [](double e) { return std::max(100 * e, 1e-2); };
+    // A zero error (the finest level against itself) has no place on a log axis: NaN breaks the
+    // line there instead of drawing a made-up floor.
+    auto pct = [](double e) { return e > 0 ? 100 * e : NAN; };
     fc.x.push_back(r.wall_s), fc.y.push_back(pct(r.fc_err_est));
     ft.x.push_back(r.wall_s), ft.y.push_back(pct(r.ft_err_est));
     hc.x.push_back(r.wall_s), hc.y.push_back(pct(r.hc_err_est));
@@ -110,8 +111,7 @@ void write_convergence_png(const std::string& path, const ConvergenceTable& t) {
     tol.y = {100 * t.tolerance, 100 * t.tolerance};
   }
   io::LinePlotOptions o;
-  o.title = t.richardson_available ? "estimated error (vs Richardson extrapolation) against run time"
-                                   : "error against the finest level vs run time";
+  o.title = t.richardson_available ? "error vs Richardson estimate" : "error vs finest level";
   o.x_label = "wall time (s)";
   o.y_label = "relative error (%)";
   o.log_x = o.log_y = true;

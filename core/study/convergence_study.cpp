@@ -51,8 +51,10 @@ int cheapest_within_tolerance(const ConvergenceTable& table, double tolerance) {
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto& r = table.rows[i];
     if (!r.ok) continue;
-    // Without an extrapolation the finest level has no error estimate of its own.
-    if (!table.richardson_available && r.dx_um == finest) continue;
+    // Without a valid extrapolation of every quantity the finest level has no error estimate
+    // of its own (its "error" against itself is zero by construction).
+    const bool all_valid = table.richardson_available && table.fc.valid && table.ft.valid && table.hc.valid;
+    if (!all_valid && r.dx_um == finest) continue;
     if (r.fc_err_est > tolerance || r.ft_err_est > tolerance || r.hc_err_est > tolerance) continue;
     if (best < 0 || r.wall_s < table.rows[best].wall_s) best = int(i);
   }

@@ -44,8 +44,9 @@ struct ConvergenceTable {
 ConvergenceTable analyse_convergence(std::vector<ConvergenceRow> rows, double tolerance = 0.05);
 
 /// Index of the cheapest (least wall time) successful row whose estimated errors on Fc, Ft and
-/// chip thickness are all <= tolerance; -1 when none. Needs the estimate (>= 3 levels); with
-/// fewer the errors against the finest are used and the finest level itself never qualifies.
+/// chip thickness are all <= tolerance; -1 when none. Uses the Richardson estimates; where one
+/// is missing (< 3 levels) or not valid (non-monotone), the errors against the finest are used
+/// and the finest level itself never qualifies.
 int cheapest_within_tolerance(const ConvergenceTable& table, double tolerance);
 
 /// Runs `base` at each particles_per_feed (each in [2, 40], InvalidArgument "particles_per_feed"

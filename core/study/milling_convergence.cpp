@@ -117,7 +117,7 @@ void write_milling_convergence_png(const std::string& path, const std::vector<Mi
     s.y.push_back(std::max(100 * rows[i].rms_error_over_peak, 1e-4));
   }
   io::LinePlotOptions o;
-  o.title = "Z-map vs analytic milling model: error against time per revolution";
+  o.title = "Z-map vs analytic model";
   o.x_label = "time per revolution (ms)";
   o.y_label = "RMS |dF| / peak |F| (%)";
   o.log_x = o.log_y = true;

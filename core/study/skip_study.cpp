@@ -54,8 +54,8 @@ std::vector<SkipVariant> run_skip_study(std::vector<SkipVariant> variants, const
   auto rel = [](double a, double ref) { return ref != 0 ? (a - ref) / std::abs(ref) : 0.0; };
   for (auto& v : variants) {
     if (!v.ok || !b.ok) continue;
-    v.speedup = v.wall_s > 0 && b.wall_s > 0 ? b.wall_s / v.wall_s
-                                             : double(b.steps) * b.particles / std::max(1.0, double(v.steps) * v.particles);
+    v.speedup = double(b.steps) * b.particles / std::max(1.0, double(v.steps) * v.particles);
+    v.wall_speedup = v.wall_s > 0 && b.wall_s > 0 ? b.wall_s / v.wall_s : 0;
     v.fc_change = rel(v.fc_n_per_mm, b.fc_n_per_mm);
     v.ft_change = rel(v.ft_n_per_mm, b.ft_n_per_mm);
     v.hc_change = rel(v.chip_thickness_um, b.chip_thickness_um);
@@ -70,18 +70,18 @@ double cutting_peclet_number(const sph::OrthogonalSpec& spec) {
 }
 
 std::string skip_study_text(const std::vector<SkipVariant>& variants) {
-  std::string out;
+  std::string out = "saving = particle-steps of the base / of the variant; wall = the wall-time ratio\n";
   char buf[320];
-  std::snprintf(buf, sizeof buf, "%-22s %9s %9s %8s %9s %9s %9s %8s %8s %8s %8s\n", "variant", "particles", "steps",
-                "wall_s", "Fc_N/mm", "Ft_N/mm", "hc_um", "speedup", "dFc", "dFt", "dhc");
+  std::snprintf(buf, sizeof buf, "%-22s %9s %9s %8s %9s %9s %9s %8s %8s %8s %8s %8s\n", "variant", "particles", "steps",
+                "wall_s", "Fc_N/mm", "Ft_N/mm", "hc_um", "saving", "wall", "dFc", "dFt", "dhc");
   out += buf;
   for (const auto& v : variants) {
     if (!v.ok) {
       std::snprintf(buf, sizeof buf, "%-22s FAILED: %s\n", v.name.c_str(), v.error.c_str());
     } else {
-      std::snprintf(buf, sizeof buf, "%-22s %9ld %9ld %8.1f %9.2f %9.2f %9.2f %7.2fx %7.1f%% %7.1f%% %7.1f%%\n",
+      std::snprintf(buf, sizeof buf, "%-22s %9ld %9ld %8.1f %9.2f %9.2f %9.2f %7.2fx %7.2fx %7.1f%% %7.1f%% %7.1f%%\n",
                     v.name.c_str(), v.particles, v.steps, v.wall_s, v.fc_n_per_mm, v.ft_n_per_mm,
-                    v.chip_thickness_um, v.speedup, 100 * v.fc_change, 100 * v.ft_change, 100 * v.hc_change);
+                    v.chip_thickness_um, v.speedup, v.wall_speedup, 100 * v.fc_change, 100 * v.ft_change, 100 * v.hc_change);
     }
     out += buf;
   }

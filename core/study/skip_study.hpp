@@ -20,7 +20,8 @@ struct SkipVariant {
   double wall_s = 0;
   long steps = 0, particles = 0;
   double fc_n_per_mm = 0, ft_n_per_mm = 0, chip_thickness_um = 0;
-  double speedup = 0;          ///< base wall / this wall (particle-steps ratio when wall is 0)
+  double speedup = 0;          ///< base particle-steps / this one's: the machine-independent saving
+  double wall_speedup = 0;     ///< base wall / this wall (noisy on a shared machine; 0 if unknown)
   double fc_change = 0, ft_change = 0, hc_change = 0;  ///< relative to the base
 };
 

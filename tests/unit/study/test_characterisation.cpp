@@ -56,6 +56,7 @@ TEST(SkipStudy, ReportsSpeedupAndRelativeChangeAgainstTheBase) {
   auto fake = [](const sph::OrthogonalSpec& s) {
     sph::OrthogonalResult r;
     r.wall_s = 100 / (s.velocity_scale * std::sqrt(s.mass_scale));
+    r.particles = 1000, r.steps = long(r.wall_s * 100);
     r.fc_n_per_mm = 100 * (s.velocity_scale > 1 ? 1.03 : 1.0);
     r.ft_n_per_mm = 50, r.chip_thickness_um = 80;
     if (s.solver.heat_conduction) throw NumericalFailure("fake");
@@ -63,6 +64,7 @@ TEST(SkipStudy, ReportsSpeedupAndRelativeChangeAgainstTheBase) {
   };
   variants = run_skip_study(variants, fake);
   EXPECT_NEAR(variants[1].speedup, 10, 1e-12);
+  EXPECT_NEAR(variants[1].wall_speedup, 10, 1e-12);
   EXPECT_NEAR(variants[1].fc_change, 0.03, 1e-12);
   EXPECT_NEAR(variants[2].speedup, 10, 1e-12);
   EXPECT_DOUBLE_EQ(variants[2].fc_change, 0);

@@ -84,3 +84,18 @@ TEST(ConvergenceStudy, ReportsTextJsonAndPng) {
   EXPECT_EQ(std::string(sig + 1, 3), "PNG");
   std::remove(png.c_str());
 }
+
+TEST(ConvergenceStudy, NonMonotoneSweepNeverRecommendsTheFinestOnItsOwnSay) {
+  // Fc goes down, then up: no valid extrapolation; the finest has no error estimate.
+  std::vector<ConvergenceRow> rows(3);
+  const double ppf[] = {4, 8, 12}, fc[] = {110, 90, 95};
+  for (int i = 0; i < 3; ++i) {
+    rows[i].ok = true, rows[i].particles_per_feed = ppf[i], rows[i].dx_um = 100 / ppf[i];
+    rows[i].wall_s = ppf[i], rows[i].fc_n_per_mm = fc[i], rows[i].ft_n_per_mm = 50, rows[i].chip_thickness_um = 80;
+  }
+  const auto t = analyse_convergence(rows, 0.06);
+  EXPECT_FALSE(t.fc.valid);
+  ASSERT_GE(t.recommended, 0);
+  EXPECT_DOUBLE_EQ(t.rows[t.recommended].particles_per_feed, 8);  // 90 vs 95: 5.3 % <= 6 %
+  EXPECT_EQ(analyse_convergence(rows, 0.05).recommended, -1);
+}
