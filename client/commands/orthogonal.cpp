@@ -70,7 +70,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
   }
   if (!o.solver.empty()) {
     const std::string keys =
-        "kernel_wendland,h_over_dx,renormalise,av_alpha,av_beta,av_heating,artificial_stress_eps,"
+        "kernel_wendland,h_over_dx,renormalise,renormalise_min_det,av_alpha,av_beta,av_heating,artificial_stress_eps,"
         "artificial_stress_n,xsph_eps,cfl,heat_conduction,thermal_softening,rate_hardening";
     const auto kv = parse_key_values("--solver", o.solver, keys);
     auto flag = [](double v) { return v != 0; };
@@ -78,6 +78,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       if (k == "kernel_wendland") s.solver.kernel = flag(v) ? sph::KernelKind::kWendlandC2 : sph::KernelKind::kCubicSpline;
       else if (k == "h_over_dx") s.solver.h_over_dx = v;
       else if (k == "renormalise") s.solver.renormalise = flag(v);
+      else if (k == "renormalise_min_det") s.solver.renormalise_min_det = v;
       else if (k == "av_alpha") s.solver.av_alpha = v;
       else if (k == "av_beta") s.solver.av_beta = v;
       else if (k == "av_heating") s.solver.av_heating = flag(v);
@@ -194,7 +195,7 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--snapshots", o->snapshots, "snapshots over the run")->capture_default_str();
   run->add_option("--restart", o->restart, "continue from the last snapshot of this run file");
   run->add_option("--solver", o->solver, "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, "
-                 "av_heating (0/1), artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, "
+                 "av_heating (0/1), renormalise_min_det, artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, "
                  "kernel_wendland, heat_conduction, thermal_softening, rate_hardening");
   run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
   run->callback([o]() { run_orthogonal_command(*o); });
