@@ -3,6 +3,7 @@
 #include <google/protobuf/util/json_util.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -108,14 +109,31 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
 
 v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg) {
 #ifdef SPHCUT_HAVE_FIT
+  // A coarse run may measure no chip (hc = 0): such rows take the mean chip ratio of the runs
+  // that did, so their forces still enter the force lines; the set's fit_note says so.
+  double ratio_sum = 0;
+  int measured = 0;
+  std::string note;
+  for (const auto& r : runs)
+    if (r.chip_thickness_um() > 0) {
+      ratio_sum += r.feed_um() / r.chip_thickness_um();
+      ++measured;
+    }
+  if (measured == 0)
+    throw FailedPrecondition("no run measured a chip thickness: refine the runs (particles_per_feed)");
   std::vector<coeff::OrthogonalSample> samples;
   for (const auto& r : runs) {
     const double h_mm = r.feed_um() * 1e-3;
-    const double hc_mm = r.chip_thickness_um() > 0 ? r.chip_thickness_um() * 1e-3 : 0.0;
+    double hc_mm = r.chip_thickness_um() * 1e-3;
+    if (hc_mm <= 0) {
+      hc_mm = h_mm * measured / ratio_sum;
+      note += "feed " + std::to_string(std::lround(r.feed_um())) + " um measured no chip, used the mean chip ratio; ";
+    }
     samples.push_back({h_mm, r.fc_n_per_mm(), r.ft_n_per_mm(), hc_mm});  // width 1 mm
   }
   const coeff::OrthogonalFit fit = coeff::fit_orthogonal(samples, 1.0, rake_deg);
   v1::CoefficientSet set;
+  set.set_fit_note(note);
   set.set_kte_n_per_mm(fit.kte_n_per_mm);
   set.set_kre_n_per_mm(fit.kre_n_per_mm);
   set.set_ktc_n_per_mm2(fit.ktc_n_per_mm2);

@@ -64,6 +64,7 @@ void print_coefficient_set(const v1::CoefficientSet& s, bool json) {
               s.r2_cutting(), s.r2_thrust());
   std::printf("  phi_c %.2f deg   tau_s %.1f MPa   beta_a %.2f deg\n", s.shear_angle_deg(), s.shear_stress_mpa(),
               s.friction_angle_deg());
+  if (!s.fit_note().empty()) std::printf("  note: %s\n", s.fit_note().c_str());
   for (const auto& r : s.samples())
     std::printf("    feed %7.1f um: Fc %8.2f N/mm  Ft %8.2f N/mm  hc %7.1f um\n", r.feed_um(), r.fc_n_per_mm(),
                 r.ft_n_per_mm(), r.chip_thickness_um());
