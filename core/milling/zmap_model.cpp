@@ -240,6 +240,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
           const double outer = std::sqrt(r1sq - dy2), inner = dy2 < r0sq ? std::sqrt(r0sq - dy2) : 0.0;
           for (int side = 0; side < 2; ++side) {
             const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
+            if (hi_x < b.x_lo || lo_x > b.x_hi) continue;  // this piece lies outside the sweep's box
             int i0, i1;
             map.x_range(px + std::max(lo_x, b.x_lo), px + std::min(hi_x, b.x_hi), i0, i1);
             for (int ii = i0; ii <= i1; ++ii) {
