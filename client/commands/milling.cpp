@@ -11,14 +11,44 @@
 
 #include "client/command_registry.hpp"
 #include "client/commands/milling_io.hpp"
+#ifdef SPHCUT_HAVE_REMOTE
+#include "client/remote/milling_remote.hpp"
+#endif
 
 namespace sphcut::cli {
 namespace {
 
-void run_milling_predict(const MillingOptions& o) {
+#ifdef SPHCUT_HAVE_REMOTE
+// --material: coefficients from the service's cache (in-process store, or --server).
+struct CachedCoefficientFlags {
+  SessionOptions session;
+  std::string material;
+  double rake_deg = 0, edge_radius_um = 20;
+};
+#endif
+
+void run_milling_predict(const MillingOptions& options, const std::shared_ptr<void>& cached_flags) {
+  MillingOptions o = options;
   const OutputFormat format = parse_format(o.format);
-  const milling::MillingRequest request = to_milling_request(o);
-  const milling::MillingPrediction prediction = milling::predict_milling_forces(request);
+  milling::MillingPrediction prediction;
+  milling::MillingRequest request;
+#ifdef SPHCUT_HAVE_REMOTE
+  const auto& cached = *std::static_pointer_cast<CachedCoefficientFlags>(cached_flags);
+  if (!cached.material.empty()) {
+    if (o.orthogonal.empty() && o.coefficients.empty())  // placeholder: validated cut, set replaced below
+      o.orthogonal = "shear_stress_mpa=1,shear_angle_deg=30,friction_angle_deg=30,rake_deg=0,kte=0,kre=0,kae=0";
+    request = to_milling_request(o);
+    ServicePrediction sp = predict_with_cached_coefficients(cached.session, cached.material, cached.rake_deg,
+                                                            cached.edge_radius_um, request);
+    request.coefficients = sp.coefficients;
+    prediction = std::move(sp.prediction);
+    if (format == OutputFormat::kTable) std::cout << "  cached   " << sp.coefficient_set << "\n";
+  } else
+#endif
+  {
+    request = to_milling_request(o);
+    prediction = milling::predict_milling_forces(request);
+  }
   print_prediction(prediction, request, format, std::cout);
   if (!o.plot.empty()) {
     write_prediction_plot(o.plot, prediction, request);
@@ -33,7 +63,18 @@ void setup_milling(CLI::App& app) {
   auto options = std::make_shared<MillingOptions>();
   auto* predict = cmd->add_subcommand("predict", "forces, torque and power over one revolution");
   add_milling_options(predict, *options);
-  predict->callback([options] { run_milling_predict(*options); });
+  std::shared_ptr<void> cached;
+#ifdef SPHCUT_HAVE_REMOTE
+  auto flags = std::make_shared<CachedCoefficientFlags>();
+  add_session_options(predict, flags->session);
+  predict->add_option("--material", flags->material,
+                      "use the cached SPH-derived coefficients of this material (see sphcut characterize)");
+  predict->add_option("--rake-deg", flags->rake_deg, "rake angle of the cached set, deg")->capture_default_str();
+  predict->add_option("--edge-radius-um", flags->edge_radius_um, "edge radius of the cached set, um")
+      ->capture_default_str();
+  cached = flags;
+#endif
+  predict->callback([options, cached] { run_milling_predict(*options, cached); });
 }
 
 const CommandRegistrar reg{"milling", setup_milling};
