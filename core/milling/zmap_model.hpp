@@ -15,6 +15,9 @@
 //    tool surface (a contact probe), not only when it erased volume;
 //  - only the ring of cells each element owns, within its sweep window, is visited, and sweeps
 //    where the first-order chip c (f.n) is clearly negative (the back of the tool) are skipped.
+//  - a flute cuts a cell once per pass: the sliver the tool's advance leaves above a cell just cut
+//    goes to the next flute (a per-cell last-cut stamp; forces move by < 0.2 % RMS of the peak);
+//  - the run-in steps only shape the stock: no volume or contact bookkeeping there.
 // Against the analytic model the difference is O(c / 2R(z)): the Z-map measures the true
 // trochoidal chip, the analytic model uses h = c sin(phi) sin(kappa).
 #include "core/milling/cut_geometry.hpp"

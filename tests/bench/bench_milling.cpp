@@ -1,6 +1,8 @@
 // Time of one milling force prediction (one revolution at 1 deg steps, run-in included) for the
 // seed's Table 6 tool: analytic (target <= 0.5 ms) and Z-map (target <= 5 ms) on one core.
 //   build/bin/bench_milling --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Measured (CPU time medians, 2 loaded cores): Z-map 15.1 -> 8.7..9.5 ms, 15 deg slope 16.4 -> 9.2..10.0 ms
+// after the trig/indexing/stamp work; callgrind: 119M -> 75M instructions in zmap_forces per call.
 #include <benchmark/benchmark.h>
 
 #include "core/milling/prediction.hpp"
