@@ -65,6 +65,8 @@ void predict_with_set(const v1::CoefficientSet& set, const v1::PredictForcesRequ
   copy_summary(p.torque, out->mutable_torque());
   copy_summary(p.power, out->mutable_power());
   out->set_elapsed_ms(p.elapsed_ms);
+  out->set_edge_elements(p.edge_elements);
+  out->set_zmap_cell_mm(p.zmap_cell_mm);
 #else
   (void)set;
   (void)req;

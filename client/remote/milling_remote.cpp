@@ -69,6 +69,8 @@ ServicePrediction predict_with_cached_coefficients(const SessionOptions& options
   p.torque = from_proto(resp.torque());
   p.power = from_proto(resp.power());
   p.elapsed_ms = resp.elapsed_ms();
+  p.edge_elements = resp.edge_elements();
+  p.zmap_cell_mm = resp.zmap_cell_mm();
   p.model = milling::to_string(request.model);
   return out;
 }
