@@ -192,6 +192,9 @@ void write_prediction_plot(const std::string& path, const milling::MillingPredic
                 r.cutter.helix_deg, r.feed_per_tooth_mm, r.axial_depth_mm, r.slope_deg, p.model.c_str());
   options.title = title;
   options.x_label = "rotation angle of flute 1 (°)";
+  options.x_min = 0;  // one revolution, ticks every quarter turn
+  options.x_max = 360;
+  options.x_tick_step = 90;
   options.y_label = "force on the tool (N)";
   io::write_line_plot_png(path, series, options);
 }
