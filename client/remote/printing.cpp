@@ -101,7 +101,10 @@ v1::Job watch_job(Session& session, const std::string& name) {
   io::ProgressBar bar(name);
   v1::Job job;
   while (stream->Read(&job)) bar.update(job.progress(), job.progress_note());
-  bar.finish();
+  if (job.state() == v1::JOB_STATE_SUCCEEDED)
+    bar.finish();
+  else
+    bar.abandon(job.state() == v1::JOB_STATE_CANCELLED ? "cancelled" : "failed");
   check(stream->Finish());
   if (job.state() == v1::JOB_STATE_FAILED || job.state() == v1::JOB_STATE_CANCELLED)
     check(grpc::Status(static_cast<grpc::StatusCode>(job.error().code()), job.error().message()));

@@ -79,7 +79,14 @@ void ProgressBar::finish() {
   draw_line(1.0, "", true);
 }
 
-void ProgressBar::draw_line(double fraction, const std::string& note, bool final_line) {
+void ProgressBar::abandon(const std::string& outcome) {
+  std::lock_guard lock(mutex_);
+  if (finished_) return;
+  finished_ = true;
+  draw_line(fraction_, "", true, outcome);
+}
+
+void ProgressBar::draw_line(double fraction, const std::string& note, bool final_line, const std::string& outcome) {
   const double elapsed = clock_() - start_s_;
   const double eta = fraction > 0.01 ? elapsed * (1.0 - fraction) / fraction : NAN;
   char pct[16];
@@ -88,7 +95,7 @@ void ProgressBar::draw_line(double fraction, const std::string& note, bool final
   if (interactive_) {
     const int filled = static_cast<int>(std::lround(fraction * kBarCells));
     line = label_ + " [" + std::string(filled, '#') + std::string(kBarCells - filled, '-') + "] " + pct;
-    line += final_line ? "  done in " + format_duration(elapsed) : "  ETA " + format_duration(eta);
+    line += final_line ? "  " + outcome + " in " + format_duration(elapsed) : "  ETA " + format_duration(eta);
     if (!note.empty()) line += "  " + note;
     const std::size_t width = line.size();
     if (width < last_width_) line += std::string(last_width_ - width, ' ');  // erase the longer old line
@@ -97,7 +104,7 @@ void ProgressBar::draw_line(double fraction, const std::string& note, bool final
     return;
   }
   line = label_ + ": " + pct;
-  line += final_line ? " done in " + format_duration(elapsed)
+  line += final_line ? " " + outcome + " in " + format_duration(elapsed)
                      : " (elapsed " + format_duration(elapsed) + ", ETA " + format_duration(eta) + ")";
   if (!note.empty()) line += " " + note;
   out_ << line << '\n' << std::flush;

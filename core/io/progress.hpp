@@ -28,12 +28,15 @@ class ProgressBar {
   void update(double fraction, const std::string& note = "");
   /// Draws the final state (100 %, elapsed time) and ends the line. Idempotent.
   void finish();
+  /// Ends the line at the last reported fraction with `outcome` (e.g. "failed", "cancelled")
+  /// instead of 100 %: a run that did not complete must not look done. Idempotent with finish().
+  void abandon(const std::string& outcome);
 
   /// "12s", "3m05s", "2h07m": a compact duration for ETA and elapsed time; "--" if negative or NaN.
   static std::string format_duration(double seconds);
 
  private:
-  void draw_line(double fraction, const std::string& note, bool final_line);
+  void draw_line(double fraction, const std::string& note, bool final_line, const std::string& outcome = "done");
 
   std::string label_;
   std::ostream& out_;

@@ -54,6 +54,22 @@ TEST(ProgressBar, InteractiveModeRedrawsInPlaceWithEtaAndNote) {
   EXPECT_EQ(count(out.str(), '\r'), 3);
 }
 
+TEST(ProgressBar, AbandonedRunEndsAtItsLastFractionWithTheOutcome) {
+  std::ostringstream out;
+  double t = 0.0;
+  {
+    ProgressBar bar("job", out, false, [&] { return t; });
+    t = 30.0;
+    bar.update(0.42);
+    bar.abandon("failed");
+    bar.finish();  // no second final line, and never 100 %
+  }
+  const std::string s = out.str();
+  EXPECT_NE(s.find("job:  42.0% failed in 30s"), std::string::npos) << s;
+  EXPECT_EQ(s.find("100.0%"), std::string::npos) << s;
+  EXPECT_EQ(s.find("done"), std::string::npos) << s;
+}
+
 TEST(ProgressBar, FormatsDurations) {
   EXPECT_EQ(ProgressBar::format_duration(4.4), "4s");
   EXPECT_EQ(ProgressBar::format_duration(185), "3m05s");
