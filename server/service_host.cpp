@@ -9,6 +9,7 @@
 
 #include "core/common/error.hpp"
 #include "server/coefficient_service.hpp"
+#include "server/data_dir_lock.hpp"
 #include "server/job_executor.hpp"
 #include "server/job_service.hpp"
 #include "server/material_service.hpp"
@@ -26,10 +27,12 @@ void validate(const ServerOptions& o) {
   require_in_range("synthetic_run_ms", o.synthetic_run_ms, 0, 3.6e6);
 }
 
-// Members in construction order: the queue's workers use store and executor.
+// Members in construction order: the lock before anything touches the directory; the queue's
+// workers use store and executor.
 struct ServiceHost::Parts {
   explicit Parts(const ServerOptions& o)
-      : store((std::filesystem::create_directories(o.data_dir), (std::filesystem::path(o.data_dir) / "sphcut.db").string())),
+      : lock(o.run_jobs ? std::make_unique<DataDirLock>(o.data_dir) : nullptr),
+        store((std::filesystem::create_directories(o.data_dir), (std::filesystem::path(o.data_dir) / "sphcut.db").string())),
         runner(o.runner == "synthetic" ? make_synthetic_runner(o.synthetic_run_ms) : make_sph_runner()),
         executor(store, *runner, (std::filesystem::path(o.data_dir) / "results").string()),
         queue(store, [this](v1::Job& job, const RunContext& ctx) { executor(job, ctx); },
@@ -37,6 +40,7 @@ struct ServiceHost::Parts {
         jobs({store, queue, *runner}),
         coefficients({store, queue, *runner}),
         milling({store, queue, *runner}) {}
+  std::unique_ptr<DataDirLock> lock;  // only a host that runs jobs needs the directory to itself
   Store store;
   std::unique_ptr<OrthogonalRunner> runner;
   JobExecutor executor;
