@@ -12,19 +12,6 @@ target_include_directories(sphcut_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphcut_server_lib PUBLIC sphcut_proto sphcut_core gRPC::grpc++ gRPC::grpc++_reflection
                       SQLite::SQLite3 spdlog::spdlog nlohmann_json::nlohmann_json)
 
-# Core stages written in parallel with the server: wire each in once its header and source exist.
-foreach(stage "SPH_RUN:sph/cutting/orthogonal_run" "MATERIALS:sph/material" "FIT:coeff/orthogonal_fit"
-              "MILLING:milling/prediction")
-  string(REPLACE ":" ";" parts ${stage})
-  list(GET parts 0 flag)
-  list(GET parts 1 file)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/core/${file}.hpp AND EXISTS ${PROJECT_SOURCE_DIR}/core/${file}.cpp)
-    target_compile_definitions(sphcut_server_lib PUBLIC SPHCUT_HAVE_${flag}=1)
-  else()
-    message(STATUS "sphcut server: core/${file} not present, its RPCs answer FAILED_PRECONDITION")
-  endif()
-endforeach()
-
 add_executable(sphcutd main.cpp)
 target_link_libraries(sphcutd PRIVATE sphcut_server_lib CLI11::CLI11)
 

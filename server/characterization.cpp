@@ -11,12 +11,9 @@
 
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
-#include "server/core_bridge.hpp"
 #include "server/material_convert.hpp"
 
-#ifdef SPHCUT_HAVE_FIT
 #include "core/coeff/orthogonal_fit.hpp"
-#endif
 
 namespace sphcut::server {
 namespace {
@@ -33,15 +30,11 @@ nlohmann::json to_json(const google::protobuf::Message& m) {
 // The material law itself, not just its name: a changed library entry must miss the cache.
 nlohmann::json material_json(const v1::CharacterizeSpec& spec) {
   if (spec.material_name().empty()) return to_json(spec.custom_material());
-#ifdef SPHCUT_HAVE_MATERIALS
   try {
     return to_json(to_proto_material(sph::find_material(spec.material_name())));
   } catch (const NotFound&) {  // user data (Fit) may name a material outside the library
     return nlohmann::json{{"name", spec.material_name()}};
   }
-#else
-  return nlohmann::json{{"name", spec.material_name()}};
-#endif
 }
 
 }  // namespace
@@ -108,7 +101,6 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
 }
 
 v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg) {
-#ifdef SPHCUT_HAVE_FIT
   // A coarse run may measure no chip (hc = 0): such rows take the mean chip ratio of the runs
   // that did, so their forces still enter the force lines; the set's fit_note says so.
   double ratio_sum = 0;
@@ -150,11 +142,6 @@ v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& run
   set.set_rake_deg(rake_deg);
   for (const auto& r : runs) *set.add_samples() = r;
   return set;
-#else
-  (void)runs;
-  (void)rake_deg;
-  throw FailedPrecondition("this build has no coefficient fit (core/coeff/orthogonal_fit.hpp missing)");
-#endif
 }
 
 }  // namespace sphcut::server

@@ -1,6 +1,5 @@
 #include "server/material_convert.hpp"
 
-#ifdef SPHCUT_HAVE_MATERIALS
 namespace sphcut::server {
 
 sph::Material to_core_material(const v1::MaterialLaw& law) {
@@ -44,4 +43,3 @@ v1::MaterialLaw to_proto_material(const sph::Material& m) {
 }
 
 }  // namespace sphcut::server
-#endif

@@ -1,9 +1,7 @@
 #pragma once
 // proto MaterialLaw <-> core sph::Material (only when the core material header exists).
-#include "server/core_bridge.hpp"
 #include "sphcut/v1/cutting.pb.h"
 
-#ifdef SPHCUT_HAVE_MATERIALS
 #include "core/sph/material.hpp"
 
 namespace sphcut::server {
@@ -14,4 +12,3 @@ sph::Material to_core_material(const v1::MaterialLaw& law);
 v1::MaterialLaw to_proto_material(const sph::Material& m);
 
 }  // namespace sphcut::server
-#endif

@@ -8,9 +8,7 @@ namespace sphcut::server {
 grpc::Status MaterialServiceImpl::ListMaterials(grpc::ServerContext*, const v1::ListMaterialsRequest*,
                                                 v1::ListMaterialsResponse* out) {
   return guarded([&] {
-#ifdef SPHCUT_HAVE_MATERIALS
     for (const auto& m : sph::material_library()) *out->add_materials() = to_proto_material(m);
-#endif
   });
 }
 

@@ -1,16 +1,12 @@
 // proto PredictForcesRequest + CoefficientSet -> core MillingRequest -> proto response.
 #include "core/common/error.hpp"
-#include "server/core_bridge.hpp"
 #include "server/milling_service.hpp"
 
-#ifdef SPHCUT_HAVE_MILLING
 #include "core/milling/prediction.hpp"
-#endif
 
 namespace sphcut::server {
 namespace {
 
-#ifdef SPHCUT_HAVE_MILLING
 double or_default(double v, double fallback) { return v != 0.0 ? v : fallback; }
 
 milling::MillingRequest to_core(const v1::CoefficientSet& set, const v1::PredictForcesRequest& req) {
@@ -44,13 +40,11 @@ void copy_summary(const milling::SeriesSummary& s, v1::SeriesSummary* out) {
   out->set_max(s.max);
   out->set_mean(s.mean);
 }
-#endif
 
 }  // namespace
 
 void predict_with_set(const v1::CoefficientSet& set, const v1::PredictForcesRequest& req,
                       v1::PredictForcesResponse* out) {
-#ifdef SPHCUT_HAVE_MILLING
   const milling::MillingPrediction p = milling::predict_milling_forces(to_core(set, req));
   out->set_coefficient_set(set.name());
   *out->mutable_angle_deg() = {p.angle_deg.begin(), p.angle_deg.end()};
@@ -67,12 +61,6 @@ void predict_with_set(const v1::CoefficientSet& set, const v1::PredictForcesRequ
   out->set_elapsed_ms(p.elapsed_ms);
   out->set_edge_elements(p.edge_elements);
   out->set_zmap_cell_mm(p.zmap_cell_mm);
-#else
-  (void)set;
-  (void)req;
-  (void)out;
-  throw FailedPrecondition("this build has no milling force model (core/milling/prediction missing)");
-#endif
 }
 
 }  // namespace sphcut::server

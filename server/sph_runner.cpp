@@ -1,17 +1,13 @@
 // The real orthogonal runner: proto spec -> core OrthogonalSpec -> sph::run_orthogonal.
 #include "core/common/error.hpp"
-#include "server/core_bridge.hpp"
 #include "server/orthogonal_runner.hpp"
 
-#ifdef SPHCUT_HAVE_SPH_RUN
 #include "core/sph/cutting/orthogonal_run.hpp"
 #include "server/material_convert.hpp"
-#endif
 
 namespace sphcut::server {
 namespace {
 
-#ifdef SPHCUT_HAVE_SPH_RUN
 double or_default(double v, double fallback) { return v != 0.0 ? v : fallback; }
 
 sph::OrthogonalSpec to_core(const v1::OrthogonalSpec& p) {
@@ -37,30 +33,20 @@ sph::OrthogonalSpec to_core(const v1::OrthogonalSpec& p) {
   else if (!kernel.empty()) throw InvalidArgument("solver.kernel", "must be 'cubic' or 'wendland'");
   return s;
 }
-#endif
 
 class SphRunner final : public OrthogonalRunner {
  public:
   std::string name() const override { return "sph"; }
 
   void validate(const v1::OrthogonalSpec& spec) const override {
-#ifdef SPHCUT_HAVE_SPH_RUN
     sph::validate(to_core(spec));
-#else
-    (void)spec;
-#endif
   }
 
   std::string canonical_json(const v1::OrthogonalSpec& spec) const override {
-#ifdef SPHCUT_HAVE_SPH_RUN
     return sph::canonical_json(to_core(spec));  // resolved material, all solver options, version
-#else
-    return spec.SerializeAsString();
-#endif
   }
 
   v1::OrthogonalResult run(const v1::OrthogonalSpec& spec, const RunContext& ctx) const override {
-#ifdef SPHCUT_HAVE_SPH_RUN
     sph::OrthogonalSpec core = to_core(spec);
     core.threads = ctx.threads;
     sph::RunControl control;
@@ -86,11 +72,6 @@ class SphRunner final : public OrthogonalRunner {
     out.set_wall_s(r.wall_s);
     out.set_result_file(ctx.out_h5_path);
     return out;
-#else
-    (void)spec;
-    (void)ctx;
-    throw FailedPrecondition("this build has no SPH cutting scene (core/sph/cutting missing)");
-#endif
   }
 };
 
