@@ -60,6 +60,41 @@ Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& l
   return b;
 }
 
+// The angular window [a_lo, a_hi] (narrower than pi) as two half-planes through the tool axis:
+// a point (dx, dy) lies in it when dx cos(a_lo) - dy sin(a_lo) >= 0 and dy sin(a_hi) - dx cos(a_hi)
+// >= 0. Along a row (dy fixed) each is a bound on dx, so the row's cells in the window form one
+// interval: no visits to the rest of the window's bounding box (~30 % of the visits).
+struct Wedge {
+  double c_lo, s_lo, c_hi, s_hi, t_lo = 0, t_hi = 0;
+  bool usable;
+  Wedge(const Rotation& lo, const Rotation& hi, double width_rad)
+      : c_lo(lo.c), s_lo(lo.s), c_hi(hi.c), s_hi(hi.s), usable(width_rad < 0.5 * std::numbers::pi) {
+    if (std::abs(c_lo) > 1e-9) t_lo = s_lo / c_lo;
+    if (std::abs(c_hi) > 1e-9) t_hi = s_hi / c_hi;
+  }
+  /// Narrows [x_lo, x_hi] (dx, mm) to row dy's part of the window, with a margin of rounding;
+  /// false when the row misses it.
+  bool clip_row(double dy, double& x_lo, double& x_hi) const {
+    if (!usable) return true;
+    constexpr double kMargin = 1e-9;
+    if (std::abs(c_lo) > 1e-9) {
+      const double edge = dy * t_lo;
+      if (c_lo > 0) x_lo = std::max(x_lo, edge - kMargin);
+      else x_hi = std::min(x_hi, edge + kMargin);
+    } else if (dy * s_lo > kMargin) {
+      return false;
+    }
+    if (std::abs(c_hi) > 1e-9) {
+      const double edge = dy * t_hi;
+      if (c_hi > 0) x_hi = std::min(x_hi, edge + kMargin);
+      else x_lo = std::max(x_lo, edge - kMargin);
+    } else if (dy * s_hi < -kMargin) {
+      return false;
+    }
+    return x_lo <= x_hi;
+  }
+};
+
 // The stock before the run-in: top plane (and wall) minus the envelope that the ball swept while
 // travelling the straight path up to path distance u0 (a capsule: cylinder of radius R0 about the
 // centre line, closed by the sphere at u0). Exact, so the run-in only needs one flute pitch.
@@ -231,18 +266,22 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
         const Rotation lo = rot_a0 + rot_lo[k], hi = rot_a0 + rot_hi[k];
         if (never_cut(a_lo, a_hi, lo.s, hi.s, k)) continue;
         const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
+        const Wedge wedge(lo, hi, a_hi - a_lo);
         int j0, j1;
         map.y_range(b.y_lo, b.y_hi, j0, j1);
         for (int jj = j0; jj <= j1; ++jj) {
           const double dy = map.center_y_mm(jj), dy2 = dy * dy;
           if (dy2 >= r1sq) continue;
-          // Only the two pieces of this row that lie in the element's ring.
+          // The row's piece of the sweep's angular window, within its box ...
+          double w_lo = b.x_lo, w_hi = b.x_hi;
+          if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
+          // ... and the two pieces of this row that lie in the element's ring.
           const double outer = std::sqrt(r1sq - dy2), inner = dy2 < r0sq ? std::sqrt(r0sq - dy2) : 0.0;
           for (int side = 0; side < 2; ++side) {
             const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
-            if (hi_x < b.x_lo || lo_x > b.x_hi) continue;  // this piece lies outside the sweep's box
+            if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
             int i0, i1;
-            map.x_range(px + std::max(lo_x, b.x_lo), px + std::min(hi_x, b.x_hi), i0, i1);
+            map.x_range(px + std::max(lo_x, w_lo), px + std::min(hi_x, w_hi), i0, i1);
             for (int ii = i0; ii <= i1; ++ii) {
               const double dx = map.center_x_mm(ii) - px;
               const double r2 = dx * dx + dy2;
