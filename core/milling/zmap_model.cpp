@@ -29,6 +29,12 @@ inline double fast_atan2(double y, double x) {
   return y < 0 ? -r : r;
 }
 
+// std::ceil is not one instruction on baseline x86-64; the angles here are far inside int range.
+inline int ceil_int(double v) {
+  const int i = static_cast<int>(v);
+  return i + (v > i ? 1 : 0);
+}
+
 struct Box {
   double x_lo, x_hi, y_lo, y_hi;
 };
@@ -48,7 +54,7 @@ Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& l
   Box b{std::min({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}), std::max({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
         std::min({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c}), std::max({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c})};
   // Extreme points of the outer arc inside the window (a = 0: +y, pi/2: +x, pi: -y, 3 pi/2: -x).
-  const int q0 = static_cast<int>(std::ceil(a_lo / (0.5 * std::numbers::pi)));
+  const int q0 = ceil_int(a_lo / (0.5 * std::numbers::pi));
   for (int q = q0; q * 0.5 * std::numbers::pi <= a_hi && q < q0 + 4; ++q) {
     switch (((q % 4) + 4) % 4) {
       case 0: b.y_hi = std::max(b.y_hi, r1); break;
@@ -102,24 +108,25 @@ void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
   const double R0 = g.radius_mm, fx = g.feed_x, fz = g.feed_z;
   for (int j = 0; j < map.ny(); ++j) {
     const double y = map.center_y_mm(j);
+    if (!g.inside_wall(0.0, y)) continue;  // the wall is along x: the row stays empty
+    if (std::abs(y) >= R0) {  // beyond the ball's reach: the top plane
+      for (int i = 0; i < map.nx(); ++i) map.z(i, j) = g.stock_top_z_mm(map.center_x_mm(i));
+      continue;
+    }
+    const double half_chord = std::sqrt(R0 * R0 - y * y), y2 = y * y;
     for (int i = 0; i < map.nx(); ++i) {
       const double x = map.center_x_mm(i);
-      if (!g.inside_wall(x, y)) continue;  // stays empty
       double z = g.stock_top_z_mm(x);
-      if (std::abs(y) < R0) {
-        const double half_chord = std::sqrt(R0 * R0 - y * y);
-        const double z_cyl = R0 + (x * fz - half_chord) / fx;
-        const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
-        double env = 1e300;
-        if (u_star <= u0) {
-          env = z_cyl;
-        } else {
-          const double dx = x - u0 * fx, rho2 = dx * dx + y * y;
-          if (rho2 < R0 * R0) env = u0 * fz + R0 - std::sqrt(R0 * R0 - rho2);
-        }
-        z = std::min(z, env);
+      const double z_cyl = R0 + (x * fz - half_chord) / fx;
+      const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
+      double env = 1e300;
+      if (u_star <= u0) {
+        env = z_cyl;
+      } else {
+        const double dx = x - u0 * fx, rho2 = dx * dx + y2;
+        if (rho2 < R0 * R0) env = u0 * fz + R0 - std::sqrt(R0 * R0 - rho2);
       }
-      map.z(i, j) = z;
+      map.z(i, j) = std::min(z, env);
     }
   }
 }
@@ -180,6 +187,19 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
                       c * std::abs(g.feed_z)) +
                0.25 * w;
 
+  // Per element and row: the half-chords of the ring's outer and inner circles (0 where the row
+  // misses the inner circle), looked up by every sweep that crosses the row.
+  std::vector<double> ring_outer(static_cast<size_t>(ne) * ny, 0.0), ring_inner(static_cast<size_t>(ne) * ny, 0.0);
+  for (int k = 0; k < ne; ++k) {
+    const double r0sq = el[k].r0_mm * el[k].r0_mm, r1sq = el[k].r1_mm * el[k].r1_mm;
+    for (int jj = 0; jj < ny; ++jj) {
+      const double dy = map.center_y_mm(jj), dy2 = dy * dy;
+      if (dy2 >= r1sq) continue;  // the sweeps skip this row
+      ring_outer[static_cast<size_t>(k) * ny + jj] = std::sqrt(r1sq - dy2);
+      ring_inner[static_cast<size_t>(k) * ny + jj] = dy2 < r0sq ? std::sqrt(r0sq - dy2) : 0.0;
+    }
+  }
+
   // Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
   // path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver
   // c^2 / (2 r) at the engagement boundaries. A sweep whose whole angular window has
@@ -189,7 +209,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   for (int k = 0; k < ne; ++k) skip_margin[k] = 2 * c * c / std::max(el[k].r0_mm, c) + 0.1 * c;
   auto never_cut = [&](double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
     double max_sin = std::max(sin_lo, sin_hi);
-    const double m = std::ceil((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
+    const double m = ceil_int((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
     if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
     // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
     const double sin_kappa = max_sin < 0 ? el[k].r0_mm / R0 : el[k].r1_mm / R0;
@@ -276,7 +296,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
           double w_lo = b.x_lo, w_hi = b.x_hi;
           if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
           // ... and the two pieces of this row that lie in the element's ring.
-          const double outer = std::sqrt(r1sq - dy2), inner = dy2 < r0sq ? std::sqrt(r0sq - dy2) : 0.0;
+          const double outer = ring_outer[static_cast<size_t>(k) * ny + jj];
+          const double inner = ring_inner[static_cast<size_t>(k) * ny + jj];
           for (int side = 0; side < 2; ++side) {
             const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
             if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
