@@ -101,6 +101,35 @@ struct Wedge {
   }
 };
 
+// Adds a cut column [lo, hi] (mm above the tip) to the volumes: shared among the elements from k
+// up by height, and over the steps its angular width covers (width_steps wide, centred tau steps
+// into the sweep; a box filter). Kept out of line: the cell loop keeps its registers.
+[[gnu::noinline]] void record_cut(const std::vector<EdgeElement>& el, int k, double lo, double hi,
+                                  double cell_area, double width_steps, double tau, int H,
+                                  double* const* spread_slot, size_t offset) {
+  const int ne = static_cast<int>(el.size());
+  double share[64];
+  int m_end = k;
+  for (int m = k; m < ne && m - k < 64; ++m) {
+    const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
+    const double bottom = std::max(lo, el[m].z0_mm);
+    share[m - k] = top > bottom ? (top - bottom) * cell_area : 0.0;
+    m_end = m;
+    if (hi <= el[m].z1_mm) break;
+  }
+  const double width = std::min(width_steps + 1e-9, 2.0 * H);
+  const double from = tau - 0.5 * width, to = tau + 0.5 * width;
+  // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
+  const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
+  const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
+  for (int q = q_from; q <= q_to; ++q) {
+    const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
+    if (frac <= 0) continue;
+    double* vol = spread_slot[H + q] + offset;
+    for (int m = k; m <= m_end; ++m) vol[m] += frac * share[m - k];
+  }
+}
+
 // The stock before the run-in: top plane (and wall) minus the envelope that the ball swept while
 // travelling the straight path up to path distance u0 (a capsule: cylinder of radius R0 about the
 // centre line, closed by the sphere at u0). Exact, so the run-in only needs one flute pitch.
@@ -187,6 +216,9 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
                       c * std::abs(g.feed_z)) +
                0.25 * w;
 
+  const double R0sq = R0 * R0;
+  std::vector<double> center_x(nx);
+  for (int ii = 0; ii < nx; ++ii) center_x[ii] = map.center_x_mm(ii);
   // Per element and row: the half-chords of the ring's outer and inner circles (0 where the row
   // misses the inner circle), looked up by every sweep that crosses the row.
   std::vector<double> ring_outer(static_cast<size_t>(ne) * ny, 0.0), ring_inner(static_cast<size_t>(ne) * ny, 0.0);
@@ -246,7 +278,6 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
 
   ForceHistory out;
   out.resize(M);
-  double share[64];
   for (int s = 0; s < n_run + M_sim + H; ++s) {
     const double phi_c = phi_first + s * dphi;  // centre of this step's sweep
     const double u = feed_per_rad * (phi_c + 0.5 * dphi);
@@ -303,17 +334,19 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
             if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
             int i0, i1;
             map.x_range(px + std::max(lo_x, w_lo), px + std::min(hi_x, w_hi), i0, i1);
+            double* z_row = &map.z(0, jj);
+            int* cut_row = &last_cut[static_cast<size_t>(jj) * nx];
             for (int ii = i0; ii <= i1; ++ii) {
-              const double dx = map.center_x_mm(ii) - px;
+              const double dx = center_x[ii] - px;
               const double r2 = dx * dx + dy2;
               if (r2 < r0sq || r2 >= r1sq) continue;
-              double& zc = map.z(ii, jj);
+              double& zc = z_row[ii];
               // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
               const double d = pz + R0 - zc;
-              if (d >= 0 && d * d >= R0 * R0 - r2) continue;
-              const double z_cut = pz + R0 - std::sqrt(R0 * R0 - r2);
+              if (d >= 0 && d * d >= R0sq - r2) continue;
+              const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
               if (zc <= z_cut) continue;
-              int& cut_by = last_cut[static_cast<size_t>(jj) * nx + ii];
+              int& cut_by = cut_row[ii];
               if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
               // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
               // middle, passes the cell: the helix lag decides the step.
@@ -326,27 +359,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               zc = z_cut;
               cut_by = s * 16 + j;
               if (!recording) continue;
-              // Share the erased column among the elements by height ...
-              int m_end = k;
-              for (int m = k; m < ne && m - k < 64; ++m) {
-                const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
-                const double bottom = std::max(lo, el[m].z0_mm);
-                share[m - k] = top > bottom ? (top - bottom) * cell_area : 0.0;
-                m_end = m;
-                if (hi <= el[m].z1_mm) break;
-              }
-              // ... and over the steps the cell's angular width covers.
-              const double width = std::min(w / (std::sqrt(r2) * dphi) + 1e-9, 2.0 * H);
-              const double tau = t / dphi, from = tau - 0.5 * width, to = tau + 0.5 * width;
-              // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
-              const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
-              const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
-              for (int q = q_from; q <= q_to; ++q) {
-                const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
-                if (frac <= 0) continue;
-                double* vol = spread_slot[H + q] + static_cast<size_t>(j) * ne;
-                for (int m = k; m <= m_end; ++m) vol[m] += frac * share[m - k];
-              }
+              record_cut(el, k, lo, hi, cell_area, w / (std::sqrt(r2) * dphi), t / dphi, H,
+                         spread_slot, static_cast<size_t>(j) * ne);
             }
           }
         }
