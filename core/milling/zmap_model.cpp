@@ -340,14 +340,15 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               const double dx = center_x[ii] - px;
               const double r2 = dx * dx + dy2;
               if (r2 < r0sq || r2 >= r1sq) continue;
+              // This flute cut the cell earlier in this pass (checked first: the cheapest test).
+              int& cut_by = cut_row[ii];
+              if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
               double& zc = z_row[ii];
               // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
               const double d = pz + R0 - zc;
               if (d >= 0 && d * d >= R0sq - r2) continue;
               const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
               if (zc <= z_cut) continue;
-              int& cut_by = cut_row[ii];
-              if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
               // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
               // middle, passes the cell: the helix lag decides the step.
               const double lo = z_cut - pz, hi = zc - pz;
