@@ -122,11 +122,12 @@ struct Wedge {
   // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
   const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
   const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
+  const int n_share = m_end - k + 1;
   for (int q = q_from; q <= q_to; ++q) {
     const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
     if (frac <= 0) continue;
-    double* vol = spread_slot[H + q] + offset;
-    for (int m = k; m <= m_end; ++m) vol[m] += frac * share[m - k];
+    double* vol = spread_slot[H + q] + offset + k;
+    for (int d = 0; d < n_share; ++d) vol[d] += frac * share[d];
   }
 }
 

@@ -13,11 +13,18 @@
 //    against the rotation steps; without it the forces jitter by several percent);
 //  - edge forces act on an element when the cell under its edge point holds material above the
 //    tool surface (a contact probe), not only when it erased volume;
-//  - only the ring of cells each element owns, within its sweep window, is visited, and sweeps
-//    where the first-order chip c (f.n) is clearly negative (the back of the tool) are skipped.
+//  - only the ring of cells each element owns, within its sweep window, is visited (each row
+//    clipped to the window's two edge half-planes), and sweeps where the first-order chip c (f.n)
+//    is clearly negative (the back of the tool) are skipped;
 //  - a flute cuts a cell once per pass: the sliver the tool's advance leaves above a cell just cut
 //    goes to the next flute (a per-cell last-cut stamp; forces move by < 0.2 % RMS of the peak);
 //  - the run-in steps only shape the stock: no volume or contact bookkeeping there.
+// Measured and not kept: replaying each cell on its own, evaluated only near the steps where a
+// flute passes it (cells are independent), costs more than this sweep (Table 6: 88M against 66M
+// instructions per prediction; ~1.7 phase evaluations with atan2 and a prediction per cut against
+// ~3 cheap visits per cut here), also when used for the run-in alone. Having no windows, it also
+// showed what the windows' slack misses: 0.18 % RMS of the peak on Table 6 (0.15 mm/tooth), nothing
+// measurable at 0.02 mm/tooth (5e-14 N).
 // Against the analytic model the difference is O(c / 2R(z)): the Z-map measures the true
 // trochoidal chip, the analytic model uses h = c sin(phi) sin(kappa).
 #include "core/milling/cut_geometry.hpp"
