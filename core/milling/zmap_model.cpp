@@ -144,10 +144,11 @@ void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
       continue;
     }
     const double half_chord = std::sqrt(R0 * R0 - y * y), y2 = y * y;
+    const double z_cyl_level = R0 + (0.0 * fz - half_chord) / fx;  // the value on a level path
     for (int i = 0; i < map.nx(); ++i) {
       const double x = map.center_x_mm(i);
       double z = g.stock_top_z_mm(x);
-      const double z_cyl = R0 + (x * fz - half_chord) / fx;
+      const double z_cyl = fz == 0 ? z_cyl_level : R0 + (x * fz - half_chord) / fx;
       const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
       double env = 1e300;
       if (u_star <= u0) {
