@@ -85,15 +85,19 @@ struct Wedge {
     constexpr double kMargin = 1e-9;
     if (std::abs(c_lo) > 1e-9) {
       const double edge = dy * t_lo;
-      if (c_lo > 0) x_lo = std::max(x_lo, edge - kMargin);
-      else x_hi = std::min(x_hi, edge + kMargin);
+      if (c_lo > 0)
+        x_lo = std::max(x_lo, edge - kMargin);
+      else
+        x_hi = std::min(x_hi, edge + kMargin);
     } else if (dy * s_lo > kMargin) {
       return false;
     }
     if (std::abs(c_hi) > 1e-9) {
       const double edge = dy * t_hi;
-      if (c_hi > 0) x_hi = std::min(x_hi, edge + kMargin);
-      else x_lo = std::max(x_lo, edge - kMargin);
+      if (c_hi > 0)
+        x_hi = std::min(x_hi, edge + kMargin);
+      else
+        x_lo = std::max(x_lo, edge - kMargin);
     } else if (dy * s_hi < -kMargin) {
       return false;
     }
@@ -139,7 +143,7 @@ void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
   for (int j = 0; j < map.ny(); ++j) {
     const double y = map.center_y_mm(j);
     if (!g.inside_wall(0.0, y)) continue;  // the wall is along x: the row stays empty
-    if (std::abs(y) >= R0) {  // beyond the ball's reach: the top plane
+    if (std::abs(y) >= R0) {               // beyond the ball's reach: the top plane
       for (int i = 0; i < map.nx(); ++i) map.z(i, j) = g.stock_top_z_mm(map.center_x_mm(i));
       continue;
     }
@@ -223,7 +227,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   for (int ii = 0; ii < nx; ++ii) center_x[ii] = map.center_x_mm(ii);
   // Per element and row: the half-chords of the ring's outer and inner circles (0 where the row
   // misses the inner circle), looked up by every sweep that crosses the row.
-  std::vector<double> ring_outer(static_cast<size_t>(ne) * ny, 0.0), ring_inner(static_cast<size_t>(ne) * ny, 0.0);
+  std::vector<double> ring_outer(static_cast<size_t>(ne) * ny, 0.0),
+      ring_inner(static_cast<size_t>(ne) * ny, 0.0);
   for (int k = 0; k < ne; ++k) {
     const double r0sq = el[k].r0_mm * el[k].r0_mm, r1sq = el[k].r1_mm * el[k].r1_mm;
     for (int jj = 0; jj < ny; ++jj) {
@@ -362,8 +367,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               zc = z_cut;
               cut_by = s * 16 + j;
               if (!recording) continue;
-              record_cut(el, k, lo, hi, cell_area, w / (std::sqrt(r2) * dphi), t / dphi, H,
-                         spread_slot, static_cast<size_t>(j) * ne);
+              record_cut(el, k, lo, hi, cell_area, w / (std::sqrt(r2) * dphi), t / dphi, H, spread_slot,
+                         static_cast<size_t>(j) * ne);
             }
           }
         }
