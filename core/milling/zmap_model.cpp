@@ -70,11 +70,20 @@ Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& l
 // a point (dx, dy) lies in it when dx cos(a_lo) - dy sin(a_lo) >= 0 and dy sin(a_hi) - dx cos(a_hi)
 // >= 0. Along a row (dy fixed) each is a bound on dx, so the row's cells in the window form one
 // interval: no visits to the rest of the window's bounding box (~30 % of the visits).
+// The edges are widened by kEdgeMarginRad, above fast_atan2's error: the step rule decides with
+// fast_atan2, so a cell it puts just inside the window must not be clipped away (with no helix the
+// window is exactly one step wide).
+constexpr double kEdgeMarginRad = 1e-5;
 struct Wedge {
   double c_lo, s_lo, c_hi, s_hi, t_lo = 0, t_hi = 0;
   bool usable;
-  Wedge(const Rotation& lo, const Rotation& hi, double width_rad)
-      : c_lo(lo.c), s_lo(lo.s), c_hi(hi.c), s_hi(hi.s), usable(width_rad < 0.5 * std::numbers::pi) {
+  Wedge(const Rotation& lo, const Rotation& hi, double width_rad) : usable(width_rad < 0.5 * std::numbers::pi) {
+    static const Rotation widen_lo(-kEdgeMarginRad), widen_hi(kEdgeMarginRad);
+    const Rotation lo_w = lo + widen_lo, hi_w = hi + widen_hi;
+    c_lo = lo_w.c;
+    s_lo = lo_w.s;
+    c_hi = hi_w.c;
+    s_hi = hi_w.s;
     if (std::abs(c_lo) > 1e-9) t_lo = s_lo / c_lo;
     if (std::abs(c_hi) > 1e-9) t_hi = s_hi / c_hi;
   }

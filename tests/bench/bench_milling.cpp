@@ -5,7 +5,7 @@
 // after the trig/indexing/stamp work; callgrind: 119M -> 75M instructions in zmap_forces per call.
 // Window clipping per row and set-up tables (load ~8, medians of three 9-repetition runs, old and
 // new binaries alternated): Z-map 9.95 -> 8.65 ms, slope 10.9 -> 9.58 ms, analytic 0.30 ms;
-// callgrind per prediction (whole process): 77.1M -> 64.3M, slope 83.3M -> 73.3M. Target not met.
+// callgrind per prediction (whole process): 77.1M -> 65.1M, slope 83.3M -> 74.2M. Target not met.
 #include <benchmark/benchmark.h>
 
 #include "core/milling/prediction.hpp"
