@@ -77,7 +77,8 @@ constexpr double kEdgeMarginRad = 1e-5;
 struct Wedge {
   double c_lo, s_lo, c_hi, s_hi, t_lo = 0, t_hi = 0;
   bool usable;
-  Wedge(const Rotation& lo, const Rotation& hi, double width_rad) : usable(width_rad < 0.5 * std::numbers::pi) {
+  Wedge(const Rotation& lo, const Rotation& hi, double width_rad)
+      : usable(width_rad < 0.5 * std::numbers::pi) {
     static const Rotation widen_lo(-kEdgeMarginRad), widen_hi(kEdgeMarginRad);
     const Rotation lo_w = lo + widen_lo, hi_w = hi + widen_hi;
     c_lo = lo_w.c;
