@@ -29,6 +29,12 @@ inline double fast_atan2(double y, double x) {
   return y < 0 ? -r : r;
 }
 
+// std::ceil is not one instruction on baseline x86-64; the angles here are far inside int range.
+inline int ceil_int(double v) {
+  const int i = static_cast<int>(v);
+  return i + (v > i ? 1 : 0);
+}
+
 struct Box {
   double x_lo, x_hi, y_lo, y_hi;
 };
@@ -48,7 +54,7 @@ Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& l
   Box b{std::min({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}), std::max({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
         std::min({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c}), std::max({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c})};
   // Extreme points of the outer arc inside the window (a = 0: +y, pi/2: +x, pi: -y, 3 pi/2: -x).
-  const int q0 = static_cast<int>(std::ceil(a_lo / (0.5 * std::numbers::pi)));
+  const int q0 = ceil_int(a_lo / (0.5 * std::numbers::pi));
   for (int q = q0; q * 0.5 * std::numbers::pi <= a_hi && q < q0 + 4; ++q) {
     switch (((q % 4) + 4) % 4) {
       case 0: b.y_hi = std::max(b.y_hi, r1); break;
@@ -60,6 +66,85 @@ Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& l
   return b;
 }
 
+// The angular window [a_lo, a_hi] (narrower than pi) as two half-planes through the tool axis:
+// a point (dx, dy) lies in it when dx cos(a_lo) - dy sin(a_lo) >= 0 and dy sin(a_hi) - dx cos(a_hi)
+// >= 0. Along a row (dy fixed) each is a bound on dx, so the row's cells in the window form one
+// interval: no visits to the rest of the window's bounding box (~30 % of the visits).
+// The edges are widened by kEdgeMarginRad, above fast_atan2's error: the step rule decides with
+// fast_atan2, so a cell it puts just inside the window must not be clipped away (with no helix the
+// window is exactly one step wide).
+constexpr double kEdgeMarginRad = 1e-5;
+struct Wedge {
+  double c_lo, s_lo, c_hi, s_hi, t_lo = 0, t_hi = 0;
+  bool usable;
+  Wedge(const Rotation& lo, const Rotation& hi, double width_rad)
+      : usable(width_rad < 0.5 * std::numbers::pi) {
+    static const Rotation widen_lo(-kEdgeMarginRad), widen_hi(kEdgeMarginRad);
+    const Rotation lo_w = lo + widen_lo, hi_w = hi + widen_hi;
+    c_lo = lo_w.c;
+    s_lo = lo_w.s;
+    c_hi = hi_w.c;
+    s_hi = hi_w.s;
+    if (std::abs(c_lo) > 1e-9) t_lo = s_lo / c_lo;
+    if (std::abs(c_hi) > 1e-9) t_hi = s_hi / c_hi;
+  }
+  /// Narrows [x_lo, x_hi] (dx, mm) to row dy's part of the window, with a margin of rounding;
+  /// false when the row misses it.
+  bool clip_row(double dy, double& x_lo, double& x_hi) const {
+    if (!usable) return true;
+    constexpr double kMargin = 1e-9;
+    if (std::abs(c_lo) > 1e-9) {
+      const double edge = dy * t_lo;
+      if (c_lo > 0)
+        x_lo = std::max(x_lo, edge - kMargin);
+      else
+        x_hi = std::min(x_hi, edge + kMargin);
+    } else if (dy * s_lo > kMargin) {
+      return false;
+    }
+    if (std::abs(c_hi) > 1e-9) {
+      const double edge = dy * t_hi;
+      if (c_hi > 0)
+        x_hi = std::min(x_hi, edge + kMargin);
+      else
+        x_lo = std::max(x_lo, edge - kMargin);
+    } else if (dy * s_hi < -kMargin) {
+      return false;
+    }
+    return x_lo <= x_hi;
+  }
+};
+
+// Adds a cut column [lo, hi] (mm above the tip) to the volumes: shared among the elements from k
+// up by height, and over the steps its angular width covers (width_steps wide, centred tau steps
+// into the sweep; a box filter). Kept out of line: the cell loop keeps its registers.
+[[gnu::noinline]] void record_cut(const std::vector<EdgeElement>& el, int k, double lo, double hi,
+                                  double cell_area, double width_steps, double tau, int H,
+                                  double* const* spread_slot, size_t offset) {
+  const int ne = static_cast<int>(el.size());
+  double share[64];
+  int m_end = k;
+  for (int m = k; m < ne && m - k < 64; ++m) {
+    const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
+    const double bottom = std::max(lo, el[m].z0_mm);
+    share[m - k] = top > bottom ? (top - bottom) * cell_area : 0.0;
+    m_end = m;
+    if (hi <= el[m].z1_mm) break;
+  }
+  const double width = std::min(width_steps + 1e-9, 2.0 * H);
+  const double from = tau - 0.5 * width, to = tau + 0.5 * width;
+  // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
+  const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
+  const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
+  const int n_share = m_end - k + 1;
+  for (int q = q_from; q <= q_to; ++q) {
+    const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
+    if (frac <= 0) continue;
+    double* vol = spread_slot[H + q] + offset + k;
+    for (int d = 0; d < n_share; ++d) vol[d] += frac * share[d];
+  }
+}
+
 // The stock before the run-in: top plane (and wall) minus the envelope that the ball swept while
 // travelling the straight path up to path distance u0 (a capsule: cylinder of radius R0 about the
 // centre line, closed by the sphere at u0). Exact, so the run-in only needs one flute pitch.
@@ -67,24 +152,26 @@ void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
   const double R0 = g.radius_mm, fx = g.feed_x, fz = g.feed_z;
   for (int j = 0; j < map.ny(); ++j) {
     const double y = map.center_y_mm(j);
+    if (!g.inside_wall(0.0, y)) continue;  // the wall is along x: the row stays empty
+    if (std::abs(y) >= R0) {               // beyond the ball's reach: the top plane
+      for (int i = 0; i < map.nx(); ++i) map.z(i, j) = g.stock_top_z_mm(map.center_x_mm(i));
+      continue;
+    }
+    const double half_chord = std::sqrt(R0 * R0 - y * y), y2 = y * y;
+    const double z_cyl_level = R0 + (0.0 * fz - half_chord) / fx;  // the value on a level path
     for (int i = 0; i < map.nx(); ++i) {
       const double x = map.center_x_mm(i);
-      if (!g.inside_wall(x, y)) continue;  // stays empty
       double z = g.stock_top_z_mm(x);
-      if (std::abs(y) < R0) {
-        const double half_chord = std::sqrt(R0 * R0 - y * y);
-        const double z_cyl = R0 + (x * fz - half_chord) / fx;
-        const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
-        double env = 1e300;
-        if (u_star <= u0) {
-          env = z_cyl;
-        } else {
-          const double dx = x - u0 * fx, rho2 = dx * dx + y * y;
-          if (rho2 < R0 * R0) env = u0 * fz + R0 - std::sqrt(R0 * R0 - rho2);
-        }
-        z = std::min(z, env);
+      const double z_cyl = fz == 0 ? z_cyl_level : R0 + (x * fz - half_chord) / fx;
+      const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
+      double env = 1e300;
+      if (u_star <= u0) {
+        env = z_cyl;
+      } else {
+        const double dx = x - u0 * fx, rho2 = dx * dx + y2;
+        if (rho2 < R0 * R0) env = u0 * fz + R0 - std::sqrt(R0 * R0 - rho2);
       }
-      map.z(i, j) = z;
+      map.z(i, j) = std::min(z, env);
     }
   }
 }
@@ -145,6 +232,23 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
                       c * std::abs(g.feed_z)) +
                0.25 * w;
 
+  const double R0sq = R0 * R0;
+  std::vector<double> center_x(nx);
+  for (int ii = 0; ii < nx; ++ii) center_x[ii] = map.center_x_mm(ii);
+  // Per element and row: the half-chords of the ring's outer and inner circles (0 where the row
+  // misses the inner circle), looked up by every sweep that crosses the row.
+  std::vector<double> ring_outer(static_cast<size_t>(ne) * ny, 0.0),
+      ring_inner(static_cast<size_t>(ne) * ny, 0.0);
+  for (int k = 0; k < ne; ++k) {
+    const double r0sq = el[k].r0_mm * el[k].r0_mm, r1sq = el[k].r1_mm * el[k].r1_mm;
+    for (int jj = 0; jj < ny; ++jj) {
+      const double dy = map.center_y_mm(jj), dy2 = dy * dy;
+      if (dy2 >= r1sq) continue;  // the sweeps skip this row
+      ring_outer[static_cast<size_t>(k) * ny + jj] = std::sqrt(r1sq - dy2);
+      ring_inner[static_cast<size_t>(k) * ny + jj] = dy2 < r0sq ? std::sqrt(r0sq - dy2) : 0.0;
+    }
+  }
+
   // Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
   // path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver
   // c^2 / (2 r) at the engagement boundaries. A sweep whose whole angular window has
@@ -154,7 +258,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   for (int k = 0; k < ne; ++k) skip_margin[k] = 2 * c * c / std::max(el[k].r0_mm, c) + 0.1 * c;
   auto never_cut = [&](double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
     double max_sin = std::max(sin_lo, sin_hi);
-    const double m = std::ceil((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
+    const double m = ceil_int((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
     if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
     // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
     const double sin_kappa = max_sin < 0 ? el[k].r0_mm / R0 : el[k].r1_mm / R0;
@@ -191,7 +295,6 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
 
   ForceHistory out;
   out.resize(M);
-  double share[64];
   for (int s = 0; s < n_run + M_sim + H; ++s) {
     const double phi_c = phi_first + s * dphi;  // centre of this step's sweep
     const double u = feed_per_rad * (phi_c + 0.5 * dphi);
@@ -231,30 +334,38 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
         const Rotation lo = rot_a0 + rot_lo[k], hi = rot_a0 + rot_hi[k];
         if (never_cut(a_lo, a_hi, lo.s, hi.s, k)) continue;
         const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
+        const Wedge wedge(lo, hi, a_hi - a_lo);
         int j0, j1;
         map.y_range(b.y_lo, b.y_hi, j0, j1);
         for (int jj = j0; jj <= j1; ++jj) {
           const double dy = map.center_y_mm(jj), dy2 = dy * dy;
           if (dy2 >= r1sq) continue;
-          // Only the two pieces of this row that lie in the element's ring.
-          const double outer = std::sqrt(r1sq - dy2), inner = dy2 < r0sq ? std::sqrt(r0sq - dy2) : 0.0;
+          // The row's piece of the sweep's angular window, within its box ...
+          double w_lo = b.x_lo, w_hi = b.x_hi;
+          if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
+          // ... and the two pieces of this row that lie in the element's ring.
+          const double outer = ring_outer[static_cast<size_t>(k) * ny + jj];
+          const double inner = ring_inner[static_cast<size_t>(k) * ny + jj];
           for (int side = 0; side < 2; ++side) {
             const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
-            if (hi_x < b.x_lo || lo_x > b.x_hi) continue;  // this piece lies outside the sweep's box
+            if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
             int i0, i1;
-            map.x_range(px + std::max(lo_x, b.x_lo), px + std::min(hi_x, b.x_hi), i0, i1);
+            map.x_range(px + std::max(lo_x, w_lo), px + std::min(hi_x, w_hi), i0, i1);
+            double* z_row = &map.z(0, jj);
+            int* cut_row = &last_cut[static_cast<size_t>(jj) * nx];
             for (int ii = i0; ii <= i1; ++ii) {
-              const double dx = map.center_x_mm(ii) - px;
+              const double dx = center_x[ii] - px;
               const double r2 = dx * dx + dy2;
               if (r2 < r0sq || r2 >= r1sq) continue;
-              double& zc = map.z(ii, jj);
+              // This flute cut the cell earlier in this pass (checked first: the cheapest test).
+              int& cut_by = cut_row[ii];
+              if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
+              double& zc = z_row[ii];
               // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
               const double d = pz + R0 - zc;
-              if (d >= 0 && d * d >= R0 * R0 - r2) continue;
-              const double z_cut = pz + R0 - std::sqrt(R0 * R0 - r2);
+              if (d >= 0 && d * d >= R0sq - r2) continue;
+              const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
               if (zc <= z_cut) continue;
-              int& cut_by = last_cut[static_cast<size_t>(jj) * nx + ii];
-              if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
               // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
               // middle, passes the cell: the helix lag decides the step.
               const double lo = z_cut - pz, hi = zc - pz;
@@ -266,27 +377,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
               zc = z_cut;
               cut_by = s * 16 + j;
               if (!recording) continue;
-              // Share the erased column among the elements by height ...
-              int m_end = k;
-              for (int m = k; m < ne && m - k < 64; ++m) {
-                const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
-                const double bottom = std::max(lo, el[m].z0_mm);
-                share[m - k] = top > bottom ? (top - bottom) * cell_area : 0.0;
-                m_end = m;
-                if (hi <= el[m].z1_mm) break;
-              }
-              // ... and over the steps the cell's angular width covers.
-              const double width = std::min(w / (std::sqrt(r2) * dphi) + 1e-9, 2.0 * H);
-              const double tau = t / dphi, from = tau - 0.5 * width, to = tau + 0.5 * width;
-              // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
-              const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
-              const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
-              for (int q = q_from; q <= q_to; ++q) {
-                const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
-                if (frac <= 0) continue;
-                double* vol = spread_slot[H + q] + static_cast<size_t>(j) * ne;
-                for (int m = k; m <= m_end; ++m) vol[m] += frac * share[m - k];
-              }
+              record_cut(el, k, lo, hi, cell_area, w / (std::sqrt(r2) * dphi), t / dphi, H, spread_slot,
+                         static_cast<size_t>(j) * ne);
             }
           }
         }
