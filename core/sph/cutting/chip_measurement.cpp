@@ -131,4 +131,30 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
   return m;
 }
 
+ChipFlow measure_chip_flow(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& s,
+                           const Eigen::Vector2d& origin, double speed, double rho0) {
+  ChipFlow f;
+  const double h = s.feed_m, dx = s.dx_m;
+  const Eigen::Vector2d up = tool.rake_direction();
+  // The uncut surface (world y = 0) lies at tool-frame height h; the band is [h, 2h] above it.
+  const double u_lo = 2 * h, u_hi = 3 * h;
+  double w_sum = 0, wv_sum = 0, d_min = std::numeric_limits<double>::infinity(), d_max = -d_min;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece)) continue;
+    const Eigen::Vector2d p(ps.x_m[i] - origin.x(), ps.y_m[i] - origin.y());
+    const double u = p.dot(up), d = tool.rake_plane_distance_m(p);
+    if (u < u_lo || u >= u_hi || d < -dx || d > 5 * h) continue;
+    const Eigen::Vector2d v_rel(ps.vx_m_per_s[i] + speed, ps.vy_m_per_s[i]);  // tool moves at (-V, 0)
+    const double w = ps.mass_kg_per_m[i];
+    w_sum += w;
+    wv_sum += w * ps.rho_kg_per_m3[i] / rho0 * v_rel.dot(up);
+    d_min = std::min(d_min, d), d_max = std::max(d_max, d);
+    ++f.particles;
+  }
+  if (f.particles == 0) return f;
+  f.speed_ratio = wv_sum / w_sum / speed;
+  f.band_thickness_m = d_max - d_min + dx;
+  return f;
+}
+
 }  // namespace sphcut::sph

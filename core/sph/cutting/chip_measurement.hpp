@@ -32,4 +32,19 @@ struct ChipMeasurement {
 ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& layout,
                              const Eigen::Vector2d& tool_origin_m);
 
+/// The chip where it leaves the rake face, measured from the flow instead of the free surface.
+struct ChipFlow {
+  std::size_t particles = 0;   ///< chip particles in the band (0: no chip there yet)
+  double speed_ratio = 0;      ///< (rho/rho0)-weighted mean chip speed up the rake face / tool speed
+  double band_thickness_m = 0; ///< extent of the band particles normal to the rake face, plus dx
+};
+
+/// Mass conservation in a steady cut: rho0 h V = rho hc v_chip, so h/hc = rho v_chip / (rho0 V).
+/// The band is the chip particles 1 to 2 feeds above the uncut surface, measured up the rake face
+/// in the tool frame (past the primary shear zone), within 5 feeds of the rake plane. Its mean
+/// speed gives the chip ratio without locating the free surface, and follows the chip as it is
+/// now, not as it was when the chip tip formed. `tool_speed_m_per_s` > 0 (the tool moves along -x).
+ChipFlow measure_chip_flow(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& layout,
+                           const Eigen::Vector2d& tool_origin_m, double tool_speed_m_per_s, double rho0_kg_per_m3);
+
 }  // namespace sphcut::sph

@@ -96,6 +96,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   double t_restart = 0;
   long steps_restart = 0;
   std::vector<double> t_us, fc, ft;
+  std::vector<double> flow_ratio, band_um;  // chip flow per force bin (fresh runs only)
   if (!control.restart_h5_path.empty()) {
     const auto old = nlohmann::json::parse(io::read_settings_json(control.restart_h5_path));
     if (old.at("spec") != nlohmann::json::parse(canonical_json(spec)))
@@ -168,6 +169,9 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
       fc.push_back(impulse_x / (t - bin_t0) * 1e-3);  // N/m -> N/mm
       ft.push_back(impulse_y / (t - bin_t0) * 1e-3);
       bin_t0 = t, impulse_x = impulse_y = 0;
+      const ChipFlow cf = measure_chip_flow(solver.particles(), tool, scene, tool_position_m(scene, v_sim, t), v_sim,
+                                            mat.density_kg_m3);
+      flow_ratio.push_back(cf.speed_ratio), band_um.push_back(cf.band_thickness_m * 1e6);
     }
     if (t >= next_snap && t < end_time_s) {
       write_snapshot();
@@ -195,6 +199,10 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   if (!t_us.empty()) {
     r.steady_window_start_us = t_us[std::min(w.begin, t_us.size() - 1)];
     r.steady_window_end_us = t_us.back();
+  }
+  if (flow_ratio.size() == fc.size()) {
+    r.chip_flow_ratio = window_stats(flow_ratio, w).mean;
+    r.chip_band_thickness_um = window_stats(band_um, w).mean;
   }
   const Eigen::Vector2d origin = tool_position_m(scene, v_sim, solver.time_s());
   const ChipMeasurement chip = measure_chip(solver.particles(), tool, scene, origin);

@@ -40,6 +40,9 @@ struct OrthogonalResult {
   double chip_peak_um = 0, chip_valley_um = 0;
   std::size_t chip_particles = 0;
   std::size_t retired_particles = 0;               ///< runaway particles parked (StrayParticleGuard)
+  /// Chip ratio h/hc from the chip speed up the rake face (mass conservation, measure_chip_flow),
+  /// and the chip thickness across the same band, both averaged over the steady force window.
+  double chip_flow_ratio = 0, chip_band_thickness_um = 0;
   std::vector<double> time_us, fc_series_n_per_mm, ft_series_n_per_mm;  ///< force histories
 };
 
