@@ -71,7 +71,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
   if (!o.solver.empty()) {
     const std::string keys =
         "kernel_wendland,h_over_dx,renormalise,renormalise_min_det,av_alpha,av_beta,av_heating,artificial_stress_eps,"
-        "artificial_stress_n,xsph_eps,cfl,heat_conduction,thermal_softening,rate_hardening";
+        "artificial_stress_n,xsph_eps,cfl,heat_conduction,thermal_softening,rate_hardening,tool_stress_from_material";
     const auto kv = parse_key_values("--solver", o.solver, keys);
     auto flag = [](double v) { return v != 0; };
     for (const auto& [k, v] : kv) {
@@ -89,6 +89,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       else if (k == "heat_conduction") s.solver.heat_conduction = flag(v);
       else if (k == "thermal_softening") s.solver.thermal_softening = flag(v);
       else if (k == "rate_hardening") s.solver.rate_hardening = flag(v);
+      else if (k == "tool_stress_from_material") s.solver.tool_stress_from_material = flag(v);
     }
   }
   return s;
@@ -103,6 +104,8 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"chip_peak_um", r.chip_peak_um},
           {"chip_valley_um", r.chip_valley_um},
           {"chip_ratio", r.chip_ratio},
+          {"chip_flow_ratio", r.chip_flow_ratio},
+          {"chip_band_thickness_um", r.chip_band_thickness_um},
           {"chip_type", r.chip_type},
           {"segment_pitch_um", r.segment_pitch_um},
           {"steady_window_us", {r.steady_window_start_us, r.steady_window_end_us}},
@@ -196,7 +199,7 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--restart", o->restart, "continue from the last snapshot of this run file");
   run->add_option("--solver", o->solver, "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, "
                  "av_heating (0/1), renormalise_min_det, artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, "
-                 "kernel_wendland, heat_conduction, thermal_softening, rate_hardening");
+                 "kernel_wendland, heat_conduction, thermal_softening, rate_hardening, tool_stress_from_material (0/1)");
   run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
   run->callback([o]() { run_orthogonal_command(*o); });
 }

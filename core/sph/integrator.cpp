@@ -12,6 +12,7 @@
 #include "core/sph/plasticity.hpp"
 #include "core/sph/renormalisation.hpp"
 #include "core/sph/solver_state.hpp"
+#include "core/sph/tool_boundary.hpp"
 
 namespace sphcut::sph {
 
@@ -78,6 +79,16 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
     inv_rho[a] = 1.0 / rho;
   }
   vmax = std::sqrt(v2max);
+  if (!opt.tool_stress_from_material) return;
+  // Tool particles: the pressure of the material next to them, not one of their own.
+  tool_boundary_stress(grid, n, p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(), opt.kernel, h, threads,
+                       txx.data(), tyy.data(), txy.data());
+  if (as_eps > 0)
+    for (std::size_t a = 0; a < n; ++a)
+      if (p.kind[a] == kRigid) {
+        const double rho2 = rho_e[a] * rho_e[a];
+        artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
+      }
 }
 
 double SolverState::step() {
@@ -198,12 +209,17 @@ double SolverState::step() {
   const double cond_factor = 2.0 * mat.conductivity_w_per_m_k / cp;
   const bool plastic = mat.plastic;
   const bool av_heat = opt.av_heating;
+  const bool tool_fixed_density = opt.tool_stress_from_material;
   double wp_sum = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum)
   for (std::size_t a = 0; a < n; ++a) {
     const std::uint8_t k = p.kind[a];
     const double rho_e_a = rho_e[a];
-    const double drho = -rho_e_a * (lxx[a] + lyy[a]);
+    // A rigid tool has no volumetric strain: its particles keep their initial density (their
+    // pressure comes from the material, tool_boundary.hpp). Integrated from the continuity sum
+    // (material sliding past gives a divergence nothing relaxes) it drifted to -38..+97 GPa of
+    // EOS pressure in an AA7075 cut.
+    const double drho = (k == kRigid && tool_fixed_density) ? 0.0 : -rho_e_a * (lxx[a] + lyy[a]);
     p.rho_kg_per_m3[a] += dt_avg * drho;
     drho_p[a] = drho;
     ax_p[a] = ax[a];

@@ -35,6 +35,10 @@ struct SolverOptions {
   bool heat_conduction = false;        ///< SPH Laplacian conduction (Brookshaw/Cleary form)
   bool thermal_softening = true;       ///< temperature enters the JC law
   bool rate_hardening = true;          ///< plastic strain rate enters the JC law
+  bool tool_stress_from_material = true;  ///< kTool particles keep their density and carry the mean
+                                       ///< pressure of the material next to them (tool_boundary.hpp);
+                                       ///< false: EOS pressure of a density integrated by continuity,
+                                       ///< which drifts to tens of GPa in a cut
 };
 
 /// Throws InvalidArgument naming the bad field ("solver.cfl", ...) and its allowed range.

@@ -29,7 +29,7 @@ nlohmann::json solver_json(const SolverOptions& s) {
           {"artificial_stress_n", s.artificial_stress_n}, {"xsph_eps", s.xsph_eps}, {"cfl", s.cfl},
           {"max_dt_s", std::isfinite(s.max_dt_s) ? nlohmann::json(s.max_dt_s) : nlohmann::json("inf")},
           {"heat_conduction", s.heat_conduction}, {"thermal_softening", s.thermal_softening},
-          {"rate_hardening", s.rate_hardening}};
+          {"rate_hardening", s.rate_hardening}, {"tool_stress_from_material", s.tool_stress_from_material}};
 }
 }  // namespace
 
