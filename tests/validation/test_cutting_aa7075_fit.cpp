@@ -1,8 +1,14 @@
 // Validation (label: validation): AA7075-T6, seed Table 3 (feeds 50, 200, 250 um, rake 0, edge
-// radius 20 um, 10 m/s), through the coefficient fit (seed eq. 5-8) to phi_c, tau_s, beta_a and
-// compared with seed Table 5 (33.7 deg, 375 MPa, 38.7 deg) within 10 %. Kte, Kre are reported
-// (seed: 15 and 29 N/mm).
+// radius 20 um, 10 m/s) at the seed's velocity scale x10 (seed §2.2: every SPH run of the seed
+// uses an imposed tool velocity ten times the real one), through the coefficient fit (seed eq.
+// 5-8) to phi_c, tau_s, beta_a, compared with seed Table 5 (33.7 deg, 375 MPa, 38.7 deg) within
+// 10 %. Kte, Kre are reported (seed: 15 and 29 N/mm). The seed publishes no per-feed Fc, Ft, hc
+// (its Table 3 lists only the cutting conditions, Figure 13 the force lines): the per-feed
+// "seed" numbers printed are those its Table 5 and edge coefficients imply (reference README §2):
+// Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Measured: core/study/README.md.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/coeff/orthogonal_fit.hpp"
 #include "tests/validation/cutting_validation_common.hpp"
@@ -19,13 +25,19 @@ TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
     s.clearance_deg = 7;
     s.edge_radius_um = 20;
     s.speed_m_per_s = 10;
+    s.velocity_scale = 10;
     s.particles_per_feed = validation::validation_particles_per_feed();
     s.threads = validation::validation_threads();
     s.solver = validation::validation_solver_options();
     const auto r = sph::run_orthogonal(s);
     validation::report("AA7075-T6 h=" + std::to_string(int(feed)) + "um", r);
+    const double h_mm = feed * 1e-3;
+    std::printf("[cutting] h %3.0f um: Fc %6.1f (seed %6.1f)  Ft %6.1f (seed %6.1f) N/mm  hc %6.1f um, from the flow "
+                "%6.1f (seed %6.1f)\n",
+                feed, r.fc_n_per_mm, 15 + 1744.4 * h_mm, r.ft_n_per_mm, 29 + 1397.6 * h_mm, r.chip_thickness_um,
+                r.chip_flow_ratio > 0 ? feed / r.chip_flow_ratio : 0.0, feed / std::tan(33.7 * M_PI / 180));
     ASSERT_GT(r.chip_thickness_um, 0) << "no chip at feed " << feed;
-    samples.push_back({feed * 1e-3, r.fc_n_per_mm, r.ft_n_per_mm, r.chip_thickness_um * 1e-3});
+    samples.push_back({h_mm, r.fc_n_per_mm, r.ft_n_per_mm, r.chip_thickness_um * 1e-3});
   }
   const auto fit = coeff::fit_orthogonal(samples, 1.0, 0.0);
   std::printf("[cutting] AA7075-T6 fit: Kte %.1f N/mm Kre %.1f N/mm Ktc %.0f Kfc %.0f N/mm2 phi_c %.1f deg "
