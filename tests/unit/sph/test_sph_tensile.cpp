@@ -46,8 +46,8 @@ SpacingStats pull(double artificial_stress_eps, KernelKind kernel, int steps) {
   opt.threads = 1;
   // The steps and limits below were measured with the pulling column's stress from its own
   // continuity density (it pulls with its own tension as well as the block's). With the
-  // material's stress (the cutting default) the plain block tears later: nn max/mean 1.41,
-  // min/mean 0.67 at 3000 steps; 1.94 / 0.46 at 4800.
+  // material's stress in the column the plain block tears later (measured with the full-stress
+  // variant of tool_boundary.hpp: nn max/mean 1.41, min/mean 0.67 at 3000 steps; 1.94 / 0.46 at 4800).
   opt.tool_stress_from_material = false;
   Solver solver(std::move(p), testing::elastic_material(1e7, 0.4, 1.0), opt, dx);
   solver.set_tool_velocity(20.0, 0.0);  // the right column pulls at 20 m/s relative to the left one
