@@ -1,20 +1,25 @@
 #include "core/sph/derivatives.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/sph/artificial_stress.hpp"
 #include "core/sph/artificial_viscosity.hpp"
 #include "core/sph/heat.hpp"
 #include "core/sph/kernel.hpp"
+#include "core/sph/simd_level.hpp"
 
 namespace sphcut::sph {
 
 namespace {
 
+// The pass over the sorted particles [a0, a1). Always inlined into the per-ISA entry points below,
+// so that the same source is compiled once per instruction set.
 // kN > 0: artificial-stress exponent fixed at compile time (the common n = 4); 0: off; -1: runtime.
 template <class Kernel, bool kHeat, int kN>
-void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
-          const PassParams& prm, const Kernel kern) {
+[[gnu::always_inline]] inline void pass_body(const NeighbourGrid& grid, std::size_t a0, std::size_t a1,
+                                             const PassInputs& in, const PassOutputs& out, const PassParams& prm,
+                                             const Kernel& kern) {
   const double h = prm.h_m, eta2 = 0.01 * h * h, c0 = prm.c0_m_per_s;
   const double alpha = prm.av_alpha, beta = prm.av_beta, inv_wdx = prm.inv_w_dx;
   const int n_runtime = prm.artificial_stress_n;
@@ -34,8 +39,7 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
   const double* __restrict ryy = in.ryy;
   const double* __restrict temp = in.temperature_k;
 
-#pragma omp parallel for schedule(dynamic, 256) num_threads(prm.threads)
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t a = a0; a < a1; ++a) {
     IndexRange rows[3];
     grid.rows(a, rows);
     const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
@@ -106,19 +110,67 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
 }
 
 template <class Kernel>
+using RangeFn = void (*)(const NeighbourGrid&, std::size_t, std::size_t, const PassInputs&, const PassOutputs&,
+                         const PassParams&, const Kernel&);
+
+// One entry point per instruction set (different names: same-named functions with different
+// target attributes would be GCC function multiversions).
+template <class Kernel, bool kHeat, int kN>
+void range_generic(const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputs& in,
+                   const PassOutputs& out, const PassParams& prm, const Kernel& k) {
+  pass_body<Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+}
+#if defined(__x86_64__)
+template <class Kernel, bool kHeat, int kN>
+[[gnu::target("avx2,fma")]] void range_avx2(const NeighbourGrid& g, std::size_t a0, std::size_t a1,
+                                            const PassInputs& in, const PassOutputs& out, const PassParams& prm,
+                                            const Kernel& k) {
+  pass_body<Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+}
+template <class Kernel, bool kHeat, int kN>
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void range_avx512(
+    const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputs& in, const PassOutputs& out,
+    const PassParams& prm, const Kernel& k) {
+  pass_body<Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+}
+#endif
+
+template <class Kernel, bool kHeat, int kN>
+RangeFn<Kernel> pick_isa() {
+#if defined(__x86_64__)
+  switch (simd_level()) {
+    case SimdLevel::kAvx512: return &range_avx512<Kernel, kHeat, kN>;
+    case SimdLevel::kAvx2: return &range_avx2<Kernel, kHeat, kN>;
+    default: break;
+  }
+#endif
+  return &range_generic<Kernel, kHeat, kN>;
+}
+
+template <class Kernel>
+RangeFn<Kernel> pick(const PassParams& prm) {
+  const int mode = !prm.artificial_stress ? 0 : (prm.artificial_stress_n == 4 ? 4 : -1);
+  if (prm.conduction) {
+    if (mode == 0) return pick_isa<Kernel, true, 0>();
+    if (mode == 4) return pick_isa<Kernel, true, 4>();
+    return pick_isa<Kernel, true, -1>();
+  }
+  if (mode == 0) return pick_isa<Kernel, false, 0>();
+  if (mode == 4) return pick_isa<Kernel, false, 4>();
+  return pick_isa<Kernel, false, -1>();
+}
+
+template <class Kernel>
 void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
               const PassParams& prm) {
   const Kernel kern(prm.h_m);
-  const int mode = !prm.artificial_stress ? 0 : (prm.artificial_stress_n == 4 ? 4 : -1);
-  if (prm.conduction) {
-    if (mode == 0) pass<Kernel, true, 0>(grid, n, in, out, prm, kern);
-    else if (mode == 4) pass<Kernel, true, 4>(grid, n, in, out, prm, kern);
-    else pass<Kernel, true, -1>(grid, n, in, out, prm, kern);
-  } else {
-    if (mode == 0) pass<Kernel, false, 0>(grid, n, in, out, prm, kern);
-    else if (mode == 4) pass<Kernel, false, 4>(grid, n, in, out, prm, kern);
-    else pass<Kernel, false, -1>(grid, n, in, out, prm, kern);
-  }
+  const RangeFn<Kernel> fn = pick<Kernel>(prm);
+  // Chunks of kChunk particles handed out dynamically: the cost per particle varies (surface,
+  // chip, tool), and a chunk is long enough that the call through fn costs nothing.
+  constexpr std::size_t kChunk = 256;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(prm.threads)
+  for (std::size_t c = 0; c < chunks; ++c) fn(grid, c * kChunk, std::min(n, (c + 1) * kChunk), in, out, prm, kern);
 }
 
 }  // namespace

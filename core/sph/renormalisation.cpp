@@ -1,21 +1,25 @@
 #include "core/sph/renormalisation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "core/sph/kernel.hpp"
+#include "core/sph/simd_level.hpp"
 #include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
 
 namespace {
+// B for the sorted particles [a0, a1); returns the near-singular fallbacks. Always inlined into
+// the per-ISA entry points below (same source, one compilation per instruction set).
 template <class Kernel>
-std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
-                     std::size_t n, const Kernel& kern, double min_det, const std::uint8_t* skip, double* bxx,
-                     double* bxy, double* byy, int threads) {
+[[gnu::always_inline]] inline std::size_t matrices_body(const NeighbourGrid& grid, const double* x, const double* y,
+                                                        const double* vol, std::size_t a0, std::size_t a1,
+                                                        const Kernel& kern, double min_det, const std::uint8_t* skip,
+                                                        double* bxx, double* bxy, double* byy) {
   std::size_t fallbacks = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t a = a0; a < a1; ++a) {
     if (skip && skip[a]) {
       bxx[a] = 1.0; bxy[a] = 0.0; byy[a] = 1.0;
       continue;
@@ -45,6 +49,50 @@ std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y
       bxx[a] = myy * inv; bxy[a] = -mxy * inv; byy[a] = mxx * inv;
     }
   }
+  return fallbacks;
+}
+
+template <class Kernel>
+using RangeFn = std::size_t (*)(const NeighbourGrid&, const double*, const double*, const double*, std::size_t,
+                                std::size_t, const Kernel&, double, const std::uint8_t*, double*, double*, double*);
+
+template <class Kernel>
+std::size_t range_generic(const NeighbourGrid& g, const double* x, const double* y, const double* vol,
+                          std::size_t a0, std::size_t a1, const Kernel& k, double min_det,
+                          const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
+  return matrices_body(g, x, y, vol, a0, a1, k, min_det, skip, bxx, bxy, byy);
+}
+#if defined(__x86_64__)
+template <class Kernel>
+[[gnu::target("avx2,fma")]] std::size_t range_avx2(const NeighbourGrid& g, const double* x, const double* y,
+                                                   const double* vol, std::size_t a0, std::size_t a1,
+                                                   const Kernel& k, double min_det, const std::uint8_t* skip,
+                                                   double* bxx, double* bxy, double* byy) {
+  return matrices_body(g, x, y, vol, a0, a1, k, min_det, skip, bxx, bxy, byy);
+}
+template <class Kernel>
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] std::size_t range_avx512(
+    const NeighbourGrid& g, const double* x, const double* y, const double* vol, std::size_t a0, std::size_t a1,
+    const Kernel& k, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
+  return matrices_body(g, x, y, vol, a0, a1, k, min_det, skip, bxx, bxy, byy);
+}
+#endif
+
+template <class Kernel>
+std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
+                     std::size_t n, const Kernel& kern, double min_det, const std::uint8_t* skip, double* bxx,
+                     double* bxy, double* byy, int threads) {
+  RangeFn<Kernel> fn = &range_generic<Kernel>;
+#if defined(__x86_64__)
+  if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Kernel>;
+  else if (simd_level() == SimdLevel::kAvx2) fn = &range_avx2<Kernel>;
+#endif
+  constexpr std::size_t kChunk = 512;  // static chunks: the cost per particle is nearly uniform here
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::size_t fallbacks = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
+  for (std::size_t c = 0; c < chunks; ++c)
+    fallbacks += fn(grid, x, y, vol, c * kChunk, std::min(n, (c + 1) * kChunk), kern, min_det, skip, bxx, bxy, byy);
   return fallbacks;
 }
 }  // namespace

@@ -1,0 +1,101 @@
+// A fixed-work companion of bench_cutting for profilers and accuracy checks (no Google Benchmark
+// loop, so a callgrind run measures exactly `steps` solver steps):
+//   bench_cutting_profile steps [threads] [penalty]   the bench_cutting scene (Ti6Al4V, feed 100 um,
+//       10 particles per feed, 300 warm-up steps), then `steps` timed steps; prints particles,
+//       particle-steps per CPU-second and the mean tool force of the timed steps.
+//   bench_cutting_profile ortho [particles_per_feed]  the coarse AA7075-T6 cut of the unit tests
+//       (h = 200 um, 1 mm): Fc, Ft, chip thickness, for comparing numerical variants.
+// Profile the timed steps only:
+//   valgrind --tool=callgrind --dump-instr=no --toggle-collect='*timed_steps*' bench_cutting_profile 20
+#include <time.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include "core/sph/cutting/orthogonal_run.hpp"
+#include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/workpiece_scene.hpp"
+#include "core/sph/solver.hpp"
+
+using namespace sphcut::sph;
+
+namespace {
+double cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Not inlined so that callgrind's --toggle-collect can name it.
+[[gnu::noinline]] void timed_steps(Solver& solver, int steps, double& fx_sum, double& fy_sum) {
+  for (int i = 0; i < steps; ++i) {
+    solver.step();
+    fx_sum += solver.tool_force_n_per_m().x();
+    fy_sum += solver.tool_force_n_per_m().y();
+  }
+}
+
+int run_steps(int steps, int threads, bool penalty) {
+  const Material mat = find_material("Ti6Al4V-Johnson");
+  const ToolProfile tool({0, 7, 10e-6, 0, 0}, 4e-3);
+  SceneOptions so;
+  so.feed_m = 100e-6;
+  so.particles_per_feed = 10;
+  so.cut_length_m = 1e-3;
+  const SceneLayout scene = plan_scene(so, tool);
+  SolverOptions opts;
+  opts.threads = threads;
+  Solver solver(build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, !penalty), mat, opts,
+                scene.dx_m);
+  const double v = 10;
+  solver.set_tool_velocity(-v, 0);
+  if (penalty) {
+    auto contact = std::make_shared<PenaltyContact>(tool, scene, v, mat.youngs_pa, PenaltyOptions{});
+    solver.set_external_force([contact](const ParticleSet& p, std::vector<double>& ax, std::vector<double>& ay,
+                                        double t) { return (*contact)(p, ax, ay, t); });
+  }
+  for (int i = 0; i < 300; ++i) solver.step();
+  double fx = 0, fy = 0;
+  const double c0 = cpu_s();
+  timed_steps(solver, steps, fx, fy);
+  const double cpu = cpu_s() - c0;
+  const double n = double(solver.particles().size());
+  std::printf("particles %.0f steps %d threads %d cpu_s %.3f particle_steps_per_cpu_s %.4g fx_n_per_mm %.6f "
+              "fy_n_per_mm %.6f\n",
+              n, steps, threads, cpu, n * steps / cpu, 1e-3 * fx / steps, 1e-3 * fy / steps);
+  return 0;
+}
+
+int run_ortho(double ppf) {
+  OrthogonalSpec s;
+  s.material_name = "AA7075-T6";
+  s.feed_um = 200;
+  s.rake_deg = 0;
+  s.clearance_deg = 7;
+  s.edge_radius_um = 20;
+  s.speed_m_per_s = 10;
+  s.particles_per_feed = ppf;
+  s.cut_length_mm = 1.0;
+  s.threads = 1;
+  const auto r = run_orthogonal(s);
+  std::printf("ppf %.0f particles %ld steps %ld fc_n_per_mm %.4f +- %.4f ft_n_per_mm %.4f +- %.4f "
+              "chip_thickness_um %.3f chip_type %s energy_imbalance %.5f wall_s %.2f\n",
+              ppf, r.particles, r.steps, r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
+              r.chip_thickness_um, r.chip_type.c_str(), r.energy_imbalance, r.wall_s);
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "ortho") == 0) return run_ortho(argc >= 3 ? std::atof(argv[2]) : 4.0);
+  const int steps = argc >= 2 ? std::atoi(argv[1]) : 200;
+  const int threads = argc >= 3 ? std::atoi(argv[2]) : 1;
+  const bool penalty = argc >= 4 && std::atoi(argv[3]) != 0;
+  if (steps <= 0 || threads <= 0) {
+    std::fprintf(stderr, "usage: bench_cutting_profile steps [threads] [penalty 0|1] | ortho [ppf]\n");
+    return 2;
+  }
+  return run_steps(steps, threads, penalty);
+}

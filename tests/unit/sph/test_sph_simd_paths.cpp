@@ -1,0 +1,80 @@
+// The pair loops run with the instruction set the CPU offers (generic, AVX2, AVX-512): the paths
+// differ only in the order of the neighbour sums, so a plastically sheared block must evolve the
+// same on each of them to round-off.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/sph/simd_level.hpp"
+#include "core/sph/solver.hpp"
+#include "sph_test_blocks.hpp"
+
+using namespace sphcut::sph;
+
+namespace {
+struct Snapshot {
+  std::vector<double> x, y, sxx, eps_p, t;  // by particle id
+  double fx = 0;
+};
+
+// A Ti6Al4V block (fixed base, tool rows on top) sheared by the tool: plasticity, heating,
+// conduction, renormalisation and artificial stress all act within 60 steps.
+Snapshot shear_block(SimdLevel level) {
+  use_simd_level(level);
+  const double dx = 5e-6;
+  const Material mat = find_material("Ti6Al4V-Johnson");
+  ParticleSet p;
+  sphcut::sph::testing::add_block(p, 40, 3, dx, 0, 0, mat.density_kg_m3, ParticleKind::kFixed);
+  sphcut::sph::testing::add_block(p, 40, 24, dx, 0, 3 * dx, mat.density_kg_m3, ParticleKind::kWorkpiece);
+  sphcut::sph::testing::add_block(p, 40, 3, dx, 0, 27 * dx, mat.density_kg_m3, ParticleKind::kTool);
+  SolverOptions opt;
+  opt.threads = 1;
+  opt.heat_conduction = true;
+  Solver s(std::move(p), mat, opt, dx);
+  s.set_tool_velocity(50.0, 0.0);
+  for (int k = 0; k < 60; ++k) s.step();
+  const ParticleSet& q = s.particles();
+  Snapshot out;
+  const std::size_t n = q.size();
+  for (auto* v : {&out.x, &out.y, &out.sxx, &out.eps_p, &out.t}) v->resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto id = static_cast<std::size_t>(q.id[i]);
+    out.x[id] = q.x_m[i];
+    out.y[id] = q.y_m[i];
+    out.sxx[id] = q.sxx_pa[i];
+    out.eps_p[id] = q.eps_p[i];
+    out.t[id] = q.temperature_k[i];
+  }
+  out.fx = s.tool_force_n_per_m().x();
+  return out;
+}
+
+double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double scale = 0, diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    scale = std::max(scale, std::abs(a[i]));
+    diff = std::max(diff, std::abs(a[i] - b[i]));
+  }
+  return scale > 0 ? diff / scale : diff;
+}
+}  // namespace
+
+TEST(SphSimdPaths, VectorPathsMatchTheGenericOneToRoundOff) {
+  const SimdLevel best = use_simd_level(SimdLevel::kAvx512);
+  if (best == SimdLevel::kGeneric) GTEST_SKIP() << "this CPU offers only the generic path";
+  const Snapshot ref = shear_block(SimdLevel::kGeneric);
+  ASSERT_GT(*std::max_element(ref.eps_p.begin(), ref.eps_p.end()), 1e-3) << "the block did not yield";
+  for (int lv = static_cast<int>(SimdLevel::kAvx2); lv <= static_cast<int>(best); ++lv) {
+    const Snapshot got = shear_block(static_cast<SimdLevel>(lv));
+    SCOPED_TRACE(simd_level_name(static_cast<SimdLevel>(lv)));
+    EXPECT_LT(max_rel_diff(ref.x, got.x), 1e-12);
+    EXPECT_LT(max_rel_diff(ref.y, got.y), 1e-12);
+    EXPECT_LT(max_rel_diff(ref.sxx, got.sxx), 1e-7);
+    EXPECT_LT(max_rel_diff(ref.eps_p, got.eps_p), 1e-7);
+    EXPECT_LT(max_rel_diff(ref.t, got.t), 1e-9);
+    EXPECT_NEAR(got.fx, ref.fx, 1e-7 * std::abs(ref.fx));
+  }
+  use_simd_level(best);
+}
