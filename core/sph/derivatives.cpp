@@ -41,7 +41,7 @@ template <class Kernel, bool kHeat, int kN>
 
   for (std::size_t a = a0; a < a1; ++a) {
     IndexRange rows[3];
-    grid.rows(a, rows);
+    grid.padded_rows(a, rows, kPairRowMultiple);
     const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
     const double cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const double rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];

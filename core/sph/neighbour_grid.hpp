@@ -43,6 +43,36 @@ class NeighbourGrid {
     }
   }
 
+  /// rows() reshaped for vector loops: rows less than `multiple` apart are merged, and each range
+  /// is widened to a multiple of `multiple` candidates where room allows, so the loops rarely fall
+  /// into their scalar remainder. Ranges stay disjoint and in [0, n); every particle they add lies
+  /// outside the 3x3 cells (the three rows hold all of those), so beyond the kernel support: the
+  /// compact kernels give it exactly zero weight and gradient, and every pair term exactly zero.
+  /// Unused entries of out are empty.
+  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple) const {
+    IndexRange r[3];
+    rows(i, r);
+    int m = 0;  // merged, non-empty, in increasing order (sorted by cell = row-major)
+    for (int k = 0; k < 3; ++k) {
+      if (r[k].begin == r[k].end) continue;
+      if (m > 0 && r[k].begin - out[m - 1].end < multiple) out[m - 1].end = r[k].end;
+      else out[m++] = r[k];
+    }
+    const auto n = static_cast<std::int32_t>(cell_of_sorted_.size());
+    std::int32_t floor = 0;
+    for (int k = 0; k < m; ++k) {
+      const std::int32_t ceil = k + 1 < m ? out[k + 1].begin : n;
+      const std::int32_t len = out[k].end - out[k].begin;
+      std::int32_t add = (len + multiple - 1) / multiple * multiple - len;
+      const std::int32_t up = add < ceil - out[k].end ? add : ceil - out[k].end;
+      out[k].end += up;
+      add -= up;
+      out[k].begin -= add < out[k].begin - floor ? add : out[k].begin - floor;
+      floor = out[k].end;
+    }
+    for (int k = m; k < 3; ++k) out[k] = {0, 0};
+  }
+
   std::int32_t cells_x() const { return ncx_; }
   std::int32_t cells_y() const { return ncy_; }
 

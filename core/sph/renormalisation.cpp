@@ -25,7 +25,7 @@ template <class Kernel>
       continue;
     }
     IndexRange rows[3];
-    grid.rows(a, rows);
+    grid.padded_rows(a, rows, kPairRowMultiple);
     const double xa = x[a], ya = y[a];
     double mxx = 0, mxy = 0, myy = 0;
     for (const IndexRange& row : rows) {

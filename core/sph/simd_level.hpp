@@ -7,6 +7,11 @@
 
 namespace sphcut::sph {
 
+/// Candidate rows of the pair loops are padded to this many particles (NeighbourGrid::padded_rows):
+/// one AVX-512 vector of doubles, and a multiple of the SSE2 (2) and AVX2 (4) widths, so the
+/// vectorised loops never fall into their scalar remainder.
+inline constexpr int kPairRowMultiple = 8;
+
 /// Instruction-set level of the SPH pair loops, ordered: a level implies those below it.
 enum class SimdLevel { kGeneric = 0, kAvx2 = 1, kAvx512 = 2 };
 

@@ -1,0 +1,61 @@
+// NeighbourGrid::padded_rows widens the candidate rows for the vector pair loops. Its promise:
+// the same candidates as rows() plus only particles beyond the support (whose pair terms are
+// exactly zero), never one twice, and (where room allows) lengths that are multiples of 8.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/sph/neighbour_grid.hpp"
+#include "sph_test_blocks.hpp"
+
+using namespace sphcut::sph;
+
+TEST(NeighbourGrid, PaddedRowsAddOnlyParticlesBeyondTheSupportAndNoneTwice) {
+  // A plate with a chip-like raised strip and holes: many empty cells, so the next particle in
+  // sorted order after a row is often in another row, where a blind widening would double count.
+  ParticleSet p;
+  sphcut::sph::testing::add_block(p, 60, 8, 1.0, 0.0, 0.0, 1.0, ParticleKind::kWorkpiece);
+  sphcut::sph::testing::add_block(p, 6, 20, 1.0, 40.0, 8.0, 1.0, ParticleKind::kWorkpiece);
+  sphcut::sph::testing::add_block(p, 3, 3, 1.0, 10.0, 20.0, 1.0, ParticleKind::kWorkpiece);
+  for (std::size_t i = 0; i < p.size(); ++i) p.y_m[i] += 0.2 * std::sin(7.0 * double(i));
+  const double support = 2.6;
+  NeighbourGrid grid;
+  grid.build(p.x_m.data(), p.y_m.data(), p.size(), support);
+  const auto& order = grid.order();
+  const int n = static_cast<int>(p.size());
+  std::vector<double> x(n), y(n);
+  for (int k = 0; k < n; ++k) {
+    x[k] = p.x_m[order[k]];
+    y[k] = p.y_m[order[k]];
+  }
+  long ranges = 0, multiples = 0, added = 0;
+  for (int a = 0; a < n; ++a) {
+    IndexRange rows[3], padded[3];
+    grid.rows(a, rows);
+    grid.padded_rows(a, padded, 8);
+    std::vector<int> in_rows(n, 0), in_padded(n, 0);
+    for (const auto& r : rows)
+      for (int b = r.begin; b < r.end; ++b) ++in_rows[b];
+    for (const auto& r : padded) {
+      ASSERT_GE(r.begin, 0);
+      ASSERT_LE(r.end, n);
+      ASSERT_LE(r.begin, r.end);
+      if (r.end > r.begin) {
+        ++ranges;
+        multiples += (r.end - r.begin) % 8 == 0;
+      }
+      for (int b = r.begin; b < r.end; ++b) ++in_padded[b];
+    }
+    for (int b = 0; b < n; ++b) {
+      ASSERT_LE(in_padded[b], 1) << "candidate " << b << " of " << a << " counted twice";
+      if (in_rows[b]) EXPECT_EQ(in_padded[b], 1) << "candidate " << b << " of " << a << " lost";
+      if (in_padded[b] && !in_rows[b]) {
+        ++added;
+        EXPECT_GE(std::hypot(x[a] - x[b], y[a] - y[b]), support) << "added " << b << " is inside the support of " << a;
+      }
+    }
+  }
+  EXPECT_GT(added, 0);                    // the widening happened
+  EXPECT_GT(multiples, 0.95 * ranges);    // and nearly every range is whole vectors
+}
