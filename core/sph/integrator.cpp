@@ -198,6 +198,7 @@ double SolverState::step() {
   const double cond_factor = 2.0 * mat.conductivity_w_per_m_k / cp;
   const bool plastic = mat.plastic;
   const bool av_heat = opt.av_heating;
+  const ElasticScreen screen(mat.jc, opt.thermal_softening);
   double wp_sum = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum)
   for (std::size_t a = 0; a < n; ++a) {
@@ -235,7 +236,9 @@ double SolverState::step() {
     double dtemp = (av_heat ? qav[a] / cp : 0.0) + cond_factor * cond[a] / rho_e_a;
     dt_p[a] = dtemp;
     double t_new = p.temperature_k[a] + dt_avg * dtemp;
-    if (plastic && dt_avg > 0) {
+    if (plastic && dt_avg > 0 && screen.surely_elastic(von_mises_pa(s), p.temperature_k[a])) {
+      p.eps_p_rate_per_s[a] = 0.0;  // what radial_return gives an elastic trial
+    } else if (plastic && dt_avg > 0) {
       const ReturnResult r = radial_return(s, mat.jc, g_pa, p.eps_p[a], p.temperature_k[a], dt_avg,
                                            opt.rate_hardening, opt.thermal_softening);
       if (r.d_eps_p > 0) {

@@ -9,6 +9,12 @@ double von_mises_pa(const Deviatoric& s) {
   return std::sqrt(3.0 * j2);
 }
 
+ElasticScreen::ElasticScreen(const JohnsonCook& jc, bool thermal)
+    : bound_cold_pa(jc.a_pa), bound_warm_pa(0.99 * jc.a_pa), tr_k(jc.tr_k), use_thermal(thermal) {
+  // T*^m <= 0.01  <=>  T* <= 0.01^(1/m)
+  t_warm_k = jc.tr_k + std::pow(0.01, 1.0 / jc.m) * (jc.tm_k - jc.tr_k);
+}
+
 ReturnResult radial_return(Deviatoric& s, const JohnsonCook& jc, double g_pa, double eps_p, double temperature_k,
                            double dt_s, bool use_rate, bool use_thermal) {
   ReturnResult out;

@@ -20,6 +20,24 @@ struct ReturnResult {
   double flow_stress_pa = 0;   ///< yield stress at the end of the increment
 };
 
+/// A cheap screen before radial_return: at the start of an increment the JC flow stress is at
+/// least A (B >= 0, rate factor 1 at zero increment) times the thermal factor, and the thermal
+/// factor is at least 0.99 up to the temperature where T*^m = 0.01 (found once here). A trial
+/// stress at or below that bound is elastic: radial_return would return it unchanged, so the
+/// solver skips its pow() calls for the cold, elastic bulk of a workpiece.
+struct ElasticScreen {
+  double bound_cold_pa = 0;  ///< A, for T <= tr_k or without thermal softening
+  double bound_warm_pa = 0;  ///< 0.99 A, for tr_k < T <= t_warm_k
+  double tr_k = 0, t_warm_k = 0;
+  bool use_thermal = true;
+  ElasticScreen(const JohnsonCook& jc, bool use_thermal);
+  /// True if a trial von Mises stress vm_pa at temperature_k is surely elastic.
+  bool surely_elastic(double vm_pa, double temperature_k) const {
+    if (!use_thermal || temperature_k <= tr_k) return vm_pa <= bound_cold_pa;
+    return temperature_k <= t_warm_k && vm_pa <= bound_warm_pa;
+  }
+};
+
 /// Returns `s` (trial, in place) to the JC yield surface for a time increment dt_s (> 0).
 /// `use_rate` / `use_thermal` switch the JC rate and temperature terms. No change if elastic.
 ReturnResult radial_return(Deviatoric& s, const JohnsonCook& jc, double shear_modulus_pa, double eps_p,
