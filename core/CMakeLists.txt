@@ -27,7 +27,7 @@ sphcut_layer(sphcut_coeff coeff sphcut_common Eigen3::Eigen)
 sphcut_layer(sphcut_milling milling sphcut_coeff sphcut_common Eigen3::Eigen)
 sphcut_layer(sphcut_sph sph sphcut_common sphcut_io Eigen3::Eigen OpenMP::OpenMP_CXX spdlog::spdlog)
 # sqrt must not set errno in the SPH pair loops: its error branch blocks `omp simd` vectorisation.
-set_source_files_properties(sph/derivatives.cpp sph/renormalisation.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=fast")
+set_source_files_properties(sph/derivatives.cpp sph/renormalisation.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=fast")
 
 # Studies (run time against error, stability matrix) drive the other layers.
 sphcut_layer(sphcut_study study sphcut_sph sphcut_milling sphcut_coeff sphcut_io sphcut_common)

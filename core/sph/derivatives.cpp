@@ -46,53 +46,81 @@ template <class Kernel, bool kHeat, int kN>
     const double cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const double rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
     const double ta = kHeat ? temp[a] : 0.0;
-    double sax = 0, say = 0, lxx = 0, lxy = 0, lyx = 0, lyy = 0, sq = 0, sas = 0, sxs = 0, sys = 0, scond = 0;
-    for (const IndexRange& row : rows) {
-#pragma omp simd reduction(+ : sax, say, lxx, lxy, lyx, lyy, sq, sas, sxs, sys, scond)
-      for (std::int32_t b = row.begin; b < row.end; ++b) {
-        const double dx = xa - x[b], dy = ya - y[b];
-        const double r2 = dx * dx + dy * dy;
-        double w, f;
-        kern.eval(std::sqrt(r2), w, f);
-        const double gx = f * dx, gy = f * dy;  // grad_a W_ab
-        const double dvx = vxa - vx[b], dvy = vya - vy[b];
-        const double mb = mass[b], vb = vol[b];
-        // 1/rho_bar as the mean of reciprocals: equal to 2/(rho_a + rho_b) to second order, no division
-        const double inv_rho_bar = 0.5 * (inv_rhoa + inv_rho[b]);
-        const double inv_r2e = 1.0 / (r2 + eta2);
-        const double pi_ab = artificial_viscosity(dvx * dx + dvy * dy, inv_r2e, h, c0, inv_rho_bar, alpha, beta);
-        // stress part (sigma_a/rho_a^2 B_a + sigma_b/rho_b^2 B_b): momentum-conserving corrected form
-        double pxx = cxxa + cxx[b] - pi_ab, pxy = cxya + cxy[b], pyx = cyxa + cyx[b], pyy = cyya + cyy[b] - pi_ab;
-        if constexpr (kN != 0) {
-          const double fw = w * inv_wdx;
-          double fn;
-          if constexpr (kN == 4) {
-            const double f2 = fw * fw;
-            fn = f2 * f2;
-          } else {
-            fn = artificial_stress_factor(fw, n_runtime);
-          }
-          const double qxx = fn * (rxxa + rxx[b]), qxy = fn * (rxya + rxy[b]), qyy = fn * (ryya + ryy[b]);
-          pxx += qxx;
-          pxy += qxy;
-          pyx += qxy;
-          pyy += qyy;
-          // power of the artificial-stress pair force, for the energy ledger
-          sas += mb * (dvx * (qxx * gx + qxy * gy) + dvy * (qxy * gx + qyy * gy));
+    // The terms of one pair (a, b), added to the given sums.
+    auto pair = [&](std::int32_t b, double& sax, double& say, double& lxx, double& lxy, double& lyx, double& lyy,
+                    double& sq, double& sas, double& sxs, double& sys, double& scond) __attribute__((always_inline)) {
+      const double dx = xa - x[b], dy = ya - y[b];
+      const double r2 = dx * dx + dy * dy;
+      double w, f;
+      kern.eval(std::sqrt(r2), w, f);
+      const double gx = f * dx, gy = f * dy;  // grad_a W_ab
+      const double dvx = vxa - vx[b], dvy = vya - vy[b];
+      const double mb = mass[b], vb = vol[b];
+      // 1/rho_bar as the mean of reciprocals: equal to 2/(rho_a + rho_b) to second order, no division
+      const double inv_rho_bar = 0.5 * (inv_rhoa + inv_rho[b]);
+      const double inv_r2e = 1.0 / (r2 + eta2);
+      const double pi_ab = artificial_viscosity(dvx * dx + dvy * dy, inv_r2e, h, c0, inv_rho_bar, alpha, beta);
+      // stress part (sigma_a/rho_a^2 B_a + sigma_b/rho_b^2 B_b): momentum-conserving corrected form
+      double pxx = cxxa + cxx[b] - pi_ab, pxy = cxya + cxy[b], pyx = cyxa + cyx[b], pyy = cyya + cyy[b] - pi_ab;
+      if constexpr (kN != 0) {
+        const double fw = w * inv_wdx;
+        double fn;
+        if constexpr (kN == 4) {
+          const double f2 = fw * fw;
+          fn = f2 * f2;
+        } else {
+          fn = artificial_stress_factor(fw, n_runtime);
         }
-        sax += mb * (pxx * gx + pxy * gy);
-        say += mb * (pyx * gx + pyy * gy);
-        // raw velocity gradient sum_b V_b (v_b - v_a)_i g_j
-        lxx -= vb * dvx * gx;
-        lxy -= vb * dvx * gy;
-        lyx -= vb * dvy * gx;
-        lyy -= vb * dvy * gy;
-        sq += mb * pi_ab * (dvx * gx + dvy * gy);
-        const double xw = mb * inv_rho_bar * w;
-        sxs -= xw * dvx;
-        sys -= xw * dvy;
-        if constexpr (kHeat) scond += conduction_pair(vb, ta - temp[b], f, r2, inv_r2e);
+        const double qxx = fn * (rxxa + rxx[b]), qxy = fn * (rxya + rxy[b]), qyy = fn * (ryya + ryy[b]);
+        pxx += qxx;
+        pxy += qxy;
+        pyx += qxy;
+        pyy += qyy;
+        // power of the artificial-stress pair force, for the energy ledger
+        sas += mb * (dvx * (qxx * gx + qxy * gy) + dvy * (qxy * gx + qyy * gy));
       }
+      sax += mb * (pxx * gx + pxy * gy);
+      say += mb * (pyx * gx + pyy * gy);
+      // raw velocity gradient sum_b V_b (v_b - v_a)_i g_j
+      lxx -= vb * dvx * gx;
+      lxy -= vb * dvx * gy;
+      lyx -= vb * dvy * gx;
+      lyy -= vb * dvy * gy;
+      sq += mb * pi_ab * (dvx * gx + dvy * gy);
+      const double xw = mb * inv_rho_bar * w;
+      sxs -= xw * dvx;
+      sys -= xw * dvy;
+      if constexpr (kHeat) scond += conduction_pair(vb, ta - temp[b], f, r2, inv_r2e);
+    };
+    // One vector of partial sums per term across all rows, reduced once per particle: per-row
+    // omp-simd reductions cost ~15 % of the pass (rows are only ~3 vectors long).
+    constexpr int kL = kPairRowMultiple;
+    double vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
+           vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {};
+    for (const IndexRange& row : rows) {
+      const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
+      for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
+#pragma omp simd
+        for (int l = 0; l < kL; ++l)
+          pair(b0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l], vscond[l]);
+      }
+      // rare: no room to pad the row to whole vectors (ends of the particle array)
+      for (std::int32_t b = whole_end; b < row.end; ++b)
+        pair(b, vsax[0], vsay[0], vlxx[0], vlxy[0], vlyx[0], vlyy[0], vsq[0], vsas[0], vsxs[0], vsys[0], vscond[0]);
+    }
+    double sax = 0, say = 0, lxx = 0, lxy = 0, lyx = 0, lyy = 0, sq = 0, sas = 0, sxs = 0, sys = 0, scond = 0;
+    for (int l = 0; l < kL; ++l) {
+      sax += vsax[l];
+      say += vsay[l];
+      lxx += vlxx[l];
+      lxy += vlxy[l];
+      lyx += vlyx[l];
+      lyy += vlyy[l];
+      sq += vsq[l];
+      sas += vsas[l];
+      sxs += vsxs[l];
+      sys += vsys[l];
+      scond += vscond[l];
     }
     out.ax[a] = sax;
     out.ay[a] = say;
