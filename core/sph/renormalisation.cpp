@@ -27,18 +27,31 @@ template <class Kernel>
     IndexRange rows[3];
     grid.padded_rows(a, rows, kPairRowMultiple);
     const double xa = x[a], ya = y[a];
-    double mxx = 0, mxy = 0, myy = 0;
+    auto pair = [&](std::int32_t b, double& mxx, double& mxy, double& myy) __attribute__((always_inline)) {
+      const double dx = xa - x[b], dy = ya - y[b];
+      double w, f;
+      kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
+      const double c = -vol[b] * f;  // (x_b - x_a)_i (F (x_a - x_b))_j = -F dx_i dx_j
+      mxx += c * dx * dx;
+      mxy += c * dx * dy;
+      myy += c * dy * dy;
+    };
+    // per-lane sums over whole vectors of the padded rows, reduced once per particle
+    constexpr int kL = kPairRowMultiple;
+    double vxx[kL] = {}, vxy[kL] = {}, vyy[kL] = {};
     for (const IndexRange& row : rows) {
-#pragma omp simd reduction(+ : mxx, mxy, myy)
-      for (std::int32_t b = row.begin; b < row.end; ++b) {
-        const double dx = xa - x[b], dy = ya - y[b];
-        double w, f;
-        kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
-        const double c = -vol[b] * f;  // (x_b - x_a)_i (F (x_a - x_b))_j = -F dx_i dx_j
-        mxx += c * dx * dx;
-        mxy += c * dx * dy;
-        myy += c * dy * dy;
+      const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
+      for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
+#pragma omp simd
+        for (int l = 0; l < kL; ++l) pair(b0 + l, vxx[l], vxy[l], vyy[l]);
       }
+      for (std::int32_t b = whole_end; b < row.end; ++b) pair(b, vxx[0], vxy[0], vyy[0]);
+    }
+    double mxx = 0, mxy = 0, myy = 0;
+    for (int l = 0; l < kL; ++l) {
+      mxx += vxx[l];
+      mxy += vxy[l];
+      myy += vyy[l];
     }
     const double det = mxx * myy - mxy * mxy;
     if (std::abs(det) < min_det) {
