@@ -23,10 +23,16 @@ void SolverState::sort_by_cell() {
   const std::size_t n = p.size();
   grid.build(p.x_m.data(), p.y_m.data(), n, 2.0 * h);
   const auto& order = grid.order();
-  for (auto* v : {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3, &p.p_pa,
-                  &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p, &p.eps_p_rate_per_s, &p.temperature_k,
-                  &ax_p, &ay_p, &drho_p, &dsxx_p, &dsyy_p, &dsxy_p, &dszz_p, &dt_p})
-    apply_order(*v, order, scratch_d);
+  std::vector<double>* fields[] = {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3,
+                                   &p.p_pa, &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p,
+                                   &p.eps_p_rate_per_s, &p.temperature_k, &ax_p, &ay_p, &drho_p, &dsxx_p, &dsyy_p,
+                                   &dsxy_p, &dszz_p, &dt_p};
+  constexpr int kFields = sizeof(fields) / sizeof(fields[0]);
+  // One scratch array per field so the threads permute whole fields independently (the serial
+  // permutation was ~3 % of a step, so it capped the 2-thread speed-up).
+  scratch_fields.resize(kFields);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int k = 0; k < kFields; ++k) apply_order(*fields[k], order, scratch_fields[k]);
   apply_order(p.kind, order, scratch_u8);
   apply_order(p.id, order, scratch_i32);
 }
@@ -154,6 +160,7 @@ double SolverState::step() {
 
   // Time step: sound crossing plus an acceleration bound (contact impacts).
   double a2max = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : a2max)
   for (std::size_t a = 0; a < n; ++a)
     if (p.kind[a] == kWork) a2max = std::max(a2max, ax[a] * ax[a] + ay[a] * ay[a]);
   if (!std::isfinite(a2max) || !std::isfinite(vmax))

@@ -41,6 +41,7 @@ class SolverState {
   std::vector<std::uint8_t> rigid_mask;
   NeighbourGrid grid;
   std::vector<double> scratch_d;
+  std::vector<std::vector<double>> scratch_fields;  // one per re-sorted double field
   std::vector<std::uint8_t> scratch_u8;
   std::vector<std::int32_t> scratch_i32;
   // ledger

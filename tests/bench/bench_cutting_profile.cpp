@@ -9,6 +9,8 @@
 //   valgrind --tool=callgrind --dump-instr=no --toggle-collect='*timed_steps*' bench_cutting_profile 20
 #include <time.h>
 
+#include <chrono>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -59,12 +61,14 @@ int run_steps(int steps, int threads, bool penalty) {
   for (int i = 0; i < 300; ++i) solver.step();
   double fx = 0, fy = 0;
   const double c0 = cpu_s();
+  const auto w0 = std::chrono::steady_clock::now();
   timed_steps(solver, steps, fx, fy);
   const double cpu = cpu_s() - c0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double n = double(solver.particles().size());
-  std::printf("particles %.0f steps %d threads %d cpu_s %.3f particle_steps_per_cpu_s %.4g fx_n_per_mm %.6f "
-              "fy_n_per_mm %.6f\n",
-              n, steps, threads, cpu, n * steps / cpu, 1e-3 * fx / steps, 1e-3 * fy / steps);
+  std::printf("particles %.0f steps %d threads %d cpu_s %.3f wall_s %.3f particle_steps_per_cpu_s %.4g "
+              "particle_steps_per_wall_s %.4g fx_n_per_mm %.6f fy_n_per_mm %.6f\n",
+              n, steps, threads, cpu, wall, n * steps / cpu, n * steps / wall, 1e-3 * fx / steps, 1e-3 * fy / steps);
   return 0;
 }
 

@@ -49,7 +49,9 @@ TEST(NeighbourGrid, PaddedRowsAddOnlyParticlesBeyondTheSupportAndNoneTwice) {
     }
     for (int b = 0; b < n; ++b) {
       ASSERT_LE(in_padded[b], 1) << "candidate " << b << " of " << a << " counted twice";
-      if (in_rows[b]) EXPECT_EQ(in_padded[b], 1) << "candidate " << b << " of " << a << " lost";
+      if (in_rows[b]) {
+        EXPECT_EQ(in_padded[b], 1) << "candidate " << b << " of " << a << " lost";
+      }
       if (in_padded[b] && !in_rows[b]) {
         ++added;
         EXPECT_GE(std::hypot(x[a] - x[b], y[a] - y[b]), support) << "added " << b << " is inside the support of " << a;
