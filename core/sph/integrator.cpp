@@ -71,7 +71,8 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
     v2max = std::max(v2max, vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
     const double rho = rho_e[a];
     const double pres = eos.pressure_pa(rho, t_e[a]);
-    const double inv_rho2 = 1.0 / (rho * rho);
+    const double inv_rho_a = 1.0 / rho;  // one division for 1/rho, 1/rho^2 and the volume
+    const double inv_rho2 = inv_rho_a * inv_rho_a;
     const double sig_xx = sxx_e[a] - pres, sig_yy = syy_e[a] - pres, sig_xy = sxy_e[a];
     txx[a] = sig_xx * inv_rho2;
     txy[a] = sig_xy * inv_rho2;
@@ -80,8 +81,8 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
       artificial_stress(sig_xx, sig_yy, sig_xy, rho, as_eps, rxx[a], ryy[a], rxy[a]);
     else
       rxx[a] = ryy[a] = rxy[a] = 0.0;
-    vol[a] = p.mass_kg_per_m[a] / rho;
-    inv_rho[a] = 1.0 / rho;
+    vol[a] = p.mass_kg_per_m[a] * inv_rho_a;
+    inv_rho[a] = inv_rho_a;
   }
   vmax = std::sqrt(v2max);
 }

@@ -4,11 +4,6 @@
 
 namespace sphcut::sph {
 
-double von_mises_pa(const Deviatoric& s) {
-  const double j2 = 0.5 * (s.sxx * s.sxx + s.syy * s.syy + s.szz * s.szz) + s.sxy * s.sxy;
-  return std::sqrt(3.0 * j2);
-}
-
 ElasticScreen::ElasticScreen(const JohnsonCook& jc, bool thermal)
     : bound_cold_pa(jc.a_pa), bound_warm_pa(0.99 * jc.a_pa), tr_k(jc.tr_k), use_thermal(thermal) {
   // T*^m <= 0.01  <=>  T* <= 0.01^(1/m)

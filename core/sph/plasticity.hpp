@@ -2,6 +2,8 @@
 // J2 (von Mises) radial return with Johnson-Cook flow stress, in double precision: the trial
 // deviatoric stress is scaled back to the yield surface, the plastic strain increment solved
 // by a safeguarded Newton iteration including hardening, rate and thermal softening.
+#include <cmath>
+
 #include "core/sph/material.hpp"
 
 namespace sphcut::sph {
@@ -11,8 +13,11 @@ struct Deviatoric {
   double sxx, syy, szz, sxy;
 };
 
-/// von Mises equivalent stress of a deviatoric state: sqrt(3 J2).
-double von_mises_pa(const Deviatoric& s);
+/// von Mises equivalent stress of a deviatoric state: sqrt(3 J2). Inline: called per particle per step.
+inline double von_mises_pa(const Deviatoric& s) {
+  const double j2 = 0.5 * (s.sxx * s.sxx + s.syy * s.syy + s.szz * s.szz) + s.sxy * s.sxy;
+  return std::sqrt(3.0 * j2);
+}
 
 /// Result of one return.
 struct ReturnResult {
