@@ -20,7 +20,7 @@ template <class Kernel, bool kHeat, int kN>
 [[gnu::always_inline]] inline void pass_body(const NeighbourGrid& grid, std::size_t a0, std::size_t a1,
                                              const PassInputs& in, const PassOutputs& out, const PassParams& prm,
                                              const Kernel& kern) {
-  const double h = prm.h_m, eta2 = 0.01 * h * h, c0 = prm.c0_m_per_s;
+  const double h = prm.h_m, eta2 = 0.01 * h * h, c0 = prm.c0_m_per_s, support = 2.0 * h;
   const double alpha = prm.av_alpha, beta = prm.av_beta, inv_wdx = prm.inv_w_dx;
   const int n_runtime = prm.artificial_stress_n;
   const double* __restrict x = in.x_m;
@@ -41,7 +41,7 @@ template <class Kernel, bool kHeat, int kN>
 
   for (std::size_t a = a0; a < a1; ++a) {
     IndexRange rows[3];
-    grid.padded_rows(a, rows, kPairRowMultiple);
+    grid.padded_rows(a, rows, kPairRowMultiple, x, support);
     const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
     const double cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const double rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];

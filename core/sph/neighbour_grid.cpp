@@ -50,6 +50,17 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
     order_[k] = static_cast<std::int32_t>(i);
     cell_of_sorted_[k] = c;
   }
+  // Inside each cell, by x (stable insertion sort: a handful per cell, and nearly sorted from the
+  // last step). A cell row is then sorted by x, so padded_rows can trim it to the support in x.
+  for (std::size_t c = 0; c < ncells; ++c) {
+    for (std::int32_t k = cell_start_[c] + 1; k < cell_start_[c + 1]; ++k) {
+      const std::int32_t moving = order_[k];
+      const double xm = x_m[moving];
+      std::int32_t j = k;
+      for (; j > cell_start_[c] && x_m[order_[j - 1]] > xm; --j) order_[j] = order_[j - 1];
+      order_[j] = moving;
+    }
+  }
 }
 
 }  // namespace sphcut::sph

@@ -2,7 +2,8 @@
 // Cell grid for the neighbour search, apart from the physics (STYLE.md habit 2). build() sorts
 // particles by cell with a counting sort; after the caller applies order() to its arrays, the
 // candidate cells of a particle are three contiguous index ranges (one per cell row), which the
-// physics passes loop over directly. Cells are one support tall and 1/kSubCells support wide;
+// physics passes loop over directly. Inside a cell particles are sorted by x, so each row is
+// sorted by x and padded_rows trims it to the support. Cells are one support tall and 1/kSubCells support wide;
 // narrower cells (2, 4) give up to 25 % fewer candidates but shorter rows for `omp simd`, and
 // measured no faster, so the default is square cells (3x3 neighbourhood).
 #include <cstddef>
@@ -43,15 +44,25 @@ class NeighbourGrid {
     }
   }
 
-  /// rows() reshaped for vector loops: rows less than `multiple` apart are merged, and each range
-  /// is widened to a multiple of `multiple` candidates where room allows, so the loops rarely fall
-  /// into their scalar remainder. Ranges stay disjoint and in [0, n); every particle they add lies
-  /// outside the 3x3 cells (the three rows hold all of those), so beyond the kernel support: the
-  /// compact kernels give it exactly zero weight and gradient, and every pair term exactly zero.
-  /// Unused entries of out are empty.
-  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple) const {
+  /// rows() reshaped for vector loops: each row trimmed to the particles with |x - x_i| < support_m
+  /// (rows are sorted by x, see build), rows less than `multiple` apart merged, and each range
+  /// widened to a multiple of `multiple` candidates where room allows, so the loops rarely fall
+  /// into their scalar remainder. Ranges stay disjoint and in [0, n), and hold every particle
+  /// closer than support_m; every other particle they hold is at least support_m away (trimmed
+  /// from a row, or outside the 3x3 cells), where the compact kernels give exactly zero weight and
+  /// gradient, so its pair terms are exactly zero. x_sorted: positions in sorted order, or null
+  /// for no trimming (it pays only in loops with a costly pair body). Unused entries of out are empty.
+  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const double* x_sorted,
+                          double support_m) const {
     IndexRange r[3];
     rows(i, r);
+    if (x_sorted) {
+      const double lo = x_sorted[i] - support_m, hi = x_sorted[i] + support_m;
+      for (IndexRange& row : r) {
+        while (row.begin < row.end && x_sorted[row.begin] <= lo) ++row.begin;
+        while (row.end > row.begin && x_sorted[row.end - 1] >= hi) --row.end;
+      }
+    }
     int m = 0;  // merged, non-empty, in increasing order (sorted by cell = row-major)
     for (int k = 0; k < 3; ++k) {
       if (r[k].begin == r[k].end) continue;

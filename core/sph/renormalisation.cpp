@@ -16,8 +16,9 @@ namespace {
 template <class Kernel>
 [[gnu::always_inline]] inline std::size_t matrices_body(const NeighbourGrid& grid, const double* x, const double* y,
                                                         const double* vol, std::size_t a0, std::size_t a1,
-                                                        const Kernel& kern, double min_det, const std::uint8_t* skip,
-                                                        double* bxx, double* bxy, double* byy) {
+                                                        const Kernel& kern, double support_m, double min_det,
+                                                        const std::uint8_t* skip, double* bxx, double* bxy,
+                                                        double* byy) {
   std::size_t fallbacks = 0;
   for (std::size_t a = a0; a < a1; ++a) {
     if (skip && skip[a]) {
@@ -25,7 +26,8 @@ template <class Kernel>
       continue;
     }
     IndexRange rows[3];
-    grid.padded_rows(a, rows, kPairRowMultiple);
+    // no x trimming here: the scans cost more than this cheap pair body saves (callgrind +19 %)
+    grid.padded_rows(a, rows, kPairRowMultiple, nullptr, support_m);
     const double xa = x[a], ya = y[a];
     auto pair = [&](std::int32_t b, double& mxx, double& mxy, double& myy) __attribute__((always_inline)) {
       const double dx = xa - x[b], dy = ya - y[b];
@@ -67,33 +69,34 @@ template <class Kernel>
 
 template <class Kernel>
 using RangeFn = std::size_t (*)(const NeighbourGrid&, const double*, const double*, const double*, std::size_t,
-                                std::size_t, const Kernel&, double, const std::uint8_t*, double*, double*, double*);
+                                std::size_t, const Kernel&, double, double, const std::uint8_t*, double*, double*,
+                                double*);
 
 template <class Kernel>
 std::size_t range_generic(const NeighbourGrid& g, const double* x, const double* y, const double* vol,
-                          std::size_t a0, std::size_t a1, const Kernel& k, double min_det,
+                          std::size_t a0, std::size_t a1, const Kernel& k, double support_m, double min_det,
                           const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
-  return matrices_body(g, x, y, vol, a0, a1, k, min_det, skip, bxx, bxy, byy);
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
 }
 #if defined(__x86_64__)
 template <class Kernel>
 [[gnu::target("avx2,fma")]] std::size_t range_avx2(const NeighbourGrid& g, const double* x, const double* y,
                                                    const double* vol, std::size_t a0, std::size_t a1,
-                                                   const Kernel& k, double min_det, const std::uint8_t* skip,
+                                                   const Kernel& k, double support_m, double min_det, const std::uint8_t* skip,
                                                    double* bxx, double* bxy, double* byy) {
-  return matrices_body(g, x, y, vol, a0, a1, k, min_det, skip, bxx, bxy, byy);
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
 }
 template <class Kernel>
 [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] std::size_t range_avx512(
     const NeighbourGrid& g, const double* x, const double* y, const double* vol, std::size_t a0, std::size_t a1,
-    const Kernel& k, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
-  return matrices_body(g, x, y, vol, a0, a1, k, min_det, skip, bxx, bxy, byy);
+    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
 }
 #endif
 
 template <class Kernel>
 std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
-                     std::size_t n, const Kernel& kern, double min_det, const std::uint8_t* skip, double* bxx,
+                     std::size_t n, const Kernel& kern, double support_m, double min_det, const std::uint8_t* skip, double* bxx,
                      double* bxy, double* byy, int threads) {
   RangeFn<Kernel> fn = &range_generic<Kernel>;
 #if defined(__x86_64__)
@@ -105,7 +108,8 @@ std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y
   std::size_t fallbacks = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
   for (std::size_t c = 0; c < chunks; ++c)
-    fallbacks += fn(grid, x, y, vol, c * kChunk, std::min(n, (c + 1) * kChunk), kern, min_det, skip, bxx, bxy, byy);
+    fallbacks += fn(grid, x, y, vol, c * kChunk, std::min(n, (c + 1) * kChunk), kern, support_m, min_det, skip, bxx,
+                    bxy, byy);
   return fallbacks;
 }
 }  // namespace
@@ -115,8 +119,8 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
                                      int threads) {
   if (kernel == KernelKind::kWendlandC2)
-    return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), min_det, skip, bxx, bxy, byy, threads);
-  return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), min_det, skip, bxx, bxy, byy, threads);
+    return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
+  return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
 }
 
 std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& p, const std::vector<double>& f, double h_m,

@@ -1,6 +1,7 @@
-// NeighbourGrid::padded_rows widens the candidate rows for the vector pair loops. Its promise:
-// the same candidates as rows() plus only particles beyond the support (whose pair terms are
-// exactly zero), never one twice, and (where room allows) lengths that are multiples of 8.
+// NeighbourGrid::padded_rows trims the candidate rows to the support in x and widens them for the
+// vector pair loops. Its promise: every particle closer than the support exactly once, any other
+// particle it holds at least the support away (its pair terms are exactly zero), and (where room
+// allows) lengths that are multiples of 8.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,11 +30,11 @@ TEST(NeighbourGrid, PaddedRowsAddOnlyParticlesBeyondTheSupportAndNoneTwice) {
     x[k] = p.x_m[order[k]];
     y[k] = p.y_m[order[k]];
   }
-  long ranges = 0, multiples = 0, added = 0;
+  long ranges = 0, multiples = 0, added = 0, trimmed = 0;
   for (int a = 0; a < n; ++a) {
     IndexRange rows[3], padded[3];
     grid.rows(a, rows);
-    grid.padded_rows(a, padded, 8);
+    grid.padded_rows(a, padded, 8, x.data(), support);
     std::vector<int> in_rows(n, 0), in_padded(n, 0);
     for (const auto& r : rows)
       for (int b = r.begin; b < r.end; ++b) ++in_rows[b];
@@ -49,15 +50,18 @@ TEST(NeighbourGrid, PaddedRowsAddOnlyParticlesBeyondTheSupportAndNoneTwice) {
     }
     for (int b = 0; b < n; ++b) {
       ASSERT_LE(in_padded[b], 1) << "candidate " << b << " of " << a << " counted twice";
-      if (in_rows[b]) {
-        EXPECT_EQ(in_padded[b], 1) << "candidate " << b << " of " << a << " lost";
+      const bool near = std::hypot(x[a] - x[b], y[a] - y[b]) < support;
+      if (near) {
+        EXPECT_EQ(in_padded[b], 1) << "neighbour " << b << " of " << a << " lost";
       }
       if (in_padded[b] && !in_rows[b]) {
         ++added;
-        EXPECT_GE(std::hypot(x[a] - x[b], y[a] - y[b]), support) << "added " << b << " is inside the support of " << a;
+        EXPECT_FALSE(near) << "added " << b << " is inside the support of " << a;
       }
+      if (in_rows[b] && !in_padded[b]) ++trimmed;
     }
   }
   EXPECT_GT(added, 0);                    // the widening happened
+  EXPECT_GT(trimmed, 0);                  // and the trimming
   EXPECT_GT(multiples, 0.95 * ranges);    // and nearly every range is whole vectors
 }
