@@ -24,10 +24,16 @@ void SolverState::sort_by_cell() {
   const std::size_t n = p.size();
   grid.build(p.x_m.data(), p.y_m.data(), n, 2.0 * h);
   const auto& order = grid.order();
-  for (auto* v : {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3, &p.p_pa,
-                  &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p, &p.eps_p_rate_per_s, &p.temperature_k,
-                  &ax_p, &ay_p, &drho_p, &dsxx_p, &dsyy_p, &dsxy_p, &dszz_p, &dt_p})
-    apply_order(*v, order, scratch_d);
+  std::vector<double>* fields[] = {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3,
+                                   &p.p_pa, &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p,
+                                   &p.eps_p_rate_per_s, &p.temperature_k, &ax_p, &ay_p, &drho_p, &dsxx_p, &dsyy_p,
+                                   &dsxy_p, &dszz_p, &dt_p};
+  constexpr int kFields = sizeof(fields) / sizeof(fields[0]);
+  // One scratch array per field so the threads permute whole fields independently (the serial
+  // permutation was ~3 % of a step, so it capped the 2-thread speed-up).
+  scratch_fields.resize(kFields);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int k = 0; k < kFields; ++k) apply_order(*fields[k], order, scratch_fields[k]);
   apply_order(p.kind, order, scratch_u8);
   apply_order(p.id, order, scratch_i32);
 }
@@ -66,7 +72,8 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
     v2max = std::max(v2max, vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
     const double rho = rho_e[a];
     const double pres = eos.pressure_pa(rho, t_e[a]);
-    const double inv_rho2 = 1.0 / (rho * rho);
+    const double inv_rho_a = 1.0 / rho;  // one division for 1/rho, 1/rho^2 and the volume
+    const double inv_rho2 = inv_rho_a * inv_rho_a;
     const double sig_xx = sxx_e[a] - pres, sig_yy = syy_e[a] - pres, sig_xy = sxy_e[a];
     txx[a] = sig_xx * inv_rho2;
     txy[a] = sig_xy * inv_rho2;
@@ -75,8 +82,8 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
       artificial_stress(sig_xx, sig_yy, sig_xy, rho, as_eps, rxx[a], ryy[a], rxy[a]);
     else
       rxx[a] = ryy[a] = rxy[a] = 0.0;
-    vol[a] = p.mass_kg_per_m[a] / rho;
-    inv_rho[a] = 1.0 / rho;
+    vol[a] = p.mass_kg_per_m[a] * inv_rho_a;
+    inv_rho[a] = inv_rho_a;
   }
   vmax = std::sqrt(v2max);
   if (!opt.tool_stress_from_material) return;
@@ -165,6 +172,7 @@ double SolverState::step() {
 
   // Time step: sound crossing plus an acceleration bound (contact impacts).
   double a2max = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : a2max)
   for (std::size_t a = 0; a < n; ++a)
     if (p.kind[a] == kWork) a2max = std::max(a2max, ax[a] * ax[a] + ay[a] * ay[a]);
   if (!std::isfinite(a2max) || !std::isfinite(vmax))
@@ -210,6 +218,7 @@ double SolverState::step() {
   const bool plastic = mat.plastic;
   const bool av_heat = opt.av_heating;
   const bool tool_fixed_density = opt.tool_stress_from_material;
+  const ElasticScreen screen(mat.jc, opt.thermal_softening);
   double wp_sum = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum)
   for (std::size_t a = 0; a < n; ++a) {
@@ -251,7 +260,9 @@ double SolverState::step() {
     double dtemp = (av_heat ? qav[a] / cp : 0.0) + cond_factor * cond[a] / rho_e_a;
     dt_p[a] = dtemp;
     double t_new = p.temperature_k[a] + dt_avg * dtemp;
-    if (plastic && dt_avg > 0) {
+    if (plastic && dt_avg > 0 && screen.surely_elastic(von_mises_pa(s), p.temperature_k[a])) {
+      p.eps_p_rate_per_s[a] = 0.0;  // what radial_return gives an elastic trial
+    } else if (plastic && dt_avg > 0) {
       const ReturnResult r = radial_return(s, mat.jc, g_pa, p.eps_p[a], p.temperature_k[a], dt_avg,
                                            opt.rate_hardening, opt.thermal_softening);
       if (r.d_eps_p > 0) {

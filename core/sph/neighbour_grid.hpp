@@ -2,7 +2,8 @@
 // Cell grid for the neighbour search, apart from the physics (STYLE.md habit 2). build() sorts
 // particles by cell with a counting sort; after the caller applies order() to its arrays, the
 // candidate cells of a particle are three contiguous index ranges (one per cell row), which the
-// physics passes loop over directly. Cells are one support tall and 1/kSubCells support wide;
+// physics passes loop over directly. Inside a cell particles are sorted by x, so each row is
+// sorted by x and padded_rows trims it to the support. Cells are one support tall and 1/kSubCells support wide;
 // narrower cells (2, 4) give up to 25 % fewer candidates but shorter rows for `omp simd`, and
 // measured no faster, so the default is square cells (3x3 neighbourhood).
 #include <cstddef>
@@ -41,6 +42,46 @@ class NeighbourGrid {
         out[k] = {cell_start_[row * ncx_ + lo_x], cell_start_[row * ncx_ + hi_x + 1]};
       }
     }
+  }
+
+  /// rows() reshaped for vector loops: each row trimmed to the particles with |x - x_i| < support_m
+  /// (rows are sorted by x, see build), rows less than `multiple` apart merged, and each range
+  /// widened to a multiple of `multiple` candidates where room allows, so the loops rarely fall
+  /// into their scalar remainder. Ranges stay disjoint and in [0, n), and hold every particle
+  /// closer than support_m; every other particle they hold is at least support_m away (trimmed
+  /// from a row, or outside the 3x3 cells), where the compact kernels give exactly zero weight and
+  /// gradient, so its pair terms are exactly zero. x_sorted: positions in sorted order, or null
+  /// for no trimming (it pays only in loops with a costly pair body). Unused entries of out are empty.
+  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const double* x_sorted,
+                          double support_m) const {
+    IndexRange r[3];
+    rows(i, r);
+    if (x_sorted) {
+      const double lo = x_sorted[i] - support_m, hi = x_sorted[i] + support_m;
+      for (IndexRange& row : r) {
+        while (row.begin < row.end && x_sorted[row.begin] <= lo) ++row.begin;
+        while (row.end > row.begin && x_sorted[row.end - 1] >= hi) --row.end;
+      }
+    }
+    int m = 0;  // merged, non-empty, in increasing order (sorted by cell = row-major)
+    for (int k = 0; k < 3; ++k) {
+      if (r[k].begin == r[k].end) continue;
+      if (m > 0 && r[k].begin - out[m - 1].end < multiple) out[m - 1].end = r[k].end;
+      else out[m++] = r[k];
+    }
+    const auto n = static_cast<std::int32_t>(cell_of_sorted_.size());
+    std::int32_t floor = 0;
+    for (int k = 0; k < m; ++k) {
+      const std::int32_t ceil = k + 1 < m ? out[k + 1].begin : n;
+      const std::int32_t len = out[k].end - out[k].begin;
+      std::int32_t add = (len + multiple - 1) / multiple * multiple - len;
+      const std::int32_t up = add < ceil - out[k].end ? add : ceil - out[k].end;
+      out[k].end += up;
+      add -= up;
+      out[k].begin -= add < out[k].begin - floor ? add : out[k].begin - floor;
+      floor = out[k].end;
+    }
+    for (int k = m; k < 3; ++k) out[k] = {0, 0};
   }
 
   std::int32_t cells_x() const { return ncx_; }

@@ -1,40 +1,59 @@
 #include "core/sph/renormalisation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "core/sph/kernel.hpp"
+#include "core/sph/simd_level.hpp"
 #include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
 
 namespace {
+// B for the sorted particles [a0, a1); returns the near-singular fallbacks. Always inlined into
+// the per-ISA entry points below (same source, one compilation per instruction set).
 template <class Kernel>
-std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
-                     std::size_t n, const Kernel& kern, double min_det, const std::uint8_t* skip, double* bxx,
-                     double* bxy, double* byy, int threads) {
+[[gnu::always_inline]] inline std::size_t matrices_body(const NeighbourGrid& grid, const double* x, const double* y,
+                                                        const double* vol, std::size_t a0, std::size_t a1,
+                                                        const Kernel& kern, double support_m, double min_det,
+                                                        const std::uint8_t* skip, double* bxx, double* bxy,
+                                                        double* byy) {
   std::size_t fallbacks = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t a = a0; a < a1; ++a) {
     if (skip && skip[a]) {
       bxx[a] = 1.0; bxy[a] = 0.0; byy[a] = 1.0;
       continue;
     }
     IndexRange rows[3];
-    grid.rows(a, rows);
+    // no x trimming here: the scans cost more than this cheap pair body saves (callgrind +19 %)
+    grid.padded_rows(a, rows, kPairRowMultiple, nullptr, support_m);
     const double xa = x[a], ya = y[a];
-    double mxx = 0, mxy = 0, myy = 0;
+    auto pair = [&](std::int32_t b, double& mxx, double& mxy, double& myy) __attribute__((always_inline)) {
+      const double dx = xa - x[b], dy = ya - y[b];
+      double w, f;
+      kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
+      const double c = -vol[b] * f;  // (x_b - x_a)_i (F (x_a - x_b))_j = -F dx_i dx_j
+      mxx += c * dx * dx;
+      mxy += c * dx * dy;
+      myy += c * dy * dy;
+    };
+    // per-lane sums over whole vectors of the padded rows, reduced once per particle
+    constexpr int kL = kPairRowMultiple;
+    double vxx[kL] = {}, vxy[kL] = {}, vyy[kL] = {};
     for (const IndexRange& row : rows) {
-#pragma omp simd reduction(+ : mxx, mxy, myy)
-      for (std::int32_t b = row.begin; b < row.end; ++b) {
-        const double dx = xa - x[b], dy = ya - y[b];
-        double w, f;
-        kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
-        const double c = -vol[b] * f;  // (x_b - x_a)_i (F (x_a - x_b))_j = -F dx_i dx_j
-        mxx += c * dx * dx;
-        mxy += c * dx * dy;
-        myy += c * dy * dy;
+      const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
+      for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
+#pragma omp simd
+        for (int l = 0; l < kL; ++l) pair(b0 + l, vxx[l], vxy[l], vyy[l]);
       }
+      for (std::int32_t b = whole_end; b < row.end; ++b) pair(b, vxx[0], vxy[0], vyy[0]);
+    }
+    double mxx = 0, mxy = 0, myy = 0;
+    for (int l = 0; l < kL; ++l) {
+      mxx += vxx[l];
+      mxy += vxy[l];
+      myy += vyy[l];
     }
     const double det = mxx * myy - mxy * mxy;
     if (std::abs(det) < min_det) {
@@ -47,6 +66,52 @@ std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y
   }
   return fallbacks;
 }
+
+template <class Kernel>
+using RangeFn = std::size_t (*)(const NeighbourGrid&, const double*, const double*, const double*, std::size_t,
+                                std::size_t, const Kernel&, double, double, const std::uint8_t*, double*, double*,
+                                double*);
+
+template <class Kernel>
+std::size_t range_generic(const NeighbourGrid& g, const double* x, const double* y, const double* vol,
+                          std::size_t a0, std::size_t a1, const Kernel& k, double support_m, double min_det,
+                          const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
+}
+#if defined(__x86_64__)
+template <class Kernel>
+[[gnu::target("avx2,fma")]] std::size_t range_avx2(const NeighbourGrid& g, const double* x, const double* y,
+                                                   const double* vol, std::size_t a0, std::size_t a1,
+                                                   const Kernel& k, double support_m, double min_det, const std::uint8_t* skip,
+                                                   double* bxx, double* bxy, double* byy) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
+}
+template <class Kernel>
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] std::size_t range_avx512(
+    const NeighbourGrid& g, const double* x, const double* y, const double* vol, std::size_t a0, std::size_t a1,
+    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
+}
+#endif
+
+template <class Kernel>
+std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
+                     std::size_t n, const Kernel& kern, double support_m, double min_det, const std::uint8_t* skip, double* bxx,
+                     double* bxy, double* byy, int threads) {
+  RangeFn<Kernel> fn = &range_generic<Kernel>;
+#if defined(__x86_64__)
+  if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Kernel>;
+  else if (simd_level() == SimdLevel::kAvx2) fn = &range_avx2<Kernel>;
+#endif
+  constexpr std::size_t kChunk = 512;  // static chunks: the cost per particle is nearly uniform here
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::size_t fallbacks = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
+  for (std::size_t c = 0; c < chunks; ++c)
+    fallbacks += fn(grid, x, y, vol, c * kChunk, std::min(n, (c + 1) * kChunk), kern, support_m, min_det, skip, bxx,
+                    bxy, byy);
+  return fallbacks;
+}
 }  // namespace
 
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
@@ -54,8 +119,8 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
                                      int threads) {
   if (kernel == KernelKind::kWendlandC2)
-    return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), min_det, skip, bxx, bxy, byy, threads);
-  return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), min_det, skip, bxx, bxy, byy, threads);
+    return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
+  return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
 }
 
 std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& p, const std::vector<double>& f, double h_m,
