@@ -10,6 +10,7 @@
 #include "core/sph/heat.hpp"
 #include "core/sph/kernel.hpp"
 #include "core/sph/plasticity.hpp"
+#include "core/sph/quadratic_gradient.hpp"
 #include "core/sph/renormalisation.hpp"
 #include "core/sph/solver_state.hpp"
 
@@ -97,7 +98,9 @@ double SolverState::step() {
   const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
-    if (correct_momentum) {
+    if (opt.second_order_gradient) {  // the stress term comes from quadratic_stress_pass below
+      cxx[a] = cxy[a] = cyx[a] = cyy[a] = 0.0;
+    } else if (correct_momentum) {
       cxx[a] = txx[a] * bxx[a] + txy[a] * bxy[a];
       cxy[a] = txx[a] * bxy[a] + txy[a] * byy[a];
       cyx[a] = txy[a] * bxx[a] + tyy[a] * bxy[a];
@@ -127,6 +130,11 @@ double SolverState::step() {
   const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                         qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
   fused_pass(grid, n, in, out, prm);
+  if (opt.second_order_gradient)
+    quadratic_stress_pass(grid, n, opt.kernel, h, opt.renormalise_min_det,
+                          {p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), vol.data(), rho_e.data(), txx.data(),
+                           txy.data(), tyy.data(), rigid_mask.data()},
+                          ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(), quadratic, threads);
 
   // Tool force from the SPH sums, taken before the hook adds its accelerations.
   double fx = 0, fy = 0;

@@ -22,6 +22,10 @@ struct SolverOptions {
                                        ///< 0.6 leaves the outermost surface layer uncorrected: needed
                                        ///< for colliding free surfaces (rubber rings gain energy at
                                        ///< 0.05 and 0.3), but the plate then runs 13 % longer at N=6
+  bool second_order_gradient = false;  ///< quadratic-exact gradient in the stress and velocity-gradient
+                                       ///< terms (quadratic_gradient.hpp): bending at coarse resolution
+                                       ///< (plate at 8 across: period 1.12 -> 1.075 T_thin); two extra
+                                       ///< neighbour passes, needs cfl <= 0.15; replaces renormalise*
   double av_alpha = 1.0;               ///< Monaghan artificial viscosity, linear term, >= 0
   double av_beta = 1.0;                ///< Monaghan artificial viscosity, quadratic term, >= 0
   bool av_heating = true;              ///< artificial-viscosity dissipation heats the particles

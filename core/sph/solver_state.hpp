@@ -8,6 +8,7 @@
 
 #include "core/sph/equation_of_state.hpp"
 #include "core/sph/neighbour_grid.hpp"
+#include "core/sph/quadratic_gradient.hpp"
 #include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
@@ -40,6 +41,7 @@ class SolverState {
       bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, qas, xsx, xsy, cond;
   std::vector<std::uint8_t> rigid_mask;
   NeighbourGrid grid;
+  QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
   std::vector<std::uint8_t> scratch_u8;
   std::vector<std::int32_t> scratch_i32;
