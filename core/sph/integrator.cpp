@@ -167,6 +167,7 @@ double SolverState::step() {
   if (!std::isfinite(a2max) || !std::isfinite(vmax))
     throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
   double dt = opt.cfl * h / (c0 + vmax);
+  if (opt.second_order_gradient) dt *= 0.5;  // stiffer one-sided surface weights: plate stable at cfl 0.15, not 0.2
   if (a2max > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
   if (prm.conduction)  // explicit diffusion limit, only binding for very fine or very conductive cases
     dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h * h / mat.conductivity_w_per_m_k);

@@ -46,6 +46,7 @@ std::size_t weights(const NeighbourGrid& grid, std::size_t n, const Kernel& kern
         const double X = in.x_m[b] - in.x_m[a], Y = in.y_m[b] - in.y_m[a];
         double w, f;
         kern.eval(std::sqrt(X * X + Y * Y), w, f);
+        if (f == 0.0) continue;  // beyond the support: most of the 3x3-cell candidates
         const Vec5 q = basis(X, Y, inv_h);
         m.selfadjointView<Eigen::Lower>().rankUpdate(q, -in.volume[b] * f);
       }
@@ -94,6 +95,7 @@ void sums(const NeighbourGrid& grid, std::size_t n, const Kernel& kern, double h
         const double X = in.x_m[b] - in.x_m[a], Y = in.y_m[b] - in.y_m[a];
         double w, f;
         kern.eval(std::sqrt(X * X + Y * Y), w, f);
+        if (f == 0.0) continue;
         const double c = -in.volume[b] * f;
         const Vec5 q = basis(X, Y, inv_h);
         qa += c * q;

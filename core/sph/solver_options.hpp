@@ -25,7 +25,8 @@ struct SolverOptions {
   bool second_order_gradient = false;  ///< quadratic-exact gradient in the stress and velocity-gradient
                                        ///< terms (quadratic_gradient.hpp): bending at coarse resolution
                                        ///< (plate at 8 across: period 1.12 -> 1.075 T_thin); two extra
-                                       ///< neighbour passes, needs cfl <= 0.15; replaces renormalise*
+                                       ///< neighbour passes and half the time step (its one-sided
+                                       ///< surface weights are stiffer); replaces renormalise*
   double av_alpha = 1.0;               ///< Monaghan artificial viscosity, linear term, >= 0
   double av_beta = 1.0;                ///< Monaghan artificial viscosity, quadratic term, >= 0
   bool av_heating = true;              ///< artificial-viscosity dissipation heats the particles

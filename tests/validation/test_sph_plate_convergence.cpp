@@ -1,8 +1,10 @@
-// Oscillating plate, converged: the period at 10 and 20 particles across the thickness and its
-// Richardson extrapolation (first order: T_inf = 2 T_20 - T_10, the error falls like 1/N) must be
-// within 5 % of the thin-plate value 0.254 s (shared/reference §4), with the default
-// (linear-exact) gradient. Measured before the harness change: N=10 0.2775 s, N=20 0.2677 s
-// (1.054), extrapolated 0.2580 s (1.015); about 1 min of CPU.
+// Oscillating plate (shared/reference §4), finer than the unit test.
+// 1. Default (linear-exact) gradient: the period at 10 and 20 particles across and its
+//    first-order Richardson extrapolation T_inf = 2 T_20 - T_10 within 5 % of the thin-plate
+//    0.254 s. Measured: N=10 0.2775 s, N=20 0.2677 s (1.054), extrapolated 0.2580 s (1.015).
+//    Caveat (test_sph_plate.cpp): the surface-gradient error falls faster than 1/N and the
+//    artificial-stress bias (~+3.5 %) does not fall at all, so the extrapolation is optimistic.
+// 2. Quadratic-exact gradient at 8 across, one full measured period.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,25 +14,38 @@
 namespace sphcut::sph {
 namespace {
 
-testing::PlateRun run(int across) {
+testing::PlateRun run(int across, double vf, bool quadratic, double max_periods, double clamp_m) {
   testing::PlateSetup setup;
   setup.particles_across = across;
-  setup.vf = 0.02;
-  setup.max_periods = 0.7;  // half a period is enough here
+  setup.vf = vf;
+  setup.clamp_m = clamp_m;
+  setup.max_periods = max_periods;
+  setup.options.second_order_gradient = quadratic;
   setup.options.threads = 0;
   return testing::run_plate(setup);
 }
 
 TEST(SphPlateConvergence, ExtrapolatedPeriodWithinFivePercentOfThinPlate) {
   const double t_ref = testing::thin_plate_period_s();
-  const testing::PlateRun n10 = run(10);
-  const testing::PlateRun n20 = run(20);
+  const testing::PlateRun n10 = run(10, 0.02, false, 0.7, testing::kClamp);
+  const testing::PlateRun n20 = run(20, 0.02, false, 0.7, testing::kClamp);
   const double t_inf = 2.0 * n20.half_period_s - n10.half_period_s;
   std::printf("plate period: N=10 %.4f s, N=20 %.4f s, extrapolated %.4f s, thin plate %.4f s (ratio %.3f)\n",
               n10.half_period_s, n20.half_period_s, t_inf, t_ref, t_inf / t_ref);
   EXPECT_NEAR(t_inf / t_ref, 1.0, 0.05);
   EXPECT_NEAR(n20.half_period_s / t_ref, 1.0, 0.07);
   EXPECT_LT(n20.energy.imbalance, 0.01);
+}
+
+TEST(SphPlateConvergence, QuadraticGradientFullPeriodAtEightAcross) {
+  const double t_ref = testing::thin_plate_period_s();
+  const testing::PlateRun n8 = run(8, 0.01, true, 1.3, 0.01);  // clamp beyond the support 2h
+  std::printf("plate N=8 quadratic gradient: full period %.4f s (%.4f T_thin), 2 x half %.4f s; %ld steps, %.0f s\n",
+              n8.period_s, n8.period_s / t_ref, n8.half_period_s, n8.steps, n8.wall_s);
+  ASSERT_GT(n8.period_s, 0.0);
+  EXPECT_NEAR(n8.period_s / t_ref, 1.0, 0.08);  // measured 1.0749 (95 s CPU); ~3.5 % of it is the artificial stress
+  EXPECT_NEAR(n8.half_period_s / n8.period_s, 1.0, 0.01);
+  EXPECT_LT(n8.energy.imbalance, 0.01);
 }
 
 }  // namespace

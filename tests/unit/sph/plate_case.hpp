@@ -3,7 +3,7 @@
 // reusable case: the unit test runs it coarse, the validation test runs it fine.
 //
 // Reference values. Thin plate (Euler-Bernoulli, plane strain E' = E/(1 - nu^2), free length
-// L = 0.2 m, k L = 1.875): T = 0.2536 s. Timoshenko (shear, kappa = 5/6, and rotary inertia)
+// L = 0.2 m, k L = 1.875): T = 0.2541 s. Timoshenko (shear, kappa = 5/6, and rotary inertia)
 // for H/L = 0.1 puts the first mode 0.95 % longer (shooting solution of the two Timoshenko
 // equations, clamped/free); the tests compare against the thin-plate value as the issue asks.
 #include <chrono>
