@@ -1,7 +1,8 @@
 // Oscillating plate (shared/reference §4), finer than the unit test.
 // 1. Default (linear-exact) gradient: the period at 10 and 20 particles across and its
 //    first-order Richardson extrapolation T_inf = 2 T_20 - T_10 within 5 % of the thin-plate
-//    0.254 s. Measured: N=10 0.2775 s, N=20 0.2677 s (1.054), extrapolated 0.2580 s (1.015).
+//    0.254 s. Measured: N=10 0.2775 s, N=20 0.2677 s (1.054), extrapolated 0.2580 s (1.015)
+//    (19 min wall on the shared 2-core box at load ~6-10; the N=8 test below 96 s).
 //    Caveat (test_sph_plate.cpp): the surface-gradient error falls faster than 1/N and the
 //    artificial-stress bias (~+3.5 %) does not fall at all, so the extrapolation is optimistic.
 // 2. Quadratic-exact gradient at 8 across, one full measured period.
@@ -43,7 +44,7 @@ TEST(SphPlateConvergence, QuadraticGradientFullPeriodAtEightAcross) {
   std::printf("plate N=8 quadratic gradient: full period %.4f s (%.4f T_thin), 2 x half %.4f s; %ld steps, %.0f s\n",
               n8.period_s, n8.period_s / t_ref, n8.half_period_s, n8.steps, n8.wall_s);
   ASSERT_GT(n8.period_s, 0.0);
-  EXPECT_NEAR(n8.period_s / t_ref, 1.0, 0.08);  // measured 1.0749 (95 s CPU); ~3.5 % of it is the artificial stress
+  EXPECT_NEAR(n8.period_s / t_ref, 1.0, 0.08);  // measured 1.0749 (full and 2 x half); ~3.5 % of it is the artificial stress
   EXPECT_NEAR(n8.half_period_s / n8.period_s, 1.0, 0.01);
   EXPECT_LT(n8.energy.imbalance, 0.01);
 }
