@@ -10,6 +10,7 @@
 #include "core/sph/heat.hpp"
 #include "core/sph/kernel.hpp"
 #include "core/sph/plasticity.hpp"
+#include "core/sph/quadratic_gradient.hpp"
 #include "core/sph/renormalisation.hpp"
 #include "core/sph/solver_state.hpp"
 #include "core/sph/tool_boundary.hpp"
@@ -115,7 +116,9 @@ double SolverState::step() {
   const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
-    if (correct_momentum) {
+    if (opt.second_order_gradient) {  // the stress term comes from quadratic_stress_pass below
+      cxx[a] = cxy[a] = cyx[a] = cyy[a] = 0.0;
+    } else if (correct_momentum) {
       cxx[a] = txx[a] * bxx[a] + txy[a] * bxy[a];
       cxy[a] = txx[a] * bxy[a] + txy[a] * byy[a];
       cyx[a] = txy[a] * bxx[a] + tyy[a] * bxy[a];
@@ -145,6 +148,11 @@ double SolverState::step() {
   const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                         qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
   fused_pass(grid, n, in, out, prm);
+  if (opt.second_order_gradient)
+    quadratic_stress_pass(grid, n, opt.kernel, h, opt.renormalise_min_det,
+                          {p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), vol.data(), rho_e.data(), txx.data(),
+                           txy.data(), tyy.data(), rigid_mask.data()},
+                          ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(), quadratic, threads);
 
   // Tool force from the SPH sums, taken before the hook adds its accelerations.
   double fx = 0, fy = 0;
@@ -178,6 +186,7 @@ double SolverState::step() {
   if (!std::isfinite(a2max) || !std::isfinite(vmax))
     throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
   double dt = opt.cfl * h / (c0 + vmax);
+  if (opt.second_order_gradient) dt *= 0.5;  // stiffer one-sided surface weights: plate stable at cfl 0.15, not 0.2
   if (a2max > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
   if (prm.conduction)  // explicit diffusion limit, only binding for very fine or very conductive cases
     dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h * h / mat.conductivity_w_per_m_k);
