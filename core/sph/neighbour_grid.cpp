@@ -10,7 +10,10 @@ namespace sphcut::sph {
 
 void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, double support_m) {
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  // min/max skip NaN, so the sum of all coordinates (NaN if any is) guards the cell indexing.
+  double sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    sum += x_m[i] + y_m[i];
     x_lo = std::min(x_lo, x_m[i]);
     x_hi = std::max(x_hi, x_m[i]);
     y_lo = std::min(y_lo, y_m[i]);
@@ -19,7 +22,7 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
   if (n == 0) {
     x_lo = x_hi = y_lo = y_hi = 0;
   }
-  if (!std::isfinite(x_lo + x_hi + y_lo + y_hi))
+  if (!std::isfinite(x_lo + x_hi + y_lo + y_hi + sum))
     throw NumericalFailure("particle positions are not finite (the run blew up)");
   const double inv_w = kSubCells / support_m, inv_h = 1.0 / support_m;
   const double nx = std::floor((x_hi - x_lo) * inv_w) + 1, ny = std::floor((y_hi - y_lo) * inv_h) + 1;

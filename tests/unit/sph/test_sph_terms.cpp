@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 
+#include "core/common/error.hpp"
 #include "core/sph/artificial_stress.hpp"
 #include "core/sph/equation_of_state.hpp"
 #include "core/sph/kernel.hpp"
@@ -93,9 +95,26 @@ TEST(NeighbourGrid, CandidatesContainAllNeighbours) {
     for (const auto& r : rows)
       for (int b = r.begin; b < r.end; ++b) cand.insert(order[b]);
     const int ia = order[a];
-    for (std::size_t j = 0; j < p.size(); ++j)
-      if (std::hypot(p.x_m[ia] - p.x_m[j], p.y_m[ia] - p.y_m[j]) < support)
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      if (std::hypot(p.x_m[ia] - p.x_m[j], p.y_m[ia] - p.y_m[j]) < support) {
         EXPECT_TRUE(cand.count(static_cast<int>(j))) << ia << " misses " << j;
+      }
+    }
+  }
+}
+
+// A blown-up run (NaN position) is a NumericalFailure, not an out-of-range cell index.
+TEST(NeighbourGrid, NonFinitePositionIsANumericalFailure) {
+  ParticleSet p;
+  testing::add_block(p, 5, 5, 1.0, 0.0, 0.0, 1.0, ParticleKind::kWorkpiece);
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    auto x = p.x_m, y = p.y_m;
+    x[7] = bad;  // min/max alone would skip a NaN here
+    NeighbourGrid grid;
+    EXPECT_THROW(grid.build(x.data(), y.data(), p.size(), 2.6), NumericalFailure) << bad;
+    y[3] = bad;
+    x[7] = 0.5;
+    EXPECT_THROW(grid.build(x.data(), y.data(), p.size(), 2.6), NumericalFailure) << bad;
   }
 }
 
