@@ -206,6 +206,13 @@ double SolverState::step() {
       q_sum += m * (qav[a] - qas[a]);  // AV dissipation + work absorbed by the artificial stress
     }
     const double p_ext = -f_tool.dot(v_tool);
+    // Tool stress from the material: the tool stores nothing, so what its stress terms take out
+    // of the material beyond the tool's own work is dissipated at the contact.
+    const double d_contact = opt.tool_stress_from_material
+                                 ? -tool_contact_power(grid, n, p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(),
+                                                       p.mass_kg_per_m.data(), p.kind.data(), cxx.data(), cxy.data(),
+                                                       cyx.data(), cyy.data(), opt.kernel, h, threads)
+                                 : 0.0;
     if (!ledger_started) {
       ke0 = k_sum;
       eel0 = e_sum;
@@ -213,11 +220,13 @@ double SolverState::step() {
     } else {
       w_ext += 0.5 * (p_ext_prev + p_ext) * dt_prev;
       w_art += 0.5 * (q_art_prev + q_sum) * dt_prev;
+      w_contact += 0.5 * (d_contact_prev + d_contact) * dt_prev;
     }
     ke = k_sum;
     eel = e_sum;
     p_ext_prev = p_ext;
     q_art_prev = q_sum;
+    d_contact_prev = d_contact;
   }
 
   // Leapfrog update: v, rho, s, T to the next half step; x to the next full step.

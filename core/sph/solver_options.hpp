@@ -56,10 +56,12 @@ struct EnergyLedger {
   double plastic_j_per_m = 0;             ///< accumulated plastic dissipation
   double artificial_j_per_m = 0;          ///< accumulated artificial-viscosity dissipation plus work
                                           ///< absorbed by the artificial stress
+  double contact_j_per_m = 0;             ///< accumulated dissipation at the tool-particle contact (friction
+                                          ///< and normal work of a tool that stores no energy)
   double external_work_j_per_m = 0;       ///< accumulated work done on the material by tool and boundaries
   double initial_kinetic_j_per_m = 0;     ///< kinetic energy at the start
   double initial_elastic_j_per_m = 0;     ///< elastic energy at the start
-  /// |W_ext - (dKE + dEel + Wp + Wart)| / max(|W_ext|, KE0 + Eel0, tiny): relative imbalance.
+  /// |W_ext - (dKE + dEel + Wp + Wart + Wcontact)| / max(|W_ext|, KE0 + Eel0, tiny): relative imbalance.
   double imbalance = 0;
 };
 

@@ -49,6 +49,7 @@ class SolverState {
   // ledger
   bool ledger_started = false;
   double ke0 = 0, eel0 = 0, ke = 0, eel = 0, w_ext = 0, w_p = 0, w_art = 0, p_ext_prev = 0, q_art_prev = 0;
+  double w_contact = 0, d_contact_prev = 0;  // contact dissipation of a tool with stress from the material
 
   void sort_by_cell();
   void estimates_and_stress_terms(double& vmax);

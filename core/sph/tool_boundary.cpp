@@ -34,7 +34,41 @@ void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, cons
     txy[a] = 0.0;
   }
 }
+template <class Kernel>
+double contact_power(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const double* vx,
+                     const double* vy, const double* mass, const std::uint8_t* kind, const double* cxx,
+                     const double* cxy, const double* cyx, const double* cyy, const Kernel kern, int threads) {
+  constexpr auto kTool = static_cast<std::uint8_t>(ParticleKind::kTool);
+  double power = 0;
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads) reduction(+ : power)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (kind[a] != kTool) continue;
+    IndexRange rows[3];
+    grid.rows(a, rows);
+    double s = 0;
+    for (const IndexRange& row : rows)
+      for (std::int32_t b = row.begin; b < row.end; ++b) {
+        if (kind[b] == kTool) continue;
+        const double dx = x[a] - x[b], dy = y[a] - y[b];
+        double w, f;
+        kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
+        const double gx = f * dx, gy = f * dy;
+        s += mass[b] * ((vx[a] - vx[b]) * (cxx[a] * gx + cxy[a] * gy) + (vy[a] - vy[b]) * (cyx[a] * gx + cyy[a] * gy));
+      }
+    power += mass[a] * s;
+  }
+  return power;
+}
 }  // namespace
+
+double tool_contact_power(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y,
+                          const double* vx, const double* vy, const double* mass, const std::uint8_t* kind,
+                          const double* cxx, const double* cxy, const double* cyx, const double* cyy,
+                          KernelKind kernel, double h, int threads) {
+  if (kernel == KernelKind::kWendlandC2)
+    return contact_power(grid, n, x, y, vx, vy, mass, kind, cxx, cxy, cyx, cyy, WendlandC2Kernel(h), threads);
+  return contact_power(grid, n, x, y, vx, vy, mass, kind, cxx, cxy, cyx, cyy, CubicSplineKernel(h), threads);
+}
 
 void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y,
                           const std::uint8_t* kind, const double* rho, KernelKind kernel, double h, int threads,

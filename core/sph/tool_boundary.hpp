@@ -25,4 +25,14 @@ void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double
                           const std::uint8_t* kind, const double* rho_kg_per_m3, KernelKind kernel, double h_m,
                           int threads, double* t_xx, double* t_yy, double* t_xy);
 
+/// Power (W/m) the tool particles' stress terms take out of the material beyond the tool's own
+/// work: sum over kTool a and non-tool b of m_a m_b (v_a - v_b) . (C_a grad_a W_ab), C = the
+/// corrected stress term of the momentum equation. With tool stress from the material the tool
+/// stores no energy of its own, so this is the energy the contact dissipates (rake-face friction
+/// and the wall's normal work); the ledger books it as contact dissipation (negated).
+double tool_contact_power(const NeighbourGrid& grid, std::size_t n, const double* x_m, const double* y_m,
+                          const double* vx, const double* vy, const double* mass, const std::uint8_t* kind,
+                          const double* c_xx, const double* c_xy, const double* c_yx, const double* c_yy,
+                          KernelKind kernel, double h_m, int threads);
+
 }  // namespace sphcut::sph

@@ -103,11 +103,14 @@ TEST(SolverPlasticity, ShearedLayerFollowsJohnsonCookCurve) {
   // Energy ledger with a moving boundary: the tool's work goes into plastic dissipation, elastic
   // and kinetic energy and artificial dissipation.
   const EnergyLedger e = solver.energy();
-  std::printf("ledger: W_ext %.4g, KE %.4g, E_el %.4g, W_p %.4g, W_art %.4g J/m, imbalance %.3e\n",
+  std::printf("ledger: W_ext %.4g, KE %.4g, E_el %.4g, W_p %.4g, W_art %.4g, W_contact %.4g J/m, imbalance %.3e\n",
               e.external_work_j_per_m, e.kinetic_j_per_m, e.elastic_j_per_m, e.plastic_j_per_m,
-              e.artificial_j_per_m, e.imbalance);
+              e.artificial_j_per_m, e.contact_j_per_m, e.imbalance);
   EXPECT_GT(e.plastic_j_per_m, 0.5 * e.external_work_j_per_m);
-  EXPECT_LT(e.imbalance, 0.035);  // measured 0.023 (XSPH and first-order terms are not in the ledger)
+  // The tool stores no energy (stress from the material), so the contact dissipates: booked as
+  // W_contact (measured 1.1 % of W_ext; without it the imbalance was 0.034).
+  EXPECT_GT(e.contact_j_per_m, 0.005 * e.external_work_j_per_m);
+  EXPECT_LT(e.imbalance, 0.03);  // measured 0.023 (XSPH and first-order terms are not in the ledger)
 }
 
 }  // namespace
