@@ -36,6 +36,11 @@ void pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const 
 
 #pragma omp parallel for schedule(dynamic, 256) num_threads(prm.threads)
   for (std::size_t a = 0; a < n; ++a) {
+    if (in.skip && in.skip[a]) {  // held by the active zone: no rates
+      out.ax[a] = out.ay[a] = out.lxx[a] = out.lxy[a] = out.lyx[a] = out.lyy[a] = 0.0;
+      out.av_heating[a] = out.as_power[a] = out.xsph_vx[a] = out.xsph_vy[a] = out.conduction[a] = 0.0;
+      continue;
+    }
     IndexRange rows[3];
     grid.rows(a, rows);
     const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];

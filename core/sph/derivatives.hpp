@@ -4,6 +4,7 @@
 // velocity gradient, the artificial-viscosity heating, the XSPH correction and (optionally)
 // heat conduction. Each particle writes only its own outputs, so the OpenMP loop is race-free.
 #include <cstddef>
+#include <cstdint>
 
 #include "core/sph/neighbour_grid.hpp"
 #include "core/sph/solver_options.hpp"
@@ -18,6 +19,7 @@ struct PassInputs {
   const double *rxx, *rxy, *ryy;            ///< artificial stress tensor (already /rho^2)
   const double *temperature_k;              ///< for conduction
   const double *bxx, *bxy, *byy;            ///< renormalisation matrices
+  const std::uint8_t* skip = nullptr;       ///< active zone: 1 = held particle, outputs zero, no sum
 };
 
 /// Per-particle outputs (sorted order).

@@ -84,15 +84,34 @@ double SolverState::step() {
   const std::size_t n = p.size();
   threads = std::max(1, std::min(max_threads, static_cast<int>(n / 2048)));
   sort_by_cell();
+  // Active zone: the caller's rule marks held particles (never the rigid tool) in sorted order.
+  const std::uint8_t* held = nullptr;
+  if (freeze) {
+    frozen.assign(n, 0);
+    freeze(p, time, frozen);
+    long count = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      frozen[a] = frozen[a] && p.kind[a] != kRigid;
+      count += frozen[a];
+    }
+    frozen_particle_steps += double(count);
+    if (count > 0) held = frozen.data();
+  }
   double vmax = 0;
   estimates_and_stress_terms(vmax);
+  const std::uint8_t* renorm_skip_p = rigid_mask.data();
+  if (held) {
+    renorm_skip.resize(n);
+    for (std::size_t a = 0; a < n; ++a) renorm_skip[a] = rigid_mask[a] | held[a];
+    renorm_skip_p = renorm_skip.data();
+  }
 
   bxx.assign(n, 1.0);
   bxy.assign(n, 0.0);
   byy.assign(n, 1.0);
   if (opt.renormalise)
     renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
-                             opt.renormalise_min_det, rigid_mask.data(), bxx.data(), bxy.data(), byy.data(),
+                             opt.renormalise_min_det, renorm_skip_p, bxx.data(), bxy.data(), byy.data(),
                              threads);
   const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -123,7 +142,7 @@ double SolverState::step() {
   prm.threads = threads;
   const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
                       vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
-                      t_e.data(), bxx.data(), bxy.data(), byy.data()};
+                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held};
   const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                         qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
   fused_pass(grid, n, in, out, prm);
@@ -201,6 +220,11 @@ double SolverState::step() {
   double wp_sum = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum)
   for (std::size_t a = 0; a < n; ++a) {
+    if (held && held[a]) {  // state stays as it is; zero rates keep the next estimates equal to it
+      drho_p[a] = ax_p[a] = ay_p[a] = dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
+      p.eps_p_rate_per_s[a] = 0.0;
+      continue;
+    }
     const std::uint8_t k = p.kind[a];
     const double rho_e_a = rho_e[a];
     const double drho = -rho_e_a * (lxx[a] + lyy[a]);

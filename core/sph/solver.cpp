@@ -85,6 +85,8 @@ void Solver::set_tool_velocity(double vx, double vy) { state_->v_tool = Eigen::V
 Eigen::Vector2d Solver::tool_velocity_m_per_s() const { return state_->v_tool; }
 Eigen::Vector2d Solver::tool_force_n_per_m() const { return state_->f_tool; }
 void Solver::set_external_force(ExternalForce f) { state_->external = std::move(f); }
+void Solver::set_freeze_rule(FreezeRule f) { state_->freeze = std::move(f); }
+double Solver::frozen_particle_steps() const { return state_->frozen_particle_steps; }
 
 EnergyLedger Solver::energy() const {
   const SolverState& s = *state_;

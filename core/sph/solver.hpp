@@ -5,6 +5,7 @@
 // and stress, XSPH; leapfrog predictor-corrector with one fused derivative pass per step.
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -58,6 +59,17 @@ class Solver {
   using ExternalForce = std::function<Eigen::Vector2d(const ParticleSet&, std::vector<double>& ax,
                                                       std::vector<double>& ay, double t_s)>;
   void set_external_force(ExternalForce f);
+
+  /// Active-zone hook (scene economy): called at the start of every step, after the cell re-sort,
+  /// with `frozen` sized like the particle set (current order) and all zero; setting frozen[i] = 1
+  /// holds particle i this step: no derivative pass, no update (x, v, rho, stress, T stay as they
+  /// are) while it still acts as a neighbour (with the uncorrected gradient). kTool particles are
+  /// never held. Unset (the default): every particle is updated.
+  using FreezeRule = std::function<void(const ParticleSet&, double t_s, std::vector<std::uint8_t>& frozen)>;
+  void set_freeze_rule(FreezeRule f);
+
+  /// Particle-steps skipped by the freeze rule since construction (the active zone's saving).
+  double frozen_particle_steps() const;
 
   /// Energy ledger since construction (or restore_time).
   EnergyLedger energy() const;

@@ -33,6 +33,10 @@ class SolverState {
   long steps = 0;
   Eigen::Vector2d v_tool{0, 0}, f_tool{0, 0};
   Solver::ExternalForce external;
+  // active zone: held particles of this step (empty = none) and the running count of held ones
+  Solver::FreezeRule freeze;
+  std::vector<std::uint8_t> frozen, renorm_skip;
+  double frozen_particle_steps = 0;
   // rates of the last pass, permuted with the particles
   std::vector<double> ax_p, ay_p, drho_p, dsxx_p, dsyy_p, dsxy_p, dszz_p, dt_p;
   // scratch, recomputed every step
