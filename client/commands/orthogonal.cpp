@@ -86,7 +86,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       else if (k == "artificial_stress_n") s.solver.artificial_stress_n = int(v);
       else if (k == "xsph_eps") s.solver.xsph_eps = v;
       else if (k == "cfl") s.solver.cfl = v;
-      else if (k == "heat_conduction") s.solver.heat_conduction = flag(v);
+      else if (k == "heat_conduction") s.conduction = flag(v) ? "on" : "off";  // same as --conduction
       else if (k == "thermal_softening") s.solver.thermal_softening = flag(v);
       else if (k == "rate_hardening") s.solver.rate_hardening = flag(v);
     }
@@ -100,6 +100,8 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"ft_n_per_mm", r.ft_n_per_mm},
           {"ft_stderr_n_per_mm", r.ft_stderr_n_per_mm},
           {"chip_thickness_um", r.chip_thickness_um},
+          {"chip_thickness_final_um", r.chip_thickness_final_um},
+          {"chip_thickness_samples", r.chip_thickness_samples},
           {"chip_peak_um", r.chip_peak_um},
           {"chip_valley_um", r.chip_valley_um},
           {"chip_ratio", r.chip_ratio},
@@ -113,6 +115,11 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"steps", r.steps},
           {"wall_s", r.wall_s},
           {"particle_steps_per_s", r.particle_steps_per_s},
+          {"stopped_early", r.stopped_early},
+          {"cut_length_run_mm", r.cut_length_run_mm},
+          {"frozen_fraction", r.frozen_fraction},
+          {"conduction_on", r.conduction_on},
+          {"peclet_number", r.peclet_number},
           {"settings", nlohmann::json::parse(r.settings_json)}};
 }
 
@@ -160,6 +167,9 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
               r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
   std::printf("%ld particles (%zu runaway retired), %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles,
               r.retired_particles, r.steps, r.wall_s, r.particle_steps_per_s);
+  std::printf("economy: cut %.3f mm%s, %.1f %% of particle-steps held (active zone), conduction %s (Pe %.3g)\n",
+              r.cut_length_run_mm, r.stopped_early ? " (stopped early: forces steady)" : "",
+              100 * r.frozen_fraction, r.conduction_on ? "on" : "off", r.peclet_number);
 }
 
 void setup_orthogonal(CLI::App& app) {
@@ -189,6 +199,11 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   run->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
+  run->add_option("--steady-stop-tol", s.steady_stop_tol, "stop once Fc, Ft are steady to this relative "
+                  "tolerance (0 = full cut length)")->capture_default_str();
+  run->add_option("--active-zone-feeds", s.active_zone_feeds, "update only particles within this many feeds "
+                  "of the tool (0 = all)")->capture_default_str();
+  run->add_option("--conduction", s.conduction, "auto (by the Peclet number) | on | off")->capture_default_str();
   run->add_option("--out", o->out, "HDF5 run file (+ .xmf sidecar for ParaView)");
   run->add_option("--png", o->png, "PNG of the chip");
   run->add_option("--png-field", o->png_field, "von_mises | eps_p")->capture_default_str();

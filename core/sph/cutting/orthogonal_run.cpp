@@ -20,6 +20,7 @@
 namespace sphcut::sph {
 namespace {
 constexpr int kForceSamples = 1000;  // force history resolution over the whole run
+constexpr double kSteadyStopWindowFeeds = 4;  // shortest steady window a steady-stop accepts
 
 // The chip picture: particles near the tool, coloured by the chosen field; tool particles grey.
 void write_chip_png(const std::string& path, const ParticleSet& ps, const SceneLayout& s,
@@ -50,6 +51,20 @@ void write_chip_png(const std::string& path, const ParticleSet& ps, const SceneL
   o.coordinate_scale = 1e3;
   o.point_radius_px = std::max(1.5, 900.0 / (15 * h / s.dx_m) / 2);
   io::write_scatter_png(path, x, y, v, o);
+}
+
+// Active zone: workpiece particles more than `active_zone_feeds` feeds ahead of, behind or below
+// the tool tip are held; the chip (above the uncut surface) is always updated.
+Solver::FreezeRule active_zone_rule(const OrthogonalSpec& spec, const SceneLayout& scene, double v_sim) {
+  const double reach = spec.active_zone_feeds * scene.feed_m, chip_w = scene.feed_m + scene.dx_m;
+  return [scene, v_sim, reach, chip_w](const ParticleSet& ps, double t, std::vector<std::uint8_t>& frozen) {
+    const Eigen::Vector2d o = tool_position_m(scene, v_sim, t);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const double u = ps.x_m[i] - o.x(), w = ps.y_m[i] - o.y();  // tool frame: w = 0 machined surface
+      if (w > chip_w) continue;
+      frozen[i] = u < -reach || u > reach || w < -reach;
+    }
+  };
 }
 
 std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const SceneLayout& s,
@@ -120,6 +135,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   }
   SolverOptions opts = spec.solver;
   if (spec.threads > 0) opts.threads = spec.threads;
+  opts.heat_conduction = conduction_enabled(spec);
   Solver solver(std::move(particles), mat, opts, scene.dx_m);
   if (t_restart > 0) solver.restore_time(t_restart, steps_restart);
   solver.set_tool_velocity(-v_sim, 0);
@@ -131,7 +147,11 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
                                         double t) { return (*contact)(ps, ax, ay, t); });
   }
 
+  if (spec.active_zone_feeds > 0) solver.set_freeze_rule(active_zone_rule(spec, scene, v_sim));
+
   OrthogonalResult r;
+  r.conduction_on = opts.heat_conduction;
+  r.peclet_number = simulated_peclet_number(spec);
   r.settings_json = settings_json(spec, mat, scene, v_sim, solver, end_time_s);
   std::unique_ptr<io::ResultFile> file;
   if (!control.out_h5_path.empty()) {
@@ -157,7 +177,18 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   double next_snap = (std::floor(solver.time_s() / snap_s + 1e-9) + 1) * snap_s;
   const long steps0 = solver.steps();
   StrayParticleGuard strays(scene, v_sim, 30.0, 2 * solver.h_m());
-  while (solver.time_s() < end_time_s) {
+  // Steady-stop: tested every 1 % of the run on a window of at least kSteadyStopWindowFeeds of
+  // tool travel (several chip segments of a segmented chip).
+  const std::size_t check_every = kForceSamples / 100;
+  const auto min_window =
+      std::size_t(std::ceil(kSteadyStopWindowFeeds * scene.feed_m / (scene.tool_travel_m / kForceSamples)));
+  std::size_t next_check = check_every;
+  // Chip thickness is sampled over the run (every 2 %, once 4 feeds are cut) and averaged over the
+  // steady window: one snapshot of a coarse chip moves by 10-20 % with any perturbation.
+  const std::size_t chip_every = kForceSamples / 50;
+  std::size_t next_chip = chip_every;
+  std::vector<double> chip_t_us, chip_hc_m;
+  while (solver.time_s() < end_time_s && !r.stopped_early) {
     const double dt = solver.step();
     strays.retire(solver.particles());
     const Eigen::Vector2d f = solver.tool_force_n_per_m();
@@ -168,6 +199,15 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
       fc.push_back(impulse_x / (t - bin_t0) * 1e-3);  // N/m -> N/mm
       ft.push_back(impulse_y / (t - bin_t0) * 1e-3);
       bin_t0 = t, impulse_x = impulse_y = 0;
+      if (fc.size() >= next_chip && v_sim * t >= 4 * scene.feed_m) {
+        next_chip = fc.size() + chip_every;
+        const double hc = measure_chip(solver.particles(), tool, scene, tool_position_m(scene, v_sim, t)).thickness_m;
+        if (hc > 0) chip_t_us.push_back(t * 1e6), chip_hc_m.push_back(hc);
+      }
+      if (spec.steady_stop_tol > 0 && fc.size() >= next_check && t < end_time_s) {
+        next_check = fc.size() + check_every;
+        r.stopped_early = forces_steady(fc, ft, spec.steady_stop_tol, min_window);
+      }
     }
     if (t >= next_snap && t < end_time_s) {
       write_snapshot();
@@ -184,6 +224,22 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
       }
     }
   }
+  r.cut_length_run_mm = std::max(0.0, v_sim * solver.time_s() - (scene.tool_travel_m - scene.cut_length_m)) * 1e3;
+  {
+    const double all = double(solver.particles().size()) * double(solver.steps() - steps0);
+    r.frozen_fraction = all > 0 ? solver.frozen_particle_steps() / all : 0.0;
+    auto j = nlohmann::json::parse(r.settings_json);
+    j["economy"] = {{"steady_stop_tol", spec.steady_stop_tol},
+                    {"stopped_early", r.stopped_early},
+                    {"cut_length_run_mm", r.cut_length_run_mm},
+                    {"active_zone_feeds", spec.active_zone_feeds},
+                    {"frozen_fraction", r.frozen_fraction},
+                    {"conduction_mode", spec.conduction},
+                    {"conduction_on", r.conduction_on},
+                    {"peclet_number", r.peclet_number},
+                    {"peclet_threshold", kConductionPecletThreshold}};
+    r.settings_json = j.dump();
+  }
   write_snapshot();
 
   // Measurements.
@@ -198,8 +254,13 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   }
   const Eigen::Vector2d origin = tool_position_m(scene, v_sim, solver.time_s());
   const ChipMeasurement chip = measure_chip(solver.particles(), tool, scene, origin);
-  r.chip_thickness_um = chip.thickness_m * 1e6;
-  r.chip_ratio = chip.chip_ratio;
+  r.chip_thickness_final_um = chip.thickness_m * 1e6;
+  double hc_sum = chip.thickness_m;
+  r.chip_thickness_samples = chip.thickness_m > 0 ? 1 : 0;
+  for (std::size_t k = 0; k < chip_t_us.size(); ++k)
+    if (chip_t_us[k] >= r.steady_window_start_us) hc_sum += chip_hc_m[k], ++r.chip_thickness_samples;
+  r.chip_thickness_um = r.chip_thickness_samples > 0 ? hc_sum / double(r.chip_thickness_samples) * 1e6 : 0.0;
+  r.chip_ratio = r.chip_thickness_um > 0 ? scene.feed_m * 1e6 / r.chip_thickness_um : 0.0;
   r.chip_type = chip.chip_type;
   r.segment_pitch_um = chip.segment_pitch_m * 1e6;
   r.chip_peak_um = chip.peak_m * 1e6, r.chip_valley_um = chip.valley_m * 1e6;

@@ -27,7 +27,7 @@ struct RunControl {
 struct OrthogonalResult {
   double fc_n_per_mm = 0, fc_stderr_n_per_mm = 0;  ///< steady mean and batch-means standard error
   double ft_n_per_mm = 0, ft_stderr_n_per_mm = 0;
-  double chip_thickness_um = 0, chip_ratio = 0;    ///< mean hc and h / hc (0: no chip)
+  double chip_thickness_um = 0, chip_ratio = 0;    ///< mean hc over the steady window and h / hc (0: no chip)
   std::string chip_type;                           ///< "continuous" | "segmented" | "none"
   double segment_pitch_um = 0;                     ///< segmented chips only
   double steady_window_start_us = 0, steady_window_end_us = 0;  ///< simulated time
@@ -41,6 +41,14 @@ struct OrthogonalResult {
   std::size_t chip_particles = 0;
   std::size_t retired_particles = 0;               ///< runaway particles parked (StrayParticleGuard)
   std::vector<double> time_us, fc_series_n_per_mm, ft_series_n_per_mm;  ///< force histories
+  // Scene economy, as applied (also in settings_json "economy"):
+  double chip_thickness_final_um = 0;  ///< hc of the last state alone
+  std::size_t chip_thickness_samples = 0;  ///< chip states averaged into chip_thickness_um
+  bool stopped_early = false;        ///< steady-stop ended the run before the full cut length
+  double cut_length_run_mm = 0;      ///< tool travel in the material when the run ended
+  double frozen_fraction = 0;        ///< share of particle-steps held by the active zone, [0, 1)
+  bool conduction_on = false;        ///< heat conduction computed (resolved "auto")
+  double peclet_number = 0;          ///< simulated thermal Péclet number v_sim h / alpha
 };
 
 /// Runs one test. Throws InvalidArgument (bad spec), NotFound (material), Cancelled,

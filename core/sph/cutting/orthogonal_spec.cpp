@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
@@ -52,6 +53,12 @@ void validate(const OrthogonalSpec& s) {
     throw InvalidArgument("friction", "a Coulomb coefficient applies only to --contact penalty (with tool "
                                       "particles friction emerges from the particle interactions)");
   require_in_range("threads", s.threads, 0, 256);
+  require_in_range("steady_stop_tol", s.steady_stop_tol, 0, 0.5);
+  require_in_range("active_zone_feeds", s.active_zone_feeds, 0, 100);
+  if (s.conduction != "auto" && s.conduction != "on" && s.conduction != "off")
+    throw InvalidArgument("conduction", "must be 'auto', 'on' or 'off', got '" + s.conduction + "'");
+  if (s.conduction == "off" && s.solver.heat_conduction)
+    throw InvalidArgument("conduction", "'off' contradicts solver.heat_conduction = true");
   validate(tool_geometry(s));
   validate(s.solver);
   // A scene beyond a few million particles is a typo, not a run.
@@ -60,6 +67,19 @@ void validate(const OrthogonalSpec& s) {
   if (len_m * 4 * s.feed_um * 1e-6 / (dx_m * dx_m) > 5e6)
     throw InvalidArgument("particles_per_feed", "scene would exceed 5 million particles; lower the resolution "
                                                 "or the cut length");
+}
+
+double simulated_peclet_number(const OrthogonalSpec& s) {
+  const Material m = resolve_material(s);
+  if (!(m.conductivity_w_per_m_k > 0)) return std::numeric_limits<double>::infinity();
+  const double rho_cp = m.density_kg_m3 * s.mass_scale * m.cp_j_per_kg_k;
+  return s.speed_m_per_s * s.velocity_scale * s.feed_um * 1e-6 * rho_cp / m.conductivity_w_per_m_k;
+}
+
+bool conduction_enabled(const OrthogonalSpec& s) {
+  if (s.conduction == "on" || s.solver.heat_conduction) return true;
+  if (s.conduction == "off") return false;
+  return simulated_peclet_number(s) < kConductionPecletThreshold;
 }
 
 Material resolve_material(const OrthogonalSpec& s) {
@@ -93,6 +113,9 @@ std::string canonical_json(const OrthogonalSpec& s) {
   j["contact"] = s.contact;
   j["friction"] = s.friction;
   j["solver"] = solver_json(s.solver);
+  j["steady_stop_tol"] = s.steady_stop_tol;
+  j["active_zone_feeds"] = s.active_zone_feeds;
+  j["conduction"] = s.conduction;
   j["solver_version"] = kSolverVersion;
   j["sphcut_version"] = kVersion;
   return j.dump();  // nlohmann::json objects keep keys sorted

@@ -29,7 +29,27 @@ struct OrthogonalSpec {
   double friction = 0;                     ///< Coulomb mu for "penalty", [0, 2]
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
   SolverOptions solver;                    ///< numerical options
+  // Scene economy ("skip what a scene doesn't need"); each is reported in the run's settings.
+  double steady_stop_tol = 0;              ///< stop once Fc and Ft are steady to this relative tolerance,
+                                           ///< [0, 0.5]; 0 = always run the full cut length
+  double active_zone_feeds = 0;            ///< update only particles within this many feeds of the tool
+                                           ///< (ahead, behind, below; the chip always), [0, 100]; 0 = all.
+                                           ///< Off by default: at 5 feeds (1.5x) Fc, Ft stay within 2-3 %
+                                           ///< but hc moves ~10 % (core/study/README.md)
+  std::string conduction = "auto";         ///< "auto" (on when the simulated Péclet number is below
+                                           ///< kConductionPecletThreshold, or solver.heat_conduction) | "on" | "off"
 };
+
+/// Conduction is computed in "auto" mode when v_sim h rho_sim cp / k is below this: at higher
+/// Péclet numbers heat is carried out of the shear zone by the material faster than it diffuses.
+inline constexpr double kConductionPecletThreshold = 100;
+
+/// Thermal Péclet number of the simulated cut, v_sim h / alpha with the simulated (velocity- and
+/// mass-scaled) speed and density: what decides whether conduction changes the run's answer.
+double simulated_peclet_number(const OrthogonalSpec& spec);
+
+/// Whether the run computes heat conduction (resolves "auto" by the Péclet number).
+bool conduction_enabled(const OrthogonalSpec& spec);
 
 /// Throws InvalidArgument naming the field with CLI-like names ("feed_um", "contact", ...).
 void validate(const OrthogonalSpec& spec);

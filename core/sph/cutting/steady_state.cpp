@@ -97,4 +97,30 @@ BatchMeans window_stats(const std::vector<double>& v, const SteadyWindow& w) {
   return batch_means(v, w.begin, std::min(w.end, v.size()));
 }
 
+bool forces_steady(const std::vector<double>& fc, const std::vector<double>& ft, double tolerance,
+                   std::size_t min_window_samples) {
+  require_in_open_range("tolerance", tolerance, 0, 1);
+  if (fc.size() != ft.size()) throw InvalidArgument("ft", "must have as many samples as fc");
+  constexpr int kBatches = 10;
+  if (fc.size() < std::max<std::size_t>(min_window_samples, 2 * kBatches)) return false;
+  SteadyOptions o;
+  o.tolerance = tolerance;
+  for (const auto* v : {&fc, &ft}) {
+    const SteadyWindow w = find_steady_window(*v, o);
+    if (!w.found || w.end - w.begin < std::max<std::size_t>(min_window_samples, 2 * kBatches)) return false;
+    // Stricter than the reporting test: stop only when the drift across the window is below the
+    // tolerance with its uncertainty added (upper 2-sigma bound, on batch means because the
+    // samples are correlated), and the mean is known to +-tolerance.
+    std::vector<double> m(kBatches);
+    const std::size_t n = w.end - w.begin;
+    for (int k = 0; k < kBatches; ++k) m[k] = mean_of(*v, w.begin + n * k / kBatches, w.begin + n * (k + 1) / kBatches);
+    double slope, slope_se;
+    trend(m, slope, slope_se);
+    const double allowed = tolerance * std::abs(w.mean);
+    if ((std::abs(slope) + 2 * slope_se) * kBatches > allowed) return false;
+    if (2 * w.stderr_ > allowed) return false;
+  }
+  return true;
+}
+
 }  // namespace sphcut::sph

@@ -35,4 +35,11 @@ SteadyWindow find_steady_window(const std::vector<double>& values, const SteadyO
 /// Mean and batch-means standard error of `values` over a window found on another series.
 BatchMeans window_stats(const std::vector<double>& values, const SteadyWindow& window);
 
+/// Steady-stop test for a run in progress: true when Fc and Ft each have a steady window
+/// (find_steady_window with drift tolerance `tolerance`) of at least `min_window_samples`
+/// samples whose drift across the window, plus twice its standard error (trend of 10 batch
+/// means), is below tolerance |mean|, and whose mean is known to +-tolerance (2 stderr).
+bool forces_steady(const std::vector<double>& fc, const std::vector<double>& ft, double tolerance,
+                   std::size_t min_window_samples);
+
 }  // namespace sphcut::sph

@@ -24,6 +24,7 @@ OrthogonalSpec coarse_spec() {
   s.particles_per_feed = 4;
   s.cut_length_mm = 1.0;
   s.threads = 1;
+  s.conduction = "off";  // the mechanics of chip formation; at Pe 41 "auto" would add conduction
   return s;
 }
 std::string temp_path(const std::string& name) {
