@@ -20,13 +20,21 @@ struct SkipVariant {
   double wall_s = 0;
   long steps = 0, particles = 0;
   double fc_n_per_mm = 0, ft_n_per_mm = 0, chip_thickness_um = 0;
-  double speedup = 0;          ///< base particle-steps / this one's: the machine-independent saving
+  double speedup = 0;          ///< base updated particle-steps / this one's: the machine-independent saving
   double wall_speedup = 0;     ///< base wall / this wall (noisy on a shared machine; 0 if unknown)
   double fc_change = 0, ft_change = 0, hc_change = 0;  ///< relative to the base
+  double frozen_fraction = 0;  ///< particle-steps held by the active zone (not counted as work)
+  bool stopped_early = false;  ///< steady-stop ended the run
+  double cut_length_run_mm = 0;  ///< tool travel when the run ended
+  bool conduction_on = false;  ///< conduction computed (auto resolved)
 };
 
-/// The variants measured by default: base, velocity_scale 10, mass_scale 100, cut length 2x
-/// the auto size (what auto-sizing saves), heat conduction on (what leaving it off saves).
+/// The variants measured by default, in this order: base (the given spec with steady-stop and the
+/// active zone off: the full reference), velocity_scale x10, mass_scale 100, cut length 2x the
+/// auto size (what auto-sizing saves), conduction flipped against what "auto" resolves to for the
+/// base, steady-stop at 0.05 and 0.02, active zone of 2, 3 and 5 feeds, all economy defaults of
+/// OrthogonalSpec together, and (not a skip) the base at cfl x0.97: the noise floor, how far any
+/// small perturbation moves the answer of this (chaotic, coarse) run.
 std::vector<SkipVariant> default_skip_variants(const sph::OrthogonalSpec& base);
 
 /// Runs every variant (the first is the base) and fills the comparison fields.

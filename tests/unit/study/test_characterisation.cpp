@@ -47,11 +47,11 @@ TEST(Characterisation, NeedsTwoDistinctFeeds) {
 TEST(SkipStudy, ReportsSpeedupAndRelativeChangeAgainstTheBase) {
   auto base = seed_characterisation_spec();
   auto variants = default_skip_variants(base);
-  ASSERT_EQ(variants.size(), 5u);
+  ASSERT_EQ(variants.size(), 12u);  // + steady-stop x2, active zone x3, defaults, noise (test_skip_study)
   EXPECT_EQ(variants[1].spec.velocity_scale, 10);
   EXPECT_EQ(variants[2].spec.mass_scale, 100);
   EXPECT_NEAR(variants[3].spec.cut_length_mm, 2 * 10 * 50e-3, 1e-12);  // 10 feeds > 40 dx at ppf 6
-  EXPECT_TRUE(variants[4].spec.solver.heat_conduction);
+  EXPECT_EQ(variants[4].spec.conduction, "off");  // Pe 10.4 < 100: "auto" conducts in the base
   // Fake: cost ~ steps ~ 1 / (velocity_scale sqrt(mass_scale)); Fc up 3 % with velocity scaling.
   auto fake = [](const sph::OrthogonalSpec& s) {
     sph::OrthogonalResult r;
@@ -59,7 +59,7 @@ TEST(SkipStudy, ReportsSpeedupAndRelativeChangeAgainstTheBase) {
     r.particles = 1000, r.steps = long(r.wall_s * 100);
     r.fc_n_per_mm = 100 * (s.velocity_scale > 1 ? 1.03 : 1.0);
     r.ft_n_per_mm = 50, r.chip_thickness_um = 80;
-    if (s.solver.heat_conduction) throw NumericalFailure("fake");
+    if (s.conduction == "off") throw NumericalFailure("fake");
     return r;
   };
   variants = run_skip_study(variants, fake);
