@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "core/common/error.hpp"
 #include "core/sph/material.hpp"
@@ -75,9 +76,15 @@ std::vector<SkipVariant> default_skip_variants(const sph::OrthogonalSpec& given)
 std::vector<SkipVariant> run_skip_study(std::vector<SkipVariant> variants, const OrthogonalRunner& runner) {
   if (variants.empty()) throw InvalidArgument("variants", "give at least the base spec");
   const OrthogonalRunner run = runner ? runner : [](const sph::OrthogonalSpec& s) { return sph::run_orthogonal(s); };
+  // A variant identical to one already run (e.g. "economy defaults" = base when "auto" resolves
+  // the same way) reuses that result instead of running again.
+  std::map<std::string, sph::OrthogonalResult> done;
   for (auto& v : variants) {
     try {
-      const auto r = run(v.spec);
+      const std::string key = sph::canonical_json(v.spec) + std::to_string(v.spec.threads);
+      auto it = done.find(key);
+      if (it == done.end()) it = done.emplace(key, run(v.spec)).first;
+      const auto& r = it->second;
       v.ok = true;
       v.wall_s = r.wall_s, v.steps = r.steps, v.particles = r.particles;
       v.fc_n_per_mm = r.fc_n_per_mm, v.ft_n_per_mm = r.ft_n_per_mm, v.chip_thickness_um = r.chip_thickness_um;
