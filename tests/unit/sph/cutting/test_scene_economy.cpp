@@ -133,11 +133,14 @@ TEST(ActiveZoneRun, HoldsFarMaterialAndKeepsTheForces) {
   // ~16 feeds of workpiece, 13 of them cut: a zone of +-5 feeds holds roughly a third of it.
   EXPECT_GT(zone.frozen_fraction, 0.2);
   EXPECT_LT(zone.frozen_fraction, 0.5);
-  // The held material is far from the cut, so the answer stays close. At 3 particles per feed a
-  // run moves by ~10 % under any perturbation (measured here: Ft +11 %, Fc and hc within 5 % and
-  // 10 %); saving against error at 4 particles per feed: `sphcut study skips` (core/study/README.md).
-  EXPECT_NEAR(zone.fc_n_per_mm, full.fc_n_per_mm, 0.15 * full.fc_n_per_mm);
-  EXPECT_NEAR(zone.ft_n_per_mm, full.ft_n_per_mm, 0.15 * full.ft_n_per_mm);
+  // The held material is far from the cut, so the answer stays close: within 15 % plus three
+  // combined standard errors (at 3 particles per feed a run moves by ~10 % under any
+  // perturbation, and with the material-pressure tool wall Ft's own error bar is 10-30 %).
+  // Saving against error at 4 particles per feed: `sphcut study skips` (core/study/README.md).
+  EXPECT_NEAR(zone.fc_n_per_mm, full.fc_n_per_mm,
+              0.15 * full.fc_n_per_mm + 3 * (full.fc_stderr_n_per_mm + zone.fc_stderr_n_per_mm));
+  EXPECT_NEAR(zone.ft_n_per_mm, full.ft_n_per_mm,
+              0.15 * full.ft_n_per_mm + 3 * (full.ft_stderr_n_per_mm + zone.ft_stderr_n_per_mm));
   EXPECT_NEAR(zone.chip_thickness_um, full.chip_thickness_um, 0.15 * full.chip_thickness_um);
   const auto economy = nlohmann::json::parse(zone.settings_json).at("economy");
   EXPECT_DOUBLE_EQ(economy.at("frozen_fraction").get<double>(), zone.frozen_fraction);
