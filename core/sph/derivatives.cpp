@@ -40,6 +40,11 @@ template <class Kernel, bool kHeat, int kN>
   const double* __restrict temp = in.temperature_k;
 
   for (std::size_t a = a0; a < a1; ++a) {
+    if (in.skip && in.skip[a]) {  // held by the active zone: no rates
+      out.ax[a] = out.ay[a] = out.lxx[a] = out.lxy[a] = out.lyx[a] = out.lyy[a] = 0.0;
+      out.av_heating[a] = out.as_power[a] = out.xsph_vx[a] = out.xsph_vy[a] = out.conduction[a] = 0.0;
+      continue;
+    }
     IndexRange rows[3];
     grid.padded_rows(a, rows, kPairRowMultiple, x, support);
     const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
