@@ -1,6 +1,6 @@
 // `sphcut orthogonal run`: one virtual orthogonal cutting test (2D SPH) in-process, printing
 // forces per mm width, chip thickness and type, the steady window and run statistics.
-//   sphcut orthogonal run --material Al6061-T6 --feed-um 250 --rake-deg 5 --clearance-deg 7 \
+//   sphcut orthogonal run --material Al6061-T6 --feed-um 250 --rake-deg 5 --clearance-deg 7
 //     --edge-radius-um 25 --speed-m-per-s 10 --out run.h5 --png chip.png --format json
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

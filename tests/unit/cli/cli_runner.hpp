@@ -2,6 +2,7 @@
 // Runs the built `sphcut` binary (SPHCUT_BINARY_DIR/bin/sphcut) and captures stdout, stderr and
 // the exit status, for CLI contract tests.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -18,8 +19,9 @@ struct CliResult {
 
 inline CliResult run_sphcut(const std::string& args) {
   static int counter = 0;
-  const std::string err_path =
-      std::string(::testing::TempDir()) + "sphcut_cli_err_" + std::to_string(counter++) + ".txt";
+  // The pid keeps tests that ctest runs side by side (one process each) off each other's file.
+  const std::string err_path = std::string(::testing::TempDir()) + "sphcut_cli_err_" + std::to_string(::getpid()) +
+                               "_" + std::to_string(counter++) + ".txt";
   const std::string command = std::string(SPHCUT_BINARY_DIR) + "/bin/sphcut " + args + " 2>" + err_path;
   CliResult r;
   FILE* pipe = popen(command.c_str(), "r");

@@ -1,5 +1,6 @@
 // CLI contract of `sphcut coefficients oblique|fit` (names and JSON keys are a public contract).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -33,7 +34,8 @@ TEST(CliCoefficients, ObliqueRejectsHelixOutOfRange) {
 }
 
 std::string write_csv(const std::string& name, const std::string& text) {
-  const std::string path = std::string(::testing::TempDir()) + name;
+  // per process: concurrent test runs (other build trees) share the temp dir
+  const std::string path = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }

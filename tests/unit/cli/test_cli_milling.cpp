@@ -1,5 +1,6 @@
 // CLI contract of `sphcut milling predict`: JSON keys, summary, plot, and bad-input messages.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +36,7 @@ TEST(CliMilling, JsonHasTheContractKeysAndAClosedFormMean) {
 }
 
 TEST(CliMilling, ReadmeJobPrintsTableAndWritesPlot) {
-  const std::string png = std::string(::testing::TempDir()) + "milling_cli.png";
+  const std::string png = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_milling_cli.png";
   std::remove(png.c_str());
   const CliResult r =
       run_sphcut(kTable6 + "--slope-deg 15 " + kSeedOrthogonal + "--model zmap --format table --plot " + png);

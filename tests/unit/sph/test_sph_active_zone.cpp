@@ -69,9 +69,11 @@ TEST(ActiveZone, HeldParticlesKeepTheirStateExactly) {
   EXPECT_EQ(held, 7 * 10);
   EXPECT_GT(moved, 10);
   // the tool is never held: it moved rigidly, and the hook counted only workpiece particles
-  for (std::size_t i = 0; i < solver.particles().size(); ++i)
-    if (solver.particles().kind[i] == static_cast<std::uint8_t>(ParticleKind::kTool))
+  for (std::size_t i = 0; i < solver.particles().size(); ++i) {
+    if (solver.particles().kind[i] == static_cast<std::uint8_t>(ParticleKind::kTool)) {
       EXPECT_DOUBLE_EQ(solver.particles().vx_m_per_s[i], 20.0);
+    }
+  }
   EXPECT_EQ(held_per_step, std::size_t(held));
   EXPECT_DOUBLE_EQ(solver.frozen_particle_steps(), double(held * steps));
   EXPECT_LT(solver.tool_force_n_per_m().x(), 0.0);
