@@ -20,6 +20,7 @@
 #include "core/sph/cutting/penalty_contact.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/solver.hpp"
+#include "tests/bench/cutting_bench_scene.hpp"
 
 using namespace sphcut::sph;
 
@@ -40,25 +41,7 @@ double cpu_s() {
 }
 
 int run_steps(int steps, int threads, bool penalty) {
-  const Material mat = find_material("Ti6Al4V-Johnson");
-  const ToolProfile tool({0, 7, 10e-6, 0, 0}, 4e-3);
-  SceneOptions so;
-  so.feed_m = 100e-6;
-  so.particles_per_feed = 10;
-  so.cut_length_m = 1e-3;
-  const SceneLayout scene = plan_scene(so, tool);
-  SolverOptions opts;
-  opts.threads = threads;
-  Solver solver(build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, !penalty), mat, opts,
-                scene.dx_m);
-  const double v = 10;
-  solver.set_tool_velocity(-v, 0);
-  if (penalty) {
-    auto contact = std::make_shared<PenaltyContact>(tool, scene, v, mat.youngs_pa, PenaltyOptions{});
-    solver.set_external_force([contact](const ParticleSet& p, std::vector<double>& ax, std::vector<double>& ay,
-                                        double t) { return (*contact)(p, ax, ay, t); });
-  }
-  for (int i = 0; i < 300; ++i) solver.step();
+  Solver solver = sphcut::bench::make_cutting_bench_solver(threads, penalty);
   double fx = 0, fy = 0;
   const double c0 = cpu_s();
   const auto w0 = std::chrono::steady_clock::now();
