@@ -91,12 +91,14 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
   // Tool particles: the pressure of the material next to them, not one of their own.
   tool_boundary_stress(grid, n, p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(), opt.kernel, h, threads,
                        txx.data(), tyy.data(), txy.data());
-  if (as_eps > 0)
+  if (as_eps > 0) {
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t a = 0; a < n; ++a)
       if (p.kind[a] == kRigid) {
         const double rho2 = rho_e[a] * rho_e[a];
         artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
       }
+  }
 }
 
 double SolverState::step() {

@@ -14,12 +14,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <memory>
 
 #include "core/sph/cutting/orthogonal_run.hpp"
-#include "core/sph/cutting/penalty_contact.hpp"
-#include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/solver.hpp"
+#include "core/study/characterisation.hpp"
 #include "tests/bench/cutting_bench_scene.hpp"
 
 using namespace sphcut::sph;
@@ -56,13 +54,8 @@ int run_steps(int steps, int threads, bool penalty) {
 }
 
 int run_ortho(double ppf) {
-  OrthogonalSpec s;
-  s.material_name = "AA7075-T6";
+  OrthogonalSpec s = sphcut::study::seed_characterisation_spec();  // AA7075-T6, rake 0, r 20 um, 10 m/s
   s.feed_um = 200;
-  s.rake_deg = 0;
-  s.clearance_deg = 7;
-  s.edge_radius_um = 20;
-  s.speed_m_per_s = 10;
   s.particles_per_feed = ppf;
   s.cut_length_mm = 1.0;
   s.threads = 1;
