@@ -123,6 +123,8 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"frozen_fraction", r.frozen_fraction},
           {"conduction_on", r.conduction_on},
           {"peclet_number", r.peclet_number},
+          {"real_peclet_number", r.real_peclet_number},
+          {"conductivity_w_per_m_k", r.conductivity_w_per_m_k},
           {"settings", nlohmann::json::parse(r.settings_json)}};
 }
 
@@ -170,9 +172,11 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
               r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
   std::printf("%ld particles (%zu runaway retired), %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles,
               r.retired_particles, r.steps, r.wall_s, r.particle_steps_per_s);
-  std::printf("economy: cut %.3f mm%s, %.1f %% of particle-steps held (active zone), conduction %s (Pe %.3g)\n",
+  std::printf("economy: cut %.3f mm%s, %.1f %% of particle-steps held (active zone), conduction %s "
+              "(Pe real %.3g, simulated %.3g, k %.4g W/m K)\n",
               r.cut_length_run_mm, r.stopped_early ? " (stopped early: forces steady)" : "",
-              100 * r.frozen_fraction, r.conduction_on ? "on" : "off", r.peclet_number);
+              100 * r.frozen_fraction, r.conduction_on ? "on" : "off", r.real_peclet_number, r.peclet_number,
+              r.conductivity_w_per_m_k);
 }
 
 void setup_orthogonal(CLI::App& app) {
@@ -206,7 +210,10 @@ void setup_orthogonal(CLI::App& app) {
                   "tolerance (0 = full cut length)")->capture_default_str();
   run->add_option("--active-zone-feeds", s.active_zone_feeds, "update only particles within this many feeds "
                   "of the tool (0 = all)")->capture_default_str();
-  run->add_option("--conduction", s.conduction, "auto (by the Peclet number) | on | off")->capture_default_str();
+  run->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
+  run->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
+                  "consistent (conductivity x velocity scale, so the scaled run keeps the real Peclet number) | none")
+      ->capture_default_str();
   run->add_option("--out", o->out, "HDF5 run file (+ .xmf sidecar for ParaView)");
   run->add_option("--png", o->png, "PNG of the chip");
   run->add_option("--png-field", o->png_field, "von_mises | eps_p")->capture_default_str();

@@ -40,6 +40,12 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required) {
   cmd->add_option("--cut-length-mm", s.cut_length_mm, "tool travel (mm), 0 = auto")->capture_default_str();
   cmd->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   cmd->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
+  cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
+                  "consistent (conductivity x velocity scale: the real Peclet number) | none")
+      ->capture_default_str();
+  cmd->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
+  cmd->add_option("--av-heating", s.solver.av_heating, "artificial-viscosity dissipation heats the material (0/1)")
+      ->capture_default_str();
   cmd->add_option("--cfl", s.solver.cfl, "time-step factor")->capture_default_str();
   cmd->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
 }

@@ -139,7 +139,7 @@ std::string skip_study_text(const std::vector<SkipVariant>& variants) {
   }
   std::snprintf(buf, sizeof buf,
                 "thermal Peclet number v h / alpha = %.1f physical, %.1f simulated; conduction \"auto\" computes it "
-                "below %g (simulated)\n",
+                "below %g (real)\n",
                 cutting_peclet_number(variants.front().spec), sph::simulated_peclet_number(variants.front().spec),
                 sph::kConductionPecletThreshold);
   out += buf;

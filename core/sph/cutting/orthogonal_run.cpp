@@ -96,6 +96,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   const auto wall0 = std::chrono::steady_clock::now();
   Material mat = resolve_material(spec);
   mat.density_kg_m3 *= spec.mass_scale;  // mass scaling: heavier particles, larger stable dt
+  mat.conductivity_w_per_m_k = simulated_conductivity_w_per_m_k(spec);  // thermally consistent velocity scaling
   const ToolProfile tool(tool_geometry(spec), std::max(1e-3, 40 * spec.feed_um * 1e-6));
   SceneOptions so;
   so.feed_m = spec.feed_um * 1e-6;
@@ -153,6 +154,8 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   OrthogonalResult r;
   r.conduction_on = opts.heat_conduction;
   r.peclet_number = simulated_peclet_number(spec);
+  r.real_peclet_number = real_peclet_number(spec);
+  r.conductivity_w_per_m_k = mat.conductivity_w_per_m_k;
   r.settings_json = settings_json(spec, mat, scene, v_sim, solver, end_time_s);
   std::unique_ptr<io::ResultFile> file;
   if (!control.out_h5_path.empty()) {
@@ -241,6 +244,9 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
                     {"conduction_mode", spec.conduction},
                     {"conduction_on", r.conduction_on},
                     {"peclet_number", r.peclet_number},
+                    {"real_peclet_number", r.real_peclet_number},
+                    {"velocity_scale_thermal", spec.velocity_scale_thermal},
+                    {"conductivity_w_per_m_k", r.conductivity_w_per_m_k},
                     {"peclet_threshold", kConductionPecletThreshold}};
     r.settings_json = j.dump();
   }

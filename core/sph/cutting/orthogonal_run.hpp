@@ -51,7 +51,9 @@ struct OrthogonalResult {
   double cut_length_run_mm = 0;      ///< tool travel in the material when the run ended
   double frozen_fraction = 0;        ///< share of particle-steps held by the active zone, [0, 1)
   bool conduction_on = false;        ///< heat conduction computed (resolved "auto")
-  double peclet_number = 0;          ///< simulated thermal Péclet number v_sim h / alpha
+  double peclet_number = 0;          ///< simulated thermal Péclet number v_sim h / alpha_sim
+  double real_peclet_number = 0;     ///< thermal Péclet number of the real (unscaled) cut
+  double conductivity_w_per_m_k = 0; ///< conductivity the solver used (scaled when "consistent")
 };
 
 /// Runs one test. Throws InvalidArgument (bad spec), NotFound (material), Cancelled,

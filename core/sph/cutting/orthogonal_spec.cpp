@@ -57,6 +57,9 @@ void validate(const OrthogonalSpec& s) {
   require_in_range("active_zone_feeds", s.active_zone_feeds, 0, 100);
   if (s.conduction != "auto" && s.conduction != "on" && s.conduction != "off")
     throw InvalidArgument("conduction", "must be 'auto', 'on' or 'off', got '" + s.conduction + "'");
+  if (s.velocity_scale_thermal != "consistent" && s.velocity_scale_thermal != "none")
+    throw InvalidArgument("velocity_scale_thermal",
+                          "must be 'consistent' or 'none', got '" + s.velocity_scale_thermal + "'");
   if (s.conduction == "off" && s.solver.heat_conduction)
     throw InvalidArgument("conduction", "'off' contradicts solver.heat_conduction = true");
   validate(tool_geometry(s));
@@ -69,17 +72,29 @@ void validate(const OrthogonalSpec& s) {
                                                 "or the cut length");
 }
 
-double simulated_peclet_number(const OrthogonalSpec& s) {
+double simulated_conductivity_w_per_m_k(const OrthogonalSpec& s) {
+  const double k = resolve_material(s).conductivity_w_per_m_k;
+  return s.velocity_scale_thermal == "consistent" ? k * s.velocity_scale : k;
+}
+
+double real_peclet_number(const OrthogonalSpec& s) {
   const Material m = resolve_material(s);
   if (!(m.conductivity_w_per_m_k > 0)) return std::numeric_limits<double>::infinity();
+  return s.speed_m_per_s * s.feed_um * 1e-6 * m.density_kg_m3 * m.cp_j_per_kg_k / m.conductivity_w_per_m_k;
+}
+
+double simulated_peclet_number(const OrthogonalSpec& s) {
+  const Material m = resolve_material(s);
+  const double k = simulated_conductivity_w_per_m_k(s);
+  if (!(k > 0)) return std::numeric_limits<double>::infinity();
   const double rho_cp = m.density_kg_m3 * s.mass_scale * m.cp_j_per_kg_k;
-  return s.speed_m_per_s * s.velocity_scale * s.feed_um * 1e-6 * rho_cp / m.conductivity_w_per_m_k;
+  return s.speed_m_per_s * s.velocity_scale * s.feed_um * 1e-6 * rho_cp / k;
 }
 
 bool conduction_enabled(const OrthogonalSpec& s) {
   if (s.conduction == "on" || s.solver.heat_conduction) return true;
   if (s.conduction == "off") return false;
-  return simulated_peclet_number(s) < kConductionPecletThreshold;
+  return real_peclet_number(s) < kConductionPecletThreshold;
 }
 
 Material resolve_material(const OrthogonalSpec& s) {
@@ -116,6 +131,7 @@ std::string canonical_json(const OrthogonalSpec& s) {
   j["steady_stop_tol"] = s.steady_stop_tol;
   j["active_zone_feeds"] = s.active_zone_feeds;
   j["conduction"] = s.conduction;
+  j["velocity_scale_thermal"] = s.velocity_scale_thermal;
   j["solver_version"] = kSolverVersion;
   j["sphcut_version"] = kVersion;
   return j.dump();  // nlohmann::json objects keep keys sorted

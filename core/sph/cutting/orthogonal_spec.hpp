@@ -36,19 +36,35 @@ struct OrthogonalSpec {
                                            ///< (ahead, behind, below; the chip always), [0, 100]; 0 = all.
                                            ///< Off by default: at 5 feeds (1.5x) Fc, Ft stay within 2-3 %
                                            ///< but hc moves ~10 % (core/study/README.md)
-  std::string conduction = "auto";         ///< "auto" (on when the simulated Péclet number is below
+  std::string conduction = "auto";         ///< "auto" (on when the real Péclet number is below
                                            ///< kConductionPecletThreshold, or solver.heat_conduction) | "on" | "off"
+  /// What velocity scaling does to heat. "consistent": the conductivity is multiplied by
+  /// velocity_scale, so the K-times faster (K-times shorter) run diffuses heat as far per unit of
+  /// cut as the real one (same Péclet number, same temperature field). "none": the material's own
+  /// conductivity, so a scaled run is a K-times more adiabatic experiment. "consistent" shrinks
+  /// the explicit conduction step limit (0.1 h^2 / alpha) by K: binding only for very conductive
+  /// metals at large K (copper x100 at 8 um spacing is about the acoustic step).
+  std::string velocity_scale_thermal = "consistent";
 };
 
-/// Conduction is computed in "auto" mode when v_sim h rho_sim cp / k is below this: at higher
+/// Conduction is computed in "auto" mode when the real v h rho cp / k is below this: at higher
 /// Péclet numbers heat is carried out of the shear zone by the material faster than it diffuses.
 inline constexpr double kConductionPecletThreshold = 100;
 
-/// Thermal Péclet number of the simulated cut, v_sim h / alpha with the simulated (velocity- and
-/// mass-scaled) speed and density: what decides whether conduction changes the run's answer.
+/// Conductivity the solver uses (W/m K): the material's, times velocity_scale when
+/// velocity_scale_thermal is "consistent".
+double simulated_conductivity_w_per_m_k(const OrthogonalSpec& spec);
+
+/// Thermal Péclet number of the real cut, v h rho cp / k (unscaled speed, density, conductivity):
+/// whether the real process conducts heat out of the shear zone while it cuts.
+double real_peclet_number(const OrthogonalSpec& spec);
+
+/// Thermal Péclet number of the simulated cut, v_sim h rho_sim cp / k_sim: equals the real one
+/// under "consistent" velocity scaling without mass scaling.
 double simulated_peclet_number(const OrthogonalSpec& spec);
 
-/// Whether the run computes heat conduction (resolves "auto" by the Péclet number).
+/// Whether the run computes heat conduction ("auto" resolved by the real Péclet number: a real
+/// cut that conducts needs conduction modelled, whatever the scaling).
 bool conduction_enabled(const OrthogonalSpec& spec);
 
 /// Throws InvalidArgument naming the field with CLI-like names ("feed_um", "contact", ...).

@@ -10,7 +10,8 @@ using namespace sphcut::study;
 
 TEST(SkipStudy, EconomyVariantsAgainstAFullReferenceBase) {
   auto given = seed_characterisation_spec();
-  given.velocity_scale = 10;   // Pe 104: "auto" leaves conduction off, so the flip turns it on
+  given.velocity_scale = 10;   // real Pe 10.4 (k scaled with the velocity): "auto" computes
+                               // conduction, so the flip turns it off
   given.steady_stop_tol = 0.05;  // the base is the full reference whatever the user set
   given.active_zone_feeds = 4;
   const auto v = default_skip_variants(given);
@@ -18,8 +19,8 @@ TEST(SkipStudy, EconomyVariantsAgainstAFullReferenceBase) {
   EXPECT_EQ(v[0].spec.steady_stop_tol, 0);
   EXPECT_EQ(v[0].spec.active_zone_feeds, 0);
   EXPECT_EQ(v[1].spec.velocity_scale, 100);
-  EXPECT_EQ(v[4].spec.conduction, "on");
-  EXPECT_NE(v[4].name.find("Pe 104"), std::string::npos);
+  EXPECT_EQ(v[4].spec.conduction, "off");
+  EXPECT_NE(v[4].name.find("Pe 10.4"), std::string::npos);
   EXPECT_EQ(v[5].spec.steady_stop_tol, 0.05);
   EXPECT_EQ(v[6].spec.steady_stop_tol, 0.02);
   EXPECT_EQ(v[7].spec.active_zone_feeds, 2);

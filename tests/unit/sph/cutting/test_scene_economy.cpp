@@ -53,14 +53,21 @@ TEST(SteadyStop, OneForceStillDriftingOrTooNoisyPreventsTheStop) {
   EXPECT_THROW(forces_steady(fc, std::vector<double>(10), 0.02, 50), sphcut::InvalidArgument);
 }
 
-TEST(ConductionAuto, ResolvedByTheSimulatedPecletNumber) {
+TEST(ConductionAuto, ResolvedByTheRealPecletNumber) {
   auto s = seed_cut();
   // AA7075-T6: alpha = 130 / (2810 * 960) = 4.82e-5 m2/s; v h / alpha = 10 * 50e-6 / alpha = 10.4.
   const double pe = 10 * 50e-6 * 2810 * 960 / 130;
   EXPECT_NEAR(simulated_peclet_number(s), pe, 1e-9);
-  s.velocity_scale = 10;  // the simulated cut is 10x faster: 10x the Péclet number
-  s.mass_scale = 2;       // and twice as heavy: alpha halves
+  EXPECT_NEAR(real_peclet_number(s), pe, 1e-9);
+  s.velocity_scale = 10;  // the simulated cut is 10x faster; "consistent" scales k by 10 as well
+  EXPECT_NEAR(simulated_conductivity_w_per_m_k(s), 1300, 1e-9);
+  EXPECT_NEAR(simulated_peclet_number(s), pe, 1e-9);
+  s.velocity_scale_thermal = "none";  // the material's own k: 10x the Péclet number
+  s.mass_scale = 2;                   // and twice as heavy: alpha halves
+  EXPECT_NEAR(simulated_conductivity_w_per_m_k(s), 130, 1e-9);
   EXPECT_NEAR(simulated_peclet_number(s), 20 * pe, 1e-9);
+  EXPECT_NEAR(real_peclet_number(s), pe, 1e-9);  // the real cut does not change
+  EXPECT_TRUE(conduction_enabled(s));            // decided on the real Pe 10.4, not the simulated 208
   s = seed_cut();
   s.speed_m_per_s = 0.5 * kConductionPecletThreshold / pe * 10;  // Pe = threshold / 2
   EXPECT_TRUE(conduction_enabled(s));
@@ -99,6 +106,9 @@ TEST(SceneEconomy, ValidationNamesTheField) {
   s.conduction = "off";
   s.solver.heat_conduction = true;
   expect_field(s, "conduction");
+  s = seed_cut();
+  s.velocity_scale_thermal = "adiabatic";
+  expect_field(s, "velocity_scale_thermal");
   // every economy option is part of the cache key
   auto a = seed_cut(), b = seed_cut();
   b.active_zone_feeds = 3;
@@ -108,6 +118,9 @@ TEST(SceneEconomy, ValidationNamesTheField) {
   EXPECT_NE(canonical_json(a), canonical_json(b));
   b = seed_cut();
   b.conduction = "on";
+  EXPECT_NE(canonical_json(a), canonical_json(b));
+  b = seed_cut();
+  b.velocity_scale_thermal = "none";
   EXPECT_NE(canonical_json(a), canonical_json(b));
 }
 
@@ -125,6 +138,7 @@ TEST(ActiveZoneRun, HoldsFarMaterialAndKeepsTheForces) {
   s.velocity_scale = 20;
   s.particles_per_feed = 3;
   s.threads = 1;
+  s.conduction = "off";  // the mechanics only (the real Pe 41.5 would switch conduction on)
   s.active_zone_feeds = 0;
   const auto full = run_orthogonal(s);
   s.active_zone_feeds = 5;
@@ -144,8 +158,11 @@ TEST(ActiveZoneRun, HoldsFarMaterialAndKeepsTheForces) {
   EXPECT_NEAR(zone.chip_thickness_um, full.chip_thickness_um, 0.15 * full.chip_thickness_um);
   const auto economy = nlohmann::json::parse(zone.settings_json).at("economy");
   EXPECT_DOUBLE_EQ(economy.at("frozen_fraction").get<double>(), zone.frozen_fraction);
-  EXPECT_FALSE(economy.at("conduction_on").get<bool>());  // Pe = 200 m/s * 200 um / alpha = 830
-  EXPECT_NEAR(economy.at("peclet_number").get<double>(), 200 * 200e-6 * 2810 * 960 / 130, 1e-6);
+  EXPECT_FALSE(economy.at("conduction_on").get<bool>());
+  // Real Pe = 10 m/s * 200 um / alpha = 41.5; the consistent x20 scaling keeps it (k x 20).
+  EXPECT_NEAR(economy.at("real_peclet_number").get<double>(), 10 * 200e-6 * 2810 * 960 / 130, 1e-6);
+  EXPECT_NEAR(economy.at("peclet_number").get<double>(), 10 * 200e-6 * 2810 * 960 / 130, 1e-6);
+  EXPECT_NEAR(economy.at("conductivity_w_per_m_k").get<double>(), 20 * 130, 1e-9);
   EXPECT_FALSE(zone.stopped_early);
   EXPECT_NEAR(zone.cut_length_run_mm, 40 * 0.2 / 3, 0.01);  // auto length: 40 dx > 10 feeds at ppf 3
 }
