@@ -8,9 +8,9 @@
 namespace sphcut::validation {
 
 /// Resolution of the validation runs (particles per feed); SPHCUT_VALIDATION_PPF overrides it.
-inline double validation_particles_per_feed() {
+inline double validation_particles_per_feed(double fallback = 5.0) {
   const char* env = std::getenv("SPHCUT_VALIDATION_PPF");
-  return env ? std::atof(env) : 5.0;
+  return env ? std::atof(env) : fallback;
 }
 
 /// Solver options of the validation runs: the defaults, except that artificial-viscosity
@@ -21,6 +21,15 @@ inline sph::SolverOptions validation_solver_options() {
   sph::SolverOptions o;
   o.av_heating = false;
   return o;
+}
+
+/// Velocity scale of the AA7075 validation (SPHCUT_VALIDATION_VELOCITY_SCALE overrides it): 1, the
+/// real 10 m/s. The seed runs x10; at x10 our Ft is ~15 % below the x1 run at 50 and 250 um
+/// even with the thermally consistent scaling (core/study/README.md), so x10 is a different
+/// experiment, not a cheaper copy of the real one.
+inline double validation_velocity_scale() {
+  const char* env = std::getenv("SPHCUT_VALIDATION_VELOCITY_SCALE");
+  return env ? std::atof(env) : 1.0;
 }
 
 inline int validation_threads() {

@@ -1,6 +1,9 @@
 // Validation (label: validation): AA7075-T6, seed Table 3 (feeds 50, 200, 250 um, rake 0, edge
-// radius 20 um, 10 m/s) at the seed's velocity scale x10 (seed §2.2: every SPH run of the seed
-// uses an imposed tool velocity ten times the real one), through the coefficient fit (seed eq.
+// radius 20 um, 10 m/s) at the real cutting speed and the default resolution of `sphcut
+// characterize` (ppf 6; SPHCUT_VALIDATION_VELOCITY_SCALE / _PPF override), with heat conduction
+// (real Péclet number 10-52 < 100). The seed's §2.2 runs x10: here x10 gives Ft ~15 % below the
+// x1 run at 50 and 250 um even with the thermally consistent scaling (k x 10), and without it
+// Fc 21 % low at 50 um (core/study/README.md). Then the coefficient fit (seed eq.
 // 5-8) to phi_c, tau_s, beta_a, compared with seed Table 5 (33.7 deg, 375 MPa, 38.7 deg) within
 // 10 %. Kte, Kre are reported (seed: 15 and 29 N/mm). The seed publishes no per-feed Fc, Ft, hc
 // (its Table 3 lists only the cutting conditions, Figure 13 the force lines): the per-feed
@@ -25,8 +28,9 @@ TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
     s.clearance_deg = 7;
     s.edge_radius_um = 20;
     s.speed_m_per_s = 10;
-    s.velocity_scale = 10;
-    s.particles_per_feed = validation::validation_particles_per_feed();
+    s.velocity_scale = validation::validation_velocity_scale();
+    s.velocity_scale_thermal = "consistent";
+    s.particles_per_feed = validation::validation_particles_per_feed(6);  // sphcut characterize's default
     s.threads = validation::validation_threads();
     s.solver = validation::validation_solver_options();
     const auto r = sph::run_orthogonal(s);

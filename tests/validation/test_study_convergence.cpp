@@ -1,6 +1,7 @@
 // Run time against error on real SPH runs (label validation, ~1-3 min on 2 shared cores):
-// AA7075-T6, feed 50 um, rake 0, edge radius 20 um, 10 m/s with the seed's velocity scaling x10,
-// at 3, 4 and 6 particles per feed. Refining must shrink the successive differences of Fc, Ft
+// AA7075-T6, feed 50 um, rake 0, edge radius 20 um, 10 m/s with the seed's velocity scaling x10
+// (thermally consistent: conductivity x10, real Péclet number 10.4, conduction on), at 3, 4 and
+// 6 particles per feed. Refining must shrink the successive differences of Fc, Ft
 // and chip thickness (the sweep converges), and every level must give a chip.
 #include <gtest/gtest.h>
 
