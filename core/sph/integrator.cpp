@@ -101,6 +101,21 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
   }
 }
 
+void SolverState::stored_energies(double& kinetic, double& elastic) const {
+  const std::size_t n = p.size();
+  const double inv_4g = 1.0 / (4.0 * g_pa);
+  double k_sum = 0, e_sum = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : k_sum, e_sum)
+  for (std::size_t a = 0; a < n; ++a) {
+    const double m = p.mass_kg_per_m[a], rho = p.rho_kg_per_m3[a];
+    if (p.kind[a] == kWork) k_sum += 0.5 * m * (p.vx_m_per_s[a] * p.vx_m_per_s[a] + p.vy_m_per_s[a] * p.vy_m_per_s[a]);
+    const Deviatoric s{p.sxx_pa[a], p.syy_pa[a], p.szz_pa[a], p.sxy_pa[a]};
+    e_sum += m / rho * deviatoric_square(s) * inv_4g + m * eos.volumetric_energy_j_per_kg(rho);
+  }
+  kinetic = k_sum;
+  elastic = e_sum;
+}
+
 double SolverState::step() {
   const std::size_t n = p.size();
   threads = std::max(1, std::min(max_threads, static_cast<int>(n / 2048)));
@@ -183,7 +198,17 @@ double SolverState::step() {
       fy += p.mass_kg_per_m[a] * ay[a];
     }
   Eigen::Vector2d f_hook(0, 0);
+  double hook_contact_power = 0;  // what the hook's interface absorbs: tool power minus the material's gain
   if (external) {
+    // The hook only adds to ax, ay: its power on the material is the change of sum m a.v.
+    auto material_power = [&] {
+      double pw = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : pw)
+      for (std::size_t a = 0; a < n; ++a)
+        if (p.kind[a] == kWork) pw += p.mass_kg_per_m[a] * (ax[a] * vx_e[a] + ay[a] * vy_e[a]);
+      return pw;
+    };
+    const double before = material_power();
     // The hook sees the velocities at the evaluation time, not the stored half-step ones.
     p.vx_m_per_s.swap(vx_e);
     p.vy_m_per_s.swap(vy_e);
@@ -196,6 +221,7 @@ double SolverState::step() {
     }
     p.vx_m_per_s.swap(vx_e);
     p.vy_m_per_s.swap(vy_e);
+    hook_contact_power = -f_hook.dot(v_tool) - (material_power() - before);
   }
   f_tool = Eigen::Vector2d(fx, fy) + f_hook;
 
@@ -214,19 +240,17 @@ double SolverState::step() {
   dt = std::min(dt, opt.max_dt_s);
   const double dt_avg = 0.5 * (dt_prev + dt);
 
-  // Energy ledger at the evaluation time.
+  // Energy ledger: the powers of this evaluation act over the interval its kick covers (dt_avg:
+  // v goes from n-1/2 to n+1/2), the energies are those of the stored half-step state.
   {
-    double k_sum = 0, e_sum = 0, q_sum = 0;
-    const double inv_4g = 1.0 / (4.0 * g_pa);
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : k_sum, e_sum, q_sum)
-    for (std::size_t a = 0; a < n; ++a) {
-      const double m = p.mass_kg_per_m[a];
-      if (p.kind[a] == kWork) k_sum += 0.5 * m * (vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
-      const double ss = sxx_e[a] * sxx_e[a] + syy_e[a] * syy_e[a] + szz_e[a] * szz_e[a] + 2.0 * sxy_e[a] * sxy_e[a];
-      e_sum += vol[a] * ss * inv_4g + m * eos.volumetric_energy_j_per_kg(rho_e[a]);
-      q_sum += m * (qav[a] - qas[a]);  // AV dissipation + work absorbed by the artificial stress
+    if (!ledger_started) {
+      stored_energies(ke0, eel0);
+      ledger_started = true;
     }
-    const double p_ext = -f_tool.dot(v_tool);
+    double q_sum = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : q_sum)
+    for (std::size_t a = 0; a < n; ++a)
+      q_sum += p.mass_kg_per_m[a] * (qav[a] - qas[a]);  // AV dissipation + work absorbed by the artificial stress
     // Tool stress from the material: the tool stores nothing, so what its stress terms take out
     // of the material beyond the tool's own work is dissipated at the contact.
     const double d_contact = opt.tool_stress_from_material
@@ -234,20 +258,9 @@ double SolverState::step() {
                                                        p.mass_kg_per_m.data(), p.kind.data(), cxx.data(), cxy.data(),
                                                        cyx.data(), cyy.data(), opt.kernel, h, threads)
                                  : 0.0;
-    if (!ledger_started) {
-      ke0 = k_sum;
-      eel0 = e_sum;
-      ledger_started = true;
-    } else {
-      w_ext += 0.5 * (p_ext_prev + p_ext) * dt_prev;
-      w_art += 0.5 * (q_art_prev + q_sum) * dt_prev;
-      w_contact += 0.5 * (d_contact_prev + d_contact) * dt_prev;
-    }
-    ke = k_sum;
-    eel = e_sum;
-    p_ext_prev = p_ext;
-    q_art_prev = q_sum;
-    d_contact_prev = d_contact;
+    w_ext += dt_avg * -f_tool.dot(v_tool);
+    w_art += dt_avg * q_sum;
+    w_contact += dt_avg * (d_contact + hook_contact_power);
   }
 
   // Leapfrog update: v, rho, s, T to the next half step; x to the next full step.
@@ -258,8 +271,9 @@ double SolverState::step() {
   const bool av_heat = opt.av_heating;
   const bool tool_fixed_density = opt.tool_stress_from_material;
   const ElasticScreen screen(mat.jc, opt.thermal_softening);
-  double wp_sum = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum)
+  const double inv_4g = 1.0 / (4.0 * g_pa);
+  double wp_sum = 0, wr_sum = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum, wr_sum)
   for (std::size_t a = 0; a < n; ++a) {
     if (held && held[a]) {  // state stays as it is; zero rates keep the next estimates equal to it
       drho_p[a] = ax_p[a] = ay_p[a] = dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
@@ -307,6 +321,7 @@ double SolverState::step() {
     if (plastic && dt_avg > 0 && screen.surely_elastic(von_mises_pa(s), p.temperature_k[a])) {
       p.eps_p_rate_per_s[a] = 0.0;  // what radial_return gives an elastic trial
     } else if (plastic && dt_avg > 0) {
+      const double trial_ss = deviatoric_square(s);
       const ReturnResult r = radial_return(s, mat.jc, g_pa, p.eps_p[a], p.temperature_k[a], dt_avg,
                                            opt.rate_hardening, opt.thermal_softening);
       if (r.d_eps_p > 0) {
@@ -314,7 +329,12 @@ double SolverState::step() {
         const double heat = plastic_heating_k(mat.taylor_quinney, r.flow_stress_pa, r.d_eps_p,
                                               p.rho_kg_per_m3[a], cp);
         t_new += heat;
-        wp_sum += vol[a] * r.flow_stress_pa * r.d_eps_p;
+        // The return lowers the stored elastic energy V s:s/4G (at the new density) by more than
+        // sigma_y d_eps_p; the rest is the return's own dissipation, booked apart.
+        const double vol_new = p.mass_kg_per_m[a] / p.rho_kg_per_m3[a];
+        const double plastic_work = vol_new * r.flow_stress_pa * r.d_eps_p;
+        wp_sum += plastic_work;
+        wr_sum += vol_new * (trial_ss - deviatoric_square(s)) * inv_4g - plastic_work;
       }
       p.eps_p_rate_per_s[a] = r.d_eps_p / dt_avg;
     }
@@ -335,6 +355,8 @@ double SolverState::step() {
     }
   }
   w_p += wp_sum;
+  w_return += wr_sum;
+  stored_energies(ke, eel);
   time += dt;
   dt_prev = dt;
   last_dt = dt;

@@ -13,6 +13,11 @@ struct Deviatoric {
   double sxx, syy, szz, sxy;
 };
 
+/// s:s of a deviatoric state (Pa^2): the elastic strain energy density is s:s / 4G.
+inline double deviatoric_square(const Deviatoric& s) {
+  return s.sxx * s.sxx + s.syy * s.syy + s.szz * s.szz + 2.0 * s.sxy * s.sxy;
+}
+
 /// von Mises equivalent stress of a deviatoric state: sqrt(3 J2). Inline: called per particle per step.
 inline double von_mises_pa(const Deviatoric& s) {
   const double j2 = 0.5 * (s.sxx * s.sxx + s.syy * s.syy + s.szz * s.szz) + s.sxy * s.sxy;

@@ -49,19 +49,29 @@ struct SolverOptions {
 /// Throws InvalidArgument naming the bad field ("solver.cfl", ...) and its allowed range.
 void validate(const SolverOptions& options);
 
-/// Energy per unit width (J/m) since the solver started (or was restored).
+/// Energy per unit width (J/m) since the solver started (or was restored), booked on the
+/// integrator's own time levels: the energies of the stored (half-step) state, and the work of
+/// each step's forces over the interval that step's kick covers (dt_avg), so the terms close to
+/// the integrator's own error.
 struct EnergyLedger {
   double kinetic_j_per_m = 0;             ///< current kinetic energy of workpiece particles
   double elastic_j_per_m = 0;             ///< current elastic strain energy (deviatoric + volumetric)
-  double plastic_j_per_m = 0;             ///< accumulated plastic dissipation
+  double plastic_j_per_m = 0;             ///< accumulated plastic dissipation, sum of V sigma_y d_eps_p
+  double return_mapping_j_per_m = 0;      ///< accumulated elastic energy the radial return removes beyond
+                                          ///< the plastic work (3 G d_eps_p^2 / 2 per volume per step, so first
+                                          ///< order in dt): the return's numerical dissipation of the work the
+                                          ///< tool does on a stress estimate that overshoots the yield surface
   double artificial_j_per_m = 0;          ///< accumulated artificial-viscosity dissipation plus work
                                           ///< absorbed by the artificial stress
-  double contact_j_per_m = 0;             ///< accumulated dissipation at the tool-particle contact (friction
-                                          ///< and normal work of a tool that stores no energy)
+  double contact_j_per_m = 0;             ///< accumulated work absorbed at the tool contact: the tool
+                                          ///< particles' stress terms (friction and normal work of a tool that
+                                          ///< stores no energy), or the external-force hook (penalty springs,
+                                          ///< dampers, friction)
   double external_work_j_per_m = 0;       ///< accumulated work done on the material by tool and boundaries
   double initial_kinetic_j_per_m = 0;     ///< kinetic energy at the start
   double initial_elastic_j_per_m = 0;     ///< elastic energy at the start
-  /// |W_ext - (dKE + dEel + Wp + Wart + Wcontact)| / max(|W_ext|, KE0 + Eel0, tiny): relative imbalance.
+  /// |W_ext - (dKE + dEel + Wp + Wreturn + Wart + Wcontact)| / max(|W_ext|, KE0 + Eel0, tiny): relative
+  /// imbalance, what the time integration and the SPH sums create or lose.
   double imbalance = 0;
 };
 

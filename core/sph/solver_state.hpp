@@ -50,14 +50,14 @@ class SolverState {
   std::vector<std::vector<double>> scratch_fields;  // one per re-sorted double field
   std::vector<std::uint8_t> scratch_u8;
   std::vector<std::int32_t> scratch_i32;
-  // ledger
+  // ledger (EnergyLedger): energies of the stored state, work summed step by step
   bool ledger_started = false;
-  double ke0 = 0, eel0 = 0, ke = 0, eel = 0, w_ext = 0, w_p = 0, w_art = 0, p_ext_prev = 0, q_art_prev = 0;
-  double w_contact = 0, d_contact_prev = 0;  // contact dissipation of a tool with stress from the material
+  double ke0 = 0, eel0 = 0, ke = 0, eel = 0, w_ext = 0, w_p = 0, w_return = 0, w_art = 0, w_contact = 0;
 
   void sort_by_cell();
   void estimates_and_stress_terms(double& vmax);
   double step();
+  void stored_energies(double& kinetic, double& elastic) const;  // of the stored (half-step) state
 };
 
 }  // namespace sphcut::sph

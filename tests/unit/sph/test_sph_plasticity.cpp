@@ -110,7 +110,8 @@ TEST(SolverPlasticity, ShearedLayerFollowsJohnsonCookCurve) {
   // The tool stores no energy (stress from the material), so the contact dissipates: booked as
   // W_contact (measured 1.1 % of W_ext; without it the imbalance was 0.034).
   EXPECT_GT(e.contact_j_per_m, 0.005 * e.external_work_j_per_m);
-  EXPECT_LT(e.imbalance, 0.03);  // measured 0.023 (XSPH and first-order terms are not in the ledger)
+  // measured 1.8e-4 (0.023 before the return-mapping term was booked)
+  EXPECT_LT(e.imbalance, 2e-3);
 }
 
 }  // namespace
