@@ -81,19 +81,23 @@ std::vector<sph::OrthogonalSpec> stability_matrix(int cases, std::uint64_t seed,
 std::vector<sph::OrthogonalSpec> default_settings_cases(int cases) {
   require_in_range("cases", cases, 1, 1000);
   const auto& materials = sph::material_library();
-  // Corners and middle of the speed/feed ranges, rake and edge radius alternating.
+  // Corners and middle of the speed/feed ranges, rake and edge radius alternating. Each block of
+  // six shifts material, feed, edge radius and contact against the speed, so that twelve cases
+  // put every material at two speeds and under both contact models.
   const double speeds[] = {0.5, 100, 10, 60, 2, 30};
   const double feeds[] = {50, 250, 100, 20, 300, 150};
   const double rakes[] = {0, 15, -5, 10, 20, -10};
   const double radii[] = {20, 0, 50, 10, 30, 5};
   std::vector<sph::OrthogonalSpec> out;
   for (int i = 0; i < cases; ++i) {
+    const int j = i % 6, block = i / 6;
     sph::OrthogonalSpec s;
-    s.material_name = materials[i % materials.size()].name;
-    s.speed_m_per_s = speeds[i % 6];
-    s.feed_um = feeds[(i + i / 6) % 6];
-    s.rake_deg = rakes[i % 6];
-    s.edge_radius_um = radii[i % 6];
+    s.material_name = materials[(j + 2 * block) % materials.size()].name;
+    s.speed_m_per_s = speeds[j];
+    s.feed_um = feeds[(j + block) % 6];
+    s.rake_deg = rakes[j];
+    s.edge_radius_um = radii[(j + 3 * block) % 6];
+    s.contact = (j + block) % 2 == 0 ? "particles" : "penalty";
     s.particles_per_feed = 4;
     s.threads = 1;
     out.push_back(s);

@@ -24,9 +24,10 @@ struct StabilityRanges {
 /// platform (own generator arithmetic, no std distributions). Materials: material_library().
 std::vector<sph::OrthogonalSpec> stability_matrix(int cases, std::uint64_t seed, const StabilityRanges& ranges = {});
 
-/// `cases` specs at default solver settings (CFL, renormalisation, contact "particles"),
-/// spread over the materials and over speed, feed, rake and edge radius: the subset that must
-/// never fail.
+/// `cases` specs at default solver settings (CFL, renormalisation, all solver options), spread
+/// over the materials, both contact models ("particles", "penalty" without friction) and speed,
+/// feed, rake and edge radius: the subset that must never fail. Twelve cases give every material
+/// two speeds and both contacts.
 std::vector<sph::OrthogonalSpec> default_settings_cases(int cases);
 
 }  // namespace sphcut::study

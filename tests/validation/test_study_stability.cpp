@@ -3,7 +3,8 @@
 // validation: ~5 min on 2 shared cores. It asserts the rule the matrix established: every case
 // at CFL <= 0.3 (the default) finishes. Measured (seed 1): speed blow-ups only at CFL >= 0.48
 // with the renormalised gradient; energy growth (imbalance > 100 %) from CFL 0.33 up, also
-// with the correction on. And the default-settings cases have no failure.
+// with the correction on. And the default-settings cases (both contacts) have no failure and
+// an energy imbalance <= 2 %.
 #include <gtest/gtest.h>
 
 #include "core/study/stability_matrix.hpp"
@@ -26,5 +27,8 @@ TEST(StudyStability, TwoHundredCasesNoFailureAtOrBelowTheDefaultCfl) {
 TEST(StudyStability, DefaultSettingsCasesAllFinish) {
   const auto outcomes = run_stability_matrix(default_settings_cases(12));
   std::printf("%s", stability_summary_text(outcomes).c_str());
-  for (const auto& c : outcomes) EXPECT_EQ(c.verdict, Verdict::kFinished) << c.spec.material_name;
+  for (const auto& c : outcomes) {
+    EXPECT_EQ(c.verdict, Verdict::kFinished) << c.spec.material_name << " " << c.spec.contact;
+    EXPECT_LE(c.energy_imbalance, 0.02) << c.spec.material_name << " " << c.spec.contact;  // issue 5 target
+  }
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -62,15 +63,41 @@ TEST(StabilityMatrix, BalancesTheDiscreteAxes) {
 TEST(StabilityMatrix, DefaultSettingsCasesKeepSolverDefaults) {
   const auto m = default_settings_cases(6);
   const sph::SolverOptions d;
-  std::set<std::string> materials;
+  std::set<std::string> materials, contacts;
   for (const auto& s : m) {
     sph::validate(s);
     EXPECT_EQ(s.solver.cfl, d.cfl);
     EXPECT_EQ(s.solver.renormalise, d.renormalise);
-    EXPECT_EQ(s.contact, "particles");
+    EXPECT_EQ(s.solver.artificial_stress_eps, d.artificial_stress_eps);
     materials.insert(s.material_name);
+    contacts.insert(s.contact);
   }
   EXPECT_EQ(materials.size(), 6u);
+  EXPECT_EQ(contacts, (std::set<std::string>{"particles", "penalty"}));
+  // Twelve cases span the ranges, and every material meets two speeds and both contacts.
+  const auto twelve = default_settings_cases(12);
+  double v_min = 1e9, v_max = 0, f_min = 1e9, f_max = 0, rake_min = 1e9, rake_max = -1e9, r_min = 1e9, r_max = 0;
+  std::map<std::string, std::set<double>> speeds_of;
+  std::map<std::string, std::set<std::string>> contacts_of;
+  for (const auto& s : twelve) {
+    v_min = std::min(v_min, s.speed_m_per_s), v_max = std::max(v_max, s.speed_m_per_s);
+    f_min = std::min(f_min, s.feed_um), f_max = std::max(f_max, s.feed_um);
+    rake_min = std::min(rake_min, s.rake_deg), rake_max = std::max(rake_max, s.rake_deg);
+    r_min = std::min(r_min, s.edge_radius_um), r_max = std::max(r_max, s.edge_radius_um);
+    speeds_of[s.material_name].insert(s.speed_m_per_s);
+    contacts_of[s.material_name].insert(s.contact);
+  }
+  EXPECT_EQ(v_min, 0.5);
+  EXPECT_EQ(v_max, 100);
+  EXPECT_EQ(f_min, 20);
+  EXPECT_EQ(f_max, 300);
+  EXPECT_EQ(rake_min, -10);
+  EXPECT_EQ(rake_max, 20);
+  EXPECT_EQ(r_min, 0);
+  EXPECT_EQ(r_max, 50);
+  EXPECT_EQ(speeds_of.size(), sph::material_library().size());
+  for (const auto& [name, speeds] : speeds_of) EXPECT_EQ(speeds.size(), 2u) << name;
+  for (const auto& [name, c] : contacts_of) EXPECT_EQ(c.size(), 2u) << name;
 }
 
 TEST(StabilityMatrix, RejectsBadCaseCount) {

@@ -1,6 +1,7 @@
-// Six short cutting cases at default solver settings (six materials, speed 0.5-100 m/s, feed
-// 20-300 um, rake -10..20 deg, edge radius 0-50 um) must all finish healthy. The 200-case
-// matrix is in tests/validation/test_study_stability.cpp.
+// Six short cutting cases at default solver settings (six materials, both contact models, speed
+// 0.5-100 m/s, feed 20-300 um, rake -10..20 deg, edge radius 0-50 um) must all finish healthy
+// with the energy ledger closed to the 2 %. The 200-case matrix is in
+// tests/validation/test_study_stability.cpp.
 #include <gtest/gtest.h>
 
 #include "core/study/stability_matrix.hpp"
@@ -24,6 +25,7 @@ TEST(StabilitySubset, NoFailuresAtDefaultSettings) {
     EXPECT_LT(c.max_speed_ratio, 10.0);
     EXPECT_GT(c.min_density_ratio, 0.8);
     EXPECT_LT(c.max_density_ratio, 1.25);
+    EXPECT_LE(c.energy_imbalance, 0.02) << "case " << i << " " << c.spec.material_name << " " << c.spec.contact;
   }
   std::printf("%s", stability_summary_text(outcomes).c_str());
 }
