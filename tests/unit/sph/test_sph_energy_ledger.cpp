@@ -63,8 +63,11 @@ TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheReturnTermIsFirstOrderInDt)
     std::printf("return-term order between CFL %.3f and %.3f: %.2f\n", cfls[k], cfls[k + 1], order);
     EXPECT_NEAR(order, 1.0, 0.25);
   }
-  // Where the return's dissipation comes from: the stress estimate of the force pass overshoots
-  // the yield surface by O(dt), so the tool does that much more work at the larger step.
+  // Where the return's dissipation comes from: the stress estimate of the force pass (s plus half
+  // a step of the elastic trial rate) overshoots the yield surface by O(dt), so the tool does that
+  // much more work at the larger step. (Measured with the estimate taken from the actual rate,
+  // return included: W_ext 8.52 J/m at all three steps; the trial's own overshoot energy then
+  // cancels this term, so a change of the estimate must change this test and the ledger.)
   const double extra_work = w_ext[0] - w_ext[2], extra_return = w_return[0] - w_return[2];
   std::printf("CFL 0.3 vs 0.075: extra tool work %.4g J/m, extra return dissipation %.4g J/m\n", extra_work,
               extra_return);
