@@ -115,6 +115,22 @@ struct Wedge {
   }
 };
 
+// One row's cells of an element's sweep: dx (mm, from the tool axis) in [dx_lo, dx_hi].
+struct RowPiece {
+  int row;
+  double dx_lo, dx_hi, dy, dy2;
+};
+// A recorded cut: element, flute, column [lo, hi] (mm above the tip), its angular width and its
+// instant within the step (both in steps).
+struct Cut {
+  int k, j;
+  double lo, hi, width_steps, tau;
+};
+// An element's sweep at one phase: pieces [first, first + count); first < 0: not built yet.
+struct SweepPlan {
+  int first = -1, count = 0;
+};
+
 // Adds a cut column [lo, hi] (mm above the tip) to the volumes: shared among the elements from k
 // up by height, and over the steps its angular width covers (width_steps wide, centred tau steps
 // into the sweep; a box filter). Kept out of line: the cell loop keeps its registers.
@@ -142,6 +158,55 @@ struct Wedge {
     if (frac <= 0) continue;
     double* vol = spread_slot[H + q] + offset + k;
     for (int d = 0; d < n_share; ++d) vol[d] += frac * share[d];
+  }
+}
+
+// What one flute's sweep in one step needs of the tool (mm, rad).
+struct StepSweep {
+  double px, pz, R0, R0sq, half_lag_per_mm, a0_wrapped, dphi, cell_mm;
+  int step, flute, revisit_steps;
+  bool recording;
+};
+
+// Cuts element k's cells of one sweep (its plan's row pieces): a cell's column [z_cut, zc] is cut
+// when the flute, at the height of the column's middle, passes the cell (the helix lag decides the
+// step). Recorded cuts are appended to cuts. Kept out of line: its loop gets registers of its own.
+[[gnu::noinline]] void sweep_element(const StepSweep& c, HeightField& map, int* last_cut, const double* center_x,
+                                     const RowPiece* piece, int n_pieces, int k, double r0sq, double r1sq,
+                                     std::vector<Cut>& cuts) {
+  const double px = c.px, pz = c.pz, R0 = c.R0, R0sq = c.R0sq;
+  const int s = c.step, j = c.flute;
+  const int nx = map.nx();
+  for (const RowPiece* end = piece + n_pieces; piece != end; ++piece) {
+    const int jj = piece->row;
+    const double dy = piece->dy, dy2 = piece->dy2;
+    int i0, i1;
+    map.x_range(px + piece->dx_lo, px + piece->dx_hi, i0, i1);
+    double* z_row = &map.z(0, jj);
+    int* cut_row = last_cut + static_cast<size_t>(jj) * nx;
+    for (int ii = i0; ii <= i1; ++ii) {
+      const double dx = center_x[ii] - px;
+      const double r2 = dx * dx + dy2;
+      if (r2 < r0sq || r2 >= r1sq) continue;
+      // This flute cut the cell earlier in this pass (checked first: the cheapest test).
+      int& cut_by = cut_row[ii];
+      if ((cut_by & 15) == j && s - (cut_by >> 4) < c.revisit_steps) continue;
+      double& zc = z_row[ii];
+      // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
+      const double d = pz + R0 - zc;
+      if (d >= 0 && d * d >= R0sq - r2) continue;
+      const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
+      if (zc <= z_cut) continue;
+      const double lo = z_cut - pz, hi = zc - pz;
+      // atan2 in [-pi, pi], the lag below 2 pi (helix <= 70 deg, z <= R0): t > -3 pi here.
+      double t = fast_atan2(dx, dy) + c.half_lag_per_mm * (lo + hi) - c.a0_wrapped;
+      while (t < 0) t += kTwoPi;
+      while (t >= kTwoPi) t -= kTwoPi;
+      if (t >= c.dphi) continue;
+      zc = z_cut;
+      cut_by = s * 16 + j;
+      if (c.recording) cuts.push_back({k, j, lo, hi, c.cell_mm / (std::sqrt(r2) * c.dphi), t / c.dphi});
+    }
   }
 }
 
@@ -279,6 +344,45 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     rot_psi[k] = Rotation(0.5 * dphi - el[k].lag_rad);
   }
 
+  // An element's sweep depends on the tool position only through a shift along x: which rows it
+  // crosses and each row's dx interval (its ring within its angular window) depend on the sweep's
+  // phase alone. With the steps dividing the flute pitch the phases repeat (each is swept about
+  // twice per prediction), so each plan is built once, on first use.
+  std::vector<RowPiece> pieces;
+  pieces.reserve(static_cast<size_t>(ne) * M * 6);
+  const bool plans_by_phase = M % N == 0;
+  const int n_phase = plans_by_phase ? M : 1;
+  std::vector<SweepPlan> plans(static_cast<size_t>(ne) * n_phase);
+  auto build_plan = [&](int k, double a0, const Rotation& rot_a0) {
+    SweepPlan plan{static_cast<int>(pieces.size()), 0};
+    const EdgeElement& e = el[k];
+    const double r1sq = e.r1_mm * e.r1_mm;
+    const double a_lo = a0 + off_lo[k], a_hi = a0 + off_hi[k];
+    const Rotation lo = rot_a0 + rot_lo[k], hi = rot_a0 + rot_hi[k];
+    if (never_cut(a_lo, a_hi, lo.s, hi.s, k)) return plan;
+    const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
+    const Wedge wedge(lo, hi, a_hi - a_lo);
+    int j0, j1;
+    map.y_range(b.y_lo, b.y_hi, j0, j1);
+    for (int jj = j0; jj <= j1; ++jj) {
+      const double dy = map.center_y_mm(jj), dy2 = dy * dy;
+      if (dy2 >= r1sq) continue;
+      // The row's piece of the sweep's angular window, within its box ...
+      double w_lo = b.x_lo, w_hi = b.x_hi;
+      if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
+      // ... and the two pieces of this row that lie in the element's ring.
+      const double outer = ring_outer[static_cast<size_t>(k) * ny + jj];
+      const double inner = ring_inner[static_cast<size_t>(k) * ny + jj];
+      for (int side = 0; side < 2; ++side) {
+        const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
+        if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
+        pieces.push_back({jj, std::max(lo_x, w_lo), std::min(hi_x, w_hi), dy, dy2});
+      }
+    }
+    plan.count = static_cast<int>(pieces.size()) - plan.first;
+    return plan;
+  };
+
   // A cell is cut at one instant, but it spans w / r radians of rotation: its volume is spread
   // over that angle (a box filter, anti-aliasing the cell grid against the rotation steps). The
   // spread reaches H steps either side, so step m is final once step m + H has been swept.
@@ -293,6 +397,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     return &contact_history[static_cast<size_t>(((step % K) + K) % K) * N * ne];
   };
 
+  std::vector<Cut> cuts;  // this step's recorded cuts
+  cuts.reserve(4096);
   ForceHistory out;
   out.resize(M);
   for (int s = 0; s < n_run + M_sim + H; ++s) {
@@ -323,67 +429,31 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
         contact[static_cast<size_t>(j) * ne + k] = touch;
       }
     }
+    StepSweep step{px, pz, R0, R0sq, 0.5 * lag_per_mm, 0.0, dphi, w, s, 0, revisit_steps, recording};
     for (int j = 0; j < N; ++j) {
       const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;  // sweep start of flute j at the tip
-      const Rotation rot_a0(a0);
       const double a0_wrapped = a0 - kTwoPi * std::floor(a0 / kTwoPi);  // in [0, 2 pi)
+      step.a0_wrapped = a0_wrapped;
+      step.flute = j;
+      // Sweep start a0 lies on the grid of the steps (when the flutes divide it): its index there.
+      const int phase = plans_by_phase ? ((s - n_run + j * (M / N)) % M + M) % M : 0;
+      bool have_rot = false;
+      Rotation rot_a0;
       for (int k = 0; k < ne; ++k) {
-        const EdgeElement& e = el[k];
-        const double r0sq = e.r0_mm * e.r0_mm, r1sq = e.r1_mm * e.r1_mm;
-        const double a_lo = a0 + off_lo[k], a_hi = a0 + off_hi[k];
-        const Rotation lo = rot_a0 + rot_lo[k], hi = rot_a0 + rot_hi[k];
-        if (never_cut(a_lo, a_hi, lo.s, hi.s, k)) continue;
-        const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
-        const Wedge wedge(lo, hi, a_hi - a_lo);
-        int j0, j1;
-        map.y_range(b.y_lo, b.y_hi, j0, j1);
-        for (int jj = j0; jj <= j1; ++jj) {
-          const double dy = map.center_y_mm(jj), dy2 = dy * dy;
-          if (dy2 >= r1sq) continue;
-          // The row's piece of the sweep's angular window, within its box ...
-          double w_lo = b.x_lo, w_hi = b.x_hi;
-          if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
-          // ... and the two pieces of this row that lie in the element's ring.
-          const double outer = ring_outer[static_cast<size_t>(k) * ny + jj];
-          const double inner = ring_inner[static_cast<size_t>(k) * ny + jj];
-          for (int side = 0; side < 2; ++side) {
-            const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
-            if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
-            int i0, i1;
-            map.x_range(px + std::max(lo_x, w_lo), px + std::min(hi_x, w_hi), i0, i1);
-            double* z_row = &map.z(0, jj);
-            int* cut_row = &last_cut[static_cast<size_t>(jj) * nx];
-            for (int ii = i0; ii <= i1; ++ii) {
-              const double dx = center_x[ii] - px;
-              const double r2 = dx * dx + dy2;
-              if (r2 < r0sq || r2 >= r1sq) continue;
-              // This flute cut the cell earlier in this pass (checked first: the cheapest test).
-              int& cut_by = cut_row[ii];
-              if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
-              double& zc = z_row[ii];
-              // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
-              const double d = pz + R0 - zc;
-              if (d >= 0 && d * d >= R0sq - r2) continue;
-              const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
-              if (zc <= z_cut) continue;
-              // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
-              // middle, passes the cell: the helix lag decides the step.
-              const double lo = z_cut - pz, hi = zc - pz;
-              // atan2 in [-pi, pi], the lag below 2 pi (helix <= 70 deg, z <= R0): t > -3 pi here.
-              double t = fast_atan2(dx, dy) + lag_per_mm * 0.5 * (lo + hi) - a0_wrapped;
-              while (t < 0) t += kTwoPi;
-              while (t >= kTwoPi) t -= kTwoPi;
-              if (t >= dphi) continue;
-              zc = z_cut;
-              cut_by = s * 16 + j;
-              if (!recording) continue;
-              record_cut(el, k, lo, hi, cell_area, w / (std::sqrt(r2) * dphi), t / dphi, H, spread_slot,
-                         static_cast<size_t>(j) * ne);
-            }
-          }
+        SweepPlan& plan = plans[static_cast<size_t>(k) * n_phase + phase];
+        if (!plans_by_phase || plan.first < 0) {
+          if (!have_rot) rot_a0 = Rotation(a0), have_rot = true;
+          plan = build_plan(k, a0, rot_a0);
         }
+        sweep_element(step, map, last_cut.data(), center_x.data(), &pieces[static_cast<size_t>(plan.first)],
+                      plan.count, k, el[k].r0_mm * el[k].r0_mm, el[k].r1_mm * el[k].r1_mm, cuts);
       }
     }
+    // Booked after the sweep, in the order cut: the cell loop stays free of calls (registers).
+    for (const Cut& cut : cuts)
+      record_cut(el, cut.k, cut.lo, cut.hi, cell_area, cut.width_steps, cut.tau, H, spread_slot,
+                 static_cast<size_t>(cut.j) * ne);
+    cuts.clear();
     const int done = s - H;  // this step receives nothing more
     if (done < n_run) continue;
     const int out_index = done - n_run;
