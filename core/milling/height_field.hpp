@@ -28,6 +28,11 @@ class HeightField {
     index_range(lo_mm, hi_mm, y0_, ny_, first, last);
   }
 
+  /// x in units of cells, measured so that cell i's centre lies at i (x_range's arithmetic, for
+  /// hot loops that shift one set of bounds by many tool positions).
+  double x_index(double x_mm) const { return (x_mm - x0_) * inv_cell_ - 0.5; }
+  double inv_cell() const { return inv_cell_; }
+
   double& z(int i, int j) { return z_[static_cast<std::size_t>(j) * nx_ + i]; }
   double z(int i, int j) const { return z_[static_cast<std::size_t>(j) * nx_ + i]; }
   /// Total material volume above z_floor_mm (mm^3), for tests.
@@ -40,7 +45,7 @@ class HeightField {
     const double f = std::clamp((lo - origin) * inv_cell_ - 0.5, -1.0, static_cast<double>(n));
     const double l = std::clamp((hi - origin) * inv_cell_ - 0.5, -1.0, static_cast<double>(n));
     const int fi = static_cast<int>(f), li = static_cast<int>(l);
-    first = std::max(0, fi + (f > fi ? 1 : 0));  // ceil
+    first = std::max(0, fi + (f > fi ? 1 : 0));     // ceil
     last = std::min(n - 1, li - (l < li ? 1 : 0));  // floor
   }
   double x0_, y0_, cell_, inv_cell_;

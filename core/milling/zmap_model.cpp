@@ -51,16 +51,26 @@ struct Rotation {
 // Bounding box of the annular sector r in [r0, r1], angle in [a_lo, a_hi] (clockwise from +y:
 // x = r sin a, y = r cos a), given the sines and cosines of its end angles.
 Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& lo, const Rotation& hi) {
-  Box b{std::min({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}), std::max({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
-        std::min({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c}), std::max({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c})};
+  Box b{std::min({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
+        std::max({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
+        std::min({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c}),
+        std::max({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c})};
   // Extreme points of the outer arc inside the window (a = 0: +y, pi/2: +x, pi: -y, 3 pi/2: -x).
   const int q0 = ceil_int(a_lo / (0.5 * std::numbers::pi));
   for (int q = q0; q * 0.5 * std::numbers::pi <= a_hi && q < q0 + 4; ++q) {
     switch (((q % 4) + 4) % 4) {
-      case 0: b.y_hi = std::max(b.y_hi, r1); break;
-      case 1: b.x_hi = std::max(b.x_hi, r1); break;
-      case 2: b.y_lo = std::min(b.y_lo, -r1); break;
-      default: b.x_lo = std::min(b.x_lo, -r1); break;
+      case 0:
+        b.y_hi = std::max(b.y_hi, r1);
+        break;
+      case 1:
+        b.x_hi = std::max(b.x_hi, r1);
+        break;
+      case 2:
+        b.y_lo = std::min(b.y_lo, -r1);
+        break;
+      default:
+        b.x_lo = std::min(b.x_lo, -r1);
+        break;
     }
   }
   return b;
@@ -115,10 +125,11 @@ struct Wedge {
   }
 };
 
-// One row's cells of an element's sweep: dx (mm, from the tool axis) in [dx_lo, dx_hi].
+// One row's cells of an element's sweep: dx (mm, from the tool axis) in [dx_lo, dx_hi], kept in
+// cells (dx / w) so that a tool position only shifts them.
 struct RowPiece {
   int row;
-  double dx_lo, dx_hi, dy, dy2;
+  double i_lo, i_hi, dy, dy2;
 };
 // A recorded cut: element, flute, column [lo, hi] (mm above the tip), its angular width and its
 // instant within the step (both in steps).
@@ -133,31 +144,33 @@ struct SweepPlan {
 
 // Adds a cut column [lo, hi] (mm above the tip) to the volumes: shared among the elements from k
 // up by height, and over the steps its angular width covers (width_steps wide, centred tau steps
-// into the sweep; a box filter). Kept out of line: the cell loop keeps its registers.
-[[gnu::noinline]] void record_cut(const std::vector<EdgeElement>& el, int k, double lo, double hi,
-                                  double cell_area, double width_steps, double tau, int H,
-                                  double* const* spread_slot, size_t offset) {
+// into the sweep; a box filter). Each volume entry gets one addition per cut.
+inline void record_cut(const std::vector<EdgeElement>& el, int k, double lo, double hi, double cell_area,
+                       double width_steps, double tau, int H, double* const* spread_slot, size_t offset) {
   const int ne = static_cast<int>(el.size());
-  double share[64];
-  int m_end = k;
-  for (int m = k; m < ne && m - k < 64; ++m) {
-    const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
-    const double bottom = std::max(lo, el[m].z0_mm);
-    share[m - k] = top > bottom ? (top - bottom) * cell_area : 0.0;
-    m_end = m;
-    if (hi <= el[m].z1_mm) break;
-  }
   const double width = std::min(width_steps + 1e-9, 2.0 * H);
   const double from = tau - 0.5 * width, to = tau + 0.5 * width;
   // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
   const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
   const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
-  const int n_share = m_end - k + 1;
+  constexpr int kMaxSpread = 64;  // > 2 H + 2
+  double frac[kMaxSpread];
+  double* vol[kMaxSpread];
+  int n_q = 0;
   for (int q = q_from; q <= q_to; ++q) {
-    const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
-    if (frac <= 0) continue;
-    double* vol = spread_slot[H + q] + offset + k;
-    for (int d = 0; d < n_share; ++d) vol[d] += frac * share[d];
+    const double f = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
+    if (f <= 0) continue;
+    frac[n_q] = f;
+    vol[n_q++] = spread_slot[H + q] + offset;
+  }
+  for (int m = k; m < ne && m - k < 64; ++m) {
+    const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
+    const double bottom = std::max(lo, el[m].z0_mm);
+    if (top > bottom) {
+      const double share = (top - bottom) * cell_area;
+      for (int q = 0; q < n_q; ++q) vol[q][m] += frac[q] * share;
+    }
+    if (hi <= el[m].z1_mm) break;
   }
 }
 
@@ -168,44 +181,55 @@ struct StepSweep {
   bool recording;
 };
 
-// Cuts element k's cells of one sweep (its plan's row pieces): a cell's column [z_cut, zc] is cut
-// when the flute, at the height of the column's middle, passes the cell (the helix lag decides the
-// step). Recorded cuts are appended to cuts. Kept out of line: its loop gets registers of its own.
-[[gnu::noinline]] void sweep_element(const StepSweep& c, HeightField& map, int* last_cut, const double* center_x,
-                                     const RowPiece* piece, int n_pieces, int k, double r0sq, double r1sq,
-                                     std::vector<Cut>& cuts) {
+// Cuts the cells of one flute's sweep in one step, element by element (each its plan's row
+// pieces): a cell's column [z_cut, zc] is cut when the flute, at the height of the column's middle,
+// passes the cell (the helix lag decides the step). Recorded cuts are appended to cuts. Kept out
+// of line: its loops get registers of their own.
+[[gnu::noinline]] void sweep_flute(const StepSweep& c, HeightField& map, int* last_cut,
+                                   const double* center_x, const RowPiece* pieces, const SweepPlan* plans,
+                                   const double* ring_sq, int ne, std::vector<Cut>& cuts) {
   const double px = c.px, pz = c.pz, R0 = c.R0, R0sq = c.R0sq;
   const int s = c.step, j = c.flute;
   const int nx = map.nx();
-  for (const RowPiece* end = piece + n_pieces; piece != end; ++piece) {
-    const int jj = piece->row;
-    const double dy = piece->dy, dy2 = piece->dy2;
-    int i0, i1;
-    map.x_range(px + piece->dx_lo, px + piece->dx_hi, i0, i1);
-    double* z_row = &map.z(0, jj);
-    int* cut_row = last_cut + static_cast<size_t>(jj) * nx;
-    for (int ii = i0; ii <= i1; ++ii) {
-      const double dx = center_x[ii] - px;
-      const double r2 = dx * dx + dy2;
-      if (r2 < r0sq || r2 >= r1sq) continue;
-      // This flute cut the cell earlier in this pass (checked first: the cheapest test).
-      int& cut_by = cut_row[ii];
-      if ((cut_by & 15) == j && s - (cut_by >> 4) < c.revisit_steps) continue;
-      double& zc = z_row[ii];
-      // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
-      const double d = pz + R0 - zc;
-      if (d >= 0 && d * d >= R0sq - r2) continue;
-      const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
-      if (zc <= z_cut) continue;
-      const double lo = z_cut - pz, hi = zc - pz;
-      // atan2 in [-pi, pi], the lag below 2 pi (helix <= 70 deg, z <= R0): t > -3 pi here.
-      double t = fast_atan2(dx, dy) + c.half_lag_per_mm * (lo + hi) - c.a0_wrapped;
-      while (t < 0) t += kTwoPi;
-      while (t >= kTwoPi) t -= kTwoPi;
-      if (t >= c.dphi) continue;
-      zc = z_cut;
-      cut_by = s * 16 + j;
-      if (c.recording) cuts.push_back({k, j, lo, hi, c.cell_mm / (std::sqrt(r2) * c.dphi), t / c.dphi});
+  const double i_px = map.x_index(px);  // the tool axis in cells
+  for (int k = 0; k < ne; ++k) {
+    if (plans[k].count == 0) continue;
+    const double r0sq = ring_sq[2 * k], r1sq = ring_sq[2 * k + 1];
+    const RowPiece* piece = pieces + plans[k].first;
+    for (const RowPiece* end = piece + plans[k].count; piece != end; ++piece) {
+      const int jj = piece->row;
+      const double dy = piece->dy, dy2 = piece->dy2;
+      // The cells whose centres lie in the piece (ceil and floor by truncation: the grid's margin
+      // keeps the bounds above -1; clamped all the same).
+      const double f0 = i_px + piece->i_lo, f1 = i_px + piece->i_hi;
+      const int t0 = static_cast<int>(f0), t1 = static_cast<int>(f1);
+      const int i0 = std::max(0, t0 + (f0 > t0 ? 1 : 0));
+      const int i1 = std::min(nx - 1, t1 - (f1 < t1 ? 1 : 0));
+      double* z_row = &map.z(0, jj);
+      int* cut_row = last_cut + static_cast<size_t>(jj) * nx;
+      for (int ii = i0; ii <= i1; ++ii) {
+        const double dx = center_x[ii] - px;
+        const double r2 = dx * dx + dy2;
+        if (r2 < r0sq || r2 >= r1sq) continue;
+        // This flute cut the cell earlier in this pass (checked first: the cheapest test).
+        int& cut_by = cut_row[ii];
+        if ((cut_by & 15) == j && s - (cut_by >> 4) < c.revisit_steps) continue;
+        double& zc = z_row[ii];
+        // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
+        const double d = pz + R0 - zc;
+        if (d >= 0 && d * d >= R0sq - r2) continue;
+        const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
+        if (zc <= z_cut) continue;
+        const double lo = z_cut - pz, hi = zc - pz;
+        // atan2 in [-pi, pi], the lag below 2 pi (helix <= 70 deg, z <= R0): t > -3 pi here.
+        double t = fast_atan2(dx, dy) + c.half_lag_per_mm * (lo + hi) - c.a0_wrapped;
+        while (t < 0) t += kTwoPi;
+        while (t >= kTwoPi) t -= kTwoPi;
+        if (t >= c.dphi) continue;
+        zc = z_cut;
+        cut_by = s * 16 + j;
+        if (c.recording) cuts.push_back({k, j, lo, hi, c.cell_mm / (std::sqrt(r2) * c.dphi), t / c.dphi});
+      }
     }
   }
 }
@@ -352,7 +376,10 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   pieces.reserve(static_cast<size_t>(ne) * M * 6);
   const bool plans_by_phase = M % N == 0;
   const int n_phase = plans_by_phase ? M : 1;
-  std::vector<SweepPlan> plans(static_cast<size_t>(ne) * n_phase);
+  std::vector<SweepPlan> plans(static_cast<size_t>(ne) * n_phase);  // plans[phase * ne + k]
+  std::vector<double> ring_sq(2 * static_cast<size_t>(ne));         // per element r0^2, r1^2
+  for (int k = 0; k < ne; ++k)
+    ring_sq[2 * k] = el[k].r0_mm * el[k].r0_mm, ring_sq[2 * k + 1] = el[k].r1_mm * el[k].r1_mm;
   auto build_plan = [&](int k, double a0, const Rotation& rot_a0) {
     SweepPlan plan{static_cast<int>(pieces.size()), 0};
     const EdgeElement& e = el[k];
@@ -376,7 +403,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
       for (int side = 0; side < 2; ++side) {
         const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
         if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
-        pieces.push_back({jj, std::max(lo_x, w_lo), std::min(hi_x, w_hi), dy, dy2});
+        const double dx_lo = std::max(lo_x, w_lo), dx_hi = std::min(hi_x, w_hi);
+        pieces.push_back({jj, dx_lo * map.inv_cell(), dx_hi * map.inv_cell(), dy, dy2});
       }
     }
     plan.count = static_cast<int>(pieces.size()) - plan.first;
@@ -431,23 +459,20 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     }
     StepSweep step{px, pz, R0, R0sq, 0.5 * lag_per_mm, 0.0, dphi, w, s, 0, revisit_steps, recording};
     for (int j = 0; j < N; ++j) {
-      const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;  // sweep start of flute j at the tip
+      const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;            // sweep start of flute j at the tip
       const double a0_wrapped = a0 - kTwoPi * std::floor(a0 / kTwoPi);  // in [0, 2 pi)
       step.a0_wrapped = a0_wrapped;
       step.flute = j;
       // Sweep start a0 lies on the grid of the steps (when the flutes divide it): its index there.
       const int phase = plans_by_phase ? ((s - n_run + j * (M / N)) % M + M) % M : 0;
-      bool have_rot = false;
-      Rotation rot_a0;
-      for (int k = 0; k < ne; ++k) {
-        SweepPlan& plan = plans[static_cast<size_t>(k) * n_phase + phase];
-        if (!plans_by_phase || plan.first < 0) {
-          if (!have_rot) rot_a0 = Rotation(a0), have_rot = true;
-          plan = build_plan(k, a0, rot_a0);
-        }
-        sweep_element(step, map, last_cut.data(), center_x.data(), &pieces[static_cast<size_t>(plan.first)],
-                      plan.count, k, el[k].r0_mm * el[k].r0_mm, el[k].r1_mm * el[k].r1_mm, cuts);
+      SweepPlan* phase_plans = &plans[static_cast<size_t>(phase) * ne];
+      if (!plans_by_phase || phase_plans[0].first < 0) {  // built together: all or none
+        if (!plans_by_phase) pieces.clear();
+        const Rotation rot_a0(a0);
+        for (int k = 0; k < ne; ++k) phase_plans[k] = build_plan(k, a0, rot_a0);
       }
+      sweep_flute(step, map, last_cut.data(), center_x.data(), pieces.data(), phase_plans, ring_sq.data(), ne,
+                  cuts);
     }
     // Booked after the sweep, in the order cut: the cell loop stays free of calls (registers).
     for (const Cut& cut : cuts)
@@ -467,8 +492,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
         if (vol[k] <= 0 && !touch[k]) continue;
         const EdgeElement& e = el[k];
         const Rotation psi = a0 + rot_psi[k];
-        add_element_force(e, g.coefficients[k], psi.s, psi.c, vol[k] / (e.r_mm * dphi),
-                          touch[k] != 0, f, torque);
+        add_element_force(e, g.coefficients[k], psi.s, psi.c, vol[k] / (e.r_mm * dphi), touch[k] != 0, f,
+                          torque);
       }
     }
     out.fx_n[out_index] = f[0];
