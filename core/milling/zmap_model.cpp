@@ -239,28 +239,36 @@ struct StepSweep {
 // centre line, closed by the sphere at u0). Exact, so the run-in only needs one flute pitch.
 void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
   const double R0 = g.radius_mm, fx = g.feed_x, fz = g.feed_z;
+  const int nx = map.nx();
+  std::vector<double> x(nx), top(nx);
+  for (int i = 0; i < nx; ++i) x[i] = map.center_x_mm(i), top[i] = g.stock_top_z_mm(x[i]);
+  // On a level path the closest centre-line point is u* = x fx, whatever the row: the columns
+  // with u* <= u0 (behind the sphere's centre) form a prefix, where the envelope is the cylinder.
+  int i_star = 0;
+  if (fz == 0)
+    while (i_star < nx && x[i_star] * fx <= u0) ++i_star;
   for (int j = 0; j < map.ny(); ++j) {
     const double y = map.center_y_mm(j);
     if (!g.inside_wall(0.0, y)) continue;  // the wall is along x: the row stays empty
-    if (std::abs(y) >= R0) {               // beyond the ball's reach: the top plane
-      for (int i = 0; i < map.nx(); ++i) map.z(i, j) = g.stock_top_z_mm(map.center_x_mm(i));
+    double* z_row = &map.z(0, j);
+    if (std::abs(y) >= R0) {  // beyond the ball's reach: the top plane
+      for (int i = 0; i < nx; ++i) z_row[i] = top[i];
       continue;
     }
     const double half_chord = std::sqrt(R0 * R0 - y * y), y2 = y * y;
     const double z_cyl_level = R0 + (0.0 * fz - half_chord) / fx;  // the value on a level path
-    for (int i = 0; i < map.nx(); ++i) {
-      const double x = map.center_x_mm(i);
-      double z = g.stock_top_z_mm(x);
-      const double z_cyl = fz == 0 ? z_cyl_level : R0 + (x * fz - half_chord) / fx;
-      const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
+    for (int i = 0; i < i_star; ++i) z_row[i] = std::min(top[i], z_cyl_level);
+    for (int i = i_star; i < nx; ++i) {
+      const double z_cyl = fz == 0 ? z_cyl_level : R0 + (x[i] * fz - half_chord) / fx;
+      const double u_star = x[i] * fx + (z_cyl - R0) * fz;  // closest centre-line point
       double env = 1e300;
       if (u_star <= u0) {
         env = z_cyl;
       } else {
-        const double dx = x - u0 * fx, rho2 = dx * dx + y2;
+        const double dx = x[i] - u0 * fx, rho2 = dx * dx + y2;
         if (rho2 < R0 * R0) env = u0 * fz + R0 - std::sqrt(R0 * R0 - rho2);
       }
-      map.z(i, j) = std::min(z, env);
+      z_row[i] = std::min(top[i], env);
     }
   }
 }
