@@ -234,6 +234,78 @@ struct StepSweep {
   }
 }
 
+// What the sweep plans are built from: per element, the sweep window's offsets from the sweep
+// start (and their rotations), the skip margin, the ring's half-chords per row.
+struct PlanSetup {
+  const std::vector<EdgeElement>* el;
+  const HeightField* map;
+  const double *off_lo, *off_hi;
+  const Rotation *rot_lo, *rot_hi;
+  const double *skip_margin, *ring_outer, *ring_inner;
+  double R0, feed_per_tooth_mm, feed_x, feed_z;
+  double behind_margin_mm;  ///< no material at dx < -behind_margin_mm (tool frame, along the feed)
+};
+
+// Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
+// path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver c^2 / (2 r)
+// at the engagement boundaries. A sweep whose whole angular window has h < -(2 c^2 / r + 0.1 c)
+// (the back of the tool) holds no material; near the tip (r < c) this never applies.
+bool never_cut(const PlanSetup& p, double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
+  const EdgeElement& e = (*p.el)[k];
+  const double R0 = p.R0;
+  double max_sin = std::max(sin_lo, sin_hi);
+  const double m = ceil_int((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
+  if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
+  // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
+  const double sin_kappa = max_sin < 0 ? e.r0_mm / R0 : e.r1_mm / R0;
+  const double cos_kappa = p.feed_z < 0 ? 1 - e.z0_mm / R0 : 1 - e.z1_mm / R0;
+  const double h_max = p.feed_per_tooth_mm * (p.feed_x * sin_kappa * max_sin - p.feed_z * cos_kappa);
+  if (h_max < -p.skip_margin[k]) return true;
+  // Behind the tool axis the ball only rises over what an earlier pass cut: on a level path a cell
+  // last cut with the axis delta further back (delta <= c, the previous flute) holds material only
+  // if dx > -delta / 2; going down-hill the ball's lower part reaches R0 |f_z| / f_x further back.
+  // Near the tip, where the chip bound above never applies, this skips most of the back half.
+  const double dx_max = max_sin >= 0 ? e.r1_mm * max_sin : e.r0_mm * max_sin;
+  return dx_max < -p.behind_margin_mm;
+}
+
+// Element k's sweep plan for the sweep starting at a0 (at the tip; rot_a0 its rotation): its row
+// pieces are appended to pieces. Out of line: its loop gets registers of its own.
+[[gnu::noinline]] SweepPlan build_plan(const PlanSetup& p, int k, double a0, const Rotation& rot_a0,
+                                       std::vector<RowPiece>& pieces) {
+  const HeightField& map = *p.map;
+  const int ny = map.ny();
+  SweepPlan plan{static_cast<int>(pieces.size()), 0};
+  const EdgeElement& e = (*p.el)[k];
+  const double r1sq = e.r1_mm * e.r1_mm;
+  const double a_lo = a0 + p.off_lo[k], a_hi = a0 + p.off_hi[k];
+  const Rotation lo = rot_a0 + p.rot_lo[k], hi = rot_a0 + p.rot_hi[k];
+  if (never_cut(p, a_lo, a_hi, lo.s, hi.s, k)) return plan;
+  const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
+  const Wedge wedge(lo, hi, a_hi - a_lo);
+  int j0, j1;
+  map.y_range(b.y_lo, b.y_hi, j0, j1);
+  const double* outer_row = p.ring_outer + static_cast<size_t>(k) * ny;
+  const double* inner_row = p.ring_inner + static_cast<size_t>(k) * ny;
+  for (int jj = j0; jj <= j1; ++jj) {
+    const double dy = map.center_y_mm(jj), dy2 = dy * dy;
+    if (dy2 >= r1sq) continue;
+    // The row's piece of the sweep's angular window, within its box ...
+    double w_lo = b.x_lo, w_hi = b.x_hi;
+    if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
+    // ... and the two pieces of this row that lie in the element's ring.
+    const double outer = outer_row[jj], inner = inner_row[jj];
+    for (int side = 0; side < 2; ++side) {
+      const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
+      if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
+      const double dx_lo = std::max(lo_x, w_lo), dx_hi = std::min(hi_x, w_hi);
+      pieces.push_back({jj, dx_lo * map.inv_cell(), dx_hi * map.inv_cell(), dy, dy2});
+    }
+  }
+  plan.count = static_cast<int>(pieces.size()) - plan.first;
+  return plan;
+}
+
 // The stock before the run-in: top plane (and wall) minus the envelope that the ball swept while
 // travelling the straight path up to path distance u0 (a capsule: cylinder of radius R0 about the
 // centre line, closed by the sphere at u0). Exact, so the run-in only needs one flute pitch.
@@ -346,23 +418,11 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     }
   }
 
-  // Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
-  // path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver
-  // c^2 / (2 r) at the engagement boundaries. A sweep whose whole angular window has
-  // h < -(2 c^2 / r + 0.1 c) (the back of the tool) holds no material; near the tip (r < c) this
-  // never applies.
+  // Behind the axis (never_cut): a full feed per tooth plus the down-hill reach, plus two cells.
+  const double behind_margin = c + R0 * std::max(0.0, -g.feed_z) / g.feed_x + 2 * w;
+  // The margin of never_cut, per element.
   std::vector<double> skip_margin(ne);
   for (int k = 0; k < ne; ++k) skip_margin[k] = 2 * c * c / std::max(el[k].r0_mm, c) + 0.1 * c;
-  auto never_cut = [&](double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
-    double max_sin = std::max(sin_lo, sin_hi);
-    const double m = ceil_int((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
-    if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
-    // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
-    const double sin_kappa = max_sin < 0 ? el[k].r0_mm / R0 : el[k].r1_mm / R0;
-    const double cos_kappa = g.feed_z < 0 ? 1 - el[k].z0_mm / R0 : 1 - el[k].z1_mm / R0;
-    const double h_max = c * (g.feed_x * sin_kappa * max_sin - g.feed_z * cos_kappa);
-    return h_max < -skip_margin[k];
-  };
 
   // Per element, the offsets from a flute's sweep start a0 (at the tip) of its sweep window ends
   // and of its edge point psi.
@@ -388,36 +448,20 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
   std::vector<double> ring_sq(2 * static_cast<size_t>(ne));         // per element r0^2, r1^2
   for (int k = 0; k < ne; ++k)
     ring_sq[2 * k] = el[k].r0_mm * el[k].r0_mm, ring_sq[2 * k + 1] = el[k].r1_mm * el[k].r1_mm;
-  auto build_plan = [&](int k, double a0, const Rotation& rot_a0) {
-    SweepPlan plan{static_cast<int>(pieces.size()), 0};
-    const EdgeElement& e = el[k];
-    const double r1sq = e.r1_mm * e.r1_mm;
-    const double a_lo = a0 + off_lo[k], a_hi = a0 + off_hi[k];
-    const Rotation lo = rot_a0 + rot_lo[k], hi = rot_a0 + rot_hi[k];
-    if (never_cut(a_lo, a_hi, lo.s, hi.s, k)) return plan;
-    const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
-    const Wedge wedge(lo, hi, a_hi - a_lo);
-    int j0, j1;
-    map.y_range(b.y_lo, b.y_hi, j0, j1);
-    for (int jj = j0; jj <= j1; ++jj) {
-      const double dy = map.center_y_mm(jj), dy2 = dy * dy;
-      if (dy2 >= r1sq) continue;
-      // The row's piece of the sweep's angular window, within its box ...
-      double w_lo = b.x_lo, w_hi = b.x_hi;
-      if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
-      // ... and the two pieces of this row that lie in the element's ring.
-      const double outer = ring_outer[static_cast<size_t>(k) * ny + jj];
-      const double inner = ring_inner[static_cast<size_t>(k) * ny + jj];
-      for (int side = 0; side < 2; ++side) {
-        const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
-        if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
-        const double dx_lo = std::max(lo_x, w_lo), dx_hi = std::min(hi_x, w_hi);
-        pieces.push_back({jj, dx_lo * map.inv_cell(), dx_hi * map.inv_cell(), dy, dy2});
-      }
-    }
-    plan.count = static_cast<int>(pieces.size()) - plan.first;
-    return plan;
-  };
+  const PlanSetup plan_setup{&el,
+                             &map,
+                             off_lo.data(),
+                             off_hi.data(),
+                             rot_lo.data(),
+                             rot_hi.data(),
+                             skip_margin.data(),
+                             ring_outer.data(),
+                             ring_inner.data(),
+                             R0,
+                             c,
+                             g.feed_x,
+                             g.feed_z,
+                             behind_margin};
 
   // A cell is cut at one instant, but it spans w / r radians of rotation: its volume is spread
   // over that angle (a box filter, anti-aliasing the cell grid against the rotation steps). The
@@ -477,7 +521,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
       if (!plans_by_phase || phase_plans[0].first < 0) {  // built together: all or none
         if (!plans_by_phase) pieces.clear();
         const Rotation rot_a0(a0);
-        for (int k = 0; k < ne; ++k) phase_plans[k] = build_plan(k, a0, rot_a0);
+        for (int k = 0; k < ne; ++k) phase_plans[k] = build_plan(plan_setup, k, a0, rot_a0, pieces);
       }
       sweep_flute(step, map, last_cut.data(), center_x.data(), pieces.data(), phase_plans, ring_sq.data(), ne,
                   cuts);
