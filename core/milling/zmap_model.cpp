@@ -140,6 +140,7 @@ struct Cut {
 // An element's sweep at one phase: pieces [first, first + count); first < 0: not built yet.
 struct SweepPlan {
   int first = -1, count = 0;
+  bool no_material = false;  ///< never_cut: its whole window holds no material
 };
 
 // Adds a cut column [lo, hi] (mm above the tip) to the volumes: shared among the elements from k
@@ -280,7 +281,10 @@ bool never_cut(const PlanSetup& p, double a_lo, double a_hi, double sin_lo, doub
   const double r1sq = e.r1_mm * e.r1_mm;
   const double a_lo = a0 + p.off_lo[k], a_hi = a0 + p.off_hi[k];
   const Rotation lo = rot_a0 + p.rot_lo[k], hi = rot_a0 + p.rot_hi[k];
-  if (never_cut(p, a_lo, a_hi, lo.s, hi.s, k)) return plan;
+  if (never_cut(p, a_lo, a_hi, lo.s, hi.s, k)) {
+    plan.no_material = true;
+    return plan;
+  }
   const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
   const Wedge wedge(lo, hi, a_hi - a_lo);
   int j0, j1;
@@ -463,6 +467,19 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
                              g.feed_z,
                              behind_margin};
 
+  // The plans of flute j's sweep in step s (starting at a0), built on first use. The sweep start
+  // lies on the grid of the steps when the flutes divide it: its index there is the phase.
+  auto plans_of = [&](int s, int j, double a0) -> const SweepPlan* {
+    const int phase = plans_by_phase ? ((s - n_run + j * (M / N)) % M + M) % M : 0;
+    SweepPlan* phase_plans = &plans[static_cast<size_t>(phase) * ne];
+    if (!plans_by_phase || phase_plans[0].first < 0) {  // built together: all or none
+      if (!plans_by_phase) pieces.clear();
+      const Rotation rot_a0(a0);
+      for (int k = 0; k < ne; ++k) phase_plans[k] = build_plan(plan_setup, k, a0, rot_a0, pieces);
+    }
+    return phase_plans;
+  };
+
   // A cell is cut at one instant, but it spans w / r radians of rotation: its volume is spread
   // over that angle (a box filter, anti-aliasing the cell grid against the rotation steps). The
   // spread reaches H steps either side, so step m is final once step m + H has been swept.
@@ -493,7 +510,15 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     const bool recording = s + H >= n_run;
     for (int j = 0; j < N && s >= n_run; ++j) {
       const Rotation a0(phi_c + j * kTwoPi / N - 0.5 * dphi);
+      // No probe where the sweep finds no material in its whole window (cached plans only: they
+      // stay valid for the sweep below).
+      const SweepPlan* flute_plans =
+          plans_by_phase ? plans_of(s, j, phi_c + j * kTwoPi / N - 0.5 * dphi) : nullptr;
       for (int k = 0; k < ne; ++k) {
+        if (flute_plans != nullptr && flute_plans[k].no_material) {
+          contact[static_cast<size_t>(j) * ne + k] = false;
+          continue;
+        }
         const Rotation psi = a0 + rot_psi[k];
         const double x = px + el[k].r_mm * psi.s, y = el[k].r_mm * psi.c;
         // The cell under the edge point holds material above the tool surface there.
@@ -515,14 +540,7 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
       const double a0_wrapped = a0 - kTwoPi * std::floor(a0 / kTwoPi);  // in [0, 2 pi)
       step.a0_wrapped = a0_wrapped;
       step.flute = j;
-      // Sweep start a0 lies on the grid of the steps (when the flutes divide it): its index there.
-      const int phase = plans_by_phase ? ((s - n_run + j * (M / N)) % M + M) % M : 0;
-      SweepPlan* phase_plans = &plans[static_cast<size_t>(phase) * ne];
-      if (!plans_by_phase || phase_plans[0].first < 0) {  // built together: all or none
-        if (!plans_by_phase) pieces.clear();
-        const Rotation rot_a0(a0);
-        for (int k = 0; k < ne; ++k) phase_plans[k] = build_plan(plan_setup, k, a0, rot_a0, pieces);
-      }
+      const SweepPlan* phase_plans = plans_of(s, j, a0);
       sweep_flute(step, map, last_cut.data(), center_x.data(), pieces.data(), phase_plans, ring_sq.data(), ne,
                   cuts);
     }
