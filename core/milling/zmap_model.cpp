@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/common/error.hpp"
@@ -146,9 +147,11 @@ struct SweepPlan {
 // Adds a cut column [lo, hi] (mm above the tip) to the volumes: shared among the elements from k
 // up by height, and over the steps its angular width covers (width_steps wide, centred tau steps
 // into the sweep; a box filter). Each volume entry gets one addition per cut.
-inline void record_cut(const std::vector<EdgeElement>& el, int k, double lo, double hi, double cell_area,
-                       double width_steps, double tau, int H, double* const* spread_slot, size_t offset) {
-  const int ne = static_cast<int>(el.size());
+// z0[m], z1[m]: element m's height range; z_cap[m] = z1[m], but +inf for the top element (the
+// column above the flute's top is its).
+inline void record_cut(const double* z0, const double* z1, const double* z_cap, int ne, int k, double lo,
+                       double hi, double cell_area, double width_steps, double tau, int H,
+                       double* const* spread_slot, size_t offset) {
   const double width = std::min(width_steps + 1e-9, 2.0 * H);
   const double from = tau - 0.5 * width, to = tau + 0.5 * width;
   // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
@@ -165,13 +168,13 @@ inline void record_cut(const std::vector<EdgeElement>& el, int k, double lo, dou
     vol[n_q++] = spread_slot[H + q] + offset;
   }
   for (int m = k; m < ne && m - k < 64; ++m) {
-    const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
-    const double bottom = std::max(lo, el[m].z0_mm);
+    const double top = std::min(hi, z_cap[m]);
+    const double bottom = std::max(lo, z0[m]);
     if (top > bottom) {
       const double share = (top - bottom) * cell_area;
       for (int q = 0; q < n_q; ++q) vol[q][m] += frac[q] * share;
     }
-    if (hi <= el[m].z1_mm) break;
+    if (hi <= z1[m]) break;
   }
 }
 
@@ -494,6 +497,11 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     return &contact_history[static_cast<size_t>(((step % K) + K) % K) * N * ne];
   };
 
+  std::vector<double> el_z0(ne), el_z1(ne), el_z_cap(ne);  // for record_cut
+  for (int k = 0; k < ne; ++k) {
+    el_z0[k] = el[k].z0_mm, el_z1[k] = el[k].z1_mm;
+    el_z_cap[k] = k == ne - 1 ? std::numeric_limits<double>::infinity() : el[k].z1_mm;
+  }
   std::vector<Cut> cuts;  // this step's recorded cuts
   cuts.reserve(4096);
   ForceHistory out;
@@ -546,8 +554,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     }
     // Booked after the sweep, in the order cut: the cell loop stays free of calls (registers).
     for (const Cut& cut : cuts)
-      record_cut(el, cut.k, cut.lo, cut.hi, cell_area, cut.width_steps, cut.tau, H, spread_slot,
-                 static_cast<size_t>(cut.j) * ne);
+      record_cut(el_z0.data(), el_z1.data(), el_z_cap.data(), ne, cut.k, cut.lo, cut.hi, cell_area,
+                 cut.width_steps, cut.tau, H, spread_slot, static_cast<size_t>(cut.j) * ne);
     cuts.clear();
     const int done = s - H;  // this step receives nothing more
     if (done < n_run) continue;
