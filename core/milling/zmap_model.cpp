@@ -129,7 +129,7 @@ struct Wedge {
 // One row's cells of an element's sweep: dx (mm, from the tool axis) in [dx_lo, dx_hi], kept in
 // cells (dx / w) so that a tool position only shifts them.
 struct RowPiece {
-  int row;
+  int row_offset;  ///< of the row's first cell in the height field
   double i_lo, i_hi, dy, dy2;
 };
 // A recorded cut: element, flute, column [lo, hi] (mm above the tip), its angular width and its
@@ -196,12 +196,12 @@ struct StepSweep {
   const int s = c.step, j = c.flute;
   const int nx = map.nx();
   const double i_px = map.x_index(px);  // the tool axis in cells
+  double* z = &map.z(0, 0);
   for (int k = 0; k < ne; ++k) {
     if (plans[k].count == 0) continue;
     const double r0sq = ring_sq[2 * k], r1sq = ring_sq[2 * k + 1];
     const RowPiece* piece = pieces + plans[k].first;
     for (const RowPiece* end = piece + plans[k].count; piece != end; ++piece) {
-      const int jj = piece->row;
       const double dy = piece->dy, dy2 = piece->dy2;
       // The cells whose centres lie in the piece (ceil and floor by truncation: the grid's margin
       // keeps the bounds above -1; clamped all the same).
@@ -209,8 +209,8 @@ struct StepSweep {
       const int t0 = static_cast<int>(f0), t1 = static_cast<int>(f1);
       const int i0 = std::max(0, t0 + (f0 > t0 ? 1 : 0));
       const int i1 = std::min(nx - 1, t1 - (f1 < t1 ? 1 : 0));
-      double* z_row = &map.z(0, jj);
-      int* cut_row = last_cut + static_cast<size_t>(jj) * nx;
+      double* z_row = z + piece->row_offset;
+      int* cut_row = last_cut + piece->row_offset;
       for (int ii = i0; ii <= i1; ++ii) {
         const double dx = center_x[ii] - px;
         const double r2 = dx * dx + dy2;
@@ -246,6 +246,7 @@ struct PlanSetup {
   const double *off_lo, *off_hi;
   const Rotation *rot_lo, *rot_hi;
   const double *skip_margin, *ring_outer, *ring_inner;
+  const double *sin_kappa0, *sin_kappa1, *cos_kappa_bound;  ///< r0 / R0, r1 / R0, 1 - z / R0 (never_cut)
   double R0, feed_per_tooth_mm, feed_x, feed_z;
   double behind_margin_mm;  ///< no material at dx < -behind_margin_mm (tool frame, along the feed)
 };
@@ -256,13 +257,12 @@ struct PlanSetup {
 // (the back of the tool) holds no material; near the tip (r < c) this never applies.
 bool never_cut(const PlanSetup& p, double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
   const EdgeElement& e = (*p.el)[k];
-  const double R0 = p.R0;
   double max_sin = std::max(sin_lo, sin_hi);
   const double m = ceil_int((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
   if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
   // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
-  const double sin_kappa = max_sin < 0 ? e.r0_mm / R0 : e.r1_mm / R0;
-  const double cos_kappa = p.feed_z < 0 ? 1 - e.z0_mm / R0 : 1 - e.z1_mm / R0;
+  const double sin_kappa = max_sin < 0 ? p.sin_kappa0[k] : p.sin_kappa1[k];
+  const double cos_kappa = p.cos_kappa_bound[k];
   const double h_max = p.feed_per_tooth_mm * (p.feed_x * sin_kappa * max_sin - p.feed_z * cos_kappa);
   if (h_max < -p.skip_margin[k]) return true;
   // Behind the tool axis the ball only rises over what an earlier pass cut: on a level path a cell
@@ -306,7 +306,7 @@ bool never_cut(const PlanSetup& p, double a_lo, double a_hi, double sin_lo, doub
       const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
       if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
       const double dx_lo = std::max(lo_x, w_lo), dx_hi = std::min(hi_x, w_hi);
-      pieces.push_back({jj, dx_lo * map.inv_cell(), dx_hi * map.inv_cell(), dy, dy2});
+      pieces.push_back({jj * map.nx(), dx_lo * map.inv_cell(), dx_hi * map.inv_cell(), dy, dy2});
     }
   }
   plan.count = static_cast<int>(pieces.size()) - plan.first;
@@ -427,6 +427,12 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
 
   // Behind the axis (never_cut): a full feed per tooth plus the down-hill reach, plus two cells.
   const double behind_margin = c + R0 * std::max(0.0, -g.feed_z) / g.feed_x + 2 * w;
+  // never_cut's bounds of f.n per element (ball: sin k = r / R0, cos k = 1 - z / R0).
+  std::vector<double> sin_kappa0(ne), sin_kappa1(ne), cos_kappa_bound(ne);
+  for (int k = 0; k < ne; ++k) {
+    sin_kappa0[k] = el[k].r0_mm / R0, sin_kappa1[k] = el[k].r1_mm / R0;
+    cos_kappa_bound[k] = g.feed_z < 0 ? 1 - el[k].z0_mm / R0 : 1 - el[k].z1_mm / R0;
+  }
   // The margin of never_cut, per element.
   std::vector<double> skip_margin(ne);
   for (int k = 0; k < ne; ++k) skip_margin[k] = 2 * c * c / std::max(el[k].r0_mm, c) + 0.1 * c;
@@ -464,6 +470,9 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
                              skip_margin.data(),
                              ring_outer.data(),
                              ring_inner.data(),
+                             sin_kappa0.data(),
+                             sin_kappa1.data(),
+                             cos_kappa_bound.data(),
                              R0,
                              c,
                              g.feed_x,
