@@ -17,8 +17,8 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 inline double fast_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double big = std::max(ax, ay), small = std::min(ax, ay);
-  if (big == 0) return 0.0;
-  const double a = small / big, a2 = a * a;
+  // At the origin a = 0 / tiny = 0, and the result 0 as before (without a branch).
+  const double a = small / std::max(big, std::numeric_limits<double>::min()), a2 = a * a;
   double r =
       a *
       (0.9999798339484715 +
@@ -337,6 +337,13 @@ void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
     const double half_chord = std::sqrt(R0 * R0 - y * y), y2 = y * y;
     const double z_cyl_level = R0 + (0.0 * fz - half_chord) / fx;  // the value on a level path
     for (int i = 0; i < i_star; ++i) z_row[i] = std::min(top[i], z_cyl_level);
+    if (fz == 0) {  // beyond the prefix u* = x fx > u0: the sphere, where it reaches
+      for (int i = i_star; i < nx; ++i) {
+        const double dx = x[i] - u0 * fx, rho2 = dx * dx + y2;
+        z_row[i] = rho2 < R0 * R0 ? std::min(top[i], u0 * fz + R0 - std::sqrt(R0 * R0 - rho2)) : top[i];
+      }
+      continue;
+    }
     for (int i = i_star; i < nx; ++i) {
       const double z_cyl = fz == 0 ? z_cyl_level : R0 + (x[i] * fz - half_chord) / fx;
       const double u_star = x[i] * fx + (z_cyl - R0) * fz;  // closest centre-line point
