@@ -15,7 +15,13 @@
 //    tool surface (a contact probe), not only when it erased volume;
 //  - only the ring of cells each element owns, within its sweep window, is visited (each row
 //    clipped to the window's two edge half-planes), and sweeps where the first-order chip c (f.n)
-//    is clearly negative (the back of the tool) are skipped;
+//    is clearly negative (the back of the tool) are skipped, as are sweeps wholly behind the tool
+//    axis by more than a feed per tooth (plus the down-hill reach R0 |f_z| / f_x): the ball only
+//    rises there over what earlier passes cut. Near the tip the chip bound never applies and this
+//    one removes most of the back half (Table 6: 9000 of 25000 element sweeps cut nothing);
+//  - an element's sweep depends on the tool position only through a shift along x, so its rows
+//    and their cell intervals (in cell units) are planned once per phase of the rotation and
+//    reused by every flute and revolution that sweeps that phase (about twice per prediction);
 //  - a flute cuts a cell once per pass: the sliver the tool's advance leaves above a cell just cut
 //    goes to the next flute (a per-cell last-cut stamp; forces move by < 0.2 % RMS of the peak);
 //  - the run-in steps only shape the stock: no volume or contact bookkeeping there.
@@ -25,6 +31,14 @@
 // ~3 cheap visits per cut here), also when used for the run-in alone. Having no windows, it also
 // showed what the windows' slack misses: 0.18 % RMS of the peak on Table 6 (0.15 mm/tooth), nothing
 // measurable at 0.02 mm/tooth (5e-14 N).
+// Measured and not kept (Table 6, callgrind; the forces of the kept changes are bit-identical to
+// the previous code on the unit-test cases, Table 6 and 29 more configurations): a branch-free
+// cell loop (cheap tests collecting candidates, selects instead of branches) ran 20 % slower on
+// this CPU, whose predictor does better than callgrind's model; booking cuts inside the cell loop
+// (53.3M against 52.1M); merging adjacent elements' row pieces would remove only 30 % of them,
+// column-major pieces 18 %; settling the run-in per cell on first use would touch 70000 cells at
+// >= 250 instructions each, what the run-in sweep costs; a coarser run-in step with the exact tool
+// position needs ~2 atan2 per cut and its own plans (estimated -1M of 45M).
 // Against the analytic model the difference is O(c / 2R(z)): the Z-map measures the true
 // trochoidal chip, the analytic model uses h = c sin(phi) sin(kappa).
 #include "core/milling/cut_geometry.hpp"
