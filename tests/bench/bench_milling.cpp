@@ -8,8 +8,8 @@
 // callgrind per prediction (whole process): 77.1M -> 65.1M, slope 83.3M -> 74.2M. Target not met.
 // Sweep plans per (element, phase) reused, row pieces in cell units, sweeps wholly behind the tool
 // axis skipped, one sweep call per flute, leaner stock set-up (forces bit-identical): callgrind per
-// prediction, zmap_forces 63.2M -> 44.1M (whole process 65.1M -> 46.0M), slope 72.3M -> 54.2M
-// (74.2M -> 56.1M). Medians of 5 repetitions, old and new binaries alternated 3 times (load 3-5 on
+// prediction, zmap_forces 63.2M -> 44.1M (this bench's process, one iteration: 66.0M -> 46.9M),
+// slope 72.3M -> 54.2M (75.1M -> 57.0M). Medians of 5 repetitions, old and new binaries alternated 3 times (load 3-5 on
 // the 2 cores): Z-map 8.07 / 8.07 / 7.11 -> 4.86 / 4.82 / 4.78 ms, slope 8.97 / 9.31 / 8.10 ->
 // 5.77 / 5.67 / 5.66 ms, analytic 0.29 ms both. Target met.
 #include <benchmark/benchmark.h>
