@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/common/error.hpp"
@@ -16,8 +17,8 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 inline double fast_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double big = std::max(ax, ay), small = std::min(ax, ay);
-  if (big == 0) return 0.0;
-  const double a = small / big, a2 = a * a;
+  // At the origin a = 0 / tiny = 0, and the result 0 as before (without a branch).
+  const double a = small / std::max(big, std::numeric_limits<double>::min()), a2 = a * a;
   double r =
       a *
       (0.9999798339484715 +
@@ -51,16 +52,26 @@ struct Rotation {
 // Bounding box of the annular sector r in [r0, r1], angle in [a_lo, a_hi] (clockwise from +y:
 // x = r sin a, y = r cos a), given the sines and cosines of its end angles.
 Box sector_box(double r0, double r1, double a_lo, double a_hi, const Rotation& lo, const Rotation& hi) {
-  Box b{std::min({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}), std::max({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
-        std::min({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c}), std::max({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c})};
+  Box b{std::min({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
+        std::max({r0 * lo.s, r0 * hi.s, r1 * lo.s, r1 * hi.s}),
+        std::min({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c}),
+        std::max({r0 * lo.c, r0 * hi.c, r1 * lo.c, r1 * hi.c})};
   // Extreme points of the outer arc inside the window (a = 0: +y, pi/2: +x, pi: -y, 3 pi/2: -x).
   const int q0 = ceil_int(a_lo / (0.5 * std::numbers::pi));
   for (int q = q0; q * 0.5 * std::numbers::pi <= a_hi && q < q0 + 4; ++q) {
     switch (((q % 4) + 4) % 4) {
-      case 0: b.y_hi = std::max(b.y_hi, r1); break;
-      case 1: b.x_hi = std::max(b.x_hi, r1); break;
-      case 2: b.y_lo = std::min(b.y_lo, -r1); break;
-      default: b.x_lo = std::min(b.x_lo, -r1); break;
+      case 0:
+        b.y_hi = std::max(b.y_hi, r1);
+        break;
+      case 1:
+        b.x_hi = std::max(b.x_hi, r1);
+        break;
+      case 2:
+        b.y_lo = std::min(b.y_lo, -r1);
+        break;
+      default:
+        b.x_lo = std::min(b.x_lo, -r1);
+        break;
     }
   }
   return b;
@@ -115,34 +126,191 @@ struct Wedge {
   }
 };
 
+// One row's cells of an element's sweep: dx (mm, from the tool axis) in [dx_lo, dx_hi], kept in
+// cells (dx / w) so that a tool position only shifts them.
+struct RowPiece {
+  int row_offset;  ///< of the row's first cell in the height field
+  double i_lo, i_hi, dy, dy2;
+};
+// A recorded cut: element, flute, column [lo, hi] (mm above the tip), its angular width and its
+// instant within the step (both in steps).
+struct Cut {
+  int k, j;
+  double lo, hi, width_steps, tau;
+};
+// An element's sweep at one phase: pieces [first, first + count); first < 0: not built yet.
+struct SweepPlan {
+  int first = -1, count = 0;
+  bool no_material = false;  ///< never_cut: its whole window holds no material
+};
+
 // Adds a cut column [lo, hi] (mm above the tip) to the volumes: shared among the elements from k
 // up by height, and over the steps its angular width covers (width_steps wide, centred tau steps
-// into the sweep; a box filter). Kept out of line: the cell loop keeps its registers.
-[[gnu::noinline]] void record_cut(const std::vector<EdgeElement>& el, int k, double lo, double hi,
-                                  double cell_area, double width_steps, double tau, int H,
-                                  double* const* spread_slot, size_t offset) {
-  const int ne = static_cast<int>(el.size());
-  double share[64];
-  int m_end = k;
-  for (int m = k; m < ne && m - k < 64; ++m) {
-    const double top = (m == ne - 1) ? hi : std::min(hi, el[m].z1_mm);
-    const double bottom = std::max(lo, el[m].z0_mm);
-    share[m - k] = top > bottom ? (top - bottom) * cell_area : 0.0;
-    m_end = m;
-    if (hi <= el[m].z1_mm) break;
-  }
+// into the sweep; a box filter). Each volume entry gets one addition per cut.
+// z0[m], z1[m]: element m's height range; z_cap[m] = z1[m], but +inf for the top element (the
+// column above the flute's top is its).
+inline void record_cut(const double* z0, const double* z1, const double* z_cap, int ne, int k, double lo,
+                       double hi, double cell_area, double width_steps, double tau, int H,
+                       double* const* spread_slot, size_t offset) {
   const double width = std::min(width_steps + 1e-9, 2.0 * H);
   const double from = tau - 0.5 * width, to = tau + 0.5 * width;
   // from > -H - 1 (t >= 0, width <= 2 H): truncation after a shift is the floor.
   const int q_from = static_cast<int>(from + (H + 1)) - (H + 1);
   const int q_to = static_cast<int>(to + (H + 1)) - (H + 1);
-  const int n_share = m_end - k + 1;
+  constexpr int kMaxSpread = 64;  // > 2 H + 2
+  double frac[kMaxSpread];
+  double* vol[kMaxSpread];
+  int n_q = 0;
   for (int q = q_from; q <= q_to; ++q) {
-    const double frac = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
-    if (frac <= 0) continue;
-    double* vol = spread_slot[H + q] + offset + k;
-    for (int d = 0; d < n_share; ++d) vol[d] += frac * share[d];
+    const double f = (std::min(to, q + 1.0) - std::max(from, static_cast<double>(q))) / width;
+    if (f <= 0) continue;
+    frac[n_q] = f;
+    vol[n_q++] = spread_slot[H + q] + offset;
   }
+  for (int m = k; m < ne && m - k < 64; ++m) {
+    const double top = std::min(hi, z_cap[m]);
+    const double bottom = std::max(lo, z0[m]);
+    if (top > bottom) {
+      const double share = (top - bottom) * cell_area;
+      for (int q = 0; q < n_q; ++q) vol[q][m] += frac[q] * share;
+    }
+    if (hi <= z1[m]) break;
+  }
+}
+
+// What one flute's sweep in one step needs of the tool (mm, rad).
+struct StepSweep {
+  double px, pz, R0, R0sq, half_lag_per_mm, a0_wrapped, dphi, cell_mm;
+  int step, flute, revisit_steps;
+  bool recording;
+};
+
+// Cuts the cells of one flute's sweep in one step, element by element (each its plan's row
+// pieces): a cell's column [z_cut, zc] is cut when the flute, at the height of the column's middle,
+// passes the cell (the helix lag decides the step). Recorded cuts are appended to cuts. Kept out
+// of line: its loops get registers of their own.
+[[gnu::noinline]] void sweep_flute(const StepSweep& c, HeightField& map, int* last_cut,
+                                   const double* center_x, const RowPiece* pieces, const SweepPlan* plans,
+                                   const double* ring_sq, int ne, std::vector<Cut>& cuts) {
+  const double px = c.px, pz = c.pz, R0 = c.R0, R0sq = c.R0sq;
+  const int s = c.step, j = c.flute;
+  const int nx = map.nx();
+  const double i_px = map.x_index(px);  // the tool axis in cells
+  double* z = &map.z(0, 0);
+  for (int k = 0; k < ne; ++k) {
+    if (plans[k].count == 0) continue;
+    const double r0sq = ring_sq[2 * k], r1sq = ring_sq[2 * k + 1];
+    const RowPiece* piece = pieces + plans[k].first;
+    for (const RowPiece* end = piece + plans[k].count; piece != end; ++piece) {
+      const double dy = piece->dy, dy2 = piece->dy2;
+      // The cells whose centres lie in the piece (ceil and floor by truncation: the grid's margin
+      // keeps the bounds above -1; clamped all the same).
+      const double f0 = i_px + piece->i_lo, f1 = i_px + piece->i_hi;
+      const int t0 = static_cast<int>(f0), t1 = static_cast<int>(f1);
+      const int i0 = std::max(0, t0 + (f0 > t0 ? 1 : 0));
+      const int i1 = std::min(nx - 1, t1 - (f1 < t1 ? 1 : 0));
+      double* z_row = z + piece->row_offset;
+      int* cut_row = last_cut + piece->row_offset;
+      for (int ii = i0; ii <= i1; ++ii) {
+        const double dx = center_x[ii] - px;
+        const double r2 = dx * dx + dy2;
+        if (r2 < r0sq || r2 >= r1sq) continue;
+        // This flute cut the cell earlier in this pass (checked first: the cheapest test).
+        int& cut_by = cut_row[ii];
+        if ((cut_by & 15) == j && s - (cut_by >> 4) < c.revisit_steps) continue;
+        double& zc = z_row[ii];
+        // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
+        const double d = pz + R0 - zc;
+        if (d >= 0 && d * d >= R0sq - r2) continue;
+        const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
+        if (zc <= z_cut) continue;
+        const double lo = z_cut - pz, hi = zc - pz;
+        // atan2 in [-pi, pi], the lag below 2 pi (helix <= 70 deg, z <= R0): t > -3 pi here.
+        double t = fast_atan2(dx, dy) + c.half_lag_per_mm * (lo + hi) - c.a0_wrapped;
+        while (t < 0) t += kTwoPi;
+        while (t >= kTwoPi) t -= kTwoPi;
+        if (t >= c.dphi) continue;
+        zc = z_cut;
+        cut_by = s * 16 + j;
+        if (c.recording) cuts.push_back({k, j, lo, hi, c.cell_mm / (std::sqrt(r2) * c.dphi), t / c.dphi});
+      }
+    }
+  }
+}
+
+// What the sweep plans are built from: per element, the sweep window's offsets from the sweep
+// start (and their rotations), the skip margin, the ring's half-chords per row.
+struct PlanSetup {
+  const std::vector<EdgeElement>* el;
+  const HeightField* map;
+  const double *off_lo, *off_hi;
+  const Rotation *rot_lo, *rot_hi;
+  const double *skip_margin, *ring_outer, *ring_inner;
+  const double *sin_kappa0, *sin_kappa1, *cos_kappa_bound;  ///< r0 / R0, r1 / R0, 1 - z / R0 (never_cut)
+  double R0, feed_per_tooth_mm, feed_x, feed_z;
+  double behind_margin_mm;  ///< no material at dx < -behind_margin_mm (tool frame, along the feed)
+};
+
+// Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
+// path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver c^2 / (2 r)
+// at the engagement boundaries. A sweep whose whole angular window has h < -(2 c^2 / r + 0.1 c)
+// (the back of the tool) holds no material; near the tip (r < c) this never applies.
+bool never_cut(const PlanSetup& p, double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
+  const EdgeElement& e = (*p.el)[k];
+  double max_sin = std::max(sin_lo, sin_hi);
+  const double m = ceil_int((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
+  if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
+  // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
+  const double sin_kappa = max_sin < 0 ? p.sin_kappa0[k] : p.sin_kappa1[k];
+  const double cos_kappa = p.cos_kappa_bound[k];
+  const double h_max = p.feed_per_tooth_mm * (p.feed_x * sin_kappa * max_sin - p.feed_z * cos_kappa);
+  if (h_max < -p.skip_margin[k]) return true;
+  // Behind the tool axis the ball only rises over what an earlier pass cut: on a level path a cell
+  // last cut with the axis delta further back (delta <= c, the previous flute) holds material only
+  // if dx > -delta / 2; going down-hill the ball's lower part reaches R0 |f_z| / f_x further back.
+  // Near the tip, where the chip bound above never applies, this skips most of the back half.
+  const double dx_max = max_sin >= 0 ? e.r1_mm * max_sin : e.r0_mm * max_sin;
+  return dx_max < -p.behind_margin_mm;
+}
+
+// Element k's sweep plan for the sweep starting at a0 (at the tip; rot_a0 its rotation): its row
+// pieces are appended to pieces. Out of line: its loop gets registers of its own.
+[[gnu::noinline]] SweepPlan build_plan(const PlanSetup& p, int k, double a0, const Rotation& rot_a0,
+                                       std::vector<RowPiece>& pieces) {
+  const HeightField& map = *p.map;
+  const int ny = map.ny();
+  SweepPlan plan{static_cast<int>(pieces.size()), 0};
+  const EdgeElement& e = (*p.el)[k];
+  const double r1sq = e.r1_mm * e.r1_mm;
+  const double a_lo = a0 + p.off_lo[k], a_hi = a0 + p.off_hi[k];
+  const Rotation lo = rot_a0 + p.rot_lo[k], hi = rot_a0 + p.rot_hi[k];
+  if (never_cut(p, a_lo, a_hi, lo.s, hi.s, k)) {
+    plan.no_material = true;
+    return plan;
+  }
+  const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
+  const Wedge wedge(lo, hi, a_hi - a_lo);
+  int j0, j1;
+  map.y_range(b.y_lo, b.y_hi, j0, j1);
+  const double* outer_row = p.ring_outer + static_cast<size_t>(k) * ny;
+  const double* inner_row = p.ring_inner + static_cast<size_t>(k) * ny;
+  for (int jj = j0; jj <= j1; ++jj) {
+    const double dy = map.center_y_mm(jj), dy2 = dy * dy;
+    if (dy2 >= r1sq) continue;
+    // The row's piece of the sweep's angular window, within its box ...
+    double w_lo = b.x_lo, w_hi = b.x_hi;
+    if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
+    // ... and the two pieces of this row that lie in the element's ring.
+    const double outer = outer_row[jj], inner = inner_row[jj];
+    for (int side = 0; side < 2; ++side) {
+      const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
+      if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
+      const double dx_lo = std::max(lo_x, w_lo), dx_hi = std::min(hi_x, w_hi);
+      pieces.push_back({jj * map.nx(), dx_lo * map.inv_cell(), dx_hi * map.inv_cell(), dy, dy2});
+    }
+  }
+  plan.count = static_cast<int>(pieces.size()) - plan.first;
+  return plan;
 }
 
 // The stock before the run-in: top plane (and wall) minus the envelope that the ball swept while
@@ -150,28 +318,43 @@ struct Wedge {
 // centre line, closed by the sphere at u0). Exact, so the run-in only needs one flute pitch.
 void initialise_stock(HeightField& map, const CutGeometry& g, double u0) {
   const double R0 = g.radius_mm, fx = g.feed_x, fz = g.feed_z;
+  const int nx = map.nx();
+  std::vector<double> x(nx), top(nx);
+  for (int i = 0; i < nx; ++i) x[i] = map.center_x_mm(i), top[i] = g.stock_top_z_mm(x[i]);
+  // On a level path the closest centre-line point is u* = x fx, whatever the row: the columns
+  // with u* <= u0 (behind the sphere's centre) form a prefix, where the envelope is the cylinder.
+  int i_star = 0;
+  if (fz == 0)
+    while (i_star < nx && x[i_star] * fx <= u0) ++i_star;
   for (int j = 0; j < map.ny(); ++j) {
     const double y = map.center_y_mm(j);
     if (!g.inside_wall(0.0, y)) continue;  // the wall is along x: the row stays empty
-    if (std::abs(y) >= R0) {               // beyond the ball's reach: the top plane
-      for (int i = 0; i < map.nx(); ++i) map.z(i, j) = g.stock_top_z_mm(map.center_x_mm(i));
+    double* z_row = &map.z(0, j);
+    if (std::abs(y) >= R0) {  // beyond the ball's reach: the top plane
+      for (int i = 0; i < nx; ++i) z_row[i] = top[i];
       continue;
     }
     const double half_chord = std::sqrt(R0 * R0 - y * y), y2 = y * y;
     const double z_cyl_level = R0 + (0.0 * fz - half_chord) / fx;  // the value on a level path
-    for (int i = 0; i < map.nx(); ++i) {
-      const double x = map.center_x_mm(i);
-      double z = g.stock_top_z_mm(x);
-      const double z_cyl = fz == 0 ? z_cyl_level : R0 + (x * fz - half_chord) / fx;
-      const double u_star = x * fx + (z_cyl - R0) * fz;  // closest centre-line point
+    for (int i = 0; i < i_star; ++i) z_row[i] = std::min(top[i], z_cyl_level);
+    if (fz == 0) {  // beyond the prefix u* = x fx > u0: the sphere, where it reaches
+      for (int i = i_star; i < nx; ++i) {
+        const double dx = x[i] - u0 * fx, rho2 = dx * dx + y2;
+        z_row[i] = rho2 < R0 * R0 ? std::min(top[i], u0 * fz + R0 - std::sqrt(R0 * R0 - rho2)) : top[i];
+      }
+      continue;
+    }
+    for (int i = i_star; i < nx; ++i) {
+      const double z_cyl = fz == 0 ? z_cyl_level : R0 + (x[i] * fz - half_chord) / fx;
+      const double u_star = x[i] * fx + (z_cyl - R0) * fz;  // closest centre-line point
       double env = 1e300;
       if (u_star <= u0) {
         env = z_cyl;
       } else {
-        const double dx = x - u0 * fx, rho2 = dx * dx + y2;
+        const double dx = x[i] - u0 * fx, rho2 = dx * dx + y2;
         if (rho2 < R0 * R0) env = u0 * fz + R0 - std::sqrt(R0 * R0 - rho2);
       }
-      map.z(i, j) = std::min(z, env);
+      z_row[i] = std::min(top[i], env);
     }
   }
 }
@@ -249,23 +432,17 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     }
   }
 
-  // Skip sweeps where no chip can exist: the stock here is planes and a wall cut by a straight
-  // path, whose chip is the first-order h = c (f.n) plus at most the second-order sliver
-  // c^2 / (2 r) at the engagement boundaries. A sweep whose whole angular window has
-  // h < -(2 c^2 / r + 0.1 c) (the back of the tool) holds no material; near the tip (r < c) this
-  // never applies.
+  // Behind the axis (never_cut): a full feed per tooth plus the down-hill reach, plus two cells.
+  const double behind_margin = c + R0 * std::max(0.0, -g.feed_z) / g.feed_x + 2 * w;
+  // never_cut's bounds of f.n per element (ball: sin k = r / R0, cos k = 1 - z / R0).
+  std::vector<double> sin_kappa0(ne), sin_kappa1(ne), cos_kappa_bound(ne);
+  for (int k = 0; k < ne; ++k) {
+    sin_kappa0[k] = el[k].r0_mm / R0, sin_kappa1[k] = el[k].r1_mm / R0;
+    cos_kappa_bound[k] = g.feed_z < 0 ? 1 - el[k].z0_mm / R0 : 1 - el[k].z1_mm / R0;
+  }
+  // The margin of never_cut, per element.
   std::vector<double> skip_margin(ne);
   for (int k = 0; k < ne; ++k) skip_margin[k] = 2 * c * c / std::max(el[k].r0_mm, c) + 0.1 * c;
-  auto never_cut = [&](double a_lo, double a_hi, double sin_lo, double sin_hi, int k) {
-    double max_sin = std::max(sin_lo, sin_hi);
-    const double m = ceil_int((a_lo - 0.5 * std::numbers::pi) / kTwoPi);
-    if (0.5 * std::numbers::pi + kTwoPi * m <= a_hi) max_sin = 1.0;
-    // Bound f.n from above over the element's extent (ball: sin k = r / R0, cos k = 1 - z / R0).
-    const double sin_kappa = max_sin < 0 ? el[k].r0_mm / R0 : el[k].r1_mm / R0;
-    const double cos_kappa = g.feed_z < 0 ? 1 - el[k].z0_mm / R0 : 1 - el[k].z1_mm / R0;
-    const double h_max = c * (g.feed_x * sin_kappa * max_sin - g.feed_z * cos_kappa);
-    return h_max < -skip_margin[k];
-  };
 
   // Per element, the offsets from a flute's sweep start a0 (at the tip) of its sweep window ends
   // and of its edge point psi.
@@ -278,6 +455,49 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     rot_hi[k] = Rotation(off_hi[k]);
     rot_psi[k] = Rotation(0.5 * dphi - el[k].lag_rad);
   }
+
+  // An element's sweep depends on the tool position only through a shift along x: which rows it
+  // crosses and each row's dx interval (its ring within its angular window) depend on the sweep's
+  // phase alone. With the steps dividing the flute pitch the phases repeat (each is swept about
+  // twice per prediction), so each plan is built once, on first use.
+  std::vector<RowPiece> pieces;
+  pieces.reserve(static_cast<size_t>(ne) * M * 6);
+  const bool plans_by_phase = M % N == 0;
+  const int n_phase = plans_by_phase ? M : 1;
+  std::vector<SweepPlan> plans(static_cast<size_t>(ne) * n_phase);  // plans[phase * ne + k]
+  std::vector<double> ring_sq(2 * static_cast<size_t>(ne));         // per element r0^2, r1^2
+  for (int k = 0; k < ne; ++k)
+    ring_sq[2 * k] = el[k].r0_mm * el[k].r0_mm, ring_sq[2 * k + 1] = el[k].r1_mm * el[k].r1_mm;
+  const PlanSetup plan_setup{&el,
+                             &map,
+                             off_lo.data(),
+                             off_hi.data(),
+                             rot_lo.data(),
+                             rot_hi.data(),
+                             skip_margin.data(),
+                             ring_outer.data(),
+                             ring_inner.data(),
+                             sin_kappa0.data(),
+                             sin_kappa1.data(),
+                             cos_kappa_bound.data(),
+                             R0,
+                             c,
+                             g.feed_x,
+                             g.feed_z,
+                             behind_margin};
+
+  // The plans of flute j's sweep in step s (starting at a0), built on first use. The sweep start
+  // lies on the grid of the steps when the flutes divide it: its index there is the phase.
+  auto plans_of = [&](int s, int j, double a0) -> const SweepPlan* {
+    const int phase = plans_by_phase ? ((s - n_run + j * (M / N)) % M + M) % M : 0;
+    SweepPlan* phase_plans = &plans[static_cast<size_t>(phase) * ne];
+    if (!plans_by_phase || phase_plans[0].first < 0) {  // built together: all or none
+      if (!plans_by_phase) pieces.clear();
+      const Rotation rot_a0(a0);
+      for (int k = 0; k < ne; ++k) phase_plans[k] = build_plan(plan_setup, k, a0, rot_a0, pieces);
+    }
+    return phase_plans;
+  };
 
   // A cell is cut at one instant, but it spans w / r radians of rotation: its volume is spread
   // over that angle (a box filter, anti-aliasing the cell grid against the rotation steps). The
@@ -293,6 +513,13 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     return &contact_history[static_cast<size_t>(((step % K) + K) % K) * N * ne];
   };
 
+  std::vector<double> el_z0(ne), el_z1(ne), el_z_cap(ne);  // for record_cut
+  for (int k = 0; k < ne; ++k) {
+    el_z0[k] = el[k].z0_mm, el_z1[k] = el[k].z1_mm;
+    el_z_cap[k] = k == ne - 1 ? std::numeric_limits<double>::infinity() : el[k].z1_mm;
+  }
+  std::vector<Cut> cuts;  // this step's recorded cuts
+  cuts.reserve(4096);
   ForceHistory out;
   out.resize(M);
   for (int s = 0; s < n_run + M_sim + H; ++s) {
@@ -307,7 +534,15 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
     const bool recording = s + H >= n_run;
     for (int j = 0; j < N && s >= n_run; ++j) {
       const Rotation a0(phi_c + j * kTwoPi / N - 0.5 * dphi);
+      // No probe where the sweep finds no material in its whole window (cached plans only: they
+      // stay valid for the sweep below).
+      const SweepPlan* flute_plans =
+          plans_by_phase ? plans_of(s, j, phi_c + j * kTwoPi / N - 0.5 * dphi) : nullptr;
       for (int k = 0; k < ne; ++k) {
+        if (flute_plans != nullptr && flute_plans[k].no_material) {
+          contact[static_cast<size_t>(j) * ne + k] = false;
+          continue;
+        }
         const Rotation psi = a0 + rot_psi[k];
         const double x = px + el[k].r_mm * psi.s, y = el[k].r_mm * psi.c;
         // The cell under the edge point holds material above the tool surface there.
@@ -323,67 +558,21 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
         contact[static_cast<size_t>(j) * ne + k] = touch;
       }
     }
+    StepSweep step{px, pz, R0, R0sq, 0.5 * lag_per_mm, 0.0, dphi, w, s, 0, revisit_steps, recording};
     for (int j = 0; j < N; ++j) {
-      const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;  // sweep start of flute j at the tip
-      const Rotation rot_a0(a0);
+      const double a0 = phi_c + j * kTwoPi / N - 0.5 * dphi;            // sweep start of flute j at the tip
       const double a0_wrapped = a0 - kTwoPi * std::floor(a0 / kTwoPi);  // in [0, 2 pi)
-      for (int k = 0; k < ne; ++k) {
-        const EdgeElement& e = el[k];
-        const double r0sq = e.r0_mm * e.r0_mm, r1sq = e.r1_mm * e.r1_mm;
-        const double a_lo = a0 + off_lo[k], a_hi = a0 + off_hi[k];
-        const Rotation lo = rot_a0 + rot_lo[k], hi = rot_a0 + rot_hi[k];
-        if (never_cut(a_lo, a_hi, lo.s, hi.s, k)) continue;
-        const Box b = sector_box(e.r0_mm, e.r1_mm, a_lo, a_hi, lo, hi);
-        const Wedge wedge(lo, hi, a_hi - a_lo);
-        int j0, j1;
-        map.y_range(b.y_lo, b.y_hi, j0, j1);
-        for (int jj = j0; jj <= j1; ++jj) {
-          const double dy = map.center_y_mm(jj), dy2 = dy * dy;
-          if (dy2 >= r1sq) continue;
-          // The row's piece of the sweep's angular window, within its box ...
-          double w_lo = b.x_lo, w_hi = b.x_hi;
-          if (!wedge.clip_row(dy, w_lo, w_hi)) continue;
-          // ... and the two pieces of this row that lie in the element's ring.
-          const double outer = ring_outer[static_cast<size_t>(k) * ny + jj];
-          const double inner = ring_inner[static_cast<size_t>(k) * ny + jj];
-          for (int side = 0; side < 2; ++side) {
-            const double lo_x = side == 0 ? -outer : inner, hi_x = side == 0 ? -inner : outer;
-            if (hi_x < w_lo || lo_x > w_hi) continue;  // this piece lies outside the sweep's window
-            int i0, i1;
-            map.x_range(px + std::max(lo_x, w_lo), px + std::min(hi_x, w_hi), i0, i1);
-            double* z_row = &map.z(0, jj);
-            int* cut_row = &last_cut[static_cast<size_t>(jj) * nx];
-            for (int ii = i0; ii <= i1; ++ii) {
-              const double dx = center_x[ii] - px;
-              const double r2 = dx * dx + dy2;
-              if (r2 < r0sq || r2 >= r1sq) continue;
-              // This flute cut the cell earlier in this pass (checked first: the cheapest test).
-              int& cut_by = cut_row[ii];
-              if ((cut_by & 15) == j && s - (cut_by >> 4) < revisit_steps) continue;
-              double& zc = z_row[ii];
-              // No material above the ball here: zc <= pz + R0 - sqrt(R0^2 - r2), without the sqrt.
-              const double d = pz + R0 - zc;
-              if (d >= 0 && d * d >= R0sq - r2) continue;
-              const double z_cut = pz + R0 - std::sqrt(R0sq - r2);
-              if (zc <= z_cut) continue;
-              // The cell's column [z_cut, zc] is cut when the flute, at the height of the column's
-              // middle, passes the cell: the helix lag decides the step.
-              const double lo = z_cut - pz, hi = zc - pz;
-              // atan2 in [-pi, pi], the lag below 2 pi (helix <= 70 deg, z <= R0): t > -3 pi here.
-              double t = fast_atan2(dx, dy) + lag_per_mm * 0.5 * (lo + hi) - a0_wrapped;
-              while (t < 0) t += kTwoPi;
-              while (t >= kTwoPi) t -= kTwoPi;
-              if (t >= dphi) continue;
-              zc = z_cut;
-              cut_by = s * 16 + j;
-              if (!recording) continue;
-              record_cut(el, k, lo, hi, cell_area, w / (std::sqrt(r2) * dphi), t / dphi, H, spread_slot,
-                         static_cast<size_t>(j) * ne);
-            }
-          }
-        }
-      }
+      step.a0_wrapped = a0_wrapped;
+      step.flute = j;
+      const SweepPlan* phase_plans = plans_of(s, j, a0);
+      sweep_flute(step, map, last_cut.data(), center_x.data(), pieces.data(), phase_plans, ring_sq.data(), ne,
+                  cuts);
     }
+    // Booked after the sweep, in the order cut: the cell loop stays free of calls (registers).
+    for (const Cut& cut : cuts)
+      record_cut(el_z0.data(), el_z1.data(), el_z_cap.data(), ne, cut.k, cut.lo, cut.hi, cell_area,
+                 cut.width_steps, cut.tau, H, spread_slot, static_cast<size_t>(cut.j) * ne);
+    cuts.clear();
     const int done = s - H;  // this step receives nothing more
     if (done < n_run) continue;
     const int out_index = done - n_run;
@@ -397,8 +586,8 @@ ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell
         if (vol[k] <= 0 && !touch[k]) continue;
         const EdgeElement& e = el[k];
         const Rotation psi = a0 + rot_psi[k];
-        add_element_force(e, g.coefficients[k], psi.s, psi.c, vol[k] / (e.r_mm * dphi),
-                          touch[k] != 0, f, torque);
+        add_element_force(e, g.coefficients[k], psi.s, psi.c, vol[k] / (e.r_mm * dphi), touch[k] != 0, f,
+                          torque);
       }
     }
     out.fx_n[out_index] = f[0];
