@@ -2,6 +2,7 @@
 // Gray-Monaghan artificial stress (Gray, Monaghan & Swift 2001) against the tensile instability:
 // in principal axes, a tensile stress component sigma' > 0 gets R' = -eps sigma'/rho^2; the pair
 // term is f^n (R_a + R_b) with f = W(r)/W(dx) added to the momentum equation.
+#include <algorithm>
 #include <cmath>
 
 namespace sphcut::sph {
@@ -30,6 +31,13 @@ inline double artificial_stress_factor(double w_over_wdx, int n) {
   double out = 1.0;
   for (int k = 0; k < n; ++k) out *= w_over_wdx;
   return out;
+}
+
+/// ArtificialStressForm::kClosingPairs: f^n less its value at the initial spacing, for pairs closer
+/// than it only. Gone is the smooth part of f^n (R_a + R_b), which on any tension acts like a stress
+/// ~eps softer at the nearest neighbours; kept is the push-apart slope n f'(dx) of a closing pair.
+inline double artificial_stress_closing_factor(double w_over_wdx, int n) {
+  return std::max(0.0, artificial_stress_factor(w_over_wdx, n) - 1.0);
 }
 
 }  // namespace sphcut::sph

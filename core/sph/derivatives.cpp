@@ -15,7 +15,8 @@ namespace {
 
 // The pass over the sorted particles [a0, a1). Always inlined into the per-ISA entry points below,
 // so that the same source is compiled once per instruction set.
-// kN > 0: artificial-stress exponent fixed at compile time (the common n = 4); 0: off; -1: runtime.
+// kN > 0: artificial-stress exponent fixed at compile time (the common n = 4); 0: off; -1: runtime;
+// -2: runtime, ArtificialStressForm::kClosingPairs.
 template <class Kernel, bool kHeat, int kN>
 [[gnu::always_inline]] inline void pass_body(const NeighbourGrid& grid, std::size_t a0, std::size_t a1,
                                              const PassInputs& in, const PassOutputs& out, const PassParams& prm,
@@ -73,6 +74,8 @@ template <class Kernel, bool kHeat, int kN>
         if constexpr (kN == 4) {
           const double f2 = fw * fw;
           fn = f2 * f2;
+        } else if constexpr (kN == -2) {
+          fn = artificial_stress_closing_factor(fw, n_runtime);
         } else {
           fn = artificial_stress_factor(fw, n_runtime);
         }
@@ -182,14 +185,19 @@ RangeFn<Kernel> pick_isa() {
 
 template <class Kernel>
 RangeFn<Kernel> pick(const PassParams& prm) {
-  const int mode = !prm.artificial_stress ? 0 : (prm.artificial_stress_n == 4 ? 4 : -1);
+  const int mode = !prm.artificial_stress          ? 0
+                   : prm.artificial_stress_closing ? -2
+                   : prm.artificial_stress_n == 4  ? 4
+                                                   : -1;
   if (prm.conduction) {
     if (mode == 0) return pick_isa<Kernel, true, 0>();
     if (mode == 4) return pick_isa<Kernel, true, 4>();
+    if (mode == -2) return pick_isa<Kernel, true, -2>();
     return pick_isa<Kernel, true, -1>();
   }
   if (mode == 0) return pick_isa<Kernel, false, 0>();
   if (mode == 4) return pick_isa<Kernel, false, 4>();
+  if (mode == -2) return pick_isa<Kernel, false, -2>();
   return pick_isa<Kernel, false, -1>();
 }
 

@@ -40,6 +40,7 @@ struct PassParams {
   double inv_w_dx = 0;          ///< 1/W(dx) for the artificial-stress factor
   int artificial_stress_n = 4;
   bool artificial_stress = true;
+  bool artificial_stress_closing = false;  ///< ArtificialStressForm::kClosingPairs
   double xsph_eps = 0.5;
   bool conduction = false;
   int threads = 1;

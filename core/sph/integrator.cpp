@@ -160,6 +160,7 @@ double SolverState::step() {
   prm.inv_w_dx = 1.0 / kernel_value(opt.kernel, h, dx);
   prm.artificial_stress_n = opt.artificial_stress_n;
   prm.artificial_stress = opt.artificial_stress_eps > 0;
+  prm.artificial_stress_closing = opt.artificial_stress_form == ArtificialStressForm::kClosingPairs;
   prm.xsph_eps = opt.xsph_eps;
   prm.conduction = opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
   prm.threads = threads;

@@ -13,6 +13,9 @@ void validate(const SolverOptions& o) {
   require_in_range("solver.av_beta", o.av_beta, 0.0, 10.0);
   require_in_range("solver.artificial_stress_eps", o.artificial_stress_eps, 0.0, 1.0);
   require_in_range("solver.artificial_stress_n", o.artificial_stress_n, 1, 8);
+  if (o.artificial_stress_form != ArtificialStressForm::kGrayMonaghan &&
+      o.artificial_stress_form != ArtificialStressForm::kClosingPairs)
+    throw InvalidArgument("solver.artificial_stress_form", "must be kGrayMonaghan or kClosingPairs");
   require_in_range("solver.xsph_eps", o.xsph_eps, 0.0, 1.0);
   require_in_range("solver.cfl", o.cfl, 1e-6, 1.0);
   if (!(o.max_dt_s > 0)) throw InvalidArgument("solver.max_dt_s", "must be > 0 (infinity = no bound)");

@@ -11,6 +11,16 @@ enum class KernelKind {
   kWendlandC2,   ///< Wendland C2: no pairing instability at large neighbour counts
 };
 
+/// Pair form of the Gray-Monaghan artificial stress (artificial_stress.hpp); f = W(r)/W(dx).
+enum class ArtificialStressForm {
+  kGrayMonaghan,  ///< pair factor f^n: also acts on every smooth tension, as a stress ~eps softer at
+                  ///< the nearest neighbours (f = 1): plate period +3.5 % at eps 0.3
+  kClosingPairs,  ///< pair factor max(0, f^n - 1): only pairs closer than dx (clumping) are pushed
+                  ///< apart, with the same slope; no force on a lattice strained smoothly at or
+                  ///< beyond dx. Needs a larger eps (plate, quadratic gradient: unstable at 0.3,
+                  ///< marginal at 0.6, stable at 1)
+};
+
 /// Options of one solver; each field says why it exists.
 struct SolverOptions {
   KernelKind kernel = KernelKind::kWendlandC2;  ///< smoothing kernel
@@ -32,6 +42,7 @@ struct SolverOptions {
   bool av_heating = true;              ///< artificial-viscosity dissipation heats the particles
   double artificial_stress_eps = 0.3;  ///< Gray-Monaghan artificial stress factor, >= 0 (0 = off)
   int artificial_stress_n = 4;         ///< exponent of (W/W(dx)) in the artificial stress, in [1, 8]
+  ArtificialStressForm artificial_stress_form = ArtificialStressForm::kGrayMonaghan;  ///< see the enum
   double xsph_eps = 0.5;               ///< XSPH velocity smoothing of the position update, in [0, 1]
   double cfl = 0.3;                    ///< dt = cfl h / (c0 + |v|max), in (0, 1]
   double max_dt_s = std::numeric_limits<double>::infinity();  ///< optional upper bound on dt

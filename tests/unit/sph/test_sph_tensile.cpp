@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "core/sph/solver.hpp"
 #include "sph_test_blocks.hpp"
@@ -33,7 +34,8 @@ SpacingStats spacing(const ParticleSet& p) {
   return {*std::min_element(nn.begin(), nn.end()) / mean, *std::max_element(nn.begin(), nn.end()) / mean};
 }
 
-SpacingStats pull(double artificial_stress_eps, KernelKind kernel, int steps) {
+SpacingStats pull(double artificial_stress_eps, KernelKind kernel, int steps,
+                  ArtificialStressForm form = ArtificialStressForm::kGrayMonaghan) {
   const int n = 21;
   const double dx = 1.0 / (n - 1);
   ParticleSet p;
@@ -43,6 +45,7 @@ SpacingStats pull(double artificial_stress_eps, KernelKind kernel, int steps) {
   SolverOptions opt;
   opt.kernel = kernel;
   opt.artificial_stress_eps = artificial_stress_eps;
+  opt.artificial_stress_form = form;
   opt.threads = 1;
   // The steps and limits below were measured with the pulling column's stress from its own
   // continuity density (it pulls with its own tension as well as the block's). With the
@@ -77,6 +80,76 @@ TEST(TensileInstability, ArtificialStressKeepsSpacingUniform) {
   const SpacingStats s = pull(0.3, KernelKind::kWendlandC2, kSteps);
   EXPECT_GT(s.min_over_mean, 0.65);
   EXPECT_LT(s.max_over_mean, 1.25);
+}
+
+// The closing-pairs form at the eps the plate needs: measured nn min/mean 0.93, max/mean 1.05
+// (0.82 / 1.14 at eps 0.6); at 3000 steps (24 % strain) 0.60 / 1.11.
+TEST(TensileInstability, ClosingPairsArtificialStressKeepsSpacingUniform) {
+  const SpacingStats s = pull(1.0, KernelKind::kWendlandC2, kSteps, ArtificialStressForm::kClosingPairs);
+  EXPECT_GT(s.min_over_mean, 0.65);
+  EXPECT_LT(s.max_over_mean, 1.25);
+}
+
+// The smooth part of the artificial stress: a lattice stretched 4 % along x (mass scaled, so the
+// density and the EOS pressure stay at rest) under sigma_xx = s0 (1 + x/L). The x-acceleration
+// of the interior particles, from the first step's SPH sums, against the same without the term.
+// Gray-Monaghan (f^n) softens the pair forces of the nearest neighbours and so changes it; the
+// closing-pairs form must not: no pair is closer than dx (the y pairs at dx carry no force from
+// an R with sigma_xx only). shift_dx moves the centre particle towards its +x neighbour: a
+// closing pair, which the closing-pairs form must push apart.
+constexpr int kSide = 15, kCentre = 7 * kSide + 7;
+std::vector<double> smooth_tension_ax(double eps, ArtificialStressForm form, double shift_dx = 0.0) {
+  const int n = kSide;
+  const double dx = 1e-3, stretch = 1.04, rho = 1.0, s0 = 1e4, len = n * dx;
+  ParticleSet p;
+  testing::add_block(p, n, n, dx, 0.0, 0.0, rho, ParticleKind::kWorkpiece);
+  p.sxx_pa.assign(p.size(), 0.0);
+  p.szz_pa.assign(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x_m[i] *= stretch;
+    p.mass_kg_per_m[i] *= stretch;
+    p.sxx_pa[i] = s0 * (1.0 + p.x_m[i] / len);
+    p.szz_pa[i] = -p.sxx_pa[i];  // deviatoric
+  }
+  p.x_m[kCentre] += shift_dx * dx;
+  SolverOptions opt;
+  opt.artificial_stress_eps = eps;
+  opt.artificial_stress_form = form;
+  opt.av_alpha = opt.av_beta = 0.0;
+  opt.threads = 1;
+  Solver solver(std::move(p), testing::elastic_material(1e7, 0.4, rho), opt, dx);
+  std::vector<double> ax(n * n, 0.0);
+  solver.set_external_force([&](const ParticleSet& s, std::vector<double>& a, std::vector<double>&, double) {
+    for (std::size_t i = 0; i < s.size(); ++i) ax[s.id[i]] = a[i];
+    return Eigen::Vector2d(0, 0);
+  });
+  solver.step();
+  return ax;
+}
+
+TEST(ArtificialStress, ClosingPairsFormExertsNoForceOnASmoothlyStrainedLattice) {
+  const auto plain = smooth_tension_ax(0.0, ArtificialStressForm::kGrayMonaghan);
+  const auto gray = smooth_tension_ax(0.3, ArtificialStressForm::kGrayMonaghan);
+  const auto closing = smooth_tension_ax(1.0, ArtificialStressForm::kClosingPairs);
+  const int n = kSide;
+  double ref = 0, d_gray = 0, d_closing = 0;
+  for (int j = 3; j < n - 3; ++j)  // interior: beyond the support (2h = 2.6 dx) of every edge
+    for (int i = 3; i < n - 3; ++i) {
+      const int k = j * n + i;
+      ref = std::max(ref, std::abs(plain[k]));
+      d_gray = std::max(d_gray, std::abs(gray[k] - plain[k]));
+      d_closing = std::max(d_closing, std::abs(closing[k] - plain[k]));
+    }
+  std::printf("smooth tension: interior |ax| %.3e, change by Gray-Monaghan %.3e, by closing pairs %.3e\n",
+              ref, d_gray, d_closing);
+  ASSERT_GT(ref, 0.0);
+  EXPECT_GT(d_gray, 0.05 * ref);   // the bias the closing-pairs form removes
+  EXPECT_LT(d_closing, 1e-9 * ref);  // none
+  // A pair closed to 0.84 dx: pushed apart (the centre particle back towards -x).
+  const double push = smooth_tension_ax(1.0, ArtificialStressForm::kClosingPairs, 0.2)[kCentre] -
+                      smooth_tension_ax(0.0, ArtificialStressForm::kGrayMonaghan, 0.2)[kCentre];
+  std::printf("closing pair: extra ax of the centre particle %.3e\n", push);
+  EXPECT_LT(push, -0.05 * ref);
 }
 
 }  // namespace
