@@ -6,6 +6,7 @@
 // L = 0.2 m, k L = 1.875): T = 0.2541 s. Timoshenko (shear, kappa = 5/6, and rotary inertia)
 // for H/L = 0.1 puts the first mode 0.95 % longer (shooting solution of the two Timoshenko
 // equations, clamped/free); the tests compare against the thin-plate value as the issue asks.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -64,6 +65,8 @@ struct PlateRun {
   double half_period_s = 0;  ///< 2 x the first downward zero crossing of the tip displacement
   double period_s = 0;       ///< the next upward zero crossing: one full measured period (0 if not reached)
   EnergyLedger energy;       ///< at half period
+  double nn_min_over_dx = 0, nn_max_over_dx = 0;  ///< nearest-neighbour distance extremes of the free
+                                                  ///< plate at the end: clumping (tensile instability)
   long steps = 0;
   double wall_s = 0;
 };
@@ -121,6 +124,16 @@ inline PlateRun run_plate(const PlateSetup& setup) {
   }
   out.steps = solver.steps();
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const ParticleSet& s = solver.particles();
+  out.nn_min_over_dx = INFINITY;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.id[i] < first_free) continue;
+    double best = INFINITY;
+    for (std::size_t j = 0; j < s.size(); ++j)
+      if (j != i) best = std::min(best, std::hypot(s.x_m[i] - s.x_m[j], s.y_m[i] - s.y_m[j]));
+    out.nn_min_over_dx = std::min(out.nn_min_over_dx, best / dx);
+    out.nn_max_over_dx = std::max(out.nn_max_over_dx, best / dx);
+  }
   return out;
 }
 
