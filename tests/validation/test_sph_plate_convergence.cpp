@@ -6,6 +6,9 @@
 //    Caveat (test_sph_plate.cpp): the surface-gradient error falls faster than 1/N and the
 //    artificial-stress bias (~+3.5 %) does not fall at all, so the extrapolation is optimistic.
 // 2. Quadratic-exact gradient at 8 across, one full measured period.
+// 3. The same with the closing-pairs artificial stress (no smooth part, test_sph_plate.cpp) at 8
+//    and 10 across: within 5 % of the thin plate and converging (6 across 1.0606, 8 1.0460,
+//    10 1.0406; Gray-Monaghan eps 0.3 at 8: 1.0749).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -15,7 +18,8 @@
 namespace sphcut::sph {
 namespace {
 
-testing::PlateRun run(int across, double vf, bool quadratic, double max_periods, double clamp_m) {
+testing::PlateRun run(int across, double vf, bool quadratic, double max_periods, double clamp_m,
+                      ArtificialStressForm form = ArtificialStressForm::kGrayMonaghan, double as_eps = 0.3) {
   testing::PlateSetup setup;
   setup.particles_across = across;
   setup.vf = vf;
@@ -23,6 +27,8 @@ testing::PlateRun run(int across, double vf, bool quadratic, double max_periods,
   setup.max_periods = max_periods;
   setup.options.second_order_gradient = quadratic;
   setup.options.threads = 0;
+  setup.options.artificial_stress_form = form;
+  setup.options.artificial_stress_eps = as_eps;
   return testing::run_plate(setup);
 }
 
@@ -47,6 +53,27 @@ TEST(SphPlateConvergence, QuadraticGradientFullPeriodAtEightAcross) {
   EXPECT_NEAR(n8.period_s / t_ref, 1.0, 0.08);  // measured 1.0749 (full and 2 x half); ~3.5 % of it is the artificial stress
   EXPECT_NEAR(n8.half_period_s / n8.period_s, 1.0, 0.01);
   EXPECT_LT(n8.energy.imbalance, 0.01);
+}
+
+TEST(SphPlateConvergence, ClosingPairsFullPeriodWithinFivePercentAtEightAndTenAcross) {
+  const double t_ref = testing::thin_plate_period_s();
+  const auto form = ArtificialStressForm::kClosingPairs;
+  const testing::PlateRun n8 = run(8, 0.01, true, 1.3, 0.01, form, 1.0);
+  const testing::PlateRun n10 = run(10, 0.01, true, 1.3, 0.01, form, 1.0);
+  for (const auto* r : {&n8, &n10})
+    std::printf("plate quadratic gradient, closing pairs eps 1: full period %.4f T_thin, 2 x half %.4f; "
+                "nn %.3f..%.3f dx; %ld steps, %.0f s\n",
+                r->period_s / t_ref, r->half_period_s / t_ref, r->nn_min_over_dx, r->nn_max_over_dx, r->steps,
+                r->wall_s);
+  ASSERT_GT(n8.period_s, 0.0);
+  ASSERT_GT(n10.period_s, 0.0);
+  EXPECT_NEAR(n8.period_s / t_ref, 1.0, 0.05);  // measured 1.0460 (second period 1.0452)
+  EXPECT_NEAR(n10.period_s / t_ref, 1.0, 0.05);  // measured 1.0406 (1 thread: 179 s at load ~4.5)
+  EXPECT_LT(n10.period_s, n8.period_s);  // converging towards Timoshenko (1.0095) from above
+  EXPECT_GT(n10.period_s / t_ref, testing::kTimoshenkoOverThin);
+  EXPECT_NEAR(n10.half_period_s / n10.period_s, 1.0, 0.01);
+  EXPECT_GT(n10.nn_min_over_dx, 0.97);
+  EXPECT_LT(n10.energy.imbalance, 0.01);
 }
 
 }  // namespace

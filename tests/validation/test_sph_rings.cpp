@@ -37,7 +37,7 @@ void add_ring(ParticleSet& p, double dx, double cx, double vx) {
     }
 }
 
-TEST(SphRings, BounceApartWithoutFragmenting) {
+void bounce(const SolverOptions& base, const char* label) {
   const double dx = 1e-3, e = 1e7, nu = 0.4;
   const Material mat = testing::elastic_material(e, nu, 1.0);
   const double c0 = std::sqrt(mat.bulk_modulus_pa());  // rho = 1
@@ -46,7 +46,7 @@ TEST(SphRings, BounceApartWithoutFragmenting) {
   add_ring(p, dx, -kOuter - 2 * dx, v);
   const std::size_t half = p.size();
   add_ring(p, dx, kOuter + 2 * dx, -v);
-  SolverOptions opt;
+  SolverOptions opt = base;
   opt.renormalise_min_det = 0.6;  // leave the outermost layer uncorrected: stable in contact
   Solver solver(std::move(p), mat, opt, dx);
   auto left_velocity = [&] {
@@ -72,14 +72,24 @@ TEST(SphRings, BounceApartWithoutFragmenting) {
     nn_min = std::min(nn_min, best);
     nn_max = std::max(nn_max, best);
   }
-  std::printf("rings: %zu particles, t %.3e s (%ld steps), left ring vx %.1f m/s (start %.1f), nn min %.2f dx, "
-              "max %.2f dx, energy imbalance %.2e\n",
-              s.size(), solver.time_s(), solver.steps(), left_velocity(), v, nn_min / dx, nn_max / dx,
+  std::printf("rings (%s): %zu particles, t %.3e s (%ld steps), left ring vx %.1f m/s (start %.1f), "
+              "nn min %.2f dx, max %.2f dx, energy imbalance %.2e\n",
+              label, s.size(), solver.time_s(), solver.steps(), left_velocity(), v, nn_min / dx, nn_max / dx,
               solver.energy().imbalance);
   EXPECT_LT(left_velocity(), -0.2 * v);  // bounced
   EXPECT_GT(nn_min, 0.4 * dx);
   EXPECT_LT(nn_max, 1.6 * dx);
   EXPECT_LT(solver.energy().imbalance, 0.05);
+}
+
+TEST(SphRings, BounceApartWithoutFragmenting) { bounce(SolverOptions{}, "Gray-Monaghan eps 0.3"); }
+
+// The closing-pairs artificial stress at the eps the plate needs (test_sph_plate.cpp).
+TEST(SphRings, ClosingPairsArtificialStressBounceApartWithoutFragmenting) {
+  SolverOptions opt;
+  opt.artificial_stress_form = ArtificialStressForm::kClosingPairs;
+  opt.artificial_stress_eps = 1.0;
+  bounce(opt, "closing pairs eps 1");
 }
 
 }  // namespace
