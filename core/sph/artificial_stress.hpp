@@ -26,11 +26,11 @@ inline void artificial_stress(double sig_xx, double sig_yy, double sig_xy, doubl
   rxy = (r1 - r2) * sc;
 }
 
-/// f^n with f = W/W(dx), n a small positive integer.
+/// f^n with f = W/W(dx), n in [1, 15]: by squaring, with selects and no loop, so that the pair
+/// pass still vectorises when n is only known at run time.
 inline double artificial_stress_factor(double w_over_wdx, int n) {
-  double out = 1.0;
-  for (int k = 0; k < n; ++k) out *= w_over_wdx;
-  return out;
+  const double f = w_over_wdx, f2 = f * f, f4 = f2 * f2;
+  return (n & 1 ? f : 1.0) * (n & 2 ? f2 : 1.0) * (n & 4 ? f4 : 1.0) * (n & 8 ? f4 * f4 : 1.0);
 }
 
 /// ArtificialStressForm::kClosingPairs: f^n less its value at the initial spacing, for pairs closer
