@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "core/sph/artificial_stress.hpp"
 #include "core/sph/solver.hpp"
 #include "sph_test_blocks.hpp"
 
@@ -150,6 +151,15 @@ TEST(ArtificialStress, ClosingPairsFormExertsNoForceOnASmoothlyStrainedLattice) 
                       smooth_tension_ax(0.0, ArtificialStressForm::kGrayMonaghan, 0.2)[kCentre];
   std::printf("closing pair: extra ax of the centre particle %.3e\n", push);
   EXPECT_LT(push, -0.05 * ref);
+}
+
+TEST(ArtificialStress, PairFactorsArePowersForEveryAllowedExponent) {
+  for (int n = 1; n <= 8; ++n)
+    for (double f : {0.0, 0.3, 0.9, 1.0, 1.7, 2.8}) {
+      const double p = std::pow(f, n);
+      EXPECT_NEAR(artificial_stress_factor(f, n), p, 1e-14 * std::max(1.0, p)) << "n " << n << " f " << f;
+      EXPECT_NEAR(artificial_stress_closing_factor(f, n), std::max(0.0, p - 1.0), 1e-14 * std::max(1.0, p));
+    }
 }
 
 }  // namespace
