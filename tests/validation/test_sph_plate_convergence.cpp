@@ -68,7 +68,7 @@ TEST(SphPlateConvergence, ClosingPairsFullPeriodWithinFivePercentAtEightAndTenAc
   ASSERT_GT(n8.period_s, 0.0);
   ASSERT_GT(n10.period_s, 0.0);
   EXPECT_NEAR(n8.period_s / t_ref, 1.0, 0.05);  // measured 1.0460 (second period 1.0452)
-  EXPECT_NEAR(n10.period_s / t_ref, 1.0, 0.05);  // measured 1.0406 (1 thread: 179 s at load ~4.5)
+  EXPECT_NEAR(n10.period_s / t_ref, 1.0, 0.05);  // measured 1.0406 (1 thread: 102 s at load ~4)
   EXPECT_LT(n10.period_s, n8.period_s);  // converging towards Timoshenko (1.0095) from above
   EXPECT_GT(n10.period_s / t_ref, testing::kTimoshenkoOverThin);
   EXPECT_NEAR(n10.half_period_s / n10.period_s, 1.0, 0.01);
