@@ -71,7 +71,8 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
   if (!o.solver.empty()) {
     const std::string keys =
         "kernel_wendland,h_over_dx,renormalise,renormalise_min_det,av_alpha,av_beta,av_heating,artificial_stress_eps,"
-        "artificial_stress_n,xsph_eps,cfl,heat_conduction,thermal_softening,rate_hardening,tool_stress_from_material";
+        "artificial_stress_n,artificial_stress_closing,second_order_gradient,xsph_eps,cfl,heat_conduction,thermal_softening,"
+        "rate_hardening,tool_stress_from_material";
     const auto kv = parse_key_values("--solver", o.solver, keys);
     auto flag = [](double v) { return v != 0; };
     for (const auto& [k, v] : kv) {
@@ -84,6 +85,10 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       else if (k == "av_heating") s.solver.av_heating = flag(v);
       else if (k == "artificial_stress_eps") s.solver.artificial_stress_eps = v;
       else if (k == "artificial_stress_n") s.solver.artificial_stress_n = int(v);
+      else if (k == "artificial_stress_closing")
+        s.solver.artificial_stress_form =
+            flag(v) ? sph::ArtificialStressForm::kClosingPairs : sph::ArtificialStressForm::kGrayMonaghan;
+      else if (k == "second_order_gradient") s.solver.second_order_gradient = flag(v);
       else if (k == "xsph_eps") s.solver.xsph_eps = v;
       else if (k == "cfl") s.solver.cfl = v;
       else if (k == "heat_conduction") s.conduction = flag(v) ? "on" : "off";  // same as --conduction
@@ -221,7 +226,8 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--restart", o->restart, "continue from the last snapshot of this run file");
   run->add_option("--solver", o->solver, "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, "
                  "av_heating (0/1), renormalise_min_det, artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, "
-                 "kernel_wendland, heat_conduction, thermal_softening, rate_hardening, tool_stress_from_material (0/1)");
+                 "kernel_wendland, heat_conduction, thermal_softening, rate_hardening, tool_stress_from_material, "
+                 "artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt) (0/1)");
   run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
   run->callback([o]() { run_orthogonal_command(*o); });
 }

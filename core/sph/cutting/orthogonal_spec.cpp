@@ -27,7 +27,10 @@ nlohmann::json solver_json(const SolverOptions& s) {
   return {{"kernel", kernel_name(s.kernel)}, {"h_over_dx", s.h_over_dx}, {"renormalise", s.renormalise},
           {"renormalise_min_det", s.renormalise_min_det}, {"av_alpha", s.av_alpha}, {"av_beta", s.av_beta},
           {"av_heating", s.av_heating}, {"artificial_stress_eps", s.artificial_stress_eps},
-          {"artificial_stress_n", s.artificial_stress_n}, {"xsph_eps", s.xsph_eps}, {"cfl", s.cfl},
+          {"artificial_stress_n", s.artificial_stress_n},
+          {"artificial_stress_form",
+           s.artificial_stress_form == ArtificialStressForm::kClosingPairs ? "closing_pairs" : "gray_monaghan"},
+          {"second_order_gradient", s.second_order_gradient}, {"xsph_eps", s.xsph_eps}, {"cfl", s.cfl},
           {"max_dt_s", std::isfinite(s.max_dt_s) ? nlohmann::json(s.max_dt_s) : nlohmann::json("inf")},
           {"heat_conduction", s.heat_conduction}, {"thermal_softening", s.thermal_softening},
           {"rate_hardening", s.rate_hardening}, {"tool_stress_from_material", s.tool_stress_from_material}};
