@@ -1,5 +1,6 @@
 // The leapfrog integrator of the Solver: x at whole steps; v, rho, s, T at half steps, with
-// estimates at the whole step (from the last rates) feeding one fused derivative pass per step.
+// estimates at the whole step (from the last step's actual rates: radial return and plastic heat
+// included) feeding one fused derivative pass per step.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -272,8 +273,9 @@ double SolverState::step() {
   const bool tool_fixed_density = opt.tool_stress_from_material;
   const ElasticScreen screen(mat.jc, opt.thermal_softening);
   const double inv_4g = 1.0 / (4.0 * g_pa);
-  double wp_sum = 0, wr_sum = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum, wr_sum)
+  const double inv_2g = 2.0 * inv_4g;
+  double wp_sum = 0, wr_sum = 0, we_sum = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum, wr_sum, we_sum)
   for (std::size_t a = 0; a < n; ++a) {
     if (held && held[a]) {  // state stays as it is; zero rates keep the next estimates equal to it
       drho_p[a] = ax_p[a] = ay_p[a] = dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
@@ -315,6 +317,16 @@ double SolverState::step() {
     dszz_p[a] = ds_zz;
     Deviatoric s{p.sxx_pa[a] + dt_avg * ds_xx, p.syy_pa[a] + dt_avg * ds_yy, p.szz_pa[a] + dt_avg * ds_zz,
                  p.sxy_pa[a] + dt_avg * ds_xy};
+    // The trial stores V (s^{n-1/2} + s_tr):ds dt / 4G of elastic energy; the force pass supplied
+    // V s_e:ds dt / 2G (the spin terms do no work on s_e). The difference is the estimate's lag
+    // behind the trial midpoint; in plastic zones it is the trial's overshoot, which the tool never
+    // paid for (the return then removes it again, booked in wr_sum).
+    {
+      const double h_dt = 0.5 * dt_avg;
+      const double mxx = p.sxx_pa[a] + h_dt * ds_xx - sxx_e[a], myy = p.syy_pa[a] + h_dt * ds_yy - syy_e[a];
+      const double mzz = p.szz_pa[a] + h_dt * ds_zz - szz_e[a], mxy = p.sxy_pa[a] + h_dt * ds_xy - sxy_e[a];
+      we_sum += vol[a] * dt_avg * inv_2g * (mxx * ds_xx + myy * ds_yy + mzz * ds_zz + 2.0 * mxy * ds_xy);
+    }
     double dtemp = (av_heat ? qav[a] / cp : 0.0) + cond_factor * cond[a] / rho_e_a;
     dt_p[a] = dtemp;
     double t_new = p.temperature_k[a] + dt_avg * dtemp;
@@ -335,6 +347,14 @@ double SolverState::step() {
         const double plastic_work = vol_new * r.flow_stress_pa * r.d_eps_p;
         wp_sum += plastic_work;
         wr_sum += vol_new * (trial_ss - deviatoric_square(s)) * inv_4g - plastic_work;
+        // The next estimates take the actual rates, return and plastic heat included: the trial
+        // rate overshoots the yield surface by O(dt), and with it the next step's forces.
+        const double inv_dt = 1.0 / dt_avg;
+        dsxx_p[a] = (s.sxx - p.sxx_pa[a]) * inv_dt;
+        dsyy_p[a] = (s.syy - p.syy_pa[a]) * inv_dt;
+        dsxy_p[a] = (s.sxy - p.sxy_pa[a]) * inv_dt;
+        dszz_p[a] = (s.szz - p.szz_pa[a]) * inv_dt;
+        dt_p[a] = (t_new - p.temperature_k[a]) * inv_dt;
       }
       p.eps_p_rate_per_s[a] = r.d_eps_p / dt_avg;
     }
@@ -356,6 +376,7 @@ double SolverState::step() {
   }
   w_p += wp_sum;
   w_return += wr_sum;
+  w_estimate += we_sum;
   stored_energies(ke, eel);
   time += dt;
   dt_prev = dt;

@@ -95,12 +95,13 @@ EnergyLedger Solver::energy() const {
   e.elastic_j_per_m = s.eel;
   e.plastic_j_per_m = s.w_p;
   e.return_mapping_j_per_m = s.w_return;
+  e.estimate_j_per_m = s.w_estimate;
   e.artificial_j_per_m = s.w_art;
   e.contact_j_per_m = s.w_contact;
   e.external_work_j_per_m = s.w_ext;
   e.initial_kinetic_j_per_m = s.ke0;
   e.initial_elastic_j_per_m = s.eel0;
-  const double change = (s.ke - s.ke0) + (s.eel - s.eel0) + s.w_p + s.w_return + s.w_art + s.w_contact;
+  const double change = (s.ke - s.ke0) + (s.eel - s.eel0) + s.w_p + s.w_return - s.w_estimate + s.w_art + s.w_contact;
   const double scale = std::max({std::abs(s.w_ext), s.ke0 + s.eel0, 1e-300});
   e.imbalance = std::abs(s.w_ext - change) / scale;
   return e;
@@ -114,7 +115,7 @@ void Solver::restore_time(double time_s, long steps) {
   for (auto* v : {&s.ax_p, &s.ay_p, &s.drho_p, &s.dsxx_p, &s.dsyy_p, &s.dsxy_p, &s.dszz_p, &s.dt_p})
     std::fill(v->begin(), v->end(), 0.0);
   s.ledger_started = false;
-  s.w_ext = s.w_p = s.w_return = s.w_art = s.w_contact = 0;
+  s.w_ext = s.w_p = s.w_return = s.w_estimate = s.w_art = s.w_contact = 0;
 }
 
 }  // namespace sphcut::sph

@@ -59,8 +59,12 @@ struct EnergyLedger {
   double plastic_j_per_m = 0;             ///< accumulated plastic dissipation, sum of V sigma_y d_eps_p
   double return_mapping_j_per_m = 0;      ///< accumulated elastic energy the radial return removes beyond
                                           ///< the plastic work (3 G d_eps_p^2 / 2 per volume per step, so first
-                                          ///< order in dt): the return's numerical dissipation of the work the
-                                          ///< tool does on a stress estimate that overshoots the yield surface
+                                          ///< order in dt): the trial stress's overshoot of the yield surface
+  double estimate_j_per_m = 0;            ///< accumulated elastic energy the elastic trial stores beyond the
+                                          ///< force pass's deviatoric stress power: V (s_mid - s_e):ds dt / 2G,
+                                          ///< s_mid the trial midpoint, s_e the force pass's estimate (from the
+                                          ///< actual rates). In plastic zones the tool never pays for the trial's
+                                          ///< overshoot, so this matches return_mapping_j_per_m to first order
   double artificial_j_per_m = 0;          ///< accumulated artificial-viscosity dissipation plus work
                                           ///< absorbed by the artificial stress
   double contact_j_per_m = 0;             ///< accumulated work absorbed at the tool contact: the tool
@@ -70,7 +74,7 @@ struct EnergyLedger {
   double external_work_j_per_m = 0;       ///< accumulated work done on the material by tool and boundaries
   double initial_kinetic_j_per_m = 0;     ///< kinetic energy at the start
   double initial_elastic_j_per_m = 0;     ///< elastic energy at the start
-  /// |W_ext - (dKE + dEel + Wp + Wreturn + Wart + Wcontact)| / max(|W_ext|, KE0 + Eel0, tiny): relative
+  /// |W_ext - (dKE + dEel + Wp + Wreturn - Westimate + Wart + Wcontact)| / max(|W_ext|, KE0 + Eel0, tiny): relative
   /// imbalance, what the time integration and the SPH sums create or lose.
   double imbalance = 0;
 };

@@ -1,8 +1,11 @@
 // The energy ledger against the integrator it books: a plastic layer sheared by a rigid tool at
-// three time steps. The ledger must close to far below the 2 % target at every step size, and
-// the radial return's own dissipation (the elastic energy it removes beyond sigma_y d_eps_p,
-// 3 G d_eps_p^2 / 2 per volume per step) must fall at first order in dt: it is the term whose
-// absence made the old ledger's imbalance first order in dt (7 % at CFL 0.3 in a 100 m/s cut).
+// three time steps. The ledger must close to far below the 2 % target at every step size. The
+// elastic trial overshoots the yield surface by O(dt): the radial return removes that overshoot
+// (3 G d_eps_p^2 / 2 per volume per step beyond sigma_y d_eps_p, first order in dt), and since the
+// force pass's stress estimate follows the actual rate (return included), the tool never paid for
+// it: the trial stores it beyond the force pass's stress power (the estimate term). Both terms
+// must be first order in dt and cancel to first order, and the tool's work must then carry no
+// first-order dt bias (with the elastic-trial-rate estimate it did: +3.2 % at CFL 0.3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,23 +42,28 @@ LayerRun shear_layer(double cfl) {
   return {solver.energy(), solver.steps()};
 }
 
-TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheReturnTermIsFirstOrderInDt) {
+TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheToolWorkHasNoFirstOrderDtBias) {
   const double cfls[] = {0.3, 0.15, 0.075};
-  double ret_fraction[3], imbalance[3], w_ext[3], w_return[3];
+  double ret_fraction[3], est_fraction[3], imbalance[3], w_ext[3], w_return[3];
   for (int k = 0; k < 3; ++k) {
     const LayerRun r = shear_layer(cfls[k]);
     const EnergyLedger& e = r.e;
     ret_fraction[k] = e.return_mapping_j_per_m / e.external_work_j_per_m;
+    est_fraction[k] = e.estimate_j_per_m / e.external_work_j_per_m;
     imbalance[k] = e.imbalance;
     w_ext[k] = e.external_work_j_per_m;
     w_return[k] = e.return_mapping_j_per_m;
-    std::printf("CFL %.3f: %ld steps, W_ext %.4g J/m, dKE %.3g, dE_el %.3g, W_p %.4g, W_return %.4g (%.3f %%), "
-                "W_art %.3g, W_contact %.3g, imbalance %.2e\n",
+    std::printf("CFL %.3f: %ld steps, W_ext %.4f J/m, dKE %.3g, dE_el %.3g, W_p %.4g, W_return %.4g (%.3f %%), "
+                "W_estimate %.4g (%.3f %%), W_art %.3g, W_contact %.3g, imbalance %.2e\n",
                 cfls[k], r.steps, e.external_work_j_per_m, e.kinetic_j_per_m - e.initial_kinetic_j_per_m,
                 e.elastic_j_per_m - e.initial_elastic_j_per_m, e.plastic_j_per_m, e.return_mapping_j_per_m,
-                100 * ret_fraction[k], e.artificial_j_per_m, e.contact_j_per_m, e.imbalance);
+                100 * ret_fraction[k], e.estimate_j_per_m, 100 * est_fraction[k], e.artificial_j_per_m,
+                e.contact_j_per_m, e.imbalance);
     EXPECT_GT(e.plastic_j_per_m, 0.5 * e.external_work_j_per_m);  // the work goes into plastic flow
     EXPECT_GT(e.return_mapping_j_per_m, 0.0);                     // 3 G d_eps_p^2 / 2 > 0
+    // The overshoot the return removes is the one the tool did not pay for: equal to first order,
+    // so they differ by a term of relative order dt (measured 0.08-0.11 %).
+    EXPECT_NEAR(e.estimate_j_per_m, e.return_mapping_j_per_m, 0.05 * e.return_mapping_j_per_m) << "CFL " << cfls[k];
   }
   for (int k = 0; k < 2; ++k) {
     // Observed order of the return's dissipation between successive halvings of dt.
@@ -63,15 +71,13 @@ TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheReturnTermIsFirstOrderInDt)
     std::printf("return-term order between CFL %.3f and %.3f: %.2f\n", cfls[k], cfls[k + 1], order);
     EXPECT_NEAR(order, 1.0, 0.25);
   }
-  // Where the return's dissipation comes from: the stress estimate of the force pass (s plus half
-  // a step of the elastic trial rate) overshoots the yield surface by O(dt), so the tool does that
-  // much more work at the larger step. (Measured with the estimate taken from the actual rate,
-  // return included: W_ext 8.52 J/m at all three steps; the trial's own overshoot energy then
-  // cancels this term, so a change of the estimate must change this test and the ledger.)
+  // The tool's work has no first-order dt bias any more: between CFL 0.3 and 0.075 it changes by
+  // far less than the return's dissipation does (measured -0.0014 against 0.198 J/m; the
+  // elastic-trial-rate estimate made the tool pay for the overshoot: +0.203 against 0.186 J/m).
   const double extra_work = w_ext[0] - w_ext[2], extra_return = w_return[0] - w_return[2];
   std::printf("CFL 0.3 vs 0.075: extra tool work %.4g J/m, extra return dissipation %.4g J/m\n", extra_work,
               extra_return);
-  EXPECT_NEAR(extra_work, extra_return, 0.3 * extra_return);
+  EXPECT_LT(std::abs(extra_work), 0.1 * extra_return);
   for (int k = 0; k < 3; ++k) {
     // Closed to the integrator's and the SPH sums' own error, far below the return term itself.
     EXPECT_LT(imbalance[k], 2e-3) << "CFL " << cfls[k];
