@@ -1,6 +1,7 @@
 // The leapfrog integrator of the Solver: x at whole steps; v, rho, s, T at half steps, with
-// estimates at the whole step (from the last step's actual rates: radial return and plastic heat
-// included) feeding one fused derivative pass per step.
+// estimates at the whole step (from the last step's rates: the elastic trial rate, or with
+// stress_estimate_from_actual_rate the actual one, radial return and plastic heat included)
+// feeding one fused derivative pass per step.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -275,6 +276,7 @@ double SolverState::step() {
   const ElasticScreen screen(mat.jc, opt.thermal_softening);
   const double inv_4g = 1.0 / (4.0 * g_pa);
   const double inv_2g = 2.0 * inv_4g;
+  const bool actual_rate_estimate = opt.stress_estimate_from_actual_rate;
   double wp_sum = 0, wr_sum = 0, we_sum = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum, wr_sum, we_sum)
   for (std::size_t a = 0; a < n; ++a) {
@@ -350,12 +352,14 @@ double SolverState::step() {
         wr_sum += vol_new * (trial_ss - deviatoric_square(s)) * inv_4g - plastic_work;
         // The next estimates take the actual rates, return and plastic heat included: the trial
         // rate overshoots the yield surface by O(dt), and with it the next step's forces.
-        const double inv_dt = 1.0 / dt_avg;
-        dsxx_p[a] = (s.sxx - p.sxx_pa[a]) * inv_dt;
-        dsyy_p[a] = (s.syy - p.syy_pa[a]) * inv_dt;
-        dsxy_p[a] = (s.sxy - p.sxy_pa[a]) * inv_dt;
-        dszz_p[a] = (s.szz - p.szz_pa[a]) * inv_dt;
-        dt_p[a] = (t_new - p.temperature_k[a]) * inv_dt;
+        if (actual_rate_estimate) {
+          const double inv_dt = 1.0 / dt_avg;
+          dsxx_p[a] = (s.sxx - p.sxx_pa[a]) * inv_dt;
+          dsyy_p[a] = (s.syy - p.syy_pa[a]) * inv_dt;
+          dsxy_p[a] = (s.sxy - p.sxy_pa[a]) * inv_dt;
+          dszz_p[a] = (s.szz - p.szz_pa[a]) * inv_dt;
+          dt_p[a] = (t_new - p.temperature_k[a]) * inv_dt;
+        }
       }
       p.eps_p_rate_per_s[a] = r.d_eps_p / dt_avg;
     }

@@ -51,6 +51,13 @@ struct SolverOptions {
   bool heat_conduction = false;        ///< SPH Laplacian conduction (Brookshaw/Cleary form)
   bool thermal_softening = true;       ///< temperature enters the JC law
   bool rate_hardening = true;          ///< plastic strain rate enters the JC law
+  bool stress_estimate_from_actual_rate = false;  ///< the force pass's stress/temperature estimate
+                                       ///< extrapolates the last step's actual rate (radial return and
+                                       ///< plastic heat included) instead of the elastic trial rate,
+                                       ///< which overshoots the yield surface by O(dt): removes a
+                                       ///< first-order dt bias of the forces (fast AA7075 cut: Fc 296-311
+                                       ///< -> 289.6 N/mm at any CFL 0.075-0.3). Off by default until the
+                                       ///< coarse-cut regression tests (chaotic at 3-4 ppf) are replaced
   bool tool_stress_from_material = true;  ///< kTool particles keep their density and carry the mean
                                        ///< pressure of the material next to them (tool_boundary.hpp);
                                        ///< false: EOS pressure of a density integrated by continuity,

@@ -33,7 +33,8 @@ nlohmann::json solver_json(const SolverOptions& s) {
           {"second_order_gradient", s.second_order_gradient}, {"xsph_eps", s.xsph_eps}, {"cfl", s.cfl},
           {"max_dt_s", std::isfinite(s.max_dt_s) ? nlohmann::json(s.max_dt_s) : nlohmann::json("inf")},
           {"heat_conduction", s.heat_conduction}, {"thermal_softening", s.thermal_softening},
-          {"rate_hardening", s.rate_hardening}, {"tool_stress_from_material", s.tool_stress_from_material}};
+          {"rate_hardening", s.rate_hardening}, {"tool_stress_from_material", s.tool_stress_from_material},
+          {"stress_estimate_from_actual_rate", s.stress_estimate_from_actual_rate}};
 }
 }  // namespace
 

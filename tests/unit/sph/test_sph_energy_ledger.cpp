@@ -6,6 +6,8 @@
 // it: the trial stores it beyond the force pass's stress power (the estimate term). Both terms
 // must be first order in dt and cancel to first order, and the tool's work must then carry no
 // first-order dt bias (with the elastic-trial-rate estimate it did: +3.2 % at CFL 0.3).
+// That estimate (SolverOptions::stress_estimate_from_actual_rate = false, still the default) is
+// checked too: the tool pays for the overshoot, and the ledger books it as the return's term.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,7 +26,7 @@ struct LayerRun {
 
 // A 30 x 10 AA7075-T6 layer between 3 fixed rows and 3 rigid rows sliding at 50 m/s, sheared to
 // a nominal 0.3: well into the plastic range (yield at ~0.01), with the default solver options.
-LayerRun shear_layer(double cfl) {
+LayerRun shear_layer(double cfl, bool actual_rate_estimate) {
   const double dx = 2e-5;
   const int nx = 30, ny = 10;
   const Material mat = find_material("AA7075-T6");
@@ -35,6 +37,7 @@ LayerRun shear_layer(double cfl) {
   SolverOptions opt;
   opt.cfl = cfl;
   opt.threads = 1;
+  opt.stress_estimate_from_actual_rate = actual_rate_estimate;
   Solver solver(std::move(p), mat, opt, dx);
   const double v_top = 50.0, gap = (ny + 1) * dx;
   solver.set_tool_velocity(v_top, 0.0);
@@ -46,7 +49,7 @@ TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheToolWorkHasNoFirstOrderDtBi
   const double cfls[] = {0.3, 0.15, 0.075};
   double ret_fraction[3], est_fraction[3], imbalance[3], w_ext[3], w_return[3];
   for (int k = 0; k < 3; ++k) {
-    const LayerRun r = shear_layer(cfls[k]);
+    const LayerRun r = shear_layer(cfls[k], true);
     const EnergyLedger& e = r.e;
     ret_fraction[k] = e.return_mapping_j_per_m / e.external_work_j_per_m;
     est_fraction[k] = e.estimate_j_per_m / e.external_work_j_per_m;
@@ -83,6 +86,25 @@ TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheToolWorkHasNoFirstOrderDtBi
     EXPECT_LT(imbalance[k], 2e-3) << "CFL " << cfls[k];
     EXPECT_LT(imbalance[k], 0.2 * ret_fraction[k]) << "CFL " << cfls[k];
   }
+}
+
+TEST(EnergyLedger, ElasticTrialRateEstimateMakesTheToolPayTheOvershootAndTheLedgerStillCloses) {
+  const double cfls[] = {0.3, 0.075};
+  EnergyLedger e[2];
+  for (int k = 0; k < 2; ++k) {
+    e[k] = shear_layer(cfls[k], false).e;
+    std::printf("trial-rate estimate, CFL %.3f: W_ext %.4f J/m, W_return %.4g, W_estimate %.4g, imbalance %.2e\n",
+                cfls[k], e[k].external_work_j_per_m, e[k].return_mapping_j_per_m, e[k].estimate_j_per_m,
+                e[k].imbalance);
+    EXPECT_LT(e[k].imbalance, 2e-3) << "CFL " << cfls[k];
+    // The estimate follows the trial: it lags the trial midpoint by second-order terms only.
+    EXPECT_LT(std::abs(e[k].estimate_j_per_m), 0.2 * e[k].return_mapping_j_per_m) << "CFL " << cfls[k];
+  }
+  // The extra tool work at the larger step is the extra return dissipation (measured +0.203
+  // against 0.186 J/m): a first-order force bias.
+  const double extra_work = e[0].external_work_j_per_m - e[1].external_work_j_per_m;
+  const double extra_return = e[0].return_mapping_j_per_m - e[1].return_mapping_j_per_m;
+  EXPECT_NEAR(extra_work, extra_return, 0.25 * extra_return);
 }
 
 }  // namespace
