@@ -7,27 +7,38 @@
 
 namespace sphcut::sph {
 namespace {
+constexpr auto kTool = static_cast<std::uint8_t>(ParticleKind::kTool);
+
+// Calls visit(b, dx, dy, w, f) for every non-tool neighbour b of tool particle a (dx, dy = x_a - x_b;
+// W and F = (dW/dr)/r of the kernel): the one neighbour loop of both tool-wall sums.
+template <class Kernel, class Visit>
+inline void for_material_neighbours(const NeighbourGrid& grid, std::size_t a, const double* x, const double* y,
+                                    const std::uint8_t* kind, const Kernel& kern, Visit&& visit) {
+  IndexRange rows[3];
+  grid.rows(a, rows);
+  for (const IndexRange& row : rows)
+    for (std::int32_t b = row.begin; b < row.end; ++b) {
+      if (kind[b] == kTool) continue;
+      const double dx = x[a] - x[b], dy = y[a] - y[b];
+      double w, f;
+      kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
+      visit(b, dx, dy, w, f);
+    }
+}
+
 template <class Kernel>
 void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const std::uint8_t* kind,
                  const double* rho, const Kernel kern, int threads, double* txx, double* tyy, double* txy) {
-  constexpr auto kTool = static_cast<std::uint8_t>(ParticleKind::kTool);
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
     if (kind[a] != kTool) continue;
-    IndexRange rows[3];
-    grid.rows(a, rows);
     double sw = 0, wxx = 0, wyy = 0;
-    for (const IndexRange& row : rows)
-      for (std::int32_t b = row.begin; b < row.end; ++b) {
-        if (kind[b] == kTool) continue;
-        const double dx = x[a] - x[b], dy = y[a] - y[b];
-        double w, f;
-        kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
-        const double rho2 = w * rho[b] * rho[b];
-        sw += w;
-        wxx += rho2 * txx[b];
-        wyy += rho2 * tyy[b];
-      }
+    for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double, double, double w, double) {
+      const double rho2 = w * rho[b] * rho[b];
+      sw += w;
+      wxx += rho2 * txx[b];
+      wyy += rho2 * tyy[b];
+    });
     // Only tool entries are written and only non-tool entries read: no race between threads.
     const double scale = sw > 0 ? 1.0 / (sw * rho[a] * rho[a]) : 0.0;
     txx[a] = tyy[a] = 0.5 * (wxx + wyy) * scale;
@@ -38,23 +49,15 @@ template <class Kernel>
 double contact_power(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const double* vx,
                      const double* vy, const double* mass, const std::uint8_t* kind, const double* cxx,
                      const double* cxy, const double* cyx, const double* cyy, const Kernel kern, int threads) {
-  constexpr auto kTool = static_cast<std::uint8_t>(ParticleKind::kTool);
   double power = 0;
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads) reduction(+ : power)
   for (std::size_t a = 0; a < n; ++a) {
     if (kind[a] != kTool) continue;
-    IndexRange rows[3];
-    grid.rows(a, rows);
     double s = 0;
-    for (const IndexRange& row : rows)
-      for (std::int32_t b = row.begin; b < row.end; ++b) {
-        if (kind[b] == kTool) continue;
-        const double dx = x[a] - x[b], dy = y[a] - y[b];
-        double w, f;
-        kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
-        const double gx = f * dx, gy = f * dy;
-        s += mass[b] * ((vx[a] - vx[b]) * (cxx[a] * gx + cxy[a] * gy) + (vy[a] - vy[b]) * (cyx[a] * gx + cyy[a] * gy));
-      }
+    for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double dx, double dy, double, double f) {
+      const double gx = f * dx, gy = f * dy;
+      s += mass[b] * ((vx[a] - vx[b]) * (cxx[a] * gx + cxy[a] * gy) + (vy[a] - vy[b]) * (cyx[a] * gx + cyy[a] * gy));
+    });
     power += mass[a] * s;
   }
   return power;
