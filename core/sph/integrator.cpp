@@ -382,7 +382,6 @@ double SolverState::step() {
   w_p += wp_sum;
   w_return += wr_sum;
   w_estimate += we_sum;
-  stored_energies(ke, eel);
   time += dt;
   dt_prev = dt;
   last_dt = dt;

@@ -90,9 +90,12 @@ double Solver::frozen_particle_steps() const { return state_->frozen_particle_st
 
 EnergyLedger Solver::energy() const {
   const SolverState& s = *state_;
+  // Kinetic and elastic energy are functions of the state: computed when asked, not every step.
+  double ke = s.ke0, eel = s.eel0;
+  if (s.ledger_started) s.stored_energies(ke, eel);
   EnergyLedger e;
-  e.kinetic_j_per_m = s.ke;
-  e.elastic_j_per_m = s.eel;
+  e.kinetic_j_per_m = ke;
+  e.elastic_j_per_m = eel;
   e.plastic_j_per_m = s.w_p;
   e.return_mapping_j_per_m = s.w_return;
   e.estimate_j_per_m = s.w_estimate;
@@ -101,7 +104,7 @@ EnergyLedger Solver::energy() const {
   e.external_work_j_per_m = s.w_ext;
   e.initial_kinetic_j_per_m = s.ke0;
   e.initial_elastic_j_per_m = s.eel0;
-  const double change = (s.ke - s.ke0) + (s.eel - s.eel0) + s.w_p + s.w_return - s.w_estimate + s.w_art + s.w_contact;
+  const double change = (ke - s.ke0) + (eel - s.eel0) + s.w_p + s.w_return - s.w_estimate + s.w_art + s.w_contact;
   const double scale = std::max({std::abs(s.w_ext), s.ke0 + s.eel0, 1e-300});
   e.imbalance = std::abs(s.w_ext - change) / scale;
   return e;

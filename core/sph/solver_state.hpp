@@ -52,7 +52,7 @@ class SolverState {
   std::vector<std::int32_t> scratch_i32;
   // ledger (EnergyLedger): energies of the stored state, work summed step by step
   bool ledger_started = false;
-  double ke0 = 0, eel0 = 0, ke = 0, eel = 0, w_ext = 0, w_p = 0, w_return = 0, w_estimate = 0, w_art = 0,
+  double ke0 = 0, eel0 = 0, w_ext = 0, w_p = 0, w_return = 0, w_estimate = 0, w_art = 0,
          w_contact = 0;
 
   void sort_by_cell();
