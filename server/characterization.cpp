@@ -63,7 +63,9 @@ std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, co
   j["edge"] = to_json(spec.edge());
   j["feeds_um"] = feeds;
   j["speed_m_per_s"] = characterization_speed_m_per_s(spec);
-  j["solver"] = to_json(spec.solver());
+  // The solver settings enter through the runs' canonical texts, resolved to the values the runs
+  // use: an option left unset and the same option sent at its default share one key, and
+  // solver.threads (a resource) is in none of them.
   j["solver_version"] = kSolverVersion;
   j["runner"] = runner;
   j["runs"] = runner_detail;

@@ -14,8 +14,8 @@ namespace sphcut::server {
 std::string fnv1a64_hex(const std::string& bytes);
 
 /// Canonical JSON (sorted keys, feeds sorted) of everything that determines the coefficients:
-/// resolved material law, edge, feeds, speed, solver settings, solver version, runner name,
-/// plus `runner_detail` (the runner's canonical text of each feed's run, may be empty).
+/// resolved material law, edge, feeds, speed, solver version, runner name, plus `runner_detail`
+/// (the runner's canonical text of each feed's run: every solver setting; empty for user data).
 std::string canonical_characterization_json(const v1::CharacterizeSpec& spec, const std::string& runner,
                                             const std::vector<std::string>& runner_detail = {});
 

@@ -5,6 +5,7 @@
 #include "core/common/error.hpp"
 #include "server/characterization.hpp"
 #include "server/job_executor.hpp"
+#include "server/job_queue.hpp"
 #include "server/job_service.hpp"
 #include "server/status_mapping.hpp"
 
@@ -13,11 +14,14 @@ namespace sphcut::server {
 v1::Job start_characterization(ServiceDeps deps, const v1::CharacterizeSpec& spec,
                                const std::string& request_id) {
   validate_characterization(spec, deps.runner);
-  if (!request_id.empty())
-    if (auto known = deps.store.find_job_by_request_id(request_id)) return *known;
-  const std::string hash = characterization_hash(spec, deps.runner);
   v1::Job job;
   *job.mutable_characterize() = spec;
+  if (!request_id.empty())
+    if (auto known = deps.store.find_job_by_request_id(request_id)) {
+      require_same_request(*known, job, request_id);
+      return *known;
+    }
+  const std::string hash = characterization_hash(spec, deps.runner);
   if (auto cached = deps.store.find_coefficient_set_by_hash(hash)) {
     spdlog::info("Characterize {}: cache hit {}", request_id, cached->name());
     job.set_state(v1::JOB_STATE_SUCCEEDED);

@@ -1,5 +1,6 @@
 #include "server/job_queue.hpp"
 
+#include <google/protobuf/util/message_differencer.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -11,6 +12,29 @@ namespace sphcut::server {
 
 bool is_terminal(v1::JobState s) {
   return s == v1::JOB_STATE_SUCCEEDED || s == v1::JOB_STATE_FAILED || s == v1::JOB_STATE_CANCELLED;
+}
+
+namespace {
+
+// What a request_id stands for: the job's spec without its thread budget.
+v1::Job identity_of(const v1::Job& job) {
+  v1::Job id;
+  if (job.has_orthogonal()) {
+    *id.mutable_orthogonal() = job.orthogonal();
+    id.mutable_orthogonal()->mutable_solver()->clear_threads();
+  } else if (job.has_characterize()) {
+    *id.mutable_characterize() = job.characterize();
+    id.mutable_characterize()->mutable_solver()->clear_threads();
+  }
+  return id;
+}
+
+}  // namespace
+
+void require_same_request(const v1::Job& known, const v1::Job& requested, const std::string& request_id) {
+  if (!google::protobuf::util::MessageDifferencer::Equals(identity_of(known), identity_of(requested)))
+    throw InvalidArgument("request_id", "'" + request_id + "' was already used for " + known.name() +
+                                            " with a different spec; use a new request_id for a new job");
 }
 
 JobQueue::JobQueue(Store& store, Execute execute, QueueOptions options)
@@ -59,7 +83,10 @@ void JobQueue::stop() {
 
 v1::Job JobQueue::submit(v1::Job job, const std::string& request_id, const std::string& spec_hash) {
   if (!request_id.empty())  // an idempotent retry of an accepted job succeeds even when full
-    if (auto known = store_.find_job_by_request_id(request_id)) return *known;
+    if (auto known = store_.find_job_by_request_id(request_id)) {
+      require_same_request(*known, job, request_id);
+      return *known;
+    }
   std::unique_lock lock(mutex_);
   if (queued_.size() >= options_.max_queued)
     throw QueueFull("job queue is full (" + std::to_string(options_.max_queued) +

@@ -43,7 +43,7 @@ class JobQueue {
   void stop();
 
   /// Stores and enqueues `job` (state QUEUED). A known `request_id` returns the existing job
-  /// unchanged. Throws QueueFull when max_queued jobs are waiting.
+  /// unchanged (InvalidArgument when its spec differs). Throws QueueFull when max_queued jobs wait.
   v1::Job submit(v1::Job job, const std::string& request_id, const std::string& spec_hash);
   /// Stores an already finished job (e.g. a cache hit), not queued.
   v1::Job record_finished(v1::Job job, const std::string& request_id, const std::string& spec_hash);
@@ -85,5 +85,10 @@ class JobQueue {
 
 /// True for SUCCEEDED, FAILED, CANCELLED.
 bool is_terminal(v1::JobState state);
+
+/// Throws InvalidArgument("request_id") unless `requested` asks for what `known` (the job stored
+/// under `request_id`) was created with: the same spec, solver.threads aside (a resource, not
+/// what the job computes). A retry must not silently return a job of other settings.
+void require_same_request(const v1::Job& known, const v1::Job& requested, const std::string& request_id);
 
 }  // namespace sphcut::server

@@ -15,7 +15,7 @@ struct RunContext {
   std::function<void(double fraction, const std::string& note)> on_progress;  // never empty
   const std::atomic<bool>* cancel = nullptr;  // runs poll it and throw sphcut::Cancelled
   std::string out_h5_path;                    // HDF5 result file; empty = do not write
-  int threads = 1;                            // OpenMP threads for this run
+  int threads = 1;                            // OpenMP threads for this run (solver.threads may ask fewer)
 };
 
 class OrthogonalRunner {
@@ -37,7 +37,8 @@ std::unique_ptr<OrthogonalRunner> make_sph_runner();
 
 /// Test double: forces from the seed's AA7075-T6 lines (Fc = 15 + 1744 h, Ft = 29 + 1398 h,
 /// N/mm, h in mm; chip ratio 0.667), taking `run_ms` of wall time per run in 10 ms slices
-/// that report progress and honour cancel. Never used unless asked for (--runner synthetic).
+/// that report progress and honour cancel. Validates and keys a spec as the SPH runner does and
+/// reports the resolved spec as its settings. Never used unless asked for (--runner synthetic).
 std::unique_ptr<OrthogonalRunner> make_synthetic_runner(int run_ms);
 
 }  // namespace sphcut::server

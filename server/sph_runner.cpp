@@ -1,54 +1,31 @@
 // The real orthogonal runner: proto spec -> core OrthogonalSpec -> sph::run_orthogonal.
+#include <algorithm>
+
 #include "core/common/error.hpp"
 #include "server/orthogonal_runner.hpp"
 
 #include "core/sph/cutting/orthogonal_run.hpp"
-#include "server/material_convert.hpp"
+#include "server/cutting_convert.hpp"
 
 namespace sphcut::server {
 namespace {
-
-double or_default(double v, double fallback) { return v != 0.0 ? v : fallback; }
-
-sph::OrthogonalSpec to_core(const v1::OrthogonalSpec& p) {
-  sph::OrthogonalSpec s{};
-  s.material_name = p.material_name();
-  if (p.material_name().empty()) s.custom_material = to_core_material(p.custom_material());
-  s.feed_um = p.feed_um();
-  s.rake_deg = p.edge().rake_deg();
-  s.clearance_deg = or_default(p.edge().clearance_deg(), 7.0);
-  s.edge_radius_um = p.edge().edge_radius_um();
-  s.wear_land_um = p.edge().wear_land_um();
-  s.wear_angle_deg = p.edge().wear_angle_deg();
-  s.speed_m_per_s = p.speed_m_per_s();
-  s.velocity_scale = or_default(p.solver().velocity_scale(), 1.0);
-  s.mass_scale = or_default(p.solver().mass_scale(), 1.0);
-  s.particles_per_feed = or_default(p.solver().particles_per_feed(), 6.0);
-  s.cut_length_mm = p.solver().cut_length_mm();
-  s.contact = p.solver().contact().empty() ? "particles" : p.solver().contact();
-  s.friction = p.solver().friction();
-  const std::string& kernel = p.solver().kernel();
-  if (kernel == "cubic") s.solver.kernel = sph::KernelKind::kCubicSpline;
-  else if (kernel == "wendland") s.solver.kernel = sph::KernelKind::kWendlandC2;
-  else if (!kernel.empty()) throw InvalidArgument("solver.kernel", "must be 'cubic' or 'wendland'");
-  return s;
-}
 
 class SphRunner final : public OrthogonalRunner {
  public:
   std::string name() const override { return "sph"; }
 
   void validate(const v1::OrthogonalSpec& spec) const override {
-    sph::validate(to_core(spec));
+    validate_spec(spec);
   }
 
   std::string canonical_json(const v1::OrthogonalSpec& spec) const override {
-    return sph::canonical_json(to_core(spec));  // resolved material, all solver options, version
+    return sph::canonical_json(to_core_spec(spec));  // resolved material, all solver options, version
   }
 
   v1::OrthogonalResult run(const v1::OrthogonalSpec& spec, const RunContext& ctx) const override {
-    sph::OrthogonalSpec core = to_core(spec);
-    core.threads = ctx.threads;
+    sph::OrthogonalSpec core = to_core_spec(spec);
+    // The request may ask for fewer threads than the server's per-job budget, never more.
+    if (ctx.threads > 0) core.threads = core.threads > 0 ? std::min(core.threads, ctx.threads) : ctx.threads;
     sph::RunControl control;
     control.on_progress = ctx.on_progress;
     control.cancel = ctx.cancel;
@@ -71,6 +48,7 @@ class SphRunner final : public OrthogonalRunner {
     out.set_steps(r.steps);
     out.set_wall_s(r.wall_s);
     out.set_result_file(ctx.out_h5_path);
+    out.set_settings_json(r.settings_json);
     return out;
   }
 };

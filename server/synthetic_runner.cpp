@@ -1,7 +1,10 @@
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <thread>
 
 #include "core/common/error.hpp"
+#include "server/cutting_convert.hpp"
 #include "server/orthogonal_runner.hpp"
 
 namespace sphcut::server {
@@ -12,17 +15,12 @@ class SyntheticRunner final : public OrthogonalRunner {
   explicit SyntheticRunner(int run_ms) : run_ms_(run_ms) {}
   std::string name() const override { return "synthetic"; }
 
-  void validate(const v1::OrthogonalSpec& spec) const override {
-    if (spec.material_name().empty() && spec.custom_material().jc_a_pa() <= 0)
-      throw InvalidArgument("material_name", "give a library material or a custom_material");
-    require_in_range("feed_um", spec.feed_um(), 1.0, 2000.0);
-    require_in_range("speed_m_per_s", spec.speed_m_per_s(), 1e-3, 1000.0);
-    require_non_negative("edge.edge_radius_um", spec.edge().edge_radius_um());
-    require_in_open_range("edge.rake_deg", spec.edge().rake_deg(), -45.0, 45.0);
-  }
+  // Accepts exactly what the SPH runner accepts, so tests of validation need no SPH run.
+  void validate(const v1::OrthogonalSpec& spec) const override { validate_spec(spec); }
 
+  // The SPH runner's key (resolved settings), so cache behaviour is testable without SPH.
   std::string canonical_json(const v1::OrthogonalSpec& spec) const override {
-    return spec.SerializeAsString();  // deterministic for one build; the double has no physics
+    return sph::canonical_json(to_core_spec(spec));
   }
 
   v1::OrthogonalResult run(const v1::OrthogonalSpec& spec, const RunContext& ctx) const override {
@@ -41,6 +39,10 @@ class SyntheticRunner final : public OrthogonalRunner {
     r.set_chip_thickness_um(spec.feed_um() / 0.667);
     r.set_chip_type("continuous");
     r.set_wall_s(run_ms_ * 1e-3);
+    // What an SPH run would have used (its settings "spec"), so settings round trips are testable.
+    r.set_settings_json(nlohmann::json{{"runner", "synthetic"},
+                                       {"spec", nlohmann::json::parse(sph::canonical_json(to_core_spec(spec)))}}
+                            .dump());
     return r;
   }
 
