@@ -1,4 +1,10 @@
-#include "client/remote/cut_flags.hpp"
+// Compiled into the sphcut executable (not client/remote): --solver is read by the parser of
+// `sphcut orthogonal run` (solver_flag.hpp), which lives with that command.
+#ifdef SPHCUT_HAVE_REMOTE
+#include "client/commands/cut_flags.hpp"
+
+#include "client/commands/solver_flag.hpp"
+#include "server/cutting_convert.hpp"
 
 namespace sphcut::cli {
 namespace {
@@ -19,6 +25,15 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_contact(f.contact);
   s->set_friction(f.friction);
   s->set_kernel(f.kernel);
+  s->set_velocity_scale_thermal(f.velocity_scale_thermal);
+  s->set_conduction(f.conduction);
+  s->set_steady_stop_tol(f.steady_stop_tol);
+  s->set_active_zone_feeds(f.active_zone_feeds);
+  s->set_threads(f.threads);
+  // --solver keys as the in-process run reads them, sent only where they leave the defaults; they
+  // override the flags above as in `orthogonal run` (heat_conduction=0/1 sets conduction off/on).
+  if (!f.solver.empty())
+    s->MergeFrom(server::to_proto_solver_settings(apply_solver_flag(sph::OrthogonalSpec{}, f.solver)));
 }
 
 }  // namespace
@@ -38,6 +53,20 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--contact", f.contact, "particles | penalty");
   cmd->add_option("--friction", f.friction, "Coulomb friction, penalty contact only");
   cmd->add_option("--kernel", f.kernel, "cubic | wendland");
+  cmd->add_option("--velocity-scale-thermal", f.velocity_scale_thermal,
+                  "consistent (conductivity x velocity scale: the real Peclet number; default) | none");
+  cmd->add_option("--conduction", f.conduction, "auto (by the real Peclet number; default) | on | off");
+  cmd->add_option("--steady-stop-tol", f.steady_stop_tol,
+                  "stop once Fc, Ft are steady to this relative tolerance (0 = full cut length)");
+  cmd->add_option("--active-zone-feeds", f.active_zone_feeds,
+                  "update only particles within this many feeds of the tool (0 = all)");
+  cmd->add_option("--threads", f.threads, "OpenMP threads per run (0 = the service's --threads-per-job, "
+                  "which also caps it)");
+  cmd->add_option("--solver", f.solver, "SPH numerics key=value,... as in `sphcut orthogonal run --solver` "
+                  "(h_over_dx, cfl, av_alpha, av_beta, av_heating, artificial_stress_eps, artificial_stress_n, "
+                  "artificial_stress_closing, xsph_eps, renormalise, renormalise_min_det, kernel_wendland, "
+                  "heat_conduction, thermal_softening, rate_hardening, tool_stress_from_material, "
+                  "second_order_gradient, stress_estimate_from_actual_rate)");
 }
 
 v1::OrthogonalSpec to_orthogonal_spec(const CutFlags& f, double feed_um) {
@@ -61,3 +90,4 @@ v1::CharacterizeSpec to_characterize_spec(const CutFlags& f, const std::vector<d
 }
 
 }  // namespace sphcut::cli
+#endif  // SPHCUT_HAVE_REMOTE

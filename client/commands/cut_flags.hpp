@@ -1,9 +1,11 @@
 #pragma once
-// The CLI flags that describe an orthogonal cut (material, edge, speed, solver resolution),
-// shared by `jobs submit` and `characterize`, and their translation into proto specs.
+// The CLI flags that describe an orthogonal cut (material, edge, speed, resolution, heat, scene
+// economy and the SPH numerics of --solver), shared by `jobs submit` and `characterize`, and
+// their translation into proto specs. Same flag names and meanings as `sphcut orthogonal run`.
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 #include "sphcut/v1/jobs.pb.h"
 
@@ -16,14 +18,20 @@ struct CutFlags {
   double particles_per_feed = 0, cut_length_mm = 0, velocity_scale = 0, mass_scale = 0;
   std::string contact, kernel;
   double friction = 0;
+  std::string velocity_scale_thermal, conduction;  // "" = the server's default (consistent, auto)
+  double steady_stop_tol = 0, active_zone_feeds = 0;
+  int threads = 0;                                 // 0 = the service's per-job budget
+  std::string solver;                              // --solver key=value,... (orthogonal run's keys)
 };
 
 /// Adds --material, --rake-deg, --clearance-deg, --edge-radius-um, --wear-land-um,
 /// --wear-angle-deg, --speed-m-per-s, --particles-per-feed, --cut-length-mm,
-/// --velocity-scale, --mass-scale, --contact, --friction, --kernel.
+/// --velocity-scale, --mass-scale, --contact, --friction, --kernel, --velocity-scale-thermal,
+/// --conduction, --steady-stop-tol, --active-zone-feeds, --threads, --solver.
 void add_cut_flags(CLI::App* cmd, CutFlags& flags);
 
-/// The orthogonal run at `feed_um` these flags describe.
+/// The orthogonal run at `feed_um` these flags describe. Throws InvalidArgument("--solver") for
+/// an unknown --solver key; ranges are checked by the service.
 v1::OrthogonalSpec to_orthogonal_spec(const CutFlags& flags, double feed_um);
 
 /// The characterisation over `feeds_um` these flags describe.

@@ -10,7 +10,7 @@
 
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
-#include "client/remote/cut_flags.hpp"
+#include "client/commands/cut_flags.hpp"
 #include "client/remote/printing.hpp"
 #include "client/remote/session.hpp"
 #include "core/common/error.hpp"

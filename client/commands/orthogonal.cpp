@@ -1,5 +1,6 @@
 // `sphcut orthogonal run`: one virtual orthogonal cutting test (2D SPH) in-process, printing
-// forces per mm width, chip thickness and type, the steady window and run statistics.
+// forces per mm width, chip thickness and type, the steady window and run statistics; with
+// --server, the same run as a job on a sphcutd.
 //   sphcut orthogonal run --material Al6061-T6 --feed-um 250 --rake-deg 5 --clearance-deg 7
 //     --edge-radius-um 25 --speed-m-per-s 10 --out run.h5 --png chip.png --format json
 #include <CLI/CLI.hpp>
@@ -11,6 +12,8 @@
 
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
+#include "client/commands/orthogonal_remote.hpp"
+#include "client/commands/solver_flag.hpp"
 #include "core/common/error.hpp"
 #include "core/io/progress.hpp"
 #include "core/sph/cutting/orthogonal_run.hpp"
@@ -24,6 +27,7 @@ struct OrthogonalOptions {
   sph::OrthogonalSpec spec;
   std::string out, png, png_field = "von_mises", restart, format = "table", solver;
   int snapshots = 20;
+  RemoteRunOptions remote;  // remote.server set: run as a job on that sphcutd
 };
 
 // Core field names ("feed_um", "jc.a_pa") as the flags a user typed ("--feed-um", "--jc").
@@ -134,6 +138,22 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"settings", nlohmann::json::parse(r.settings_json)}};
 }
 
+// The run file, its picture and restarts live where the run does.
+void run_remote(const OrthogonalOptions& o, const sph::OrthogonalSpec& spec) {
+#ifdef SPHCUT_HAVE_REMOTE
+  for (const auto& [flag, value] : {std::pair{"--out", &o.out}, {"--png", &o.png}, {"--restart", &o.restart}})
+    if (!value->empty())
+      throw InvalidArgument(flag, "not available with --server: the run's HDF5 file stays on the server "
+                                  "(the job's result_file)");
+  RemoteRunOptions remote = o.remote;
+  remote.format = o.format;
+  run_orthogonal_remote(spec, remote);
+#else
+  (void)o, (void)spec;
+  throw InvalidArgument("--server", "this sphcut was built without the service (-DSPHCUT_BUILD_SERVER=ON)");
+#endif
+}
+
 void run_orthogonal_command(const OrthogonalOptions& o) {
   const OutputFormat format = parse_format(o.format);
   sph::OrthogonalResult r;
@@ -141,6 +161,7 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     const sph::OrthogonalSpec spec = build_spec(o);
     sph::validate(spec);
     (void)sph::resolve_material(spec);  // NotFound before any progress is drawn
+    if (!o.remote.server.empty()) return run_remote(o, spec);
     sph::RunControl control;
     control.out_h5_path = o.out;
     control.png_path = o.png;
@@ -231,10 +252,20 @@ void setup_orthogonal(CLI::App& app) {
                  "artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
                  "stress_estimate_from_actual_rate (no first-order dt force bias) (0/1)");
   run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
+  run->add_option("--server", o->remote.server, "HOST:PORT of a sphcutd: run there as a job (table | json)");
+  run->add_option("--request-id", o->remote.request_id, "with --server: idempotency key of the job");
   run->callback([o]() { run_orthogonal_command(*o); });
 }
 
 CommandRegistrar reg{"orthogonal", setup_orthogonal};
 
 }  // namespace
+
+sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::string& solver_text) {
+  OrthogonalOptions o;  // build_spec reads --solver; the rest of the spec passes through
+  o.material = spec.material_name;
+  o.spec = std::move(spec);
+  o.solver = solver_text;
+  return build_spec(o);
+}
 }  // namespace sphcut::cli

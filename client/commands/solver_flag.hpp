@@ -1,0 +1,16 @@
+#pragma once
+// The `--solver key=value,...` flag of `sphcut orthogonal run`, shared by every command that
+// describes an SPH run (jobs submit, characterize, orthogonal run --server): one parser, one
+// key list, so a remote run reads the flag exactly as the in-process one does.
+#include <string>
+
+#include "core/sph/cutting/orthogonal_spec.hpp"
+
+namespace sphcut::cli {
+
+/// `spec` with the keys of `solver_text` applied ("" leaves it unchanged). Throws
+/// InvalidArgument naming --solver for an unknown key or a value that is not a number.
+/// Defined in orthogonal.cpp, next to its key list.
+sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::string& solver_text);
+
+}  // namespace sphcut::cli
