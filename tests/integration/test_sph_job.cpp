@@ -2,8 +2,11 @@
 // reports progress, and writes its HDF5 result (+ XDMF sidecar) under the data dir.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 
+#include "core/sph/material.hpp"
 #include "server_process.hpp"
 
 namespace sphcut::testing {
@@ -34,6 +37,37 @@ TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
   ASSERT_FALSE(r.result_file().empty());
   EXPECT_TRUE(std::filesystem::exists(r.result_file())) << r.result_file();
   EXPECT_EQ(r.result_file().rfind(dir, 0), 0u);  // under the data dir
+}
+
+// The API's options reach the real solver: what it reports using is what was asked for, and
+// "none" thermal scaling runs with the material's own conductivity (not x velocity_scale).
+TEST(SphJob, SolverOptionsReachTheSolverAsAsked) {
+  ServerProcess server(fresh_data_dir("sph-options"), {"--runner", "sph", "--threads-per-job", "2"});
+  v1::OrthogonalSpec spec = orthogonal_spec(100);
+  v1::SolverSettings& s = *spec.mutable_solver();
+  s.set_particles_per_feed(3);
+  s.set_velocity_scale(20);
+  s.set_cut_length_mm(0.2);
+  s.set_velocity_scale_thermal("none");
+  s.set_conduction("on");
+  s.set_cfl(0.25);
+  s.set_xsph_eps(0);
+  s.set_threads(1);  // below the server's budget of 2: honoured
+  grpc::ClientContext ctx;
+  v1::CreateJobRequest req;
+  *req.mutable_job()->mutable_orthogonal() = spec;
+  v1::Job job;
+  ASSERT_TRUE(server.jobs().CreateJob(&ctx, req, &job).ok());
+  const v1::Job done = wait_terminal(server.jobs(), job.name(), std::chrono::seconds(240));
+  ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+  const auto settings = nlohmann::json::parse(done.orthogonal_result().settings_json());
+  EXPECT_EQ(settings["spec"]["solver"]["cfl"], 0.25);
+  EXPECT_EQ(settings["spec"]["solver"]["xsph_eps"], 0.0);
+  EXPECT_EQ(settings["derived"]["threads"], 1);
+  EXPECT_EQ(settings["economy"]["velocity_scale_thermal"], "none");
+  EXPECT_EQ(settings["economy"]["conduction_on"], true);
+  EXPECT_DOUBLE_EQ(settings["economy"]["conductivity_w_per_m_k"].get<double>(),
+                   sph::find_material("AA7075-T6").conductivity_w_per_m_k);
 }
 
 }  // namespace

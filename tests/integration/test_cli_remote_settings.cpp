@@ -1,0 +1,97 @@
+// The CLI's --server paths send what the in-process flags describe: `orthogonal run --server`,
+// `jobs submit` and `characterize` pass heat, scene-economy and --solver options to a real
+// sphcutd (synthetic runner), and they come back in the run's settings and the cache key.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "server_process.hpp"
+#include "tests/unit/cli/cli_runner.hpp"
+
+namespace sphcut::testing {
+namespace {
+
+using cli_test::run_sphcut;
+
+class CliRemoteSettingsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    server_ = std::make_unique<ServerProcess>(
+        fresh_data_dir(name), std::vector<std::string>{"--runner", "synthetic", "--synthetic-run-ms", "50"});
+  }
+  // The job JSON a command printed (--format json), or null with the failure reported.
+  nlohmann::json job_json(const std::string& args) {
+    const auto r = run_sphcut(args + " --server " + server_->address() + " --format json");
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+  }
+  static nlohmann::json settings_spec(const nlohmann::json& job) {
+    return nlohmann::json::parse(job["orthogonal_result"]["settings_json"].get<std::string>())["spec"];
+  }
+  std::unique_ptr<ServerProcess> server_;
+};
+
+const std::string kCut = "--material AA7075-T6 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s 10";
+
+TEST_F(CliRemoteSettingsTest, OrthogonalRunAndJobsSubmitPassEveryKindOfOption) {
+  const auto run = job_json("orthogonal run " + kCut +
+                            " --clearance-deg 7 --feed-um 100 --threads 1"
+                            " --velocity-scale-thermal none --conduction on --steady-stop-tol 0.05"
+                            " --active-zone-feeds 5 --solver cfl=0.2,artificial_stress_closing=1,av_beta=0");
+  ASSERT_FALSE(run.is_null());
+  const auto spec = settings_spec(run);
+  EXPECT_EQ(spec["velocity_scale_thermal"], "none");
+  EXPECT_EQ(spec["conduction"], "on");
+  EXPECT_EQ(spec["steady_stop_tol"], 0.05);
+  EXPECT_EQ(spec["active_zone_feeds"], 5.0);
+  EXPECT_EQ(spec["solver"]["cfl"], 0.2);
+  EXPECT_EQ(spec["solver"]["av_beta"], 0.0);
+  EXPECT_EQ(spec["solver"]["artificial_stress_form"], "closing_pairs");
+
+  const auto submitted = job_json("jobs submit " + kCut +
+                                  " --feed-um 100 --conduction off"
+                                  " --solver xsph_eps=0,kernel_wendland=0,heat_conduction=0");
+  ASSERT_FALSE(submitted.is_null());
+  const auto s2 = settings_spec(submitted);
+  EXPECT_EQ(s2["solver"]["xsph_eps"], 0.0);
+  EXPECT_EQ(s2["solver"]["kernel"], "cubic");
+  EXPECT_EQ(s2["conduction"], "off");
+}
+
+TEST_F(CliRemoteSettingsTest, BadOptionsNameTheFlag) {
+  // Checked before anything is sent, with the in-process run's messages.
+  auto r = run_sphcut("orthogonal run " + kCut + " --clearance-deg 7 --feed-um 100 --solver cfl=2 --server " +
+                      server_->address());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--solver cfl"), std::string::npos) << r.err;
+  r = run_sphcut("orthogonal run " + kCut + " --clearance-deg 7 --feed-um 100 --out x.h5 --server " +
+                 server_->address());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  // The service's message names the API field.
+  r = run_sphcut("characterize " + kCut + " --feeds-um 50,200 --conduction sometimes --server " +
+                 server_->address());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("solver.conduction"), std::string::npos) << r.err;
+  r = run_sphcut("jobs submit " + kCut + " --solver cfl_typo=1 --server " + server_->address());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("cfl_typo"), std::string::npos) << r.err;
+}
+
+TEST_F(CliRemoteSettingsTest, CharacterizeKeysTheCacheBySolverOptions) {
+  const auto plain = job_json("characterize " + kCut + " --feeds-um 50,200");
+  const auto finer = job_json("characterize " + kCut + " --feeds-um 50,200 --solver cfl=0.2");
+  ASSERT_FALSE(plain.is_null());
+  ASSERT_FALSE(finer.is_null());
+  EXPECT_FALSE(finer.value("cache_hit", false));
+  const std::string a = plain["coefficient_set"]["name"], b = finer["coefficient_set"]["name"];
+  EXPECT_NE(a, b);
+  const auto again = job_json("characterize " + kCut + " --feeds-um 50,200 --solver cfl=0.2 --threads 1");
+  ASSERT_FALSE(again.is_null());
+  EXPECT_TRUE(again.value("cache_hit", false));
+  EXPECT_EQ(again["coefficient_set"]["name"], b);
+}
+
+}  // namespace
+}  // namespace sphcut::testing
