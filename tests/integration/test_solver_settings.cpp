@@ -259,5 +259,20 @@ TEST(SolverSettingsConvert, CoreSpecRoundTripsThroughTheApi) {
   EXPECT_EQ(server::to_proto_solver_settings(core_of_orthogonal_spec(80)).ByteSizeLong(), 0u);
 }
 
+// A setting the core adds to its canonical spec (the cache key and the run's settings) needs an
+// API field of the same name, or a remote run cannot reproduce a local one.
+TEST(SolverSettingsConvert, EveryCoreSettingHasAnApiField) {
+  const auto core = nlohmann::json::parse(sph::canonical_json(core_of_orthogonal_spec(80)));
+  const google::protobuf::Descriptor* d = v1::SolverSettings::descriptor();
+  const std::set<std::string> elsewhere = {
+      "material_name", "material",       "feed_um",       "rake_deg", "clearance_deg",  "edge_radius_um",
+      "wear_land_um",  "wear_angle_deg", "speed_m_per_s", "solver",   "solver_version", "sphcut_version"};
+  for (const auto& [key, value] : core.items())
+    if (!elsewhere.count(key)) EXPECT_NE(d->FindFieldByName(key), nullptr) << key;
+  for (const auto& [key, value] : core["solver"].items())
+    if (key != "max_dt_s")  // a bound for tests, not an option of the CLI or the API
+      EXPECT_NE(d->FindFieldByName(key), nullptr) << "solver." << key;
+}
+
 }  // namespace
 }  // namespace sphcut::testing
