@@ -28,16 +28,19 @@ inline void artificial_stress(double sig_xx, double sig_yy, double sig_xy, doubl
 
 /// f^n with f = W/W(dx), n in [1, 15]: by squaring, with selects and no loop, so that the pair
 /// pass still vectorises when n is only known at run time.
-inline double artificial_stress_factor(double w_over_wdx, int n) {
-  const double f = w_over_wdx, f2 = f * f, f4 = f2 * f2;
-  return (n & 1 ? f : 1.0) * (n & 2 ? f2 : 1.0) * (n & 4 ? f4 : 1.0) * (n & 8 ? f4 * f4 : 1.0);
+/// Real: double, or float in the float pair sums.
+template <class Real>
+inline Real artificial_stress_factor(Real w_over_wdx, int n) {
+  const Real f = w_over_wdx, f2 = f * f, f4 = f2 * f2, one = 1;
+  return (n & 1 ? f : one) * (n & 2 ? f2 : one) * (n & 4 ? f4 : one) * (n & 8 ? f4 * f4 : one);
 }
 
 /// ArtificialStressForm::kClosingPairs: f^n less its value at the initial spacing, for pairs closer
 /// than it only. Gone is the smooth part of f^n (R_a + R_b), which on any tension acts like a stress
 /// ~eps softer at the nearest neighbours; kept is the push-apart slope n f'(dx) of a closing pair.
-inline double artificial_stress_closing_factor(double w_over_wdx, int n) {
-  return std::max(0.0, artificial_stress_factor(w_over_wdx, n) - 1.0);
+template <class Real>
+inline Real artificial_stress_closing_factor(Real w_over_wdx, int n) {
+  return std::max(Real(0), artificial_stress_factor(w_over_wdx, n) - Real(1));
 }
 
 }  // namespace sphcut::sph

@@ -17,28 +17,32 @@ namespace {
 // so that the same source is compiled once per instruction set.
 // kN > 0: artificial-stress exponent fixed at compile time (the common n = 4); 0: off; -1: runtime;
 // -2: runtime, ArtificialStressForm::kClosingPairs.
-template <class Kernel, bool kHeat, int kN>
+// Real: the pair arithmetic (double, or float with float inputs and 16-wide rows).
+template <class Real, class Kernel, bool kHeat, int kN>
 [[gnu::always_inline]] inline void pass_body(const NeighbourGrid& grid, std::size_t a0, std::size_t a1,
-                                             const PassInputs& in, const PassOutputs& out, const PassParams& prm,
-                                             const Kernel& kern) {
-  const double h = prm.h_m, eta2 = 0.01 * h * h, c0 = prm.c0_m_per_s, support = 2.0 * h;
-  const double alpha = prm.av_alpha, beta = prm.av_beta, inv_wdx = prm.inv_w_dx;
+                                             const PassInputsT<Real>& in, const PassOutputs& out,
+                                             const PassParams& prm, const Kernel& kern) {
+  using T = Real;
+  const T h = T(prm.h_m), eta2 = T(0.01 * prm.h_m * prm.h_m), c0 = T(prm.c0_m_per_s);
+  const double support = 2.0 * prm.h_m;
+  const T alpha = T(prm.av_alpha), beta = T(prm.av_beta), inv_wdx = T(prm.inv_w_dx);
   const int n_runtime = prm.artificial_stress_n;
-  const double* __restrict x = in.x_m;
-  const double* __restrict y = in.y_m;
-  const double* __restrict vx = in.vx;
-  const double* __restrict vy = in.vy;
-  const double* __restrict mass = in.mass;
-  const double* __restrict inv_rho = in.inv_rho;
-  const double* __restrict vol = in.volume;
-  const double* __restrict cxx = in.cxx;
-  const double* __restrict cxy = in.cxy;
-  const double* __restrict cyx = in.cyx;
-  const double* __restrict cyy = in.cyy;
-  const double* __restrict rxx = in.rxx;
-  const double* __restrict rxy = in.rxy;
-  const double* __restrict ryy = in.ryy;
-  const double* __restrict temp = in.temperature_k;
+  const T* __restrict x = in.x_m;
+  const T* __restrict y = in.y_m;
+  const T* __restrict vx = in.vx;
+  const T* __restrict vy = in.vy;
+  const T* __restrict mass = in.mass;
+  const T* __restrict inv_rho = in.inv_rho;
+  const T* __restrict vol = in.volume;
+  const T* __restrict cxx = in.cxx;
+  const T* __restrict cxy = in.cxy;
+  const T* __restrict cyx = in.cyx;
+  const T* __restrict cyy = in.cyy;
+  const T* __restrict rxx = in.rxx;
+  const T* __restrict rxy = in.rxy;
+  const T* __restrict ryy = in.ryy;
+  const T* __restrict temp = in.temperature_k;
+  constexpr int kL = pair_row_multiple<T>;
 
   for (std::size_t a = a0; a < a1; ++a) {
     if (in.skip && in.skip[a]) {  // held by the active zone: no rates
@@ -47,39 +51,39 @@ template <class Kernel, bool kHeat, int kN>
       continue;
     }
     IndexRange rows[3];
-    grid.padded_rows(a, rows, kPairRowMultiple, x, support);
-    const double xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
-    const double cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
-    const double rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
-    const double ta = kHeat ? temp[a] : 0.0;
+    grid.padded_rows<T>(a, rows, kL, x, support);
+    const T xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
+    const T cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
+    const T rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
+    const T ta = kHeat ? temp[a] : T(0);
     // The terms of one pair (a, b), added to the given sums.
-    auto pair = [&](std::int32_t b, double& sax, double& say, double& lxx, double& lxy, double& lyx, double& lyy,
-                    double& sq, double& sas, double& sxs, double& sys, double& scond) __attribute__((always_inline)) {
-      const double dx = xa - x[b], dy = ya - y[b];
-      const double r2 = dx * dx + dy * dy;
-      double w, f;
+    auto pair = [&](std::int32_t b, T& sax, T& say, T& lxx, T& lxy, T& lyx, T& lyy, T& sq, T& sas, T& sxs, T& sys,
+                    T& scond) __attribute__((always_inline)) {
+      const T dx = xa - x[b], dy = ya - y[b];
+      const T r2 = dx * dx + dy * dy;
+      T w, f;
       kern.eval(std::sqrt(r2), w, f);
-      const double gx = f * dx, gy = f * dy;  // grad_a W_ab
-      const double dvx = vxa - vx[b], dvy = vya - vy[b];
-      const double mb = mass[b], vb = vol[b];
+      const T gx = f * dx, gy = f * dy;  // grad_a W_ab
+      const T dvx = vxa - vx[b], dvy = vya - vy[b];
+      const T mb = mass[b], vb = vol[b];
       // 1/rho_bar as the mean of reciprocals: equal to 2/(rho_a + rho_b) to second order, no division
-      const double inv_rho_bar = 0.5 * (inv_rhoa + inv_rho[b]);
-      const double inv_r2e = 1.0 / (r2 + eta2);
-      const double pi_ab = artificial_viscosity(dvx * dx + dvy * dy, inv_r2e, h, c0, inv_rho_bar, alpha, beta);
+      const T inv_rho_bar = T(0.5) * (inv_rhoa + inv_rho[b]);
+      const T inv_r2e = T(1) / (r2 + eta2);
+      const T pi_ab = artificial_viscosity(dvx * dx + dvy * dy, inv_r2e, h, c0, inv_rho_bar, alpha, beta);
       // stress part (sigma_a/rho_a^2 B_a + sigma_b/rho_b^2 B_b): momentum-conserving corrected form
-      double pxx = cxxa + cxx[b] - pi_ab, pxy = cxya + cxy[b], pyx = cyxa + cyx[b], pyy = cyya + cyy[b] - pi_ab;
+      T pxx = cxxa + cxx[b] - pi_ab, pxy = cxya + cxy[b], pyx = cyxa + cyx[b], pyy = cyya + cyy[b] - pi_ab;
       if constexpr (kN != 0) {
-        const double fw = w * inv_wdx;
-        double fn;
+        const T fw = w * inv_wdx;
+        T fn;
         if constexpr (kN == 4) {
-          const double f2 = fw * fw;
+          const T f2 = fw * fw;
           fn = f2 * f2;
         } else if constexpr (kN == -2) {
           fn = artificial_stress_closing_factor(fw, n_runtime);
         } else {
           fn = artificial_stress_factor(fw, n_runtime);
         }
-        const double qxx = fn * (rxxa + rxx[b]), qxy = fn * (rxya + rxy[b]), qyy = fn * (ryya + ryy[b]);
+        const T qxx = fn * (rxxa + rxx[b]), qxy = fn * (rxya + rxy[b]), qyy = fn * (ryya + ryy[b]);
         pxx += qxx;
         pxy += qxy;
         pyx += qxy;
@@ -95,15 +99,14 @@ template <class Kernel, bool kHeat, int kN>
       lyx -= vb * dvy * gx;
       lyy -= vb * dvy * gy;
       sq += mb * pi_ab * (dvx * gx + dvy * gy);
-      const double xw = mb * inv_rho_bar * w;
+      const T xw = mb * inv_rho_bar * w;
       sxs -= xw * dvx;
       sys -= xw * dvy;
       if constexpr (kHeat) scond += conduction_pair(vb, ta - temp[b], f, r2, inv_r2e);
     };
     // One vector of partial sums per term across all rows, reduced once per particle: per-row
     // omp-simd reductions cost ~15 % of the pass (rows are only ~3 vectors long).
-    constexpr int kL = kPairRowMultiple;
-    double vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
+    T vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
            vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {};
     for (const IndexRange& row : rows) {
       const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
@@ -116,20 +119,9 @@ template <class Kernel, bool kHeat, int kN>
       for (std::int32_t b = whole_end; b < row.end; ++b)
         pair(b, vsax[0], vsay[0], vlxx[0], vlxy[0], vlyx[0], vlyy[0], vsq[0], vsas[0], vsxs[0], vsys[0], vscond[0]);
     }
-    double sax = 0, say = 0, lxx = 0, lxy = 0, lyx = 0, lyy = 0, sq = 0, sas = 0, sxs = 0, sys = 0, scond = 0;
-    for (int l = 0; l < kL; ++l) {
-      sax += vsax[l];
-      say += vsay[l];
-      lxx += vlxx[l];
-      lxy += vlxy[l];
-      lyx += vlyx[l];
-      lyy += vlyy[l];
-      sq += vsq[l];
-      sas += vsas[l];
-      sxs += vsxs[l];
-      sys += vsys[l];
-      scond += vscond[l];
-    }
+    const double sax = lane_sum(vsax), say = lane_sum(vsay), lxx = lane_sum(vlxx), lxy = lane_sum(vlxy),
+                 lyx = lane_sum(vlyx), lyy = lane_sum(vlyy), sq = lane_sum(vsq), sas = lane_sum(vsas),
+                 sxs = lane_sum(vsxs), sys = lane_sum(vsys), scond = lane_sum(vscond);
     out.ax[a] = sax;
     out.ay[a] = say;
     const double bxx = in.bxx[a], bxy = in.bxy[a], byy = in.byy[a];
@@ -145,67 +137,67 @@ template <class Kernel, bool kHeat, int kN>
   }
 }
 
-template <class Kernel>
-using RangeFn = void (*)(const NeighbourGrid&, std::size_t, std::size_t, const PassInputs&, const PassOutputs&,
+template <class Real, class Kernel>
+using RangeFn = void (*)(const NeighbourGrid&, std::size_t, std::size_t, const PassInputsT<Real>&, const PassOutputs&,
                          const PassParams&, const Kernel&);
 
 // One entry point per instruction set (different names: same-named functions with different
 // target attributes would be GCC function multiversions).
-template <class Kernel, bool kHeat, int kN>
-void range_generic(const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputs& in,
+template <class Real, class Kernel, bool kHeat, int kN>
+void range_generic(const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputsT<Real>& in,
                    const PassOutputs& out, const PassParams& prm, const Kernel& k) {
-  pass_body<Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+  pass_body<Real, Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
 }
 #if defined(__x86_64__)
-template <class Kernel, bool kHeat, int kN>
+template <class Real, class Kernel, bool kHeat, int kN>
 [[gnu::target("avx2,fma")]] void range_avx2(const NeighbourGrid& g, std::size_t a0, std::size_t a1,
-                                            const PassInputs& in, const PassOutputs& out, const PassParams& prm,
-                                            const Kernel& k) {
-  pass_body<Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+                                            const PassInputsT<Real>& in, const PassOutputs& out,
+                                            const PassParams& prm, const Kernel& k) {
+  pass_body<Real, Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
 }
-template <class Kernel, bool kHeat, int kN>
+template <class Real, class Kernel, bool kHeat, int kN>
 [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void range_avx512(
-    const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputs& in, const PassOutputs& out,
+    const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputsT<Real>& in, const PassOutputs& out,
     const PassParams& prm, const Kernel& k) {
-  pass_body<Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+  pass_body<Real, Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
 }
 #endif
 
-template <class Kernel, bool kHeat, int kN>
-RangeFn<Kernel> pick_isa() {
+template <class Real, class Kernel, bool kHeat, int kN>
+RangeFn<Real, Kernel> pick_isa() {
 #if defined(__x86_64__)
   switch (simd_level()) {
-    case SimdLevel::kAvx512: return &range_avx512<Kernel, kHeat, kN>;
-    case SimdLevel::kAvx2: return &range_avx2<Kernel, kHeat, kN>;
+    case SimdLevel::kAvx512: return &range_avx512<Real, Kernel, kHeat, kN>;
+    case SimdLevel::kAvx2: return &range_avx2<Real, Kernel, kHeat, kN>;
     default: break;
   }
 #endif
-  return &range_generic<Kernel, kHeat, kN>;
+  return &range_generic<Real, Kernel, kHeat, kN>;
 }
 
-template <class Kernel>
-RangeFn<Kernel> pick(const PassParams& prm) {
+template <class Real, class Kernel>
+RangeFn<Real, Kernel> pick(const PassParams& prm) {
   const int mode = !prm.artificial_stress          ? 0
                    : prm.artificial_stress_closing ? -2
                    : prm.artificial_stress_n == 4  ? 4
                                                    : -1;
   if (prm.conduction) {
-    if (mode == 0) return pick_isa<Kernel, true, 0>();
-    if (mode == 4) return pick_isa<Kernel, true, 4>();
-    if (mode == -2) return pick_isa<Kernel, true, -2>();
-    return pick_isa<Kernel, true, -1>();
+    if (mode == 0) return pick_isa<Real, Kernel, true, 0>();
+    if (mode == 4) return pick_isa<Real, Kernel, true, 4>();
+    if (mode == -2) return pick_isa<Real, Kernel, true, -2>();
+    return pick_isa<Real, Kernel, true, -1>();
   }
-  if (mode == 0) return pick_isa<Kernel, false, 0>();
-  if (mode == 4) return pick_isa<Kernel, false, 4>();
-  if (mode == -2) return pick_isa<Kernel, false, -2>();
-  return pick_isa<Kernel, false, -1>();
+  if (mode == 0) return pick_isa<Real, Kernel, false, 0>();
+  if (mode == 4) return pick_isa<Real, Kernel, false, 4>();
+  if (mode == -2) return pick_isa<Real, Kernel, false, -2>();
+  return pick_isa<Real, Kernel, false, -1>();
 }
 
-template <class Kernel>
-void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
+template <class Real, class Kernel>
+void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputsT<Real>& in, const PassOutputs& out,
               const PassParams& prm) {
   const Kernel kern(prm.h_m);
-  const RangeFn<Kernel> fn = pick<Kernel>(prm);
+  const RangeFn<Real, Kernel> fn = pick<Real, Kernel>(prm);
   // Chunks of kChunk particles handed out dynamically: the cost per particle varies (surface,
   // chip, tool), and a chunk is long enough that the call through fn costs nothing.
   constexpr std::size_t kChunk = 256;
@@ -219,9 +211,17 @@ void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, co
 void fused_pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
                 const PassParams& params) {
   if (params.kernel == KernelKind::kWendlandC2)
-    dispatch<WendlandC2Kernel>(grid, n, in, out, params);
+    dispatch<double, WendlandC2Kernel>(grid, n, in, out, params);
   else
-    dispatch<CubicSplineKernel>(grid, n, in, out, params);
+    dispatch<double, CubicSplineKernel>(grid, n, in, out, params);
+}
+
+void fused_pass(const NeighbourGrid& grid, std::size_t n, const PassInputsFloat& in, const PassOutputs& out,
+                const PassParams& params) {
+  if (params.kernel == KernelKind::kWendlandC2)
+    dispatch<float, WendlandC2KernelT<float>>(grid, n, in, out, params);
+  else
+    dispatch<float, CubicSplineKernelT<float>>(grid, n, in, out, params);
 }
 
 }  // namespace sphcut::sph

@@ -11,16 +11,21 @@
 
 namespace sphcut::sph {
 
-/// Per-particle inputs (sorted order), all evaluated at the time of the pass.
-struct PassInputs {
-  const double *x_m, *y_m, *vx, *vy;        ///< position, velocity
-  const double *mass, *inv_rho, *volume;    ///< mass per width, 1/density, mass/density
-  const double *cxx, *cxy, *cyx, *cyy;      ///< (sigma/rho^2) B: stress term with the particle's own correction
-  const double *rxx, *rxy, *ryy;            ///< artificial stress tensor (already /rho^2)
-  const double *temperature_k;              ///< for conduction
-  const double *bxx, *bxy, *byy;            ///< renormalisation matrices
-  const std::uint8_t* skip = nullptr;       ///< active zone: 1 = held particle, outputs zero, no sum
+/// Per-particle inputs (sorted order), all evaluated at the time of the pass. Real: the pair
+/// arithmetic, double or float (SolverOptions::pair_precision; float positions relative to a
+/// per-step origin).
+template <class Real>
+struct PassInputsT {
+  const Real *x_m, *y_m, *vx, *vy;        ///< position, velocity
+  const Real *mass, *inv_rho, *volume;    ///< mass per width, 1/density, mass/density
+  const Real *cxx, *cxy, *cyx, *cyy;      ///< (sigma/rho^2) B: stress term with the particle's own correction
+  const Real *rxx, *rxy, *ryy;            ///< artificial stress tensor (already /rho^2)
+  const Real *temperature_k;              ///< for conduction
+  const double *bxx, *bxy, *byy;          ///< renormalisation matrices (applied per particle, in double)
+  const std::uint8_t* skip = nullptr;     ///< active zone: 1 = held particle, outputs zero, no sum
 };
+using PassInputs = PassInputsT<double>;
+using PassInputsFloat = PassInputsT<float>;
 
 /// Per-particle outputs (sorted order).
 struct PassOutputs {
@@ -46,8 +51,11 @@ struct PassParams {
   int threads = 1;
 };
 
-/// Runs the fused pass over n sorted particles.
+/// Runs the fused pass over n sorted particles. The outputs are double either way; with float
+/// inputs the pair terms and per-lane sums are float, the lanes are reduced in double.
 void fused_pass(const NeighbourGrid& grid, std::size_t n, const PassInputs& in, const PassOutputs& out,
+                const PassParams& params);
+void fused_pass(const NeighbourGrid& grid, std::size_t n, const PassInputsFloat& in, const PassOutputs& out,
                 const PassParams& params);
 
 }  // namespace sphcut::sph

@@ -6,7 +6,8 @@ namespace sphcut::sph {
 
 /// Pair term of the conduction sum (K/m^2, before the 2k/(rho_a cp) factor): V_b T_ab F r^2/(r^2+eta^2),
 /// with inv_r2e = 1/(r^2 + eta^2).
-inline double conduction_pair(double volume_b, double t_ab, double f_kernel, double r2, double inv_r2e) {
+template <class Real>  // double, or float in the float pair sums
+inline Real conduction_pair(Real volume_b, Real t_ab, Real f_kernel, Real r2, Real inv_r2e) {
   return volume_b * t_ab * f_kernel * r2 * inv_r2e;
 }
 

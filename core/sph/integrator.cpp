@@ -47,6 +47,12 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
                   &ryy, &ax, &ay, &lxx, &lxy, &lyx, &lyy, &qav, &qas, &xsx, &xsy, &cond})
     v->resize(n);
   rigid_mask.resize(n);
+  const bool f32 = opt.pair_precision == PairPrecision::kFloat;
+  if (f32)
+    for (auto* v : {&x_f, &y_f, &vx_f, &vy_f, &mass_f, &inv_rho_f, &vol_f, &t_f, &cxx_f, &cxy_f, &cyx_f, &cyy_f, &rxx_f,
+                    &rxy_f, &ryy_f})
+      v->resize(n);
+  const double x0 = grid.centre_x_m(), y0 = grid.centre_y_m();
   const double half = 0.5 * dt_prev;
   const double as_eps = opt.artificial_stress_eps;
   double v2max = v_tool.squaredNorm();
@@ -87,6 +93,16 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
       rxx[a] = ryy[a] = rxy[a] = 0.0;
     vol[a] = p.mass_kg_per_m[a] * inv_rho_a;
     inv_rho[a] = inv_rho_a;
+    if (f32) {
+      x_f[a] = float(p.x_m[a] - x0);
+      y_f[a] = float(p.y_m[a] - y0);
+      vx_f[a] = float(vx_e[a]);
+      vy_f[a] = float(vy_e[a]);
+      mass_f[a] = float(p.mass_kg_per_m[a]);
+      inv_rho_f[a] = float(inv_rho_a);
+      vol_f[a] = float(vol[a]);
+      t_f[a] = float(t_e[a]);
+    }
   }
   vmax = std::sqrt(v2max);
   if (!opt.tool_stress_from_material) return;
@@ -147,11 +163,16 @@ double SolverState::step() {
   bxx.assign(n, 1.0);
   bxy.assign(n, 0.0);
   byy.assign(n, 1.0);
-  if (opt.renormalise)
+  const bool f32 = opt.pair_precision == PairPrecision::kFloat;
+  if (opt.renormalise && f32)
+    renormalisation_matrices(grid, x_f.data(), y_f.data(), vol_f.data(), n, opt.kernel, h, opt.renormalise_min_det,
+                             renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads);
+  else if (opt.renormalise)
     renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
                              opt.renormalise_min_det, renorm_skip_p, bxx.data(), bxy.data(), byy.data(),
                              threads);
   const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
+  // The stress terms are final here (tool particles included): their float copies too.
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
     if (opt.second_order_gradient) {  // the stress term comes from quadratic_stress_pass below
@@ -165,6 +186,15 @@ double SolverState::step() {
       cxx[a] = txx[a];
       cxy[a] = cyx[a] = txy[a];
       cyy[a] = tyy[a];
+    }
+    if (f32) {
+      cxx_f[a] = float(cxx[a]);
+      cxy_f[a] = float(cxy[a]);
+      cyx_f[a] = float(cyx[a]);
+      cyy_f[a] = float(cyy[a]);
+      rxx_f[a] = float(rxx[a]);
+      rxy_f[a] = float(rxy[a]);
+      ryy_f[a] = float(ryy[a]);
     }
   }
 
@@ -186,7 +216,14 @@ double SolverState::step() {
                       t_e.data(), bxx.data(), bxy.data(), byy.data(), held};
   const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                         qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
-  fused_pass(grid, n, in, out, prm);
+  if (f32)
+    fused_pass(grid, n,
+               PassInputsFloat{x_f.data(), y_f.data(), vx_f.data(), vy_f.data(), mass_f.data(), inv_rho_f.data(),
+                               vol_f.data(), cxx_f.data(), cxy_f.data(), cyx_f.data(), cyy_f.data(), rxx_f.data(),
+                               rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held},
+               out, prm);
+  else
+    fused_pass(grid, n, in, out, prm);
   if (opt.second_order_gradient)
     quadratic_stress_pass(grid, n, opt.kernel, h, opt.renormalise_min_det,
                           {p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), vol.data(), rho_e.data(), txx.data(),

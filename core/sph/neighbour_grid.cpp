@@ -24,6 +24,8 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
   }
   if (!std::isfinite(x_lo + x_hi + y_lo + y_hi + sum))
     throw NumericalFailure("particle positions are not finite (the run blew up)");
+  centre_x_ = 0.5 * (x_lo + x_hi);
+  centre_y_ = 0.5 * (y_lo + y_hi);
   const double inv_w = kSubCells / support_m, inv_h = 1.0 / support_m;
   const double nx = std::floor((x_hi - x_lo) * inv_w) + 1, ny = std::floor((y_hi - y_lo) * inv_h) + 1;
   // A stray particle far away would make a huge, mostly empty grid: treat as a blow-up.

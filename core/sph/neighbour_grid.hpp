@@ -51,13 +51,16 @@ class NeighbourGrid {
   /// closer than support_m; every other particle they hold is at least support_m away (trimmed
   /// from a row, or outside the 3x3 cells), where the compact kernels give exactly zero weight and
   /// gradient, so its pair terms are exactly zero. x_sorted: positions in sorted order, or null
-  /// for no trimming (it pays only in loops with a costly pair body). Unused entries of out are empty.
-  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const double* x_sorted,
+  /// for no trimming (it pays only in loops with a costly pair body); Real = float for the float
+  /// pair sums (positions relative to centre_x_m(): rounding keeps the order, and a trimmed
+  /// particle's float kernel value is zero to round-off). Unused entries of out are empty.
+  template <class Real = double>
+  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const Real* x_sorted,
                           double support_m) const {
     IndexRange r[3];
     rows(i, r);
     if (x_sorted) {
-      const double lo = x_sorted[i] - support_m, hi = x_sorted[i] + support_m;
+      const Real lo = x_sorted[i] - Real(support_m), hi = x_sorted[i] + Real(support_m);
       for (IndexRange& row : r) {
         while (row.begin < row.end && x_sorted[row.begin] <= lo) ++row.begin;
         while (row.end > row.begin && x_sorted[row.end - 1] >= hi) --row.end;
@@ -85,10 +88,15 @@ class NeighbourGrid {
   }
 
   std::int32_t cells_x() const { return ncx_; }
+  /// Centre of the particles' bounding box at the last build (m): the origin of the float
+  /// positions of the float pair sums, so that they keep ~1e-7 of the domain size.
+  double centre_x_m() const { return centre_x_; }
+  double centre_y_m() const { return centre_y_; }
   std::int32_t cells_y() const { return ncy_; }
 
  private:
   std::int32_t ncx_ = 0, ncy_ = 0;
+  double centre_x_ = 0, centre_y_ = 0;
   std::vector<std::int32_t> cell_start_;      // size ncx*ncy + 1, prefix sums
   std::vector<std::int32_t> cell_of_sorted_;  // cell index of each sorted particle
   std::vector<std::int32_t> cell_of_old_;     // scratch

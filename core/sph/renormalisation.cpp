@@ -13,9 +13,10 @@ namespace sphcut::sph {
 namespace {
 // B for the sorted particles [a0, a1); returns the near-singular fallbacks. Always inlined into
 // the per-ISA entry points below (same source, one compilation per instruction set).
-template <class Kernel>
-[[gnu::always_inline]] inline std::size_t matrices_body(const NeighbourGrid& grid, const double* x, const double* y,
-                                                        const double* vol, std::size_t a0, std::size_t a1,
+// Real: the pair arithmetic (double, or float: float lanes, det and inverse in double).
+template <class Real, class Kernel>
+[[gnu::always_inline]] inline std::size_t matrices_body(const NeighbourGrid& grid, const Real* x, const Real* y,
+                                                        const Real* vol, std::size_t a0, std::size_t a1,
                                                         const Kernel& kern, double support_m, double min_det,
                                                         const std::uint8_t* skip, double* bxx, double* bxy,
                                                         double* byy) {
@@ -26,21 +27,22 @@ template <class Kernel>
       continue;
     }
     IndexRange rows[3];
-    // no x trimming here: the scans cost more than this cheap pair body saves (callgrind +19 %)
-    grid.padded_rows(a, rows, kPairRowMultiple, nullptr, support_m);
-    const double xa = x[a], ya = y[a];
-    auto pair = [&](std::int32_t b, double& mxx, double& mxy, double& myy) __attribute__((always_inline)) {
-      const double dx = xa - x[b], dy = ya - y[b];
-      double w, f;
+    // Double: no x trimming, the scans cost more than this cheap pair body saves (callgrind +19 %).
+    // Float: trimming makes a row one 16-lane vector instead of two.
+    constexpr int kL = pair_row_multiple<Real>;
+    grid.padded_rows<Real>(a, rows, kL, sizeof(Real) == 4 ? x : nullptr, support_m);
+    const Real xa = x[a], ya = y[a];
+    auto pair = [&](std::int32_t b, Real& mxx, Real& mxy, Real& myy) __attribute__((always_inline)) {
+      const Real dx = xa - x[b], dy = ya - y[b];
+      Real w, f;
       kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
-      const double c = -vol[b] * f;  // (x_b - x_a)_i (F (x_a - x_b))_j = -F dx_i dx_j
+      const Real c = -vol[b] * f;  // (x_b - x_a)_i (F (x_a - x_b))_j = -F dx_i dx_j
       mxx += c * dx * dx;
       mxy += c * dx * dy;
       myy += c * dy * dy;
     };
-    // per-lane sums over whole vectors of the padded rows, reduced once per particle
-    constexpr int kL = kPairRowMultiple;
-    double vxx[kL] = {}, vxy[kL] = {}, vyy[kL] = {};
+    // per-lane sums over whole vectors of the padded rows, reduced once per particle (in double)
+    Real vxx[kL] = {}, vxy[kL] = {}, vyy[kL] = {};
     for (const IndexRange& row : rows) {
       const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
       for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
@@ -49,12 +51,7 @@ template <class Kernel>
       }
       for (std::int32_t b = whole_end; b < row.end; ++b) pair(b, vxx[0], vxy[0], vyy[0]);
     }
-    double mxx = 0, mxy = 0, myy = 0;
-    for (int l = 0; l < kL; ++l) {
-      mxx += vxx[l];
-      mxy += vxy[l];
-      myy += vyy[l];
-    }
+    const double mxx = lane_sum(vxx), mxy = lane_sum(vxy), myy = lane_sum(vyy);
     const double det = mxx * myy - mxy * mxy;
     if (std::abs(det) < min_det) {
       bxx[a] = 1.0; bxy[a] = 0.0; byy[a] = 1.0;
@@ -67,41 +64,41 @@ template <class Kernel>
   return fallbacks;
 }
 
-template <class Kernel>
-using RangeFn = std::size_t (*)(const NeighbourGrid&, const double*, const double*, const double*, std::size_t,
+template <class Real, class Kernel>
+using RangeFn = std::size_t (*)(const NeighbourGrid&, const Real*, const Real*, const Real*, std::size_t,
                                 std::size_t, const Kernel&, double, double, const std::uint8_t*, double*, double*,
                                 double*);
 
-template <class Kernel>
-std::size_t range_generic(const NeighbourGrid& g, const double* x, const double* y, const double* vol,
+template <class Real, class Kernel>
+std::size_t range_generic(const NeighbourGrid& g, const Real* x, const Real* y, const Real* vol,
                           std::size_t a0, std::size_t a1, const Kernel& k, double support_m, double min_det,
                           const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
   return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
 }
 #if defined(__x86_64__)
-template <class Kernel>
-[[gnu::target("avx2,fma")]] std::size_t range_avx2(const NeighbourGrid& g, const double* x, const double* y,
-                                                   const double* vol, std::size_t a0, std::size_t a1,
+template <class Real, class Kernel>
+[[gnu::target("avx2,fma")]] std::size_t range_avx2(const NeighbourGrid& g, const Real* x, const Real* y,
+                                                   const Real* vol, std::size_t a0, std::size_t a1,
                                                    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip,
                                                    double* bxx, double* bxy, double* byy) {
   return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
 }
-template <class Kernel>
+template <class Real, class Kernel>
 [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] std::size_t range_avx512(
-    const NeighbourGrid& g, const double* x, const double* y, const double* vol, std::size_t a0, std::size_t a1,
+    const NeighbourGrid& g, const Real* x, const Real* y, const Real* vol, std::size_t a0, std::size_t a1,
     const Kernel& k, double support_m, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
   return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
 }
 #endif
 
-template <class Kernel>
-std::size_t matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
+template <class Real, class Kernel>
+std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, const Real* vol,
                      std::size_t n, const Kernel& kern, double support_m, double min_det, const std::uint8_t* skip, double* bxx,
                      double* bxy, double* byy, int threads) {
-  RangeFn<Kernel> fn = &range_generic<Kernel>;
+  RangeFn<Real, Kernel> fn = &range_generic<Real, Kernel>;
 #if defined(__x86_64__)
-  if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Kernel>;
-  else if (simd_level() == SimdLevel::kAvx2) fn = &range_avx2<Kernel>;
+  if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Real, Kernel>;
+  else if (simd_level() == SimdLevel::kAvx2) fn = &range_avx2<Real, Kernel>;
 #endif
   constexpr std::size_t kChunk = 512;  // static chunks: the cost per particle is nearly uniform here
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
@@ -121,6 +118,17 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x,
   if (kernel == KernelKind::kWendlandC2)
     return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
   return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
+}
+
+std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x, const float* y, const float* vol,
+                                     std::size_t n, KernelKind kernel, double h_m, double min_det,
+                                     const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
+                                     int threads) {
+  if (kernel == KernelKind::kWendlandC2)
+    return matrices(grid, x, y, vol, n, WendlandC2KernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
+                    threads);
+  return matrices(grid, x, y, vol, n, CubicSplineKernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
+                  threads);
 }
 
 std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& p, const std::vector<double>& f, double h_m,

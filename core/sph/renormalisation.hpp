@@ -19,4 +19,11 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x_
                                      double min_det, const std::uint8_t* skip_mask, double* bxx, double* bxy,
                                      double* byy, int threads);
 
+/// The same from float positions (relative to a per-step origin) and volumes: float pair terms
+/// and lane sums (SolverOptions::pair_precision = kFloat); det M and B in double.
+std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x_m, const float* y_m,
+                                     const float* volume_m2, std::size_t n, KernelKind kernel, double h_m,
+                                     double min_det, const std::uint8_t* skip_mask, double* bxx, double* bxy,
+                                     double* byy, int threads);
+
 }  // namespace sphcut::sph

@@ -19,6 +19,8 @@ void validate(const SolverOptions& o) {
   require_in_range("solver.xsph_eps", o.xsph_eps, 0.0, 1.0);
   require_in_range("solver.cfl", o.cfl, 1e-6, 1.0);
   if (!(o.max_dt_s > 0)) throw InvalidArgument("solver.max_dt_s", "must be > 0 (infinity = no bound)");
+  if (o.pair_precision != PairPrecision::kDouble && o.pair_precision != PairPrecision::kFloat)
+    throw InvalidArgument("solver.pair_precision", "must be kDouble or kFloat");
   require_in_range("solver.threads", o.threads, 0, 1024);
 }
 

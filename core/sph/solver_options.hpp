@@ -21,6 +21,15 @@ enum class ArtificialStressForm {
                   ///< marginal at 0.6, stable at 1)
 };
 
+/// Arithmetic of the neighbour-pair sums (renormalisation matrices and the fused force pass).
+enum class PairPrecision {
+  kDouble,  ///< double everywhere
+  kFloat,   ///< pair terms and per-particle sums in float (16 AVX-512 lanes instead of 8), from
+            ///< float copies of the pass inputs, positions relative to the grid centre (~1e-7 of the
+            ///< domain size, ~1e-5 dx); the per-particle results and everything else (integration,
+            ///< EOS, radial return, ledger, tool contact) stay double
+};
+
 /// Options of one solver; each field says why it exists.
 struct SolverOptions {
   KernelKind kernel = KernelKind::kWendlandC2;  ///< smoothing kernel
@@ -58,6 +67,7 @@ struct SolverOptions {
                                        ///< first-order dt bias of the forces (fast AA7075 cut: Fc 296-311
                                        ///< -> 289.6 N/mm at any CFL 0.075-0.3). Off by default until the
                                        ///< coarse-cut regression tests (chaotic at 3-4 ppf) are replaced
+  PairPrecision pair_precision = PairPrecision::kDouble;  ///< see the enum: float is ~1.5x faster
   bool tool_stress_from_material = true;  ///< kTool particles keep their density and carry the mean
                                        ///< pressure of the material next to them (tool_boundary.hpp);
                                        ///< false: EOS pressure of a density integrated by continuity,

@@ -44,6 +44,10 @@ class SolverState {
   std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, inv_rho, txx, txy, tyy, cxx, cxy, cyx, cyy, rxx, rxy, ryy, bxx,
       bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, qas, xsx, xsy, cond;
   std::vector<std::uint8_t> rigid_mask;
+  // float copies of the pair-pass inputs (PairPrecision::kFloat only), written by the loops that
+  // produce the double values; positions relative to the grid centre
+  std::vector<float> x_f, y_f, vx_f, vy_f, mass_f, inv_rho_f, vol_f, t_f, cxx_f, cxy_f, cyx_f, cyy_f, rxx_f, rxy_f,
+      ryy_f;
   NeighbourGrid grid;
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;

@@ -11,7 +11,8 @@
 
 namespace sphcut::bench {
 
-inline sph::Solver make_cutting_bench_solver(int threads, bool penalty) {
+inline sph::Solver make_cutting_bench_solver(int threads, bool penalty,
+                                             sph::PairPrecision precision = sph::PairPrecision::kDouble) {
   using namespace sph;
   const Material mat = find_material("Ti6Al4V-Johnson");
   const ToolProfile tool({0, 7, 10e-6, 0, 0}, 4e-3);
@@ -22,6 +23,7 @@ inline sph::Solver make_cutting_bench_solver(int threads, bool penalty) {
   const SceneLayout scene = plan_scene(so, tool);
   SolverOptions opts;
   opts.threads = threads;
+  opts.pair_precision = precision;
   Solver solver(build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, !penalty), mat, opts,
                 scene.dx_m);
   const double v = 10;

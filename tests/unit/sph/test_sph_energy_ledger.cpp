@@ -26,7 +26,7 @@ struct LayerRun {
 
 // A 30 x 10 AA7075-T6 layer between 3 fixed rows and 3 rigid rows sliding at 50 m/s, sheared to
 // a nominal 0.3: well into the plastic range (yield at ~0.01), with the default solver options.
-LayerRun shear_layer(double cfl, bool actual_rate_estimate) {
+LayerRun shear_layer(double cfl, bool actual_rate_estimate, PairPrecision precision = PairPrecision::kDouble) {
   const double dx = 2e-5;
   const int nx = 30, ny = 10;
   const Material mat = find_material("AA7075-T6");
@@ -38,6 +38,7 @@ LayerRun shear_layer(double cfl, bool actual_rate_estimate) {
   opt.cfl = cfl;
   opt.threads = 1;
   opt.stress_estimate_from_actual_rate = actual_rate_estimate;
+  opt.pair_precision = precision;
   Solver solver(std::move(p), mat, opt, dx);
   const double v_top = 50.0, gap = (ny + 1) * dx;
   solver.set_tool_velocity(v_top, 0.0);
@@ -45,11 +46,14 @@ LayerRun shear_layer(double cfl, bool actual_rate_estimate) {
   return {solver.energy(), solver.steps()};
 }
 
-TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheToolWorkHasNoFirstOrderDtBias) {
+// Pair sums in double and in float (SolverOptions::pair_precision): the same closure.
+class EnergyLedgerP : public ::testing::TestWithParam<PairPrecision> {};
+
+TEST_P(EnergyLedgerP, ClosesOnAShearedPlasticLayerAndTheToolWorkHasNoFirstOrderDtBias) {
   const double cfls[] = {0.3, 0.15, 0.075};
   double ret_fraction[3], est_fraction[3], imbalance[3], w_ext[3], w_return[3];
   for (int k = 0; k < 3; ++k) {
-    const LayerRun r = shear_layer(cfls[k], true);
+    const LayerRun r = shear_layer(cfls[k], true, GetParam());
     const EnergyLedger& e = r.e;
     ret_fraction[k] = e.return_mapping_j_per_m / e.external_work_j_per_m;
     est_fraction[k] = e.estimate_j_per_m / e.external_work_j_per_m;
@@ -87,6 +91,10 @@ TEST(EnergyLedger, ClosesOnAShearedPlasticLayerAndTheToolWorkHasNoFirstOrderDtBi
     EXPECT_LT(imbalance[k], 0.2 * ret_fraction[k]) << "CFL " << cfls[k];
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(PairPrecision, EnergyLedgerP,
+                         ::testing::Values(PairPrecision::kDouble, PairPrecision::kFloat),
+                         [](const auto& info) { return info.param == PairPrecision::kFloat ? "float" : "double"; });
 
 TEST(EnergyLedger, ElasticTrialRateEstimateMakesTheToolPayTheOvershootAndTheLedgerStillCloses) {
   const double cfls[] = {0.3, 0.075};
