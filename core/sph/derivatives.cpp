@@ -50,8 +50,12 @@ template <class Real, class Kernel, bool kHeat, int kN>
       out.av_heating[a] = out.as_power[a] = out.xsph_vx[a] = out.xsph_vy[a] = out.conduction[a] = 0.0;
       continue;
     }
-    IndexRange rows[3];
-    grid.padded_rows<T>(a, rows, kL, x, support);
+    IndexRange local[3];
+    const IndexRange* rows = local;
+    if (in.rows)
+      rows = in.rows + 3 * a;
+    else
+      grid.padded_rows<T>(a, local, kL, x, support);
     const T xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
     const T cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const T rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
@@ -108,7 +112,8 @@ template <class Real, class Kernel, bool kHeat, int kN>
     // omp-simd reductions cost ~15 % of the pass (rows are only ~3 vectors long).
     T vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
            vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {};
-    for (const IndexRange& row : rows) {
+    for (int k = 0; k < 3; ++k) {
+      const IndexRange row = rows[k];
       const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
       for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
 #pragma omp simd

@@ -23,6 +23,9 @@ struct PassInputsT {
   const Real *temperature_k;              ///< for conduction
   const double *bxx, *bxy, *byy;          ///< renormalisation matrices (applied per particle, in double)
   const std::uint8_t* skip = nullptr;     ///< active zone: 1 = held particle, outputs zero, no sum
+  const IndexRange* rows = nullptr;       ///< 3 per particle: NeighbourGrid::padded_rows with x_m, 2h and
+                                          ///< pair_row_multiple<Real> (from the renormalisation pass), or
+                                          ///< null to compute them here
 };
 using PassInputs = PassInputsT<double>;
 using PassInputsFloat = PassInputsT<float>;

@@ -164,9 +164,11 @@ double SolverState::step() {
   bxy.assign(n, 0.0);
   byy.assign(n, 1.0);
   const bool f32 = opt.pair_precision == PairPrecision::kFloat;
-  if (opt.renormalise && f32)
+  if (opt.renormalise && f32) {
+    rows_f.resize(3 * n);
     renormalisation_matrices(grid, x_f.data(), y_f.data(), vol_f.data(), n, opt.kernel, h, opt.renormalise_min_det,
-                             renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads);
+                             renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads, rows_f.data());
+  }
   else if (opt.renormalise)
     renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
                              opt.renormalise_min_det, renorm_skip_p, bxx.data(), bxy.data(), byy.data(),
@@ -220,7 +222,8 @@ double SolverState::step() {
     fused_pass(grid, n,
                PassInputsFloat{x_f.data(), y_f.data(), vx_f.data(), vy_f.data(), mass_f.data(), inv_rho_f.data(),
                                vol_f.data(), cxx_f.data(), cxy_f.data(), cyx_f.data(), cyy_f.data(), rxx_f.data(),
-                               rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held},
+                               rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held,
+                               opt.renormalise ? rows_f.data() : nullptr},
                out, prm);
   else
     fused_pass(grid, n, in, out, prm);

@@ -19,18 +19,22 @@ template <class Real, class Kernel>
                                                         const Real* vol, std::size_t a0, std::size_t a1,
                                                         const Kernel& kern, double support_m, double min_det,
                                                         const std::uint8_t* skip, double* bxx, double* bxy,
-                                                        double* byy) {
+                                                        double* byy, IndexRange* rows_out) {
   std::size_t fallbacks = 0;
+  // Double: no x trimming, the scans cost more than this cheap pair body saves (callgrind +19 %).
+  // Float: trimming makes a row one 16-lane vector instead of two, and the rows are the fused
+  // pass's own (same positions, support and width): handed on in rows_out when given.
+  constexpr int kL = pair_row_multiple<Real>;
+  const Real* trim_x = sizeof(Real) == 4 ? x : nullptr;
   for (std::size_t a = a0; a < a1; ++a) {
+    IndexRange local[3];
+    IndexRange* rows = rows_out ? rows_out + 3 * a : local;
     if (skip && skip[a]) {
       bxx[a] = 1.0; bxy[a] = 0.0; byy[a] = 1.0;
+      if (rows_out) grid.padded_rows<Real>(a, rows, kL, trim_x, support_m);
       continue;
     }
-    IndexRange rows[3];
-    // Double: no x trimming, the scans cost more than this cheap pair body saves (callgrind +19 %).
-    // Float: trimming makes a row one 16-lane vector instead of two.
-    constexpr int kL = pair_row_multiple<Real>;
-    grid.padded_rows<Real>(a, rows, kL, sizeof(Real) == 4 ? x : nullptr, support_m);
+    grid.padded_rows<Real>(a, rows, kL, trim_x, support_m);
     const Real xa = x[a], ya = y[a];
     auto pair = [&](std::int32_t b, Real& mxx, Real& mxy, Real& myy) __attribute__((always_inline)) {
       const Real dx = xa - x[b], dy = ya - y[b];
@@ -43,7 +47,8 @@ template <class Real, class Kernel>
     };
     // per-lane sums over whole vectors of the padded rows, reduced once per particle (in double)
     Real vxx[kL] = {}, vxy[kL] = {}, vyy[kL] = {};
-    for (const IndexRange& row : rows) {
+    for (int k = 0; k < 3; ++k) {
+      const IndexRange row = rows[k];
       const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
       for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
 #pragma omp simd
@@ -67,34 +72,34 @@ template <class Real, class Kernel>
 template <class Real, class Kernel>
 using RangeFn = std::size_t (*)(const NeighbourGrid&, const Real*, const Real*, const Real*, std::size_t,
                                 std::size_t, const Kernel&, double, double, const std::uint8_t*, double*, double*,
-                                double*);
+                                double*, IndexRange*);
 
 template <class Real, class Kernel>
 std::size_t range_generic(const NeighbourGrid& g, const Real* x, const Real* y, const Real* vol,
                           std::size_t a0, std::size_t a1, const Kernel& k, double support_m, double min_det,
-                          const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
-  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
+                          const std::uint8_t* skip, double* bxx, double* bxy, double* byy, IndexRange* rows) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows);
 }
 #if defined(__x86_64__)
 template <class Real, class Kernel>
 [[gnu::target("avx2,fma")]] std::size_t range_avx2(const NeighbourGrid& g, const Real* x, const Real* y,
                                                    const Real* vol, std::size_t a0, std::size_t a1,
                                                    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip,
-                                                   double* bxx, double* bxy, double* byy) {
-  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
+                                                   double* bxx, double* bxy, double* byy, IndexRange* rows) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows);
 }
 template <class Real, class Kernel>
 [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] std::size_t range_avx512(
     const NeighbourGrid& g, const Real* x, const Real* y, const Real* vol, std::size_t a0, std::size_t a1,
-    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy) {
-  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy);
+    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy, IndexRange* rows) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows);
 }
 #endif
 
 template <class Real, class Kernel>
 std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, const Real* vol,
                      std::size_t n, const Kernel& kern, double support_m, double min_det, const std::uint8_t* skip, double* bxx,
-                     double* bxy, double* byy, int threads) {
+                     double* bxy, double* byy, int threads, IndexRange* rows) {
   RangeFn<Real, Kernel> fn = &range_generic<Real, Kernel>;
 #if defined(__x86_64__)
   if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Real, Kernel>;
@@ -106,7 +111,7 @@ std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, co
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
   for (std::size_t c = 0; c < chunks; ++c)
     fallbacks += fn(grid, x, y, vol, c * kChunk, std::min(n, (c + 1) * kChunk), kern, support_m, min_det, skip, bxx,
-                    bxy, byy);
+                    bxy, byy, rows);
   return fallbacks;
 }
 }  // namespace
@@ -116,19 +121,21 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
                                      int threads) {
   if (kernel == KernelKind::kWendlandC2)
-    return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
-  return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads);
+    return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads,
+                    nullptr);
+  return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads,
+                  nullptr);
 }
 
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x, const float* y, const float* vol,
                                      std::size_t n, KernelKind kernel, double h_m, double min_det,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
-                                     int threads) {
+                                     int threads, IndexRange* rows) {
   if (kernel == KernelKind::kWendlandC2)
     return matrices(grid, x, y, vol, n, WendlandC2KernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                    threads);
+                    threads, rows);
   return matrices(grid, x, y, vol, n, CubicSplineKernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                  threads);
+                  threads, rows);
 }
 
 std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& p, const std::vector<double>& f, double h_m,

@@ -20,10 +20,12 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x_
                                      double* byy, int threads);
 
 /// The same from float positions (relative to a per-step origin) and volumes: float pair terms
-/// and lane sums (SolverOptions::pair_precision = kFloat); det M and B in double.
+/// and lane sums (SolverOptions::pair_precision = kFloat); det M and B in double. rows (may be
+/// null; else 3 n entries): the padded, x-trimmed candidate rows of every particle (skipped ones
+/// included), the fused pass's own, handed on (PassInputsT::rows) so that it need not redo them.
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x_m, const float* y_m,
                                      const float* volume_m2, std::size_t n, KernelKind kernel, double h_m,
                                      double min_det, const std::uint8_t* skip_mask, double* bxx, double* bxy,
-                                     double* byy, int threads);
+                                     double* byy, int threads, IndexRange* rows = nullptr);
 
 }  // namespace sphcut::sph

@@ -48,6 +48,7 @@ class SolverState {
   // produce the double values; positions relative to the grid centre
   std::vector<float> x_f, y_f, vx_f, vy_f, mass_f, inv_rho_f, vol_f, t_f, cxx_f, cxy_f, cyx_f, cyy_f, rxx_f, rxy_f,
       ryy_f;
+  std::vector<IndexRange> rows_f;  // padded candidate rows of the float passes (3 per particle)
   NeighbourGrid grid;
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;

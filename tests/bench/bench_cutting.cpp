@@ -1,6 +1,7 @@
 // Particle-steps per second of the solver on the standard cutting case (cutting_bench_scene.hpp,
 // ~4500 particles), 1 and 2 threads, with tool particles ("particles") and with the analytic
-// tool ("penalty"). Peer: ~4.1e5 per core.
+// tool ("penalty"), pair sums in double and in float (float = 1, SolverOptions::pair_precision).
+// Peer (reference §6): ~4.1e5 per core.
 //   build-cut/bin/bench_cutting --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -12,7 +13,8 @@ namespace {
 void BM_CuttingStep(benchmark::State& state) {
   const int threads = int(state.range(0));
   const bool penalty = state.range(1) != 0;
-  Solver solver = sphcut::bench::make_cutting_bench_solver(threads, penalty);
+  const PairPrecision precision = state.range(2) != 0 ? PairPrecision::kFloat : PairPrecision::kDouble;
+  Solver solver = sphcut::bench::make_cutting_bench_solver(threads, penalty, precision);
   const double n = double(solver.particles().size());
   for (auto _ : state) benchmark::DoNotOptimize(solver.step());
   state.counters["particles"] = n;
@@ -24,11 +26,15 @@ void BM_CuttingStep(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_CuttingStep)
-    ->ArgNames({"threads", "penalty"})
-    ->Args({1, 0})
-    ->Args({2, 0})
-    ->Args({1, 1})
-    ->Args({2, 1})
+    ->ArgNames({"threads", "penalty", "float"})
+    ->Args({1, 0, 0})
+    ->Args({1, 0, 1})
+    ->Args({2, 0, 0})
+    ->Args({2, 0, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 1, 1})
+    ->Args({2, 1, 0})
+    ->Args({2, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
