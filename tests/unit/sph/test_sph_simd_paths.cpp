@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/sph/simd_level.hpp"
@@ -21,7 +22,7 @@ struct Snapshot {
 
 // A Ti6Al4V block (fixed base, tool rows on top) sheared by the tool: plasticity, heating,
 // conduction, renormalisation and artificial stress all act within 60 steps.
-Snapshot shear_block(SimdLevel level) {
+Snapshot shear_block(SimdLevel level, PairPrecision precision) {
   use_simd_level(level);
   const double dx = 5e-6;
   const Material mat = find_material("Ti6Al4V-Johnson");
@@ -32,6 +33,7 @@ Snapshot shear_block(SimdLevel level) {
   SolverOptions opt;
   opt.threads = 1;
   opt.heat_conduction = true;
+  opt.pair_precision = precision;
   Solver s(std::move(p), mat, opt, dx);
   s.set_tool_velocity(50.0, 0.0);
   for (int k = 0; k < 60; ++k) s.step();
@@ -61,20 +63,35 @@ double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) 
 }
 }  // namespace
 
-TEST(SphSimdPaths, VectorPathsMatchTheGenericOneToRoundOff) {
+// Pair sums in double and in float: the same agreement, at each type's round-off (float 6e-8,
+// double 1.1e-16; measured float: x 5e-11, sxx 1e-7, eps_p 7e-8, T 2e-9, fx 7e-10; double: x
+// 1e-17, sxx 4e-14). Tolerances ~10-20x the measured values.
+class SphSimdPaths : public ::testing::TestWithParam<PairPrecision> {};
+
+TEST_P(SphSimdPaths, VectorPathsMatchTheGenericOneToRoundOff) {
+  const PairPrecision precision = GetParam();
+  const bool f32 = precision == PairPrecision::kFloat;
   const SimdLevel best = use_simd_level(SimdLevel::kAvx512);
   if (best == SimdLevel::kGeneric) GTEST_SKIP() << "this CPU offers only the generic path";
-  const Snapshot ref = shear_block(SimdLevel::kGeneric);
+  const Snapshot ref = shear_block(SimdLevel::kGeneric, precision);
   ASSERT_GT(*std::max_element(ref.eps_p.begin(), ref.eps_p.end()), 1e-3) << "the block did not yield";
   for (int lv = static_cast<int>(SimdLevel::kAvx2); lv <= static_cast<int>(best); ++lv) {
-    const Snapshot got = shear_block(static_cast<SimdLevel>(lv));
+    const Snapshot got = shear_block(static_cast<SimdLevel>(lv), precision);
     SCOPED_TRACE(simd_level_name(static_cast<SimdLevel>(lv)));
-    EXPECT_LT(max_rel_diff(ref.x, got.x), 1e-12);
-    EXPECT_LT(max_rel_diff(ref.y, got.y), 1e-12);
-    EXPECT_LT(max_rel_diff(ref.sxx, got.sxx), 1e-7);
-    EXPECT_LT(max_rel_diff(ref.eps_p, got.eps_p), 1e-7);
-    EXPECT_LT(max_rel_diff(ref.t, got.t), 1e-9);
-    EXPECT_NEAR(got.fx, ref.fx, 1e-7 * std::abs(ref.fx));
+    std::printf("%s %s: max rel diff x %.2e y %.2e sxx %.2e eps_p %.2e T %.2e fx %.2e\n", f32 ? "float" : "double",
+                simd_level_name(static_cast<SimdLevel>(lv)).c_str(), max_rel_diff(ref.x, got.x),
+                max_rel_diff(ref.y, got.y), max_rel_diff(ref.sxx, got.sxx), max_rel_diff(ref.eps_p, got.eps_p),
+                max_rel_diff(ref.t, got.t), std::abs(got.fx - ref.fx) / std::abs(ref.fx));
+    EXPECT_LT(max_rel_diff(ref.x, got.x), f32 ? 1e-9 : 1e-12);
+    EXPECT_LT(max_rel_diff(ref.y, got.y), f32 ? 1e-9 : 1e-12);
+    EXPECT_LT(max_rel_diff(ref.sxx, got.sxx), f32 ? 1e-6 : 1e-7);
+    EXPECT_LT(max_rel_diff(ref.eps_p, got.eps_p), f32 ? 1e-6 : 1e-7);
+    EXPECT_LT(max_rel_diff(ref.t, got.t), f32 ? 3e-8 : 1e-9);
+    EXPECT_NEAR(got.fx, ref.fx, (f32 ? 1e-8 : 1e-7) * std::abs(ref.fx));
   }
   use_simd_level(best);
 }
+
+INSTANTIATE_TEST_SUITE_P(PairPrecision, SphSimdPaths,
+                         ::testing::Values(PairPrecision::kDouble, PairPrecision::kFloat),
+                         [](const auto& info) { return info.param == PairPrecision::kFloat ? "float" : "double"; });

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <tuple>
 
 #include "core/sph/solver.hpp"
 #include "sph_test_blocks.hpp"
@@ -19,7 +21,7 @@ Eigen::Vector2d workpiece_momentum(const ParticleSet& p) {
 }
 
 // A free aluminium block (no fixed particles) struck from the left by a tool block at 20 m/s.
-Solver make_impact(EosKind eos = EosKind::kLinear) {
+Solver make_impact(EosKind eos = EosKind::kLinear, PairPrecision precision = PairPrecision::kDouble) {
   Material mat = find_material("Al6061-T6");
   mat.eos = eos;
   const double dx = 1e-5;
@@ -28,15 +30,17 @@ Solver make_impact(EosKind eos = EosKind::kLinear) {
   testing::add_block(p, 4, 6, dx, -4.0 * dx - 0.2 * dx, 2.0 * dx, mat.density_kg_m3, ParticleKind::kTool);
   SolverOptions opt;
   opt.threads = 1;
+  opt.pair_precision = precision;
   Solver s(std::move(p), mat, opt, dx);
   s.set_tool_velocity(20.0, 0.0);
   return s;
 }
 
-class ToolParticles : public ::testing::TestWithParam<EosKind> {};
+class ToolParticles : public ::testing::TestWithParam<std::tuple<EosKind, PairPrecision>> {};
 
 TEST_P(ToolParticles, ForceOnToolBalancesMaterialMomentum) {
-  Solver solver = make_impact(GetParam());
+  const auto [eos, precision] = GetParam();
+  Solver solver = make_impact(eos, precision);
   for (int k = 0; k < 60; ++k) solver.step();
   // one more step: the leapfrog kick uses dt_avg = (dt_prev + dt) / 2
   const double dt_prev = solver.last_dt_s();
@@ -45,8 +49,15 @@ TEST_P(ToolParticles, ForceOnToolBalancesMaterialMomentum) {
   const Eigen::Vector2d dp = workpiece_momentum(solver.particles()) - p0;
   const Eigen::Vector2d f = solver.tool_force_n_per_m();
   EXPECT_LT(f.x(), 0.0);  // the material pushes back against the advancing tool
-  EXPECT_NEAR(dp.x(), -f.x() * 0.5 * (dt_prev + dt), 1e-9 * std::abs(dp.x()));
-  EXPECT_NEAR(dp.y(), -f.y() * 0.5 * (dt_prev + dt), 1e-9 * std::abs(dp.x()));
+  // Double: to round-off. Float pair sums: each particle's acceleration carries float round-off
+  // of its gross pair sum (u = 6e-8 of stresses larger than the net force), so the balance holds
+  // to float round-off (measured 6e-8), not 1e-9.
+  const double tol = precision == PairPrecision::kFloat ? 1e-6 : 1e-9;
+  std::printf("momentum balance: |dp + F dt| / |dp| = %.2e, %.2e\n",
+              std::abs(dp.x() + f.x() * 0.5 * (dt_prev + dt)) / std::abs(dp.x()),
+              std::abs(dp.y() + f.y() * 0.5 * (dt_prev + dt)) / std::abs(dp.x()));
+  EXPECT_NEAR(dp.x(), -f.x() * 0.5 * (dt_prev + dt), tol * std::abs(dp.x()));
+  EXPECT_NEAR(dp.y(), -f.y() * 0.5 * (dt_prev + dt), tol * std::abs(dp.x()));
   // the tool particles moved rigidly by exactly v dt
   const ParticleSet& s = solver.particles();
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -56,7 +67,9 @@ TEST_P(ToolParticles, ForceOnToolBalancesMaterialMomentum) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Eos, ToolParticles, ::testing::Values(EosKind::kLinear, EosKind::kMieGruneisen));
+INSTANTIATE_TEST_SUITE_P(Eos, ToolParticles,
+                         ::testing::Combine(::testing::Values(EosKind::kLinear, EosKind::kMieGruneisen),
+                                            ::testing::Values(PairPrecision::kDouble, PairPrecision::kFloat)));
 
 TEST(ExternalForce, HookAccelerationsAndToolForceAreApplied) {
   Solver solver = make_impact();
