@@ -43,6 +43,7 @@ template <class Real, class Kernel, bool kHeat, int kN>
   const T* __restrict ryy = in.ryy;
   const T* __restrict temp = in.temperature_k;
   constexpr int kL = pair_row_multiple<T>;
+  NeighbourGrid::RowTrim trim;
 
   for (std::size_t a = a0; a < a1; ++a) {
     if (in.skip && in.skip[a]) {  // held by the active zone: no rates
@@ -55,7 +56,7 @@ template <class Real, class Kernel, bool kHeat, int kN>
     if (in.rows)
       rows = in.rows + 3 * a;
     else
-      grid.padded_rows<T>(a, local, kL, x, support);
+      grid.padded_rows<T>(a, local, kL, x, support, trim);
     const T xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
     const T cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const T rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];

@@ -44,6 +44,15 @@ class NeighbourGrid {
     }
   }
 
+  /// Trim bounds of the last particle passed to padded_rows with a RowTrim: the next particle of
+  /// the same cell (sorted by x, so its bounds only move right) continues from them instead of
+  /// scanning its rows from their ends again. One per loop over increasing sorted indices.
+  struct RowTrim {
+    std::int32_t cell = -1;
+    IndexRange r[3];
+    std::int32_t raw_end[3];
+  };
+
   /// rows() reshaped for vector loops: each row trimmed to the particles with |x - x_i| < support_m
   /// (rows are sorted by x, see build), rows less than `multiple` apart merged, and each range
   /// widened to a multiple of `multiple` candidates where room allows, so the loops rarely fall
@@ -57,14 +66,40 @@ class NeighbourGrid {
   template <class Real = double>
   inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const Real* x_sorted,
                           double support_m) const {
+    RowTrim fresh;
+    padded_rows(i, out, multiple, x_sorted, support_m, fresh);
+  }
+
+  /// padded_rows, continuing the x trimming from `trim` (same result).
+  template <class Real = double>
+  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const Real* x_sorted,
+                          double support_m, RowTrim& trim) const {
     IndexRange r[3];
-    rows(i, r);
-    if (x_sorted) {
+    if (!x_sorted) {
+      rows(i, r);
+    } else {
       const Real lo = x_sorted[i] - Real(support_m), hi = x_sorted[i] + Real(support_m);
-      for (IndexRange& row : r) {
-        while (row.begin < row.end && x_sorted[row.begin] <= lo) ++row.begin;
-        while (row.end > row.begin && x_sorted[row.end - 1] >= hi) --row.end;
+      const std::int32_t cell = cell_of_sorted_[i];
+      // Trimmed row: [first x > lo, first x >= hi) of the (x-sorted) raw row.
+      if (cell != trim.cell) {  // from the raw row's ends
+        rows(i, trim.r);
+        for (int k = 0; k < 3; ++k) {
+          IndexRange& row = trim.r[k];
+          trim.raw_end[k] = row.end;
+          while (row.begin < row.end && x_sorted[row.begin] <= lo) ++row.begin;
+          while (row.end > row.begin && x_sorted[row.end - 1] >= hi) --row.end;
+        }
+        trim.cell = cell;
+      } else {  // from the last particle's bounds, which only move right
+        for (int k = 0; k < 3; ++k) {
+          IndexRange& row = trim.r[k];
+          const std::int32_t raw_end = trim.raw_end[k];
+          while (row.begin < raw_end && x_sorted[row.begin] <= lo) ++row.begin;
+          if (row.end < row.begin) row.end = row.begin;
+          while (row.end < raw_end && x_sorted[row.end] < hi) ++row.end;
+        }
       }
+      for (int k = 0; k < 3; ++k) r[k] = trim.r[k];
     }
     int m = 0;  // merged, non-empty, in increasing order (sorted by cell = row-major)
     for (int k = 0; k < 3; ++k) {

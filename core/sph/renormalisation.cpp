@@ -26,15 +26,16 @@ template <class Real, class Kernel>
   // pass's own (same positions, support and width): handed on in rows_out when given.
   constexpr int kL = pair_row_multiple<Real>;
   const Real* trim_x = sizeof(Real) == 4 ? x : nullptr;
+  NeighbourGrid::RowTrim trim;
   for (std::size_t a = a0; a < a1; ++a) {
     IndexRange local[3];
     IndexRange* rows = rows_out ? rows_out + 3 * a : local;
     if (skip && skip[a]) {
       bxx[a] = 1.0; bxy[a] = 0.0; byy[a] = 1.0;
-      if (rows_out) grid.padded_rows<Real>(a, rows, kL, trim_x, support_m);
+      if (rows_out) grid.padded_rows<Real>(a, rows, kL, trim_x, support_m, trim);
       continue;
     }
-    grid.padded_rows<Real>(a, rows, kL, trim_x, support_m);
+    grid.padded_rows<Real>(a, rows, kL, trim_x, support_m, trim);
     const Real xa = x[a], ya = y[a];
     auto pair = [&](std::int32_t b, Real& mxx, Real& mxy, Real& myy) __attribute__((always_inline)) {
       const Real dx = xa - x[b], dy = ya - y[b];
