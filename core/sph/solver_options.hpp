@@ -67,8 +67,8 @@ struct SolverOptions {
                                        ///< first-order dt bias of the forces (fast AA7075 cut: Fc 296-311
                                        ///< -> 289.6 N/mm at any CFL 0.075-0.3). Off by default until the
                                        ///< coarse-cut regression tests (chaotic at 3-4 ppf) are replaced
-  PairPrecision pair_precision = PairPrecision::kDouble;  ///< see the enum: float is 1.29x faster on
-                                       ///< bench_cutting; not the default (README, Known limitations)
+  PairPrecision pair_precision = PairPrecision::kDouble;  ///< see the enum: float 1.29x faster than double
+                                       ///< (bench_cutting_profile); not the default (README)
   bool tool_stress_from_material = true;  ///< kTool particles keep their density and carry the mean
                                        ///< pressure of the material next to them (tool_boundary.hpp);
                                        ///< false: EOS pressure of a density integrated by continuity,
