@@ -44,6 +44,15 @@ class NeighbourGrid {
     }
   }
 
+  /// Trim bounds of the last particle passed to padded_rows with a RowTrim: the next particle of
+  /// the same cell (sorted by x, so its bounds only move right) continues from them instead of
+  /// scanning its rows from their ends again. One per loop over increasing sorted indices.
+  struct RowTrim {
+    std::int32_t cell = -1;
+    IndexRange r[3];
+    std::int32_t raw_end[3];
+  };
+
   /// rows() reshaped for vector loops: each row trimmed to the particles with |x - x_i| < support_m
   /// (rows are sorted by x, see build), rows less than `multiple` apart merged, and each range
   /// widened to a multiple of `multiple` candidates where room allows, so the loops rarely fall
@@ -51,17 +60,46 @@ class NeighbourGrid {
   /// closer than support_m; every other particle they hold is at least support_m away (trimmed
   /// from a row, or outside the 3x3 cells), where the compact kernels give exactly zero weight and
   /// gradient, so its pair terms are exactly zero. x_sorted: positions in sorted order, or null
-  /// for no trimming (it pays only in loops with a costly pair body). Unused entries of out are empty.
-  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const double* x_sorted,
+  /// for no trimming (it pays only in loops with a costly pair body); Real = float for the float
+  /// pair sums (positions relative to centre_x_m(): rounding keeps the order, and a trimmed
+  /// particle's float kernel value is zero to round-off). Unused entries of out are empty.
+  template <class Real = double>
+  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const Real* x_sorted,
                           double support_m) const {
+    RowTrim fresh;
+    padded_rows(i, out, multiple, x_sorted, support_m, fresh);
+  }
+
+  /// padded_rows, continuing the x trimming from `trim` (same result).
+  template <class Real = double>
+  inline void padded_rows(std::size_t i, IndexRange out[3], std::int32_t multiple, const Real* x_sorted,
+                          double support_m, RowTrim& trim) const {
     IndexRange r[3];
-    rows(i, r);
-    if (x_sorted) {
-      const double lo = x_sorted[i] - support_m, hi = x_sorted[i] + support_m;
-      for (IndexRange& row : r) {
-        while (row.begin < row.end && x_sorted[row.begin] <= lo) ++row.begin;
-        while (row.end > row.begin && x_sorted[row.end - 1] >= hi) --row.end;
+    if (!x_sorted) {
+      rows(i, r);
+    } else {
+      const Real lo = x_sorted[i] - Real(support_m), hi = x_sorted[i] + Real(support_m);
+      const std::int32_t cell = cell_of_sorted_[i];
+      // Trimmed row: [first x > lo, first x >= hi) of the (x-sorted) raw row.
+      if (cell != trim.cell) {  // from the raw row's ends
+        rows(i, trim.r);
+        for (int k = 0; k < 3; ++k) {
+          IndexRange& row = trim.r[k];
+          trim.raw_end[k] = row.end;
+          while (row.begin < row.end && x_sorted[row.begin] <= lo) ++row.begin;
+          while (row.end > row.begin && x_sorted[row.end - 1] >= hi) --row.end;
+        }
+        trim.cell = cell;
+      } else {  // from the last particle's bounds, which only move right
+        for (int k = 0; k < 3; ++k) {
+          IndexRange& row = trim.r[k];
+          const std::int32_t raw_end = trim.raw_end[k];
+          while (row.begin < raw_end && x_sorted[row.begin] <= lo) ++row.begin;
+          if (row.end < row.begin) row.end = row.begin;
+          while (row.end < raw_end && x_sorted[row.end] < hi) ++row.end;
+        }
       }
+      for (int k = 0; k < 3; ++k) r[k] = trim.r[k];
     }
     int m = 0;  // merged, non-empty, in increasing order (sorted by cell = row-major)
     for (int k = 0; k < 3; ++k) {
@@ -85,10 +123,15 @@ class NeighbourGrid {
   }
 
   std::int32_t cells_x() const { return ncx_; }
+  /// Centre of the particles' bounding box at the last build (m): the origin of the float
+  /// positions of the float pair sums, so that they keep ~1e-7 of the domain size.
+  double centre_x_m() const { return centre_x_; }
+  double centre_y_m() const { return centre_y_; }
   std::int32_t cells_y() const { return ncy_; }
 
  private:
   std::int32_t ncx_ = 0, ncy_ = 0;
+  double centre_x_ = 0, centre_y_ = 0;
   std::vector<std::int32_t> cell_start_;      // size ncx*ncy + 1, prefix sums
   std::vector<std::int32_t> cell_of_sorted_;  // cell index of each sorted particle
   std::vector<std::int32_t> cell_of_old_;     // scratch
