@@ -34,6 +34,13 @@ void apply_numerics(const v1::SolverSettings& p, sph::SolverOptions& o) {
   else if (!form.empty())
     throw InvalidArgument("solver.artificial_stress_form",
                           "must be 'gray_monaghan' or 'closing_pairs', got '" + form + "'");
+  const std::string& precision = p.pair_precision();
+  if (precision == "double")
+    o.pair_precision = sph::PairPrecision::kDouble;
+  else if (precision == "float")
+    o.pair_precision = sph::PairPrecision::kFloat;
+  else if (!precision.empty())
+    throw InvalidArgument("solver.pair_precision", "must be 'double' or 'float', got '" + precision + "'");
   if (p.has_h_over_dx()) o.h_over_dx = p.h_over_dx();
   if (p.has_cfl()) o.cfl = p.cfl();
   if (p.has_av_alpha()) o.av_alpha = p.av_alpha();
@@ -146,6 +153,8 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
   if (o.kernel != od.kernel) p.set_kernel(kernel_name(o.kernel));
   if (o.artificial_stress_form != od.artificial_stress_form)
     p.set_artificial_stress_form(form_name(o.artificial_stress_form));
+  if (o.pair_precision != od.pair_precision)
+    p.set_pair_precision(o.pair_precision == sph::PairPrecision::kFloat ? "float" : "double");
   if (o.h_over_dx != od.h_over_dx) p.set_h_over_dx(o.h_over_dx);
   if (o.cfl != od.cfl) p.set_cfl(o.cfl);
   if (o.av_alpha != od.av_alpha) p.set_av_alpha(o.av_alpha);

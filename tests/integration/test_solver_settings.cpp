@@ -44,6 +44,7 @@ v1::SolverSettings all_options_changed() {
   s.set_tool_stress_from_material(false);
   s.set_second_order_gradient(true);
   s.set_stress_estimate_from_actual_rate(true);
+  s.set_pair_precision("float");
   return s;
 }
 
@@ -118,6 +119,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(solver["tool_stress_from_material"], p.tool_stress_from_material());
   EXPECT_EQ(solver["second_order_gradient"], p.second_order_gradient());
   EXPECT_EQ(solver["stress_estimate_from_actual_rate"], p.stress_estimate_from_actual_rate());
+  EXPECT_EQ(solver["pair_precision"], p.pair_precision());
 
   // Unset settings are the core defaults: the run's spec is the core's own canonical text.
   const nlohmann::json plain = run_settings(orthogonal_spec(100))["spec"];
@@ -135,6 +137,7 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.renormalise_min_det", [](auto& s) { s.set_renormalise_min_det(2); }},
       {"solver.kernel", [](auto& s) { s.set_kernel("gauss"); }},
       {"solver.artificial_stress_form", [](auto& s) { s.set_artificial_stress_form("closing"); }},
+      {"solver.pair_precision", [](auto& s) { s.set_pair_precision("half"); }},
       {"solver.conduction", [](auto& s) { s.set_conduction("sometimes"); }},
       {"solver.conduction",
        [](auto& s) {
@@ -267,11 +270,16 @@ TEST(SolverSettingsConvert, EveryCoreSettingHasAnApiField) {
   const std::set<std::string> elsewhere = {
       "material_name", "material",       "feed_um",       "rake_deg", "clearance_deg",  "edge_radius_um",
       "wear_land_um",  "wear_angle_deg", "speed_m_per_s", "solver",   "solver_version", "sphcut_version"};
-  for (const auto& [key, value] : core.items())
-    if (!elsewhere.count(key)) EXPECT_NE(d->FindFieldByName(key), nullptr) << key;
-  for (const auto& [key, value] : core["solver"].items())
-    if (key != "max_dt_s")  // a bound for tests, not an option of the CLI or the API
+  for (const auto& [key, value] : core.items()) {
+    if (!elsewhere.count(key)) {
+      EXPECT_NE(d->FindFieldByName(key), nullptr) << key;
+    }
+  }
+  for (const auto& [key, value] : core["solver"].items()) {
+    if (key != "max_dt_s") {  // a bound for tests, not an option of the CLI or the API
       EXPECT_NE(d->FindFieldByName(key), nullptr) << "solver." << key;
+    }
+  }
 }
 
 }  // namespace
