@@ -32,17 +32,20 @@ void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, cons
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
     if (kind[a] != kTool) continue;
-    double sw = 0, wxx = 0, wyy = 0;
+    double sw = 0, wxx = 0, wyy = 0, wxy = 0;
     for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double, double, double w, double) {
       const double rho2 = w * rho[b] * rho[b];
       sw += w;
       wxx += rho2 * txx[b];
       wyy += rho2 * tyy[b];
+      wxy += rho2 * txy[b];
     });
     // Only tool entries are written and only non-tool entries read: no race between threads.
     const double scale = sw > 0 ? 1.0 / (sw * rho[a] * rho[a]) : 0.0;
     txx[a] = tyy[a] = 0.5 * (wxx + wyy) * scale;
-    txy[a] = 0.0;
+    // The shear too: with it at zero the pair sum carries only the material's half of a shear
+    // stress across the wall, so the wall transmits ~k/2 of a layer flowing at k (it slips).
+    txy[a] = wxy * scale;
   }
 }
 template <class Kernel>
