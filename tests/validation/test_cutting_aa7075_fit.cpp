@@ -8,7 +8,10 @@
 // 10 %. Kte, Kre are reported (seed: 15 and 29 N/mm). The seed publishes no per-feed Fc, Ft, hc
 // (its Table 3 lists only the cutting conditions, Figure 13 the force lines): the per-feed
 // "seed" numbers printed are those its Table 5 and edge coefficients imply (reference README §2):
-// Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Measured: core/study/README.md.
+// Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Measured: core/study/README.md and
+// core/sph/cutting/README.md (with the tool wall carrying shear: beta_a within 10 % on the mean
+// of three realisations, phi_c ~27 deg, -20 %: the chip is thicker than the seed's; before it, with
+// a wall that slipped at ~k/2, beta_a 28 deg).
 #include <gtest/gtest.h>
 
 #include <cmath>
