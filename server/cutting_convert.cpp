@@ -55,6 +55,7 @@ void apply_numerics(const v1::SolverSettings& p, sph::SolverOptions& o) {
   if (p.has_thermal_softening()) o.thermal_softening = p.thermal_softening();
   if (p.has_rate_hardening()) o.rate_hardening = p.rate_hardening();
   if (p.has_tool_stress_from_material()) o.tool_stress_from_material = p.tool_stress_from_material();
+  if (p.has_tool_shear_from_material()) o.tool_shear_from_material = p.tool_shear_from_material();
   if (p.has_second_order_gradient()) o.second_order_gradient = p.second_order_gradient();
   if (p.has_stress_estimate_from_actual_rate())
     o.stress_estimate_from_actual_rate = p.stress_estimate_from_actual_rate();
@@ -171,6 +172,8 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
   if (o.rate_hardening != od.rate_hardening) p.set_rate_hardening(o.rate_hardening);
   if (o.tool_stress_from_material != od.tool_stress_from_material)
     p.set_tool_stress_from_material(o.tool_stress_from_material);
+  if (o.tool_shear_from_material != od.tool_shear_from_material)
+    p.set_tool_shear_from_material(o.tool_shear_from_material);
   if (o.second_order_gradient != od.second_order_gradient)
     p.set_second_order_gradient(o.second_order_gradient);
   if (o.stress_estimate_from_actual_rate != od.stress_estimate_from_actual_rate)

@@ -76,7 +76,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     const std::string keys =
         "kernel_wendland,h_over_dx,renormalise,renormalise_min_det,av_alpha,av_beta,av_heating,artificial_stress_eps,"
         "artificial_stress_n,artificial_stress_closing,second_order_gradient,xsph_eps,cfl,heat_conduction,thermal_softening,"
-        "rate_hardening,tool_stress_from_material,stress_estimate_from_actual_rate,float_pairs";
+        "rate_hardening,tool_stress_from_material,tool_shear_from_material,stress_estimate_from_actual_rate,float_pairs";
     const auto kv = parse_key_values("--solver", o.solver, keys);
     auto flag = [](double v) { return v != 0; };
     for (const auto& [k, v] : kv) {
@@ -99,6 +99,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       else if (k == "thermal_softening") s.solver.thermal_softening = flag(v);
       else if (k == "rate_hardening") s.solver.rate_hardening = flag(v);
       else if (k == "tool_stress_from_material") s.solver.tool_stress_from_material = flag(v);
+      else if (k == "tool_shear_from_material") s.solver.tool_shear_from_material = flag(v);
       else if (k == "stress_estimate_from_actual_rate") s.solver.stress_estimate_from_actual_rate = flag(v);
       else if (k == "float_pairs")
         s.solver.pair_precision = flag(v) ? sph::PairPrecision::kFloat : sph::PairPrecision::kDouble;
@@ -251,7 +252,7 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--solver", o->solver, "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, "
                  "av_heating (0/1), renormalise_min_det, artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, "
                  "kernel_wendland, heat_conduction, thermal_softening, rate_hardening, tool_stress_from_material, "
-                 "artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
+                 "tool_shear_from_material (sticking tool wall), artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
                  "stress_estimate_from_actual_rate (no first-order dt force bias), float_pairs (float pair sums) (0/1)");
   run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
   run->add_option("--server", o->remote.server, "HOST:PORT of a sphcutd: run there as a job (table | json)");

@@ -106,9 +106,9 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
   }
   vmax = std::sqrt(v2max);
   if (!opt.tool_stress_from_material) return;
-  // Tool particles: the pressure of the material next to them, not one of their own.
+  // Tool particles: the pressure (and optionally the shear) of the material next to them.
   tool_boundary_stress(grid, n, p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(), opt.kernel, h, threads,
-                       txx.data(), tyy.data(), txy.data());
+                       opt.tool_shear_from_material, txx.data(), tyy.data(), txy.data());
   if (as_eps > 0) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t a = 0; a < n; ++a)

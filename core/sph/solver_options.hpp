@@ -73,6 +73,12 @@ struct SolverOptions {
                                        ///< pressure of the material next to them (tool_boundary.hpp);
                                        ///< false: EOS pressure of a density integrated by continuity,
                                        ///< which drifts to tens of GPa in a cut
+  bool tool_shear_from_material = false;  ///< with tool_stress_from_material: the tool particles also
+                                       ///< carry the material's mean shear stress (a sticking wall:
+                                       ///< a dragged plastic layer 0.90 k instead of 0.55 k, AA7075
+                                       ///< friction angle 39.4 instead of 32.9 deg, but shear angle
+                                       ///< 27.8 instead of 34.7 deg and the Ti6Al4V wear effect lost;
+                                       ///< core/sph/cutting/README.md). Off: the wall slips at ~k/2
 };
 
 /// Throws InvalidArgument naming the bad field ("solver.cfl", ...) and its allowed range.

@@ -28,7 +28,8 @@ inline void for_material_neighbours(const NeighbourGrid& grid, std::size_t a, co
 
 template <class Kernel>
 void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const std::uint8_t* kind,
-                 const double* rho, const Kernel kern, int threads, double* txx, double* tyy, double* txy) {
+                 const double* rho, const Kernel kern, int threads, bool with_shear, double* txx, double* tyy,
+                 double* txy) {
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
     if (kind[a] != kTool) continue;
@@ -43,9 +44,10 @@ void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, cons
     // Only tool entries are written and only non-tool entries read: no race between threads.
     const double scale = sw > 0 ? 1.0 / (sw * rho[a] * rho[a]) : 0.0;
     txx[a] = tyy[a] = 0.5 * (wxx + wyy) * scale;
-    // The shear too: with it at zero the pair sum carries only the material's half of a shear
-    // stress across the wall, so the wall transmits ~k/2 of a layer flowing at k (it slips).
-    txy[a] = wxy * scale;
+    // With the shear at zero the pair sum carries only the material's half of a shear stress
+    // across the wall, so the wall transmits ~k/2 of a layer flowing at k (it slips); with it the
+    // wall sticks.
+    txy[a] = with_shear ? wxy * scale : 0.0;
   }
 }
 template <class Kernel>
@@ -78,11 +80,11 @@ double tool_contact_power(const NeighbourGrid& grid, std::size_t n, const double
 
 void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y,
                           const std::uint8_t* kind, const double* rho, KernelKind kernel, double h, int threads,
-                          double* txx, double* tyy, double* txy) {
+                          bool with_shear, double* txx, double* tyy, double* txy) {
   if (kernel == KernelKind::kWendlandC2)
-    extrapolate(grid, n, x, y, kind, rho, WendlandC2Kernel(h), threads, txx, tyy, txy);
+    extrapolate(grid, n, x, y, kind, rho, WendlandC2Kernel(h), threads, with_shear, txx, tyy, txy);
   else
-    extrapolate(grid, n, x, y, kind, rho, CubicSplineKernel(h), threads, txx, tyy, txy);
+    extrapolate(grid, n, x, y, kind, rho, CubicSplineKernel(h), threads, with_shear, txx, tyy, txy);
 }
 
 }  // namespace sphcut::sph

@@ -5,12 +5,12 @@
 // carry only half the contact pressure: a uniformly compressed block next to the tool would be
 // pulled into it. So each tool particle takes the kernel-weighted (Shepard) mean normal stress of
 // its material neighbours as an isotropic pressure: the wall pressure of Adami, Hu & Adams (2012)
-// for a wall at constant velocity. The same holds for shear: with the tool's shear at zero the wall
+// for a wall at constant velocity. Shear: with the tool's shear at zero (default) the wall
 // transmits ~0.55 of the shear flow stress of a layer it drags (it slips; tests/unit/sph/cutting/
-// test_tool_wall_shear.cpp), which capped the rake-face friction of the chip near k/2. So the tool
-// particles carry the Shepard mean shear stress too (a sticking wall: traction 0.90-0.92 k). The
-// deviatoric normal stresses are not extrapolated (the isotropic pressure holds the compressed
-// block; not needed for the traction).
+// test_tool_wall_shear.cpp), which caps the rake-face friction of the chip near k/2; with_shear
+// (SolverOptions::tool_shear_from_material) the tool particles carry the Shepard mean shear stress
+// too: a sticking wall (traction 0.90-0.92 k). Neither reproduces the seed's AA7075 triple
+// (core/sph/cutting/README.md), so the choice is an option, the slipping wall the default.
 #include <cstddef>
 #include <cstdint>
 
@@ -21,12 +21,12 @@ namespace sphcut::sph {
 
 /// Arrays in the grid's sorted order; kind[] holds ParticleKind values; t_* = sigma / rho^2 (the
 /// momentum-equation stress terms, sigma = s - p I). For each kTool particle a, sets
-/// t_xx[a] = t_yy[a] = -p_bar / rho_a^2 and t_xy[a] = s_bar / rho_a^2, p_bar = -sum_b W_ab (sxx_b +
-/// syy_b) / 2 / sum_b W_ab and s_bar = sum_b W_ab sxy_b / sum_b W_ab over the non-tool b within the
-/// support (zero when it has none). Non-tool entries are only read.
+/// t_xx[a] = t_yy[a] = -p_bar / rho_a^2 and t_xy[a] = s_bar / rho_a^2 (0 without with_shear),
+/// p_bar = -sum_b W_ab (sxx_b + syy_b) / 2 / sum_b W_ab and s_bar = sum_b W_ab sxy_b / sum_b W_ab
+/// over the non-tool b within the support (zero when it has none). Non-tool entries are only read.
 void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x_m, const double* y_m,
                           const std::uint8_t* kind, const double* rho_kg_per_m3, KernelKind kernel, double h_m,
-                          int threads, double* t_xx, double* t_yy, double* t_xy);
+                          int threads, bool with_shear, double* t_xx, double* t_yy, double* t_xy);
 
 /// Power (W/m) the tool particles' stress terms take out of the material beyond the tool's own
 /// work: sum over kTool a and non-tool b of m_a m_b (v_a - v_b) . (C_a grad_a W_ab), C = the

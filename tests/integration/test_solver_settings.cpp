@@ -45,6 +45,7 @@ v1::SolverSettings all_options_changed() {
   s.set_second_order_gradient(true);
   s.set_stress_estimate_from_actual_rate(true);
   s.set_pair_precision("float");
+  s.set_tool_shear_from_material(true);
   return s;
 }
 
@@ -120,6 +121,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(solver["second_order_gradient"], p.second_order_gradient());
   EXPECT_EQ(solver["stress_estimate_from_actual_rate"], p.stress_estimate_from_actual_rate());
   EXPECT_EQ(solver["pair_precision"], p.pair_precision());
+  EXPECT_EQ(solver["tool_shear_from_material"], p.tool_shear_from_material());
 
   // Unset settings are the core defaults: the run's spec is the core's own canonical text.
   const nlohmann::json plain = run_settings(orthogonal_spec(100))["spec"];

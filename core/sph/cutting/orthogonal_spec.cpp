@@ -34,6 +34,7 @@ nlohmann::json solver_json(const SolverOptions& s) {
           {"max_dt_s", std::isfinite(s.max_dt_s) ? nlohmann::json(s.max_dt_s) : nlohmann::json("inf")},
           {"heat_conduction", s.heat_conduction}, {"thermal_softening", s.thermal_softening},
           {"rate_hardening", s.rate_hardening}, {"tool_stress_from_material", s.tool_stress_from_material},
+          {"tool_shear_from_material", s.tool_shear_from_material},
           {"stress_estimate_from_actual_rate", s.stress_estimate_from_actual_rate},
           {"pair_precision", s.pair_precision == PairPrecision::kFloat ? "float" : "double"}};
 }

@@ -1,9 +1,10 @@
 // Shear traction of the rigid tool wall (tool_boundary.hpp). The momentum sum across the wall,
 // m_b (sigma_a/rho_a^2 + sigma_b/rho_b^2) grad W, carries a material stress at full strength only
-// when the tool particle b carries that stress too. With the pressure alone (tool shear zero) a
+// when the tool particle b carries that stress too. With the pressure alone (the default) a
 // uniformly sheared block next to the wall is not in equilibrium, and a plastic layer dragged by the
-// tool slips at the wall at ~0.55 of its shear flow stress k: the rake-face friction of a sticking
-// chip was capped near k/2 (AA7075 seed fit: beta_a 28-33 deg, core/sph/cutting/README.md).
+// tool slips at the wall at ~0.55 of its shear flow stress k; with tool_shear_from_material the wall
+// sticks (AA7075 seed fit: beta_a 32.9 vs 39.4 deg, core/sph/cutting/README.md). Both are asserted,
+// so either wall changing its character fails a test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +21,7 @@ namespace {
 // Largest speed after three steps of a block in uniform pure shear (s_xy = tau, p = 0) inside a
 // closed tool box three layers thick; `scale` is the speed a wall particle gains from an
 // unbalanced tau over the same time. In equilibrium the block stays at rest.
-double max_speed_of_sheared_block_in_box(double tau_pa, double& scale) {
+double max_speed_of_sheared_block_in_box(double tau_pa, bool with_shear, double& scale) {
   const Material mat = testing::elastic_material(70e9, 0.33, 2700);
   const double dx = 1e-5, rho = mat.density_kg_m3;
   ParticleSet p;
@@ -34,6 +35,7 @@ double max_speed_of_sheared_block_in_box(double tau_pa, double& scale) {
   for (std::size_t i = 0; i < n_block; ++i) p.sxy_pa[i] = tau_pa;
   SolverOptions opt;
   opt.threads = 1;
+  opt.tool_shear_from_material = with_shear;
   Solver s(std::move(p), mat, opt, dx);
   for (int k = 0; k < 3; ++k) s.step();
   scale = tau_pa / (rho * dx) * s.time_s();
@@ -44,20 +46,27 @@ double max_speed_of_sheared_block_in_box(double tau_pa, double& scale) {
   return vmax;
 }
 
-TEST(ToolWallShear, ToolBoxHoldsUniformlyShearedBlockInEquilibrium) {
+TEST(ToolWallShear, StickingToolBoxHoldsUniformlyShearedBlockInEquilibrium) {
   double scale = 0;
-  const double v = max_speed_of_sheared_block_in_box(100e6, scale);
+  const double v = max_speed_of_sheared_block_in_box(100e6, true, scale);
   std::printf("max speed %.3g m/s (scale %.3g m/s)\n", v, scale);
   // measured: 1.0 % of the scale with the material's shear on the tool particles (the 1 %-compressed
-  // block of test_tool_particle_density: 0.9 %); with the pressure alone (tool shear 0) 35 %
+  // block of test_tool_particle_density: 0.9 %)
   EXPECT_LT(v, 0.02 * scale);
+}
+
+TEST(ToolWallShear, PressureOnlyToolBoxLetsAShearedBlockSlip) {
+  double scale = 0;
+  const double v = max_speed_of_sheared_block_in_box(100e6, false, scale);
+  std::printf("max speed %.3g m/s (scale %.3g m/s)\n", v, scale);
+  EXPECT_GT(v, 0.2 * scale);  // measured 35 %: the wall holds only the material's half of the shear
 }
 
 // Mean tangential force per unit contact length (Pa) that rigid rows sliding at 20 m/s exert on a
 // perfectly plastic layer (JC B = C = 0, no softening: flow stress A) resting on fixed rows, over
 // the last half of a nominal shear of 1. Tool and base rows overhang the layer by 4 spacings at
 // each end so the contact length stays the layer's length.
-double sheared_layer_traction_pa(double& k_pa) {
+double sheared_layer_traction_pa(bool with_shear, double& k_pa) {
   Material mat = find_material("AA7075-T6");
   mat.jc.b_pa = 0;
   mat.jc.c = 0;
@@ -71,6 +80,7 @@ double sheared_layer_traction_pa(double& k_pa) {
   SolverOptions opt;
   opt.threads = 1;
   opt.thermal_softening = false;
+  opt.tool_shear_from_material = with_shear;
   Solver s(std::move(p), mat, opt, dx);
   const double v = 20.0, gap = (ny + 1) * dx, travel = 1.0 * gap;
   s.set_tool_velocity(v, 0.0);
@@ -86,14 +96,22 @@ double sheared_layer_traction_pa(double& k_pa) {
   return sum / count / (nx * dx);
 }
 
-TEST(ToolWallShear, ToolDragsAPerfectlyPlasticLayerAtItsShearFlowStress) {
+TEST(ToolWallShear, StickingToolDragsAPerfectlyPlasticLayerAtItsShearFlowStress) {
   double k = 0;
-  const double traction = sheared_layer_traction_pa(k);
+  const double traction = sheared_layer_traction_pa(true, k);
   std::printf("traction %.1f MPa, k = A/sqrt(3) = %.1f MPa, ratio %.3f\n", traction / 1e6, k / 1e6, traction / k);
   // Measured 0.895 (0.842 / 0.921 for 20 / 80 columns: the free ends of the layer, deficit
   // ~0.05 + 2.1 / columns); with the tool's shear at zero 0.550 (0.530 / 0.545): the wall slips at ~k/2.
   EXPECT_GT(traction / k, 0.85);
   EXPECT_LT(traction / k, 1.02);
+}
+
+TEST(ToolWallShear, PressureOnlyToolSlipsOverAPlasticLayerAtAboutHalfItsShearFlowStress) {
+  double k = 0;
+  const double traction = sheared_layer_traction_pa(false, k);
+  std::printf("traction %.1f MPa, k = %.1f MPa, ratio %.3f\n", traction / 1e6, k / 1e6, traction / k);
+  EXPECT_GT(traction / k, 0.4);  // measured 0.550: a slipping wall, like a friction factor m ~ 0.55
+  EXPECT_LT(traction / k, 0.7);
 }
 
 }  // namespace
