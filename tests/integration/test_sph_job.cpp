@@ -12,6 +12,17 @@
 namespace sphcut::testing {
 namespace {
 
+// Submits one orthogonal job and waits for it; fails the test unless it succeeds.
+void run_to_success(ServerProcess& server, const v1::OrthogonalSpec& spec, v1::Job& done) {
+  grpc::ClientContext ctx;
+  v1::CreateJobRequest req;
+  *req.mutable_job()->mutable_orthogonal() = spec;
+  v1::Job job;
+  ASSERT_TRUE(server.jobs().CreateJob(&ctx, req, &job).ok());
+  done = wait_terminal(server.jobs(), job.name(), std::chrono::seconds(240));
+  ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+}
+
 TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
   const std::string dir = fresh_data_dir("sph");
   ServerProcess server(dir, {"--runner", "sph", "--threads-per-job", "2"});
@@ -19,13 +30,8 @@ TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
   spec.mutable_solver()->set_particles_per_feed(3);  // ~500 particles: seconds, not minutes
   spec.mutable_solver()->set_velocity_scale(20);
   spec.mutable_solver()->set_cut_length_mm(0.4);
-  grpc::ClientContext ctx;
-  v1::CreateJobRequest req;
-  *req.mutable_job()->mutable_orthogonal() = spec;
-  v1::Job job;
-  ASSERT_TRUE(server.jobs().CreateJob(&ctx, req, &job).ok());
-  const v1::Job done = wait_terminal(server.jobs(), job.name(), std::chrono::seconds(240));
-  ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+  v1::Job done;
+  ASSERT_NO_FATAL_FAILURE(run_to_success(server, spec, done));
   const v1::OrthogonalResult& r = done.orthogonal_result();
   // Seed line for AA7075-T6 at h = 0.1 mm: Fc ~ 15 + 1744 h = 189 N/mm, Ft ~ 29 + 1398 h = 169.
   // A 3-particles-per-feed run is crude: accept a factor of two.
@@ -53,13 +59,8 @@ TEST(SphJob, SolverOptionsReachTheSolverAsAsked) {
   s.set_cfl(0.25);
   s.set_xsph_eps(0);
   s.set_threads(1);  // below the server's budget of 2: honoured
-  grpc::ClientContext ctx;
-  v1::CreateJobRequest req;
-  *req.mutable_job()->mutable_orthogonal() = spec;
-  v1::Job job;
-  ASSERT_TRUE(server.jobs().CreateJob(&ctx, req, &job).ok());
-  const v1::Job done = wait_terminal(server.jobs(), job.name(), std::chrono::seconds(240));
-  ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+  v1::Job done;
+  ASSERT_NO_FATAL_FAILURE(run_to_success(server, spec, done));
   const auto settings = nlohmann::json::parse(done.orthogonal_result().settings_json());
   EXPECT_EQ(settings["spec"]["solver"]["cfl"], 0.25);
   EXPECT_EQ(settings["spec"]["solver"]["xsph_eps"], 0.0);
