@@ -9,10 +9,10 @@
 // (its Table 3 lists only the cutting conditions, Figure 13 the force lines): the per-feed
 // "seed" numbers printed are those its Table 5 and edge coefficients imply (reference README §2):
 // Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Measured: core/study/README.md and
-// core/sph/cutting/README.md. With the tool wall carrying shear (session 4) this test, 1 thread,
-// reads phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails phi_c and beta_a; over three
-// realisations beta_a 37.7 deg on the mean forces, phi_c 26.7-27.6: the chip is thicker than the
-// seed's); before, with a wall that slipped at ~k/2: 32.9 deg, 474 MPa, 28.0 deg.
+// core/sph/cutting/README.md. With the default tool wall (it slips at ~k/2) this test, 1 thread,
+// reads phi_c 32.9 deg, tau_s 474 MPa, beta_a 28.0 deg (fails tau_s and beta_a); with the option
+// tool_shear_from_material (a sticking wall) phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails
+// phi_c and beta_a; over three realisations beta_a 37.7 deg on the mean forces, phi_c 26.7-27.6).
 #include <gtest/gtest.h>
 
 #include <cmath>
