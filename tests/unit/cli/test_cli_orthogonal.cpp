@@ -15,18 +15,23 @@ const std::string kTinyCut =
 
 TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreReported) {
   const CliResult r =
-      run_sphcut(kTinyCut + "--solver artificial_stress_closing=1,second_order_gradient=1,stress_estimate_from_actual_rate=1 --format json");
+      run_sphcut(kTinyCut + "--solver artificial_stress_closing=1,second_order_gradient=1,stress_estimate_from_actual_rate=1,"
+                 "tool_shear_from_material=1,float_pairs=1 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["settings"]["spec"]["solver"]["artificial_stress_form"], "closing_pairs");
   EXPECT_EQ(j["settings"]["spec"]["solver"]["second_order_gradient"], true);
   EXPECT_EQ(j["settings"]["spec"]["solver"]["stress_estimate_from_actual_rate"], true);
+  EXPECT_EQ(j["settings"]["spec"]["solver"]["tool_shear_from_material"], true);
+  EXPECT_EQ(j["settings"]["spec"]["solver"]["pair_precision"], "float");
   const CliResult d = run_sphcut(kTinyCut + "--format json");
   ASSERT_EQ(d.exit_code, 0) << d.err;
   const auto jd = nlohmann::json::parse(d.out);
   EXPECT_EQ(jd["settings"]["spec"]["solver"]["artificial_stress_form"], "gray_monaghan");
   EXPECT_EQ(jd["settings"]["spec"]["solver"]["second_order_gradient"], false);
   EXPECT_EQ(jd["settings"]["spec"]["solver"]["stress_estimate_from_actual_rate"], false);
+  EXPECT_EQ(jd["settings"]["spec"]["solver"]["tool_shear_from_material"], false);
+  EXPECT_EQ(jd["settings"]["spec"]["solver"]["pair_precision"], "double");
 }
 
 TEST(CliOrthogonal, UnknownSolverKeyIsRefusedByName) {
