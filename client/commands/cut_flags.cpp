@@ -62,11 +62,7 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
                   "update only particles within this many feeds of the tool (0 = all)");
   cmd->add_option("--threads", f.threads, "OpenMP threads per run (0 = the service's --threads-per-job, "
                   "which also caps it)");
-  cmd->add_option("--solver", f.solver, "SPH numerics key=value,... as in `sphcut orthogonal run --solver` "
-                  "(h_over_dx, cfl, av_alpha, av_beta, av_heating, artificial_stress_eps, artificial_stress_n, "
-                  "artificial_stress_closing, xsph_eps, renormalise, renormalise_min_det, kernel_wendland, "
-                  "heat_conduction, thermal_softening, rate_hardening, tool_stress_from_material, tool_shear_from_material, "
-                  "second_order_gradient, stress_estimate_from_actual_rate, float_pairs)");
+  cmd->add_option("--solver", f.solver, "as in `sphcut orthogonal run`: " + solver_flag_help());
 }
 
 v1::OrthogonalSpec to_orthogonal_spec(const CutFlags& f, double feed_um) {

@@ -249,11 +249,7 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--png-field", o->png_field, "von_mises | eps_p")->capture_default_str();
   run->add_option("--snapshots", o->snapshots, "snapshots over the run")->capture_default_str();
   run->add_option("--restart", o->restart, "continue from the last snapshot of this run file");
-  run->add_option("--solver", o->solver, "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, "
-                 "av_heating (0/1), renormalise_min_det, artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, "
-                 "kernel_wendland, heat_conduction, thermal_softening, rate_hardening, tool_stress_from_material, "
-                 "tool_shear_from_material (sticking tool wall), artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
-                 "stress_estimate_from_actual_rate (no first-order dt force bias), float_pairs (float pair sums) (0/1)");
+  run->add_option("--solver", o->solver, solver_flag_help());
   run->add_option("--format", o->format, "table | json | csv")->capture_default_str();
   run->add_option("--server", o->remote.server, "HOST:PORT of a sphcutd: run there as a job (table | json)");
   run->add_option("--request-id", o->remote.request_id, "with --server: idempotency key of the job");
@@ -263,6 +259,14 @@ void setup_orthogonal(CLI::App& app) {
 CommandRegistrar reg{"orthogonal", setup_orthogonal};
 
 }  // namespace
+
+std::string solver_flag_help() {
+  return "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, av_heating (0/1), renormalise_min_det, "
+         "artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, kernel_wendland, heat_conduction, "
+         "thermal_softening, rate_hardening, tool_stress_from_material, tool_shear_from_material (sticking tool wall), "
+         "artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
+         "stress_estimate_from_actual_rate (no first-order dt force bias), float_pairs (float pair sums) (0/1)";
+}
 
 sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::string& solver_text) {
   OrthogonalOptions o;  // build_spec reads --solver; the rest of the spec passes through

@@ -13,4 +13,7 @@ namespace sphcut::cli {
 /// Defined in orthogonal.cpp, next to its key list.
 sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::string& solver_text);
 
+/// The --solver help text: its keys and what they do (the one list every command shows).
+std::string solver_flag_help();
+
 }  // namespace sphcut::cli

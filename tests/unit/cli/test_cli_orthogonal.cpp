@@ -4,6 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
+#include <tuple>
+#include <vector>
+
 #include "tests/unit/cli/cli_runner.hpp"
 
 namespace sphcut::cli_test {
@@ -13,25 +17,29 @@ const std::string kTinyCut =
     "orthogonal run --material AA7075-T6 --feed-um 100 --rake-deg 0 --clearance-deg 7 --edge-radius-um 10 "
     "--speed-m-per-s 10 --velocity-scale 10 --particles-per-feed 3 --cut-length-mm 0.06 --threads 1 ";
 
+// The run's settings.spec.solver of kTinyCut with `extra` flags.
+nlohmann::json solver_settings(const std::string& extra) {
+  const CliResult r = run_sphcut(kTinyCut + extra + " --format json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out)["settings"]["spec"]["solver"] : nlohmann::json{};
+}
+
 TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreReported) {
-  const CliResult r =
-      run_sphcut(kTinyCut + "--solver artificial_stress_closing=1,second_order_gradient=1,stress_estimate_from_actual_rate=1,"
-                 "tool_shear_from_material=1,float_pairs=1 --format json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["settings"]["spec"]["solver"]["artificial_stress_form"], "closing_pairs");
-  EXPECT_EQ(j["settings"]["spec"]["solver"]["second_order_gradient"], true);
-  EXPECT_EQ(j["settings"]["spec"]["solver"]["stress_estimate_from_actual_rate"], true);
-  EXPECT_EQ(j["settings"]["spec"]["solver"]["tool_shear_from_material"], true);
-  EXPECT_EQ(j["settings"]["spec"]["solver"]["pair_precision"], "float");
-  const CliResult d = run_sphcut(kTinyCut + "--format json");
-  ASSERT_EQ(d.exit_code, 0) << d.err;
-  const auto jd = nlohmann::json::parse(d.out);
-  EXPECT_EQ(jd["settings"]["spec"]["solver"]["artificial_stress_form"], "gray_monaghan");
-  EXPECT_EQ(jd["settings"]["spec"]["solver"]["second_order_gradient"], false);
-  EXPECT_EQ(jd["settings"]["spec"]["solver"]["stress_estimate_from_actual_rate"], false);
-  EXPECT_EQ(jd["settings"]["spec"]["solver"]["tool_shear_from_material"], false);
-  EXPECT_EQ(jd["settings"]["spec"]["solver"]["pair_precision"], "double");
+  // setting key -> (value with the --solver keys on, default value)
+  const std::vector<std::tuple<std::string, nlohmann::json, nlohmann::json>> expected = {
+      {"artificial_stress_form", "closing_pairs", "gray_monaghan"},
+      {"second_order_gradient", true, false},
+      {"stress_estimate_from_actual_rate", true, false},
+      {"tool_shear_from_material", true, false},
+      {"pair_precision", "float", "double"}};
+  const nlohmann::json on = solver_settings(
+      "--solver artificial_stress_closing=1,second_order_gradient=1,stress_estimate_from_actual_rate=1,"
+      "tool_shear_from_material=1,float_pairs=1");
+  const nlohmann::json off = solver_settings("");
+  for (const auto& [key, with_keys, by_default] : expected) {
+    EXPECT_EQ(on[key], with_keys) << key;
+    EXPECT_EQ(off[key], by_default) << key;
+  }
 }
 
 TEST(CliOrthogonal, UnknownSolverKeyIsRefusedByName) {
