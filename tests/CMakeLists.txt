@@ -33,6 +33,7 @@ endif()
 sphcut_test_area(test_validation validation validation sphcut_core)
 if(SPHCUT_BUILD_SERVER AND TARGET sphcut_server_lib)
   sphcut_test_area(test_integration integration integration sphcut_server_lib sphcut_core)
+  add_dependencies(test_integration sphcutd sphcut)  # the integration tests start the built binaries
 endif()
 
 if(SPHCUT_BUILD_BENCH)
