@@ -1,7 +1,7 @@
 // `sphcut study ...`: run time against error, stability under stress and scene economy.
 //   sphcut study convergence --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20
 //     --speed-m-per-s 10 --particles-per-feed 4,6,8,12,16 --png err.png
-//   sphcut study stability --cases 200 --seed 1 --out failures.json
+//   sphcut study stability --cases 200 --seed 1 --out failures.json [--solver float_pairs=1]
 //   sphcut study milling-convergence --png zmap.png
 //   sphcut study skips --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s 10
 //   sphcut study characterisation --particles-per-feed 4
@@ -14,6 +14,7 @@
 
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
+#include "client/commands/solver_flag.hpp"
 #include "core/common/error.hpp"
 #include "core/study/characterisation.hpp"
 #include "core/study/convergence_study.hpp"
@@ -77,15 +78,32 @@ void run_convergence_command(const ConvergenceOptions& o) {
 struct StabilityOptions {
   int cases = 200, max_steps = 800;
   unsigned long long seed = 1;
-  std::string out, format = "table";
+  std::string out, format = "table", solver;
   bool defaults_only = false;
 };
+
+// The --solver keys on every case; in the matrix the case's own CFL and correction switch are
+// axes of the matrix, so they win over the flag (the defaults-only subset takes every key).
+std::vector<sph::OrthogonalSpec> with_solver_flag(std::vector<sph::OrthogonalSpec> specs, const std::string& solver,
+                                                  bool keep_matrix_axes) {
+  for (auto& s : specs) {
+    const auto matrix = s.solver;
+    s = apply_solver_flag(s, solver);
+    if (!keep_matrix_axes) continue;
+    s.solver.cfl = matrix.cfl;
+    s.solver.renormalise = matrix.renormalise;
+    s.solver.renormalise_momentum = matrix.renormalise_momentum;
+  }
+  return specs;
+}
 
 void run_stability_command(const StabilityOptions& o) {
   const auto format = parse_format(o.format);
   study::StabilityRunOptions ro;
   ro.max_steps = o.max_steps;
-  const auto specs = o.defaults_only ? study::default_settings_cases(o.cases) : study::stability_matrix(o.cases, o.seed);
+  const auto specs = with_solver_flag(
+      o.defaults_only ? study::default_settings_cases(o.cases) : study::stability_matrix(o.cases, o.seed), o.solver,
+      !o.defaults_only);
   const auto outcomes = study::run_stability_matrix(specs, ro, [&](int i, const study::StabilityOutcome& c) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%d/%zu %s %s v=%.3g feed=%.0f ppf=%.0f cfl=%.2f %s: %s, %ld steps, %.2f dx, imb %.3f",
@@ -159,6 +177,8 @@ void setup_study(CLI::App& app) {
   stab->add_option("--seed", s->seed, "matrix seed")->capture_default_str();
   stab->add_option("--max-steps", s->max_steps, "step cap per case")->capture_default_str();
   stab->add_flag("--defaults-only", s->defaults_only, "cases at default solver settings only");
+  stab->add_option("--solver", s->solver,
+                   solver_flag_help() + "; applied to every case (in the matrix, the case's cfl and renormalise win)");
   stab->add_option("--out", s->out, "JSON file of the failed cases with their full spec");
   stab->add_option("--format", s->format, "table | json")->capture_default_str();
   stab->callback([s]() { run_stability_command(*s); });

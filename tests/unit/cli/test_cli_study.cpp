@@ -1,0 +1,43 @@
+// CLI contract of `sphcut study stability --solver`: the keys reach every case (the defaults-only
+// subset takes them all; in the matrix the case's own CFL axis wins), an unknown key is refused.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/unit/cli/cli_runner.hpp"
+
+namespace sphcut::cli_test {
+namespace {
+
+const std::string kOneCase = "study stability --cases 1 --max-steps 10 --format json ";
+
+TEST(CliStudyStability, SolverKeysReachTheDefaultsOnlyCase) {
+  const CliResult plain = run_sphcut(kOneCase + "--defaults-only");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.err.find("cfl=0.17"), std::string::npos) << plain.err;
+  const CliResult flagged = run_sphcut(kOneCase + "--defaults-only --solver cfl=0.17,float_pairs=1");
+  ASSERT_EQ(flagged.exit_code, 0) << flagged.err;
+  EXPECT_NE(flagged.err.find("cfl=0.17"), std::string::npos) << flagged.err;
+}
+
+TEST(CliStudyStability, MatrixCaseKeepsItsOwnCfl) {
+  const CliResult plain = run_sphcut(kOneCase);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const CliResult flagged = run_sphcut(kOneCase + "--solver cfl=0.17");
+  ASSERT_EQ(flagged.exit_code, 0) << flagged.err;
+  const auto cfl_of = [](const std::string& err) {
+    const auto at = err.find("cfl=");
+    return at == std::string::npos ? std::string() : err.substr(at, 8);
+  };
+  EXPECT_FALSE(cfl_of(plain.err).empty()) << plain.err;
+  EXPECT_EQ(cfl_of(flagged.err), cfl_of(plain.err));
+}
+
+TEST(CliStudyStability, UnknownSolverKeyIsRefusedByName) {
+  const CliResult r = run_sphcut(kOneCase + "--defaults-only --solver flot_pairs=1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("flot_pairs"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace sphcut::cli_test
