@@ -1,5 +1,7 @@
 #include "core/sph/derivatives.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,6 +10,7 @@
 #include "core/sph/heat.hpp"
 #include "core/sph/kernel.hpp"
 #include "core/sph/simd_level.hpp"
+#include "core/sph/thread_blocks.hpp"
 
 namespace sphcut::sph {
 
@@ -204,12 +207,12 @@ void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputsT<Real>&
               const PassParams& prm) {
   const Kernel kern(prm.h_m);
   const RangeFn<Real, Kernel> fn = pick<Real, Kernel>(prm);
-  // Chunks of kChunk particles handed out dynamically: the cost per particle varies (surface,
-  // chip, tool), and a chunk is long enough that the call through fn costs nothing.
-  constexpr std::size_t kChunk = 256;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(prm.threads)
-  for (std::size_t c = 0; c < chunks; ++c) fn(grid, c * kChunk, std::min(n, (c + 1) * kChunk), in, out, prm, kern);
+  // One contiguous block per thread, as in the step's other loops (thread_blocks.hpp).
+#pragma omp parallel num_threads(prm.threads)
+  {
+    const auto [a0, a1] = thread_block(n, omp_get_thread_num(), omp_get_num_threads());
+    fn(grid, a0, a1, in, out, prm, kern);
+  }
 }
 
 }  // namespace

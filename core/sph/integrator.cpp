@@ -8,6 +8,7 @@
 
 #include "core/common/error.hpp"
 #include "core/sph/artificial_stress.hpp"
+#include "core/sph/chunked_sums.hpp"
 #include "core/sph/derivatives.hpp"
 #include "core/sph/heat.hpp"
 #include "core/sph/kernel.hpp"
@@ -107,16 +108,9 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
   vmax = std::sqrt(v2max);
   if (!opt.tool_stress_from_material) return;
   // Tool particles: the pressure (and optionally the shear) of the material next to them.
+  // (Their artificial stress follows in step's stress-term loop, which saves a parallel region.)
   tool_boundary_stress(grid, n, p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(), opt.kernel, h, threads,
                        opt.tool_shear_from_material, txx.data(), tyy.data(), txy.data());
-  if (as_eps > 0) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (std::size_t a = 0; a < n; ++a)
-      if (p.kind[a] == kRigid) {
-        const double rho2 = rho_e[a] * rho_e[a];
-        artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
-      }
-  }
 }
 
 void SolverState::stored_energies(double& kinetic, double& elastic) const {
@@ -175,8 +169,14 @@ double SolverState::step() {
                              threads);
   const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
   // The stress terms are final here (tool particles included): their float copies too.
+  const double as_eps = opt.artificial_stress_eps;
+  const bool rigid_as = opt.tool_stress_from_material && as_eps > 0;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
+    if (rigid_as && rigid_mask[a]) {  // tool particles: the artificial stress of their material stress
+      const double rho2 = rho_e[a] * rho_e[a];
+      artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
+    }
     if (opt.second_order_gradient) {  // the stress term comes from quadratic_stress_pass below
       cxx[a] = cxy[a] = cyx[a] = cyy[a] = 0.0;
     } else if (correct_momentum) {
@@ -245,11 +245,10 @@ double SolverState::step() {
   if (external) {
     // The hook only adds to ax, ay: its power on the material is the change of sum m a.v.
     auto material_power = [&] {
-      double pw = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : pw)
-      for (std::size_t a = 0; a < n; ++a)
-        if (p.kind[a] == kWork) pw += p.mass_kg_per_m[a] * (ax[a] * vx_e[a] + ay[a] * vy_e[a]);
-      return pw;
+      return chunked_sums<1>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* pw) {
+        for (std::size_t a = a0; a < a1; ++a)
+          if (p.kind[a] == kWork) pw[0] += p.mass_kg_per_m[a] * (ax[a] * vx_e[a] + ay[a] * vy_e[a]);
+      })[0];
     };
     const double before = material_power();
     // The hook sees the velocities at the evaluation time, not the stored half-step ones.
@@ -269,10 +268,19 @@ double SolverState::step() {
   f_tool = Eigen::Vector2d(fx, fy) + f_hook;
 
   // Time step: sound crossing plus an acceleration bound (contact impacts).
+  // One loop for the largest acceleration and the artificial terms' power (ledger): AV
+  // dissipation + work absorbed by the artificial stress. Max is exact in any order; the sum goes
+  // by chunks (chunked_sums.hpp).
   double a2max = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : a2max)
-  for (std::size_t a = 0; a < n; ++a)
-    if (p.kind[a] == kWork) a2max = std::max(a2max, ax[a] * ax[a] + ay[a] * ay[a]);
+  const double q_sum = chunked_sums<2>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* sum) {
+    double a2 = 0;
+    for (std::size_t a = a0; a < a1; ++a) {
+      if (p.kind[a] == kWork) a2 = std::max(a2, ax[a] * ax[a] + ay[a] * ay[a]);
+      sum[0] += p.mass_kg_per_m[a] * (qav[a] - qas[a]);
+    }
+    sum[1] = a2;
+  })[0];
+  for (std::size_t c = 0; c < chunk_sums.size() / 2; ++c) a2max = std::max(a2max, chunk_sums[2 * c + 1]);
   if (!std::isfinite(a2max) || !std::isfinite(vmax))
     throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
   double dt = opt.cfl * h / (c0 + vmax);
@@ -290,10 +298,6 @@ double SolverState::step() {
       stored_energies(ke0, eel0);
       ledger_started = true;
     }
-    double q_sum = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : q_sum)
-    for (std::size_t a = 0; a < n; ++a)
-      q_sum += p.mass_kg_per_m[a] * (qav[a] - qas[a]);  // AV dissipation + work absorbed by the artificial stress
     // Tool stress from the material: the tool stores nothing, so what its stress terms take out
     // of the material beyond the tool's own work is dissipated at the contact.
     const double d_contact = opt.tool_stress_from_material
@@ -317,13 +321,12 @@ double SolverState::step() {
   const double inv_4g = 1.0 / (4.0 * g_pa);
   const double inv_2g = 2.0 * inv_4g;
   const bool actual_rate_estimate = opt.stress_estimate_from_actual_rate;
-  double wp_sum = 0, wr_sum = 0, we_sum = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : wp_sum, wr_sum, we_sum)
-  for (std::size_t a = 0; a < n; ++a) {
+  // Sums: plastic work, return dissipation, estimate lag (ledger), by chunks (chunked_sums.hpp).
+  auto update = [&](std::size_t a, double& wp_sum, double& wr_sum, double& we_sum) {
     if (held && held[a]) {  // state stays as it is; zero rates keep the next estimates equal to it
       drho_p[a] = ax_p[a] = ay_p[a] = dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
       p.eps_p_rate_per_s[a] = 0.0;
-      continue;
+      return;
     }
     const std::uint8_t k = p.kind[a];
     const double rho_e_a = rho_e[a];
@@ -344,7 +347,7 @@ double SolverState::step() {
       dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
       p.sxx_pa[a] = p.syy_pa[a] = p.sxy_pa[a] = p.szz_pa[a] = 0.0;
       p.p_pa[a] = eos.pressure_pa(p.rho_kg_per_m3[a], p.temperature_k[a]);
-      continue;
+      return;
     }
     // Jaumann rate of the deviatoric stress, evaluated with the estimated stress at this time.
     const double tr3 = (lxx[a] + lyy[a]) / 3.0;
@@ -418,10 +421,13 @@ double SolverState::step() {
       p.vx_m_per_s[a] = p.vy_m_per_s[a] = 0.0;
       ax_p[a] = ay_p[a] = 0.0;
     }
-  }
-  w_p += wp_sum;
-  w_return += wr_sum;
-  w_estimate += we_sum;
+  };
+  const auto w = chunked_sums<3>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* sum) {
+    for (std::size_t a = a0; a < a1; ++a) update(a, sum[0], sum[1], sum[2]);
+  });
+  w_p += w[0];
+  w_return += w[1];
+  w_estimate += w[2];
   time += dt;
   dt_prev = dt;
   last_dt = dt;

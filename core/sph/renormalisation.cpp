@@ -1,11 +1,14 @@
 #include "core/sph/renormalisation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "core/sph/kernel.hpp"
 #include "core/sph/simd_level.hpp"
+#include "core/sph/thread_blocks.hpp"
 #include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
@@ -106,13 +109,13 @@ std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, co
   if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Real, Kernel>;
   else if (simd_level() == SimdLevel::kAvx2) fn = &range_avx2<Real, Kernel>;
 #endif
-  constexpr std::size_t kChunk = 512;  // static chunks: the cost per particle is nearly uniform here
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  // One contiguous block per thread, as in the step's other loops (thread_blocks.hpp).
   std::size_t fallbacks = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
-  for (std::size_t c = 0; c < chunks; ++c)
-    fallbacks += fn(grid, x, y, vol, c * kChunk, std::min(n, (c + 1) * kChunk), kern, support_m, min_det, skip, bxx,
-                    bxy, byy, rows);
+#pragma omp parallel num_threads(threads) reduction(+ : fallbacks)
+  {
+    const auto [a0, a1] = thread_block(n, omp_get_thread_num(), omp_get_num_threads());
+    fallbacks += fn(grid, x, y, vol, a0, a1, kern, support_m, min_det, skip, bxx, bxy, byy, rows);
+  }
   return fallbacks;
 }
 }  // namespace

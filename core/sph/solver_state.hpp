@@ -52,6 +52,7 @@ class SolverState {
   NeighbourGrid grid;
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
+  std::vector<double> chunk_sums;  // per-chunk partial sums (chunked_sums.hpp)
   std::vector<std::vector<double>> scratch_fields;  // one per re-sorted double field
   std::vector<std::uint8_t> scratch_u8;
   std::vector<std::int32_t> scratch_i32;
