@@ -207,7 +207,12 @@ void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputsT<Real>&
               const PassParams& prm) {
   const Kernel kern(prm.h_m);
   const RangeFn<Real, Kernel> fn = pick<Real, Kernel>(prm);
-  // One contiguous block per thread, as in the step's other loops (thread_blocks.hpp).
+  // Contiguous blocks per thread: balanced by time when prm.balance is given (balanced_blocks.hpp),
+  // else the split of the step's other loops (thread_blocks.hpp).
+  if (prm.balance) {
+    prm.balance->run(n, prm.threads, [&](std::size_t a0, std::size_t a1) { fn(grid, a0, a1, in, out, prm, kern); });
+    return;
+  }
 #pragma omp parallel num_threads(prm.threads)
   {
     const auto [a0, a1] = thread_block(n, omp_get_thread_num(), omp_get_num_threads());

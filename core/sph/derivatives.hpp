@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/sph/balanced_blocks.hpp"
 #include "core/sph/neighbour_grid.hpp"
 #include "core/sph/solver_options.hpp"
 
@@ -52,6 +53,7 @@ struct PassParams {
   double xsph_eps = 0.5;
   bool conduction = false;
   int threads = 1;
+  BalancedBlocks* balance = nullptr;  ///< thread split kept between calls (balanced_blocks.hpp); null: equal blocks
 };
 
 /// Runs the fused pass over n sorted particles. The outputs are double either way; with float

@@ -26,7 +26,7 @@ using detail::kWork;
 
 void SolverState::sort_by_cell() {
   const std::size_t n = p.size();
-  grid.build(p.x_m.data(), p.y_m.data(), n, 2.0 * h);
+  grid.build(p.x_m.data(), p.y_m.data(), n, 2.0 * h, threads);
   const auto& order = grid.order();
   std::vector<double>* fields[] = {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3,
                                    &p.p_pa, &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p,
@@ -34,12 +34,18 @@ void SolverState::sort_by_cell() {
                                    &dsxy_p, &dszz_p, &dt_p};
   constexpr int kFields = sizeof(fields) / sizeof(fields[0]);
   // One scratch array per field so the threads permute whole fields independently (the serial
-  // permutation was ~3 % of a step, so it capped the 2-thread speed-up).
+  // permutation was ~3 % of a step, so it capped the 2-thread speed-up). Per-thread blocks of
+  // every field instead measured ~5 % slower on 2 threads (48 streams per thread at once).
   scratch_fields.resize(kFields);
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (int k = 0; k < kFields; ++k) apply_order(*fields[k], order, scratch_fields[k]);
-  apply_order(p.kind, order, scratch_u8);
-  apply_order(p.id, order, scratch_i32);
+  for (int k = 0; k < kFields + 1; ++k) {
+    if (k < kFields) {
+      apply_order(*fields[k], order, scratch_fields[k]);
+    } else {
+      apply_order(p.kind, order, scratch_u8);
+      apply_order(p.id, order, scratch_i32);
+    }
+  }
 }
 
 void SolverState::estimates_and_stress_terms(double& vmax) {
@@ -116,16 +122,18 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
 void SolverState::stored_energies(double& kinetic, double& elastic) const {
   const std::size_t n = p.size();
   const double inv_4g = 1.0 / (4.0 * g_pa);
-  double k_sum = 0, e_sum = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : k_sum, e_sum)
-  for (std::size_t a = 0; a < n; ++a) {
-    const double m = p.mass_kg_per_m[a], rho = p.rho_kg_per_m3[a];
-    if (p.kind[a] == kWork) k_sum += 0.5 * m * (p.vx_m_per_s[a] * p.vx_m_per_s[a] + p.vy_m_per_s[a] * p.vy_m_per_s[a]);
-    const Deviatoric s{p.sxx_pa[a], p.syy_pa[a], p.szz_pa[a], p.sxy_pa[a]};
-    e_sum += m / rho * deviatoric_square(s) * inv_4g + m * eos.volumetric_energy_j_per_kg(rho);
-  }
-  kinetic = k_sum;
-  elastic = e_sum;
+  std::vector<double> scratch;  // rarely called (ledger start, energy()): no member scratch
+  const auto sums = chunked_sums<2>(n, threads, scratch, [&](std::size_t a0, std::size_t a1, double* sum) {
+    for (std::size_t a = a0; a < a1; ++a) {
+      const double m = p.mass_kg_per_m[a], rho = p.rho_kg_per_m3[a];
+      if (p.kind[a] == kWork)
+        sum[0] += 0.5 * m * (p.vx_m_per_s[a] * p.vx_m_per_s[a] + p.vy_m_per_s[a] * p.vy_m_per_s[a]);
+      const Deviatoric s{p.sxx_pa[a], p.syy_pa[a], p.szz_pa[a], p.sxy_pa[a]};
+      sum[1] += m / rho * deviatoric_square(s) * inv_4g + m * eos.volumetric_energy_j_per_kg(rho);
+    }
+  });
+  kinetic = sums[0];
+  elastic = sums[1];
 }
 
 double SolverState::step() {
@@ -154,19 +162,23 @@ double SolverState::step() {
     renorm_skip_p = renorm_skip.data();
   }
 
-  bxx.assign(n, 1.0);
-  bxy.assign(n, 0.0);
-  byy.assign(n, 1.0);
+  if (opt.renormalise) {  // the pass writes B of every particle (identity where skipped)
+    for (auto* v : {&bxx, &bxy, &byy}) v->resize(n);
+  } else {
+    bxx.assign(n, 1.0);
+    bxy.assign(n, 0.0);
+    byy.assign(n, 1.0);
+  }
   const bool f32 = opt.pair_precision == PairPrecision::kFloat;
   if (opt.renormalise && f32) {
     rows_f.resize(3 * n);
     renormalisation_matrices(grid, x_f.data(), y_f.data(), vol_f.data(), n, opt.kernel, h, opt.renormalise_min_det,
-                             renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads, rows_f.data());
+                             renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads, rows_f.data(), &renorm_split);
   }
   else if (opt.renormalise)
     renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
                              opt.renormalise_min_det, renorm_skip_p, bxx.data(), bxy.data(), byy.data(),
-                             threads);
+                             threads, &renorm_split);
   const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
   // The stress terms are final here (tool particles included): their float copies too.
   const double as_eps = opt.artificial_stress_eps;
@@ -213,6 +225,7 @@ double SolverState::step() {
   prm.xsph_eps = opt.xsph_eps;
   prm.conduction = opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
   prm.threads = threads;
+  prm.balance = &fused_split;
   const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
                       vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
                       t_e.data(), bxx.data(), bxy.data(), byy.data(), held};
@@ -241,16 +254,14 @@ double SolverState::step() {
       fy += p.mass_kg_per_m[a] * ay[a];
     }
   Eigen::Vector2d f_hook(0, 0);
-  double hook_contact_power = 0;  // what the hook's interface absorbs: tool power minus the material's gain
+  // The hook only adds to ax, ay: its power on the material is the change of sum m a.v (the sum
+  // after it is taken in the loop below, which saves a parallel region).
+  double power_before = 0;
   if (external) {
-    // The hook only adds to ax, ay: its power on the material is the change of sum m a.v.
-    auto material_power = [&] {
-      return chunked_sums<1>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* pw) {
-        for (std::size_t a = a0; a < a1; ++a)
-          if (p.kind[a] == kWork) pw[0] += p.mass_kg_per_m[a] * (ax[a] * vx_e[a] + ay[a] * vy_e[a]);
-      })[0];
-    };
-    const double before = material_power();
+    power_before = chunked_sums<1>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* pw) {
+      for (std::size_t a = a0; a < a1; ++a)
+        if (p.kind[a] == kWork) pw[0] += p.mass_kg_per_m[a] * (ax[a] * vx_e[a] + ay[a] * vy_e[a]);
+    })[0];
     // The hook sees the velocities at the evaluation time, not the stored half-step ones.
     p.vx_m_per_s.swap(vx_e);
     p.vy_m_per_s.swap(vy_e);
@@ -263,24 +274,30 @@ double SolverState::step() {
     }
     p.vx_m_per_s.swap(vx_e);
     p.vy_m_per_s.swap(vy_e);
-    hook_contact_power = -f_hook.dot(v_tool) - (material_power() - before);
   }
   f_tool = Eigen::Vector2d(fx, fy) + f_hook;
 
   // Time step: sound crossing plus an acceleration bound (contact impacts).
-  // One loop for the largest acceleration and the artificial terms' power (ledger): AV
-  // dissipation + work absorbed by the artificial stress. Max is exact in any order; the sum goes
-  // by chunks (chunked_sums.hpp).
-  double a2max = 0;
-  const double q_sum = chunked_sums<2>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* sum) {
+  // One loop for the largest acceleration, the artificial terms' power (ledger: AV dissipation +
+  // work absorbed by the artificial stress) and the material power after the hook. Max is exact
+  // in any order; the sums go by chunks (chunked_sums.hpp), slot 1 holds each chunk's max.
+  const bool hooked = bool(external);
+  const auto sums = chunked_sums<3>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* sum) {
     double a2 = 0;
     for (std::size_t a = a0; a < a1; ++a) {
-      if (p.kind[a] == kWork) a2 = std::max(a2, ax[a] * ax[a] + ay[a] * ay[a]);
+      if (p.kind[a] == kWork) {
+        a2 = std::max(a2, ax[a] * ax[a] + ay[a] * ay[a]);
+        if (hooked) sum[2] += p.mass_kg_per_m[a] * (ax[a] * vx_e[a] + ay[a] * vy_e[a]);
+      }
       sum[0] += p.mass_kg_per_m[a] * (qav[a] - qas[a]);
     }
     sum[1] = a2;
-  })[0];
-  for (std::size_t c = 0; c < chunk_sums.size() / 2; ++c) a2max = std::max(a2max, chunk_sums[2 * c + 1]);
+  });
+  const double q_sum = sums[0];
+  double a2max = 0;
+  for (std::size_t c = 0; c < chunk_sums.size() / 3; ++c) a2max = std::max(a2max, chunk_sums[3 * c + 1]);
+  // what the hook's interface absorbs: tool power minus the material's gain
+  const double hook_contact_power = hooked ? -f_hook.dot(v_tool) - (sums[2] - power_before) : 0.0;
   if (!std::isfinite(a2max) || !std::isfinite(vmax))
     throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
   double dt = opt.cfl * h / (c0 + vmax);

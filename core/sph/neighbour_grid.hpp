@@ -21,7 +21,8 @@ class NeighbourGrid {
  public:
   /// Bins n particles into cells support_m tall (>= the kernel support 2h), support_m/kSubCells wide. Throws
   /// NumericalFailure on non-finite positions or a domain too large for the grid (particles flew off).
-  void build(const double* x_m, const double* y_m, std::size_t n, double support_m);
+  /// threads: OpenMP threads for the binning and the in-cell sort (same result for any count).
+  void build(const double* x_m, const double* y_m, std::size_t n, double support_m, int threads = 1);
 
   static constexpr std::int32_t kSubCells = 1;  ///< cells per support in x
 
@@ -136,6 +137,7 @@ class NeighbourGrid {
   std::vector<std::int32_t> cell_of_sorted_;  // cell index of each sorted particle
   std::vector<std::int32_t> cell_of_old_;     // scratch
   std::vector<std::int32_t> order_;
+  std::vector<std::int32_t> fill_;         // scratch of the counting sort
 };
 
 /// Reorders v in place by order (v_new[k] = v_old[order[k]]), using scratch (resized as needed).

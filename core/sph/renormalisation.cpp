@@ -8,6 +8,7 @@
 
 #include "core/sph/kernel.hpp"
 #include "core/sph/simd_level.hpp"
+#include "core/sph/balanced_blocks.hpp"
 #include "core/sph/thread_blocks.hpp"
 #include "core/sph/solver.hpp"
 
@@ -103,18 +104,28 @@ template <class Real, class Kernel>
 template <class Real, class Kernel>
 std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, const Real* vol,
                      std::size_t n, const Kernel& kern, double support_m, double min_det, const std::uint8_t* skip, double* bxx,
-                     double* bxy, double* byy, int threads, IndexRange* rows) {
+                     double* bxy, double* byy, int threads, IndexRange* rows, BalancedBlocks* balance) {
   RangeFn<Real, Kernel> fn = &range_generic<Real, Kernel>;
 #if defined(__x86_64__)
   if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Real, Kernel>;
   else if (simd_level() == SimdLevel::kAvx2) fn = &range_avx2<Real, Kernel>;
 #endif
-  // One contiguous block per thread, as in the step's other loops (thread_blocks.hpp).
+  // Contiguous blocks per thread: balanced by time when `balance` is given (balanced_blocks.hpp),
+  // else the split of the step's other loops (thread_blocks.hpp).
   std::size_t fallbacks = 0;
-#pragma omp parallel num_threads(threads) reduction(+ : fallbacks)
-  {
-    const auto [a0, a1] = thread_block(n, omp_get_thread_num(), omp_get_num_threads());
-    fallbacks += fn(grid, x, y, vol, a0, a1, kern, support_m, min_det, skip, bxx, bxy, byy, rows);
+  auto block = [&](std::size_t a0, std::size_t a1) {
+    const std::size_t f = fn(grid, x, y, vol, a0, a1, kern, support_m, min_det, skip, bxx, bxy, byy, rows);
+#pragma omp atomic
+    fallbacks += f;
+  };
+  if (balance) {
+    balance->run(n, threads, block);
+  } else {
+#pragma omp parallel num_threads(threads)
+    {
+      const auto [a0, a1] = thread_block(n, omp_get_thread_num(), omp_get_num_threads());
+      block(a0, a1);
+    }
   }
   return fallbacks;
 }
@@ -123,23 +134,23 @@ std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, co
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
                                      std::size_t n, KernelKind kernel, double h_m, double min_det,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
-                                     int threads) {
+                                     int threads, BalancedBlocks* balance) {
   if (kernel == KernelKind::kWendlandC2)
     return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads,
-                    nullptr);
+                    nullptr, balance);
   return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads,
-                  nullptr);
+                  nullptr, balance);
 }
 
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x, const float* y, const float* vol,
                                      std::size_t n, KernelKind kernel, double h_m, double min_det,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
-                                     int threads, IndexRange* rows) {
+                                     int threads, IndexRange* rows, BalancedBlocks* balance) {
   if (kernel == KernelKind::kWendlandC2)
     return matrices(grid, x, y, vol, n, WendlandC2KernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                    threads, rows);
+                    threads, rows, balance);
   return matrices(grid, x, y, vol, n, CubicSplineKernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                  threads, rows);
+                  threads, rows, balance);
 }
 
 std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& p, const std::vector<double>& f, double h_m,

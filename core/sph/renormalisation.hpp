@@ -7,17 +7,19 @@
 #include <cstdint>
 
 #include "core/sph/neighbour_grid.hpp"
+#include "core/sph/balanced_blocks.hpp"
 #include "core/sph/solver_options.hpp"
 
 namespace sphcut::sph {
 
 /// Computes B for the n sorted particles. skip_mask (may be null): particles with a non-zero
 /// entry get the identity (rigid tool particles). |det M| < min_det also gives the identity.
-/// Returns how many particles fell back to the identity for a near-singular M.
+/// Returns how many particles fell back to the identity for a near-singular M. balance (may be
+/// null): the thread split, kept between calls (balanced_blocks.hpp); null: equal blocks.
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x_m, const double* y_m,
                                      const double* volume_m2, std::size_t n, KernelKind kernel, double h_m,
                                      double min_det, const std::uint8_t* skip_mask, double* bxx, double* bxy,
-                                     double* byy, int threads);
+                                     double* byy, int threads, BalancedBlocks* balance = nullptr);
 
 /// The same from float positions (relative to a per-step origin) and volumes: float pair terms
 /// and lane sums (SolverOptions::pair_precision = kFloat); det M and B in double. rows (may be
@@ -26,6 +28,7 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x_
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x_m, const float* y_m,
                                      const float* volume_m2, std::size_t n, KernelKind kernel, double h_m,
                                      double min_det, const std::uint8_t* skip_mask, double* bxx, double* bxy,
-                                     double* byy, int threads, IndexRange* rows = nullptr);
+                                     double* byy, int threads, IndexRange* rows = nullptr,
+                                     BalancedBlocks* balance = nullptr);
 
 }  // namespace sphcut::sph

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/sph/balanced_blocks.hpp"
 #include "core/sph/equation_of_state.hpp"
 #include "core/sph/neighbour_grid.hpp"
 #include "core/sph/quadratic_gradient.hpp"
@@ -50,6 +51,7 @@ class SolverState {
       ryy_f;
   std::vector<IndexRange> rows_f;  // padded candidate rows of the float passes (3 per particle)
   NeighbourGrid grid;
+  BalancedBlocks renorm_split, fused_split;  // per-pass thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
   std::vector<double> chunk_sums;  // per-chunk partial sums (chunked_sums.hpp)

@@ -1,7 +1,9 @@
 #include "core/sph/tool_boundary.hpp"
 
 #include <cmath>
+#include <vector>
 
+#include "core/sph/chunked_sums.hpp"
 #include "core/sph/kernel.hpp"
 #include "core/sph/particles.hpp"
 
@@ -54,18 +56,19 @@ template <class Kernel>
 double contact_power(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const double* vx,
                      const double* vy, const double* mass, const std::uint8_t* kind, const double* cxx,
                      const double* cxy, const double* cyx, const double* cyy, const Kernel kern, int threads) {
-  double power = 0;
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threads) reduction(+ : power)
-  for (std::size_t a = 0; a < n; ++a) {
-    if (kind[a] != kTool) continue;
-    double s = 0;
-    for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double dx, double dy, double, double f) {
-      const double gx = f * dx, gy = f * dy;
-      s += mass[b] * ((vx[a] - vx[b]) * (cxx[a] * gx + cxy[a] * gy) + (vy[a] - vy[b]) * (cyx[a] * gx + cyy[a] * gy));
-    });
-    power += mass[a] * s;
-  }
-  return power;
+  // By chunks added in order (chunked_sums.hpp): the same bits for any thread count.
+  thread_local std::vector<double> scratch;
+  return chunked_sums<1>(n, threads, scratch, [&](std::size_t a0, std::size_t a1, double* power) {
+    for (std::size_t a = a0; a < a1; ++a) {
+      if (kind[a] != kTool) continue;
+      double s = 0;
+      for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double dx, double dy, double, double f) {
+        const double gx = f * dx, gy = f * dy;
+        s += mass[b] * ((vx[a] - vx[b]) * (cxx[a] * gx + cxy[a] * gy) + (vy[a] - vy[b]) * (cyx[a] * gx + cyy[a] * gy));
+      });
+      power[0] += mass[a] * s;
+    }
+  })[0];
 }
 }  // namespace
 
