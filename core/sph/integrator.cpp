@@ -439,9 +439,14 @@ double SolverState::step() {
       ax_p[a] = ay_p[a] = 0.0;
     }
   };
-  const auto w = chunked_sums<3>(n, threads, chunk_sums, [&](std::size_t a0, std::size_t a1, double* sum) {
-    for (std::size_t a = a0; a < a1; ++a) update(a, sum[0], sum[1], sum[2]);
-  });
+  // Balanced by time: the plastic particles (radial return, pow) gather in the shear zone, in one
+  // thread's half of the sorted order.
+  const auto w = chunked_sums<3>(
+      n, threads, chunk_sums,
+      [&](std::size_t a0, std::size_t a1, double* sum) {
+        for (std::size_t a = a0; a < a1; ++a) update(a, sum[0], sum[1], sum[2]);
+      },
+      &update_split);
   w_p += w[0];
   w_return += w[1];
   w_estimate += w[2];

@@ -51,7 +51,7 @@ class SolverState {
       ryy_f;
   std::vector<IndexRange> rows_f;  // padded candidate rows of the float passes (3 per particle)
   NeighbourGrid grid;
-  BalancedBlocks renorm_split, fused_split;  // per-pass thread splits, balanced by time
+  BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
   std::vector<double> chunk_sums;  // per-chunk partial sums (chunked_sums.hpp)
