@@ -1,11 +1,15 @@
 #include "core/sph/renormalisation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "core/sph/kernel.hpp"
 #include "core/sph/simd_level.hpp"
+#include "core/sph/balanced_blocks.hpp"
+#include "core/sph/thread_blocks.hpp"
 #include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
@@ -100,19 +104,29 @@ template <class Real, class Kernel>
 template <class Real, class Kernel>
 std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, const Real* vol,
                      std::size_t n, const Kernel& kern, double support_m, double min_det, const std::uint8_t* skip, double* bxx,
-                     double* bxy, double* byy, int threads, IndexRange* rows) {
+                     double* bxy, double* byy, int threads, IndexRange* rows, BalancedBlocks* balance) {
   RangeFn<Real, Kernel> fn = &range_generic<Real, Kernel>;
 #if defined(__x86_64__)
   if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Real, Kernel>;
   else if (simd_level() == SimdLevel::kAvx2) fn = &range_avx2<Real, Kernel>;
 #endif
-  constexpr std::size_t kChunk = 512;  // static chunks: the cost per particle is nearly uniform here
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  // Contiguous blocks per thread: balanced by time when `balance` is given (balanced_blocks.hpp),
+  // else the split of the step's other loops (thread_blocks.hpp).
   std::size_t fallbacks = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fallbacks)
-  for (std::size_t c = 0; c < chunks; ++c)
-    fallbacks += fn(grid, x, y, vol, c * kChunk, std::min(n, (c + 1) * kChunk), kern, support_m, min_det, skip, bxx,
-                    bxy, byy, rows);
+  auto block = [&](std::size_t a0, std::size_t a1) {
+    const std::size_t f = fn(grid, x, y, vol, a0, a1, kern, support_m, min_det, skip, bxx, bxy, byy, rows);
+#pragma omp atomic
+    fallbacks += f;
+  };
+  if (balance) {
+    balance->run(n, threads, block);
+  } else {
+#pragma omp parallel num_threads(threads)
+    {
+      const auto [a0, a1] = thread_block(n, omp_get_thread_num(), omp_get_num_threads());
+      block(a0, a1);
+    }
+  }
   return fallbacks;
 }
 }  // namespace
@@ -120,23 +134,23 @@ std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, co
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x, const double* y, const double* vol,
                                      std::size_t n, KernelKind kernel, double h_m, double min_det,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
-                                     int threads) {
+                                     int threads, BalancedBlocks* balance) {
   if (kernel == KernelKind::kWendlandC2)
     return matrices(grid, x, y, vol, n, WendlandC2Kernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads,
-                    nullptr);
+                    nullptr, balance);
   return matrices(grid, x, y, vol, n, CubicSplineKernel(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy, threads,
-                  nullptr);
+                  nullptr, balance);
 }
 
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x, const float* y, const float* vol,
                                      std::size_t n, KernelKind kernel, double h_m, double min_det,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
-                                     int threads, IndexRange* rows) {
+                                     int threads, IndexRange* rows, BalancedBlocks* balance) {
   if (kernel == KernelKind::kWendlandC2)
     return matrices(grid, x, y, vol, n, WendlandC2KernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                    threads, rows);
+                    threads, rows, balance);
   return matrices(grid, x, y, vol, n, CubicSplineKernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                  threads, rows);
+                  threads, rows, balance);
 }
 
 std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& p, const std::vector<double>& f, double h_m,
