@@ -236,6 +236,8 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   run->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
+  run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "
+                  "initial lattice (0 = unperturbed)")->capture_default_str();
   run->add_option("--steady-stop-tol", s.steady_stop_tol, "stop once Fc, Ft are steady to this relative "
                   "tolerance (0 = full cut length)")->capture_default_str();
   run->add_option("--active-zone-feeds", s.active_zone_feeds, "update only particles within this many feeds "

@@ -12,6 +12,7 @@
 #include "core/sph/cutting/chip_measurement.hpp"
 #include "core/sph/cutting/particle_snapshot.hpp"
 #include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/realisation.hpp"
 #include "core/sph/cutting/steady_state.hpp"
 #include "core/sph/cutting/stray_particles.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
@@ -134,6 +135,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     }
   } else {
     particles = build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, tool_particles);
+    jitter_initial_lattice(particles, spec.realisation_seed, scene.dx_m);
   }
   SolverOptions opts = spec.solver;
   if (spec.threads > 0) opts.threads = spec.threads;

@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
+#include "core/sph/cutting/realisation.hpp"
 
 namespace sphcut::sph {
 namespace {
@@ -59,6 +60,9 @@ void validate(const OrthogonalSpec& s) {
     throw InvalidArgument("friction", "a Coulomb coefficient applies only to --contact penalty (with tool "
                                       "particles friction emerges from the particle interactions)");
   require_in_range("threads", s.threads, 0, 256);
+  if (s.realisation_seed < 0)  // the integer bound in full: require_in_range prints 2.14748e+09
+    throw InvalidArgument("realisation_seed", "must be in [0, " + std::to_string(kMaxRealisationSeed) + "], got " +
+                                                  std::to_string(s.realisation_seed));
   require_in_range("steady_stop_tol", s.steady_stop_tol, 0, 0.5);
   require_in_range("active_zone_feeds", s.active_zone_feeds, 0, 100);
   if (s.conduction != "auto" && s.conduction != "on" && s.conduction != "off")
@@ -133,6 +137,7 @@ std::string canonical_json(const OrthogonalSpec& s) {
   j["cut_length_mm"] = s.cut_length_mm;
   j["contact"] = s.contact;
   j["friction"] = s.friction;
+  j["realisation_seed"] = s.realisation_seed;
   j["solver"] = solver_json(s.solver);
   j["steady_stop_tol"] = s.steady_stop_tol;
   j["active_zone_feeds"] = s.active_zone_feeds;

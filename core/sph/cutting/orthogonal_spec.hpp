@@ -28,6 +28,8 @@ struct OrthogonalSpec {
   std::string contact = "particles";       ///< "particles" (kTool particles, the seed's) | "penalty"
   double friction = 0;                     ///< Coulomb mu for "penalty", [0, 2]
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
+  int realisation_seed = 0;                ///< ensemble member: seeded ~1e-6 dx jitter of the initial
+                                           ///< lattice (realisation.hpp), [0, 2^31 - 1]; 0 = unperturbed
   SolverOptions solver;                    ///< numerical options
   // Scene economy ("skip what a scene doesn't need"); each is reported in the run's settings.
   double steady_stop_tol = 0;              ///< stop once Fc and Ft are steady to this relative tolerance,
