@@ -14,6 +14,7 @@
 
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
+#include "client/commands/solver_flag.hpp"
 #include "core/common/error.hpp"
 #include "core/study/characterisation.hpp"
 #include "core/study/convergence_study.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 // The orthogonal-run flags the studies share (a subset of `sphcut orthogonal run`: library
 // materials only).
-void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required) {
+void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool openmp_threads_flag = true) {
   auto req = [&](CLI::Option* o) { return required ? o->required() : o->capture_default_str(); };
   req(cmd->add_option("--material", s.material_name, "library material (see: sphcut materials list)"));
   req(cmd->add_option("--feed-um", s.feed_um, "uncut chip thickness h (um)"));
@@ -47,7 +48,7 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required) {
   cmd->add_option("--av-heating", s.solver.av_heating, "artificial-viscosity dissipation heats the material (0/1)")
       ->capture_default_str();
   cmd->add_option("--cfl", s.solver.cfl, "time-step factor")->capture_default_str();
-  cmd->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
+  if (openmp_threads_flag) cmd->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
 }
 
 void print_progress(const char* what, const std::string& line) { std::fprintf(stderr, "%s: %s\n", what, line.c_str()); }
@@ -137,8 +138,28 @@ struct SkipsOptions {
 
 struct CharacterisationOptions {
   sph::OrthogonalSpec spec = study::seed_characterisation_spec();
-  std::string feeds = "50,200,250";
+  std::string feeds = "50,200,250", solver, format = "table";
+  int realisations = 1, threads = 0;
 };
+
+void run_characterisation_command(const CharacterisationOptions& o) {
+  const auto format = parse_format(o.format);
+  study::CharacterisationOptions co;
+  co.realisations = o.realisations;
+  co.threads = o.threads;
+  // One line per finished run: concurrent runs report only when done, so lines never interleave.
+  co.on_run = [](const study::CharacterisationRun& r, std::size_t done, std::size_t total) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "run %zu/%zu: feed %.0f um realisation %d: %.1f CPU s, Fc %.2f Ft %.2f hc %.2f",
+                  done, total, r.feed_um, r.realisation, r.cpu_s, r.result.fc_n_per_mm, r.result.ft_n_per_mm,
+                  r.result.chip_thickness_um);
+    print_progress("characterisation", buf);
+  };
+  const auto t = study::time_characterisation(apply_solver_flag(o.spec, o.solver),
+                                              parse_number_list("--feeds-um", o.feeds), {}, co);
+  std::cout << (format == OutputFormat::kJson ? study::characterisation_json(t) + "\n"
+                                              : study::characterisation_text(t));
+}
 
 void setup_study(CLI::App& app) {
   auto* group = app.add_subcommand("study", "run time against error, stability matrix, scene economy");
@@ -185,13 +206,19 @@ void setup_study(CLI::App& app) {
 
   auto h = std::make_shared<CharacterisationOptions>();
   auto* ch = group->add_subcommand("characterisation", "time a full orthogonal characterisation (runs + fit)");
-  add_cut_flags(ch, h->spec, false);
+  add_cut_flags(ch, h->spec, false, false);
   ch->add_option("--particles-per-feed", h->spec.particles_per_feed, "resolution")->capture_default_str();
   ch->add_option("--feeds-um", h->feeds, "feeds to run (um)")->capture_default_str();
-  ch->callback([h]() {
-    const auto t = study::time_characterisation(h->spec, parse_number_list("--feeds-um", h->feeds));
-    std::cout << study::characterisation_text(t);
-  });
+  ch->add_option("--realisations", h->realisations,
+                 "runs per feed (seeded lattice jitter; mean +- standard error across them), >= 1")
+      ->capture_default_str();
+  ch->add_option("--realisation-seed", h->spec.realisation_seed, "seed of the first realisation (0 = unperturbed)")
+      ->capture_default_str();
+  ch->add_option("--threads", h->threads, "runs at once, one OpenMP thread each (0 = the core count)")
+      ->capture_default_str();
+  ch->add_option("--solver", h->solver, "as in `sphcut orthogonal run`: " + solver_flag_help());
+  ch->add_option("--format", h->format, "table | json")->capture_default_str();
+  ch->callback([h]() { run_characterisation_command(*h); });
 }
 
 CommandRegistrar reg{"study", setup_study};

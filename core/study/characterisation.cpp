@@ -1,12 +1,46 @@
 #include "core/study/characterisation.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
+#include <thread>
 
 #include "core/common/error.hpp"
+#include "core/sph/cutting/realisation.hpp"
+#include "core/study/run_pool.hpp"
 
 namespace sphcut::study {
+namespace {
+// Forces are per mm of width, so width 1 mm gives them in N.
+coeff::OrthogonalSample sample(double feed_um, double fc, double ft, double hc_um) {
+  return {feed_um * 1e-3, fc, ft, hc_um * 1e-3};
+}
+
+CoefficientError coefficient_error(const std::vector<coeff::OrthogonalFit>& fits) {
+  auto stat = [&](double coeff::OrthogonalFit::*m) {
+    std::vector<double> v;
+    for (const auto& f : fits) v.push_back(f.*m);
+    return ensemble_stat(v);
+  };
+  using F = coeff::OrthogonalFit;
+  return {stat(&F::shear_angle_deg), stat(&F::shear_stress_mpa), stat(&F::friction_angle_deg),
+          stat(&F::ktc_n_per_mm2),   stat(&F::kfc_n_per_mm2),    stat(&F::kte_n_per_mm),
+          stat(&F::kre_n_per_mm)};
+}
+
+// Standard error as a percentage of the mean-force fit's value.
+double pct(const EnsembleStat& s, double value) { return 100 * s.stderr_ / std::fabs(value); }
+
+nlohmann::json stat_json(const EnsembleStat& s) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  return {{"n", s.n}, {"mean", s.mean}, {"sd", num(s.sd)}, {"stderr", num(s.stderr_)}};
+}
+}  // namespace
 
 sph::OrthogonalSpec seed_characterisation_spec() {
   sph::OrthogonalSpec s;
@@ -20,49 +54,170 @@ sph::OrthogonalSpec seed_characterisation_spec() {
 }
 
 CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, const std::vector<double>& feeds_um,
-                                             const OrthogonalRunner& runner) {
+                                             const OrthogonalRunner& runner, const CharacterisationOptions& o) {
   if (std::set<double>(feeds_um.begin(), feeds_um.end()).size() < 2)
     throw InvalidArgument("feeds_um", "needs at least two distinct feeds");
-  const OrthogonalRunner run = runner ? runner : [](const sph::OrthogonalSpec& s) { return sph::run_orthogonal(s); };
+  require_in_range("realisations", o.realisations, 1, 1000);
+  require_in_range("threads", o.threads, 0, 256);
+  if (double(base.realisation_seed) + o.realisations - 1 > sph::kMaxRealisationSeed)
+    throw InvalidArgument("realisation_seed", "base seed + realisations - 1 must not exceed " +
+                                                  std::to_string(sph::kMaxRealisationSeed));
   const auto t0 = std::chrono::steady_clock::now();
+  const int n = o.realisations;
   CharacterisationTiming t;
-  std::vector<coeff::OrthogonalSample> samples;
-  for (double f : feeds_um) {
-    auto s = base;
-    s.feed_um = f;
-    t.runs.push_back({f, run(s)});
-    const auto& r = t.runs.back().result;
-    // Forces are per mm of width, so width 1 mm gives them in N.
-    samples.push_back({f * 1e-3, r.fc_n_per_mm, r.ft_n_per_mm, r.chip_thickness_um * 1e-3});
+  t.realisations = n;
+  std::vector<sph::OrthogonalSpec> specs;
+  for (double f : feeds_um)
+    for (int r = 0; r < n; ++r) {
+      auto s = base;
+      s.feed_um = f;
+      s.realisation_seed = base.realisation_seed + r;
+      specs.push_back(s);
+      t.runs.push_back({f, r, 0, {}});
+    }
+  const int hw = std::max(1, int(std::thread::hardware_concurrency()));
+  t.threads = int(std::min<std::size_t>(specs.size(), std::size_t(o.threads > 0 ? o.threads : hw)));
+  const auto done = run_concurrently(specs, o.threads, runner, [&](const PoolRunDone& d) {
+    if (!o.on_run) return;
+    auto r = t.runs[d.index];
+    r.result = *d.result, r.cpu_s = d.cpu_s;
+    o.on_run(r, d.done, d.total);
+  });
+  for (std::size_t i = 0; i < done.size(); ++i) {
+    t.runs[i].result = done[i].result, t.runs[i].cpu_s = done[i].cpu_s;
+    t.total_cpu_s += done[i].cpu_s;
+    t.particle_steps += double(done[i].result.particles) * double(done[i].result.steps);
   }
-  t.fit = coeff::fit_orthogonal(samples, 1.0, base.rake_deg);
+
+  std::vector<coeff::OrthogonalSample> mean_samples;
+  for (std::size_t k = 0; k < feeds_um.size(); ++k) {
+    std::vector<double> fc, ft, hc;
+    for (int r = 0; r < n; ++r) {
+      const auto& res = t.runs[k * n + r].result;
+      fc.push_back(res.fc_n_per_mm), ft.push_back(res.ft_n_per_mm), hc.push_back(res.chip_thickness_um);
+    }
+    t.feeds.push_back({feeds_um[k], ensemble_stat(fc), ensemble_stat(ft), ensemble_stat(hc)});
+    const auto& f = t.feeds.back();
+    mean_samples.push_back(sample(f.feed_um, f.fc_n_per_mm.mean, f.ft_n_per_mm.mean, f.hc_um.mean));
+  }
+  t.fit = coeff::fit_orthogonal(mean_samples, 1.0, base.rake_deg);
+  if (n >= 2) {
+    for (int r = 0; r < n; ++r) {
+      std::vector<coeff::OrthogonalSample> samples;
+      for (std::size_t k = 0; k < feeds_um.size(); ++k) {
+        const auto& res = t.runs[k * n + r].result;
+        samples.push_back(sample(feeds_um[k], res.fc_n_per_mm, res.ft_n_per_mm, res.chip_thickness_um));
+      }
+      t.realisation_fits.push_back(coeff::fit_orthogonal(samples, 1.0, base.rake_deg));
+    }
+  } else {
+    t.realisation_fits.push_back(t.fit);
+  }
+  t.error = coefficient_error(t.realisation_fits);
   t.total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return t;
 }
 
 std::string characterisation_text(const CharacterisationTiming& t) {
   std::string out;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%8s %9s %8s %8s %9s %9s %9s\n", "feed_um", "particles", "steps", "wall_s", "Fc_N/mm",
-                "Ft_N/mm", "hc_um");
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%8s %4s %9s %8s %8s %8s %9s %9s %9s\n", "feed_um", "real", "particles", "steps",
+                "wall_s", "cpu_s", "Fc_N/mm", "Ft_N/mm", "hc_um");
   out += buf;
   for (const auto& r : t.runs) {
-    std::snprintf(buf, sizeof buf, "%8.1f %9ld %8ld %8.1f %9.2f %9.2f %9.2f\n", r.feed_um, r.result.particles,
-                  r.result.steps, r.result.wall_s, r.result.fc_n_per_mm, r.result.ft_n_per_mm,
-                  r.result.chip_thickness_um);
+    std::snprintf(buf, sizeof buf, "%8.1f %4d %9ld %8ld %8.1f %8.1f %9.2f %9.2f %9.2f\n", r.feed_um, r.realisation,
+                  r.result.particles, r.result.steps, r.result.wall_s, r.cpu_s, r.result.fc_n_per_mm,
+                  r.result.ft_n_per_mm, r.result.chip_thickness_um);
     out += buf;
+  }
+  if (t.realisations >= 2) {
+    std::snprintf(buf, sizeof buf, "per feed, mean +- standard error over %d realisations:\n", t.realisations);
+    out += buf;
+    for (const auto& f : t.feeds) {
+      std::snprintf(buf, sizeof buf, "%8.1f  Fc %8.2f +- %6.2f  Ft %8.2f +- %6.2f  hc %8.2f +- %6.2f\n", f.feed_um,
+                    f.fc_n_per_mm.mean, f.fc_n_per_mm.stderr_, f.ft_n_per_mm.mean, f.ft_n_per_mm.stderr_,
+                    f.hc_um.mean, f.hc_um.stderr_);
+      out += buf;
+    }
   }
   const auto& f = t.fit;
   std::snprintf(buf, sizeof buf,
-                "fit: Kte %.2f N/mm, Kre %.2f N/mm, Ktc %.1f N/mm2, Kfc %.1f N/mm2; phi_c %.2f deg, tau_s %.1f MPa, "
+                "fit%s: Kte %.2f N/mm, Kre %.2f N/mm, Ktc %.1f N/mm2, Kfc %.1f N/mm2; phi_c %.2f deg, tau_s %.1f MPa, "
                 "beta_a %.2f deg\n",
-                f.kte_n_per_mm, f.kre_n_per_mm, f.ktc_n_per_mm2, f.kfc_n_per_mm2, f.shear_angle_deg,
-                f.shear_stress_mpa, f.friction_angle_deg);
+                t.realisations >= 2 ? " on the mean forces" : "", f.kte_n_per_mm, f.kre_n_per_mm, f.ktc_n_per_mm2,
+                f.kfc_n_per_mm2, f.shear_angle_deg, f.shear_stress_mpa, f.friction_angle_deg);
   out += buf;
-  std::snprintf(buf, sizeof buf, "total wall time %.1f s (seed reference: Kte 15, Kre 29, phi_c 33.7, tau_s 375, beta_a 38.7)\n",
-                t.total_wall_s);
+  if (t.realisations >= 2) {
+    const auto& e = t.error;
+    std::snprintf(buf, sizeof buf,
+                  "estimated error (standard error over the %d per-realisation fits): phi_c %.2f deg (%.1f %%), "
+                  "tau_s %.1f MPa (%.1f %%), beta_a %.2f deg (%.1f %%), Ktc %.1f N/mm2 (%.1f %%), Kfc %.1f N/mm2 "
+                  "(%.1f %%)\n",
+                  t.realisations, e.shear_angle_deg.stderr_, pct(e.shear_angle_deg, f.shear_angle_deg),
+                  e.shear_stress_mpa.stderr_, pct(e.shear_stress_mpa, f.shear_stress_mpa),
+                  e.friction_angle_deg.stderr_, pct(e.friction_angle_deg, f.friction_angle_deg),
+                  e.ktc_n_per_mm2.stderr_, pct(e.ktc_n_per_mm2, f.ktc_n_per_mm2), e.kfc_n_per_mm2.stderr_,
+                  pct(e.kfc_n_per_mm2, f.kfc_n_per_mm2));
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "total wall time %.1f s on %d concurrent runs, %.1f CPU s, %.3g particle-steps (seed reference: "
+                "Kte 15, Kre 29, phi_c 33.7, tau_s 375, beta_a 38.7)\n",
+                t.total_wall_s, t.threads, t.total_cpu_s, t.particle_steps);
   out += buf;
   return out;
+}
+
+std::string characterisation_json(const CharacterisationTiming& t) {
+  auto fit_json = [](const coeff::OrthogonalFit& f) {
+    return nlohmann::json{{"kte_n_per_mm", f.kte_n_per_mm},       {"kre_n_per_mm", f.kre_n_per_mm},
+                          {"ktc_n_per_mm2", f.ktc_n_per_mm2},     {"kfc_n_per_mm2", f.kfc_n_per_mm2},
+                          {"shear_angle_deg", f.shear_angle_deg}, {"shear_stress_mpa", f.shear_stress_mpa},
+                          {"friction_angle_deg", f.friction_angle_deg}};
+  };
+  nlohmann::json runs = nlohmann::json::array(), feeds = nlohmann::json::array(), fits = nlohmann::json::array();
+  for (const auto& r : t.runs)
+    runs.push_back({{"feed_um", r.feed_um},
+                    {"realisation", r.realisation},
+                    {"particles", r.result.particles},
+                    {"steps", r.result.steps},
+                    {"wall_s", r.result.wall_s},
+                    {"cpu_s", r.cpu_s},
+                    {"fc_n_per_mm", r.result.fc_n_per_mm},
+                    {"ft_n_per_mm", r.result.ft_n_per_mm},
+                    {"chip_thickness_um", r.result.chip_thickness_um}});
+  for (const auto& f : t.feeds)
+    feeds.push_back({{"feed_um", f.feed_um},
+                     {"fc_n_per_mm", stat_json(f.fc_n_per_mm)},
+                     {"ft_n_per_mm", stat_json(f.ft_n_per_mm)},
+                     {"chip_thickness_um", stat_json(f.hc_um)}});
+  for (const auto& f : t.realisation_fits) fits.push_back(fit_json(f));
+  const auto& e = t.error;
+  const auto& f = t.fit;
+  auto err = [&](const EnsembleStat& s, double v) {
+    auto j = stat_json(s);
+    j["stderr_pct"] = std::isfinite(s.stderr_) ? nlohmann::json(pct(s, v)) : nlohmann::json();
+    return j;
+  };
+  nlohmann::json j{{"realisations", t.realisations},
+                   {"concurrent_runs", t.threads},
+                   {"runs", runs},
+                   {"feeds", feeds},
+                   {"fit_on_mean_forces", fit_json(f)},
+                   {"realisation_fits", fits},
+                   {"error_method", "standard error of the mean over the per-realisation fits"},
+                   {"error",
+                    {{"shear_angle_deg", err(e.shear_angle_deg, f.shear_angle_deg)},
+                     {"shear_stress_mpa", err(e.shear_stress_mpa, f.shear_stress_mpa)},
+                     {"friction_angle_deg", err(e.friction_angle_deg, f.friction_angle_deg)},
+                     {"ktc_n_per_mm2", err(e.ktc_n_per_mm2, f.ktc_n_per_mm2)},
+                     {"kfc_n_per_mm2", err(e.kfc_n_per_mm2, f.kfc_n_per_mm2)},
+                     {"kte_n_per_mm", err(e.kte_n_per_mm, f.kte_n_per_mm)},
+                     {"kre_n_per_mm", err(e.kre_n_per_mm, f.kre_n_per_mm)}}},
+                   {"total_wall_s", t.total_wall_s},
+                   {"total_cpu_s", t.total_cpu_s},
+                   {"particle_steps", t.particle_steps}};
+  return j.dump(2);
 }
 
 }  // namespace sphcut::study

@@ -1,33 +1,69 @@
 #pragma once
 // Time to coefficients: orthogonal SPH runs at several feeds through run_orthogonal, then the
 // coefficient fit (coeff::fit_orthogonal), with the wall time of the whole characterisation.
+// The SPH chip is chaotic (one run's Ft moves 11-24 % under a 3 % time-step change), so each
+// feed can be run as an ensemble of N realisations (sph::OrthogonalSpec::realisation_seed); the
+// fit is then made on the mean forces, with the coefficients' error from the spread of the N
+// per-realisation fits.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/study/convergence_study.hpp"
+#include "core/study/ensemble_stat.hpp"
 
 namespace sphcut::study {
 
 struct CharacterisationRun {
   double feed_um = 0;
+  int realisation = 0;  ///< index in the ensemble; the run's seed is base seed + this
+  double cpu_s = 0;     ///< CPU seconds of the run (one OpenMP thread)
   sph::OrthogonalResult result;
 };
 
+/// One feed over its realisations.
+struct CharacterisationFeed {
+  double feed_um = 0;
+  EnsembleStat fc_n_per_mm, ft_n_per_mm, hc_um;
+};
+
+/// Mean and standard error over the N per-realisation fits (realisation r of every feed).
+struct CoefficientError {
+  EnsembleStat shear_angle_deg, shear_stress_mpa, friction_angle_deg, ktc_n_per_mm2, kfc_n_per_mm2, kte_n_per_mm,
+      kre_n_per_mm;
+};
+
 struct CharacterisationTiming {
-  std::vector<CharacterisationRun> runs;
-  coeff::OrthogonalFit fit{};
-  double total_wall_s = 0;   ///< all runs plus the fit
+  int realisations = 1, threads = 1;     ///< ensemble size per feed; runs at once
+  std::vector<CharacterisationRun> runs;  ///< feed-major: feed 0 realisations 0..N-1, feed 1, ...
+  std::vector<CharacterisationFeed> feeds;
+  coeff::OrthogonalFit fit{};             ///< on the mean Fc, Ft, hc of each feed
+  std::vector<coeff::OrthogonalFit> realisation_fits;  ///< one per realisation (N >= 2 only)
+  CoefficientError error{};               ///< from realisation_fits (NaN errors when N = 1)
+  double total_wall_s = 0;                ///< all runs plus the fits
+  double total_cpu_s = 0;                 ///< sum of the runs' CPU seconds
+  double particle_steps = 0;              ///< sum of particles x steps over the runs
+};
+
+struct CharacterisationOptions {
+  int realisations = 1;  ///< runs per feed, [1, 1000]; seeds base.realisation_seed + 0..N-1
+  int threads = 0;       ///< runs at once, each with one OpenMP thread, [0, 256]; 0 = the core count
+  /// Called once per finished run (serialised, in finishing order); may be empty.
+  std::function<void(const CharacterisationRun&, std::size_t done, std::size_t total)> on_run;
 };
 
 /// The seed's Table 3 case: AA7075-T6, rake 0, clearance 7, edge radius 20 um, 10 m/s.
 sph::OrthogonalSpec seed_characterisation_spec();
 
-/// Runs `base` at each feed (um, >= 2 distinct, InvalidArgument "feeds_um") and fits per mm of
-/// width. Run errors propagate (a characterisation with a failed feed has no answer).
+/// Runs `base` at each feed (um, >= 2 distinct, InvalidArgument "feeds_um") and realisation
+/// (InvalidArgument "realisations", "threads") and fits per mm of width. Run errors propagate
+/// (a characterisation with a failed run has no answer). The numbers do not depend on threads.
 CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, const std::vector<double>& feeds_um,
-                                             const OrthogonalRunner& runner = {});
+                                             const OrthogonalRunner& runner = {},
+                                             const CharacterisationOptions& options = {});
 
 std::string characterisation_text(const CharacterisationTiming& t);
+std::string characterisation_json(const CharacterisationTiming& t);
 
 }  // namespace sphcut::study

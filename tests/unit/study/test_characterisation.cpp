@@ -1,6 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <mutex>
+#include <thread>
 
 #include "core/common/error.hpp"
 #include "core/study/characterisation.hpp"
@@ -76,4 +82,137 @@ TEST(SkipStudy, PecletNumberOfTheSeedCut) {
   // AA7075-T6: alpha = 130 / (2810 * 960) = 4.82e-5 m2/s; v h / alpha = 10 * 50e-6 / alpha = 10.4.
   auto s = seed_characterisation_spec();
   EXPECT_NEAR(cutting_peclet_number(s), 10 * 50e-6 / (130.0 / (2810 * 960)), 1e-9);
+}
+
+namespace {
+// Seed r of the ensemble shifts Ft by (r - 1) x 10 N/mm and Fc by (r - 1) x 4 N/mm: for seeds
+// 0, 1, 2 the mean is the seed line, the sample sd 10 (4) and the standard error 10 / sqrt(3).
+sph::OrthogonalResult seeded_lines(const sph::OrthogonalSpec& s) {
+  auto r = seed_lines(s);
+  r.ft_n_per_mm += 10.0 * (s.realisation_seed - 1);
+  r.fc_n_per_mm += 4.0 * (s.realisation_seed - 1);
+  return r;
+}
+}  // namespace
+
+TEST(EnsembleStat, MeanSdAndStandardErrorAgainstHandValues) {
+  const auto s = ensemble_stat({1, 2, 3, 4});
+  EXPECT_EQ(s.n, 4);
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_NEAR(s.sd, std::sqrt(5.0 / 3), 1e-14);          // sum of squares 5, n - 1 = 3
+  EXPECT_NEAR(s.stderr_, std::sqrt(5.0 / 3) / 2, 1e-14);  // sd / sqrt(4)
+  EXPECT_TRUE(std::isnan(ensemble_stat({7}).stderr_));    // one realisation has no spread
+  EXPECT_THROW(ensemble_stat({}), InvalidArgument);
+}
+
+TEST(Characterisation, EnsembleReportsMeanAndStandardErrorPerFeedAndFitsTheMeans) {
+  CharacterisationOptions o;
+  o.realisations = 3;
+  o.threads = 2;
+  const auto t = time_characterisation(seed_characterisation_spec(), {50, 200, 250}, seeded_lines, o);
+  ASSERT_EQ(t.runs.size(), 9u);
+  ASSERT_EQ(t.feeds.size(), 3u);
+  EXPECT_EQ(t.runs[4].feed_um, 200);
+  EXPECT_EQ(t.runs[4].realisation, 1);
+  const double h = 0.2;
+  EXPECT_NEAR(t.feeds[1].ft_n_per_mm.mean, 29 + 1397.6 * h, 1e-9);
+  EXPECT_NEAR(t.feeds[1].ft_n_per_mm.stderr_, 10 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(t.feeds[1].fc_n_per_mm.stderr_, 4 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(t.feeds[1].hc_um.stderr_, 0, 1e-9);
+  // The fit on the mean forces is the seed's.
+  EXPECT_NEAR(t.fit.kfc_n_per_mm2, 1397.6, 1e-6);
+  EXPECT_NEAR(t.fit.shear_angle_deg, 33.7, 1e-6);
+  // Each realisation's lines are parallel to the seed's (the shift is the same at every feed), so
+  // the slopes have no spread and the intercepts the shift's: Kre sd 10, standard error 10/sqrt 3.
+  ASSERT_EQ(t.realisation_fits.size(), 3u);
+  EXPECT_NEAR(t.error.kfc_n_per_mm2.stderr_, 0, 1e-6);
+  EXPECT_NEAR(t.error.kre_n_per_mm.stderr_, 10 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(t.error.kte_n_per_mm.stderr_, 4 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(t.error.shear_angle_deg.stderr_, 0, 1e-9);
+  const auto text = characterisation_text(t);
+  EXPECT_NE(text.find("mean +- standard error over 3 realisations"), std::string::npos);
+  EXPECT_NE(text.find("estimated error"), std::string::npos);
+  const auto j = nlohmann::json::parse(characterisation_json(t));
+  EXPECT_EQ(j["feeds"][1]["ft_n_per_mm"]["n"], 3);
+  EXPECT_NEAR(j["error"]["kre_n_per_mm"]["stderr"].get<double>(), 10 / std::sqrt(3.0), 1e-9);
+}
+
+TEST(Characterisation, ConcurrentRunsGiveTheSequentialNumbers) {
+  // Runs that finish in reverse order of submission when run at once.
+  std::mutex mu;
+  std::vector<int> seeds;
+  auto slow_first = [&](const sph::OrthogonalSpec& s) {
+    EXPECT_EQ(s.threads, 1);  // each run gets one OpenMP thread
+    std::this_thread::sleep_for(std::chrono::milliseconds(s.feed_um < 100 ? 30 : 1));
+    std::lock_guard<std::mutex> lock(mu);
+    seeds.push_back(s.realisation_seed);
+    return seeded_lines(s);
+  };
+  CharacterisationOptions seq, par;
+  seq.realisations = par.realisations = 3;
+  seq.threads = 1;
+  par.threads = 4;
+  std::size_t reported = 0;
+  par.on_run = [&](const CharacterisationRun&, std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, 9u);
+    reported = std::max(reported, done);
+  };
+  const auto a = time_characterisation(seed_characterisation_spec(), {50, 200, 250}, slow_first, seq);
+  const auto b = time_characterisation(seed_characterisation_spec(), {50, 200, 250}, slow_first, par);
+  EXPECT_EQ(reported, 9u);
+  EXPECT_EQ(b.threads, 4);
+  ASSERT_EQ(a.runs.size(), b.runs.size());
+  for (std::size_t i = 0; i < a.runs.size(); ++i) {
+    EXPECT_EQ(a.runs[i].result.ft_n_per_mm, b.runs[i].result.ft_n_per_mm);
+    EXPECT_EQ(a.runs[i].realisation, b.runs[i].realisation);
+  }
+  EXPECT_EQ(a.fit.friction_angle_deg, b.fit.friction_angle_deg);
+  EXPECT_EQ(a.error.kre_n_per_mm.stderr_, b.error.kre_n_per_mm.stderr_);
+  std::sort(seeds.begin(), seeds.end());
+  EXPECT_EQ(seeds, (std::vector<int>{0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2}));
+}
+
+TEST(Characterisation, OneRealisationIsTheUnperturbedRun) {
+  std::vector<int> seeds;
+  auto record = [&](const sph::OrthogonalSpec& s) {
+    seeds.push_back(s.realisation_seed);
+    return seed_lines(s);
+  };
+  CharacterisationOptions o;
+  o.threads = 1;
+  const auto t = time_characterisation(seed_characterisation_spec(), {50, 200}, record, o);
+  EXPECT_EQ(seeds, (std::vector<int>{0, 0}));
+  EXPECT_TRUE(std::isnan(t.error.friction_angle_deg.stderr_));
+  EXPECT_EQ(characterisation_text(t).find("estimated error"), std::string::npos);
+}
+
+TEST(Characterisation, BadEnsembleSettingsNameTheField) {
+  auto expect_field = [](CharacterisationOptions o, const char* field) {
+    try {
+      time_characterisation(seed_characterisation_spec(), {50, 200}, seed_lines, o);
+      FAIL() << field;
+    } catch (const InvalidArgument& e) {
+      EXPECT_EQ(e.field(), field);
+      EXPECT_NE(std::string(e.what()).find("["), std::string::npos) << e.what();  // the allowed range
+    }
+  };
+  CharacterisationOptions o;
+  o.realisations = 0;
+  expect_field(o, "realisations");
+  o.realisations = 1001;
+  expect_field(o, "realisations");
+  o.realisations = 2;
+  o.threads = -1;
+  expect_field(o, "threads");
+}
+
+TEST(Characterisation, ARunErrorStopsTheEnsemble) {
+  auto fails = [](const sph::OrthogonalSpec& s) {
+    if (s.realisation_seed == 1 && s.feed_um == 200) throw NumericalFailure("blown up");
+    return seed_lines(s);
+  };
+  CharacterisationOptions o;
+  o.realisations = 2;
+  o.threads = 2;
+  EXPECT_THROW(time_characterisation(seed_characterisation_spec(), {50, 200}, fails, o), NumericalFailure);
 }
