@@ -28,15 +28,25 @@ std::string data_hash(const v1::CharacterizeSpec& spec, const std::string& label
 /// Speed with its default applied (0 -> 10 m/s).
 double characterization_speed_m_per_s(const v1::CharacterizeSpec& spec);
 
-/// The orthogonal run of the sweep at `feed_um`.
-v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_um);
+/// Realisations per feed with the default applied (0 -> 1).
+int characterization_realisations(const v1::CharacterizeSpec& spec);
 
-/// Throws InvalidArgument naming the field: >= 2 distinct feeds, each run spec valid.
+/// The orthogonal run of the sweep at `feed_um`, realisation `realisation` (its seed is
+/// solver.realisation_seed + realisation).
+v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_um, int realisation = 0);
+
+/// Throws InvalidArgument naming the field: >= 2 distinct feeds, realisations in [0, 1000], each
+/// run spec valid.
 void validate_characterization(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner);
 
 /// Fits Kte, Kre, Ktc, Kfc and phi_c, tau_s, beta_a from runs at >= 2 feeds (forces per mm
 /// width). Fills values and fit statistics; the caller adds name and provenance. Throws
 /// FailedPrecondition when the core fit is not in this build.
 v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg);
+
+/// An ensemble: `runs` feed-major (feed 0 realisations 0..N-1, feed 1, ...). N = 1 is
+/// fit_coefficients. Otherwise the fit is on each feed's mean Fc, Ft, hc (the samples are all
+/// runs) and ensemble_error holds the standard errors over the N per-realisation fits.
+v1::CoefficientSet fit_ensemble(const std::vector<v1::OrthogonalResult>& runs, int realisations, double rake_deg);
 
 }  // namespace sphcut::server

@@ -13,11 +13,12 @@ namespace sphcut::server {
 JobExecutor::JobExecutor(Store& store, const OrthogonalRunner& runner, std::string results_dir)
     : store_(store), runner_(runner), results_dir_(std::move(results_dir)) {}
 
-std::string JobExecutor::result_path(const v1::Job& job, double feed_um) const {
+std::string JobExecutor::result_path(const v1::Job& job, double feed_um, int realisation) const {
   if (runner_.name() != "sph") return "";  // the test double writes no files
   const auto dir = std::filesystem::path(results_dir_) / ("job-" + std::to_string(parse_job_name(job.name())));
   std::filesystem::create_directories(dir);
-  return (dir / ("feed_" + std::to_string(static_cast<long>(feed_um * 1000)) + "nm.h5")).string();
+  const std::string tag = realisation > 0 ? "_r" + std::to_string(realisation) : "";  // realisation 0: as before
+  return (dir / ("feed_" + std::to_string(static_cast<long>(feed_um * 1000)) + "nm" + tag + ".h5")).string();
 }
 
 void JobExecutor::operator()(v1::Job& job, const RunContext& ctx) const {
@@ -40,19 +41,27 @@ void JobExecutor::run_characterization(v1::Job& job, const RunContext& ctx) cons
     job.set_cache_hit(true);
     return;
   }
+  // Runs one after another, feed-major: the job holds one worker's thread budget; concurrency
+  // across runs is the worker pool's (several jobs), as for orthogonal jobs.
   std::vector<v1::OrthogonalResult> runs;
-  const int n = spec.feeds_um_size();
-  for (int i = 0; i < n; ++i) {
-    const double feed = spec.feeds_um(i);
-    RunContext run = ctx;
-    run.out_h5_path = result_path(job, feed);
-    run.on_progress = [&, i](double f, const std::string& note) {
-      ctx.on_progress((i + f) / n, "feed " + std::to_string(i + 1) + "/" + std::to_string(n) + ": " + note);
-    };
-    runs.push_back(runner_.run(feed_run_spec(spec, feed), run));
-    spdlog::info("job {}: feed {} um -> Fc {:.2f} N/mm, Ft {:.2f} N/mm", job.name(), feed,
-                 runs.back().fc_n_per_mm(), runs.back().ft_n_per_mm());
-  }
+  const int n = spec.feeds_um_size(), m = characterization_realisations(spec), total = n * m;
+  for (int i = 0; i < n; ++i)
+    for (int r = 0; r < m; ++r) {
+      const double feed = spec.feeds_um(i);
+      const int k = i * m + r;
+      RunContext run = ctx;
+      run.out_h5_path = result_path(job, feed, r);
+      const std::string label = m > 1 ? "run " + std::to_string(k + 1) + "/" + std::to_string(total) + " (feed " +
+                                            std::to_string(i + 1) + "/" + std::to_string(n) + ", realisation " +
+                                            std::to_string(r) + ")"
+                                      : "feed " + std::to_string(i + 1) + "/" + std::to_string(n);
+      run.on_progress = [&, k, label](double f, const std::string& note) {
+        ctx.on_progress((k + f) / total, label + ": " + note);
+      };
+      runs.push_back(runner_.run(feed_run_spec(spec, feed, r), run));
+      spdlog::info("job {}: feed {} um realisation {} -> Fc {:.2f} N/mm, Ft {:.2f} N/mm", job.name(), feed, r,
+                   runs.back().fc_n_per_mm(), runs.back().ft_n_per_mm());
+    }
   v1::CoefficientSet set = make_coefficient_set(spec, runs, job.name(), runner_.name(), hash);
   store_.put_coefficient_set(set);
   spdlog::info("job {}: stored {} (Kte {:.2f} N/mm, Ktc {:.1f} N/mm2)", job.name(), set.name(),
@@ -64,7 +73,7 @@ v1::CoefficientSet make_coefficient_set(const v1::CharacterizeSpec& spec,
                                         const std::vector<v1::OrthogonalResult>& runs,
                                         const std::string& job_name, const std::string& runner,
                                         const std::string& hash) {
-  v1::CoefficientSet set = fit_coefficients(runs, spec.edge().rake_deg());
+  v1::CoefficientSet set = fit_ensemble(runs, characterization_realisations(spec), spec.edge().rake_deg());
   set.set_name("coefficients/" + hash);
   set.set_material_name(spec.material_name().empty() ? spec.custom_material().name() : spec.material_name());
   *set.mutable_edge() = spec.edge();

@@ -17,14 +17,14 @@ class JobExecutor {
 
  private:
   void run_characterization(v1::Job& job, const RunContext& ctx) const;
-  std::string result_path(const v1::Job& job, double feed_um) const;
+  std::string result_path(const v1::Job& job, double feed_um, int realisation = 0) const;
 
   Store& store_;
   const OrthogonalRunner& runner_;
   std::string results_dir_;
 };
 
-/// Builds a coefficient set from runs: fit + name "coefficients/<hash>" + provenance.
+/// Builds a coefficient set from runs (feed-major, spec's realisations per feed): fit_ensemble + name "coefficients/<hash>" + provenance.
 v1::CoefficientSet make_coefficient_set(const v1::CharacterizeSpec& spec,
                                         const std::vector<v1::OrthogonalResult>& runs,
                                         const std::string& job_name, const std::string& runner,

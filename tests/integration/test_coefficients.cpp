@@ -2,6 +2,10 @@
 // real milling model): characterise, cache hit, predict from the cached set, missing set.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "core/common/error.hpp"
+#include "server/characterization.hpp"
 #include "server_process.hpp"
 
 namespace sphcut::testing {
@@ -144,6 +148,62 @@ TEST_F(CoefficientsTest, InvalidRequestsNameTheField) {
   s = server_->milling().PredictForces(&ctx, bad, &out);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_NE(s.error_message().find("axial_depth_mm"), std::string::npos) << s.error_message();
+}
+
+TEST_F(CoefficientsTest, EnsembleRunsEveryRealisationAndKeysOnTheirNumber) {
+  v1::CharacterizeSpec spec = seed_characterization();
+  spec.set_realisations(2);
+  const v1::Job job = characterize(spec);
+  const v1::Job done = wait_terminal(server_->jobs(), job.name());
+  ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+  const v1::CoefficientSet& set = done.coefficient_set();
+  EXPECT_EQ(set.samples_size(), 6);  // 3 feeds x 2 realisations
+  EXPECT_EQ(set.ensemble_error().realisations(), 2);
+  EXPECT_NEAR(set.kfc_n_per_mm2(), 1398.0, 1e-6);
+  // The synthetic runs do not depend on the seed: no spread.
+  EXPECT_NEAR(set.ensemble_error().friction_angle_deg(), 0, 1e-9);
+  // One realisation is another key (and reports no ensemble spread).
+  const v1::Job single = wait_terminal(server_->jobs(), characterize(seed_characterization()).name());
+  EXPECT_NE(single.coefficient_set().spec_hash(), set.spec_hash());
+  EXPECT_EQ(single.coefficient_set().ensemble_error().realisations(), 1);
+  EXPECT_TRUE(std::isnan(single.coefficient_set().ensemble_error().friction_angle_deg()));
+  // realisations 0 means 1: the same key as leaving it out.
+  v1::CharacterizeSpec zero = seed_characterization();
+  zero.set_realisations(0);
+  EXPECT_TRUE(characterize(zero).cache_hit());
+
+  v1::CharacterizeSpec bad = seed_characterization();
+  bad.set_realisations(-1);
+  grpc::Status s;
+  characterize(bad, &s);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(s.error_message().rfind("realisations: ", 0), 0u) << s.error_message();
+  EXPECT_NE(s.error_message().find("[0, 1000]"), std::string::npos) << s.error_message();
+}
+
+// Ensemble arithmetic against hand values: Ft of realisation r is the seed line + (r - 1) x 10
+// N/mm, so the mean is on the line and Kre's standard error over the three fits is 10 / sqrt 3.
+TEST(FitEnsemble, FitsTheMeanForcesWithTheRealisationsStandardError) {
+  std::vector<v1::OrthogonalResult> runs;
+  for (double feed : {50.0, 200.0, 250.0})
+    for (int r = 0; r < 3; ++r) {
+      v1::OrthogonalResult o;
+      const double h = feed * 1e-3;
+      o.set_feed_um(feed);
+      o.set_fc_n_per_mm(15 + 1744 * h);
+      o.set_ft_n_per_mm(29 + 1398 * h + 10.0 * (r - 1));
+      o.set_chip_thickness_um(feed / 0.667);
+      runs.push_back(o);
+    }
+  const v1::CoefficientSet set = server::fit_ensemble(runs, 3, 0);
+  EXPECT_NEAR(set.kre_n_per_mm(), 29, 1e-9);
+  EXPECT_NEAR(set.kfc_n_per_mm2(), 1398, 1e-6);
+  EXPECT_EQ(set.samples_size(), 9);
+  EXPECT_NEAR(set.ensemble_error().kre_n_per_mm(), 10 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(set.ensemble_error().kfc_n_per_mm2(), 0, 1e-6);
+  EXPECT_NEAR(set.ensemble_error().ktc_n_per_mm2(), 0, 1e-6);
+  EXPECT_NEAR(set.ensemble_error().friction_angle_deg(), 0, 1e-9);  // beta_a is from the slopes (eq. 8)
+  EXPECT_THROW(server::fit_ensemble(runs, 2, 0), sphcut::InvalidArgument);  // 9 runs are not 2 per feed
 }
 
 TEST_F(CoefficientsTest, ListMaterialsHasTheLibrary) {

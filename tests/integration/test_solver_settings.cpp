@@ -46,6 +46,7 @@ v1::SolverSettings all_options_changed() {
   s.set_stress_estimate_from_actual_rate(true);
   s.set_pair_precision("float");
   s.set_tool_shear_from_material(true);
+  s.set_realisation_seed(3);
   return s;
 }
 
@@ -150,6 +151,7 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.steady_stop_tol", [](auto& s) { s.set_steady_stop_tol(0.9); }},
       {"solver.active_zone_feeds", [](auto& s) { s.set_active_zone_feeds(-1); }},
       {"solver.threads", [](auto& s) { s.set_threads(1000); }},
+      {"solver.realisation_seed", [](auto& s) { s.set_realisation_seed(-1); }},
   };
   for (const auto& [field, mutate] : cases) {
     v1::OrthogonalSpec spec = orthogonal_spec(100);
