@@ -23,6 +23,7 @@ struct CharacterizeOptions {
   CutFlags cut;
   std::string feeds_um = "50,200,250", request_id, format = "table";
   bool detach = false;
+  int realisations = 1;
 };
 
 void run_characterize(const CharacterizeOptions& o) {
@@ -31,6 +32,7 @@ void run_characterize(const CharacterizeOptions& o) {
   Session session(o.session);
   v1::CharacterizeRequest req;
   *req.mutable_spec() = to_characterize_spec(o.cut, parse_number_list("--feeds-um", o.feeds_um));
+  req.mutable_spec()->set_realisations(o.realisations);
   req.set_request_id(o.request_id);
   v1::Job job;
   check(session.coefficients().Characterize(make_context().get(), req, &job));
@@ -46,6 +48,10 @@ void setup_characterize(CLI::App& app) {
   add_session_options(cmd, o->session);
   add_cut_flags(cmd, o->cut);
   cmd->add_option("--feeds-um", o->feeds_um, "uncut chip thicknesses, um (>= 2)")->capture_default_str();
+  cmd->add_option("--realisations", o->realisations,
+                  "runs per feed (seeded lattice jitter); the fit is on the mean forces, with the "
+                  "coefficients' standard error over the realisations, [1, 1000]")
+      ->capture_default_str();
   cmd->add_option("--request-id", o->request_id, "idempotency key");
   cmd->add_flag("--detach", o->detach, "return the job at once instead of following it");
   cmd->add_option("--format", o->format, "table | json")->capture_default_str();

@@ -64,6 +64,17 @@ void print_coefficient_set(const v1::CoefficientSet& s, bool json) {
               s.r2_cutting(), s.r2_thrust());
   std::printf("  phi_c %.2f deg   tau_s %.1f MPa   beta_a %.2f deg\n", s.shear_angle_deg(), s.shear_stress_mpa(),
               s.friction_angle_deg());
+  const auto& e = s.ensemble_error();
+  if (e.realisations() >= 2) {
+    auto pct = [](double se, double v) { return 100 * se / std::fabs(v); };
+    std::printf("  fit on the mean forces of %d realisations per feed; standard error over the per-realisation "
+                "fits:\n    phi_c %.2f deg (%.1f %%)  tau_s %.1f MPa (%.1f %%)  beta_a %.2f deg (%.1f %%)  Ktc %.1f "
+                "(%.1f %%)  Kfc %.1f N/mm2 (%.1f %%)\n",
+                e.realisations(), e.shear_angle_deg(), pct(e.shear_angle_deg(), s.shear_angle_deg()),
+                e.shear_stress_mpa(), pct(e.shear_stress_mpa(), s.shear_stress_mpa()), e.friction_angle_deg(),
+                pct(e.friction_angle_deg(), s.friction_angle_deg()), e.ktc_n_per_mm2(),
+                pct(e.ktc_n_per_mm2(), s.ktc_n_per_mm2()), e.kfc_n_per_mm2(), pct(e.kfc_n_per_mm2(), s.kfc_n_per_mm2()));
+  }
   if (!s.fit_note().empty()) std::printf("  note: %s\n", s.fit_note().c_str());
   for (const auto& r : s.samples())
     std::printf("    feed %7.1f um: Fc %8.2f N/mm  Ft %8.2f N/mm  hc %7.1f um\n", r.feed_um(), r.fc_n_per_mm(),

@@ -42,6 +42,23 @@ TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreRep
   }
 }
 
+TEST(CliOrthogonal, RealisationSeedReachesTheSettingsAndIsValidated) {
+  const CliResult r = run_sphcut(kTinyCut + "--realisation-seed 5 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["settings"]["spec"]["realisation_seed"], 5);
+  const CliResult bad = run_sphcut(kTinyCut + "--realisation-seed -1");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--realisation-seed: must be in [0, 2147483647]"), std::string::npos) << bad.err;
+}
+
+// The characterisation refuses a bad ensemble size by name before any run starts.
+TEST(CliStudy, CharacterisationRefusesZeroRealisationsByName) {
+  const CliResult r = run_sphcut("study characterisation --realisations 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("realisations"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[1, 1000]"), std::string::npos) << r.err;
+}
+
 TEST(CliOrthogonal, UnknownSolverKeyIsRefusedByName) {
   const CliResult r = run_sphcut(kTinyCut + "--solver artificial_stress_closed=1");
   EXPECT_NE(r.exit_code, 0);
