@@ -56,19 +56,29 @@ void print_progress(const char* what, const std::string& line) { std::fprintf(st
 // ---- convergence ----
 struct ConvergenceOptions {
   sph::OrthogonalSpec spec;
-  std::string levels = "4,6,8,12,16", png, format = "table";
+  std::string levels = "4,6,8,12,16", png, format = "table", solver;
   double tolerance_pct = 5;
+  int realisations = 1;
 };
 
 void run_convergence_command(const ConvergenceOptions& o) {
   const auto format = parse_format(o.format);
   const auto levels = parse_number_list("--particles-per-feed", o.levels);
-  const auto t = study::run_convergence(o.spec, levels, o.tolerance_pct / 100, {}, [](const study::ConvergenceRow& r) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "ppf %.1f %s %.1f s Fc %.2f Ft %.2f hc %.2f", r.particles_per_feed,
-                  r.ok ? "ok" : "FAILED", r.wall_s, r.fc_n_per_mm, r.ft_n_per_mm, r.chip_thickness_um);
-    print_progress("convergence", buf);
-  });
+  // With realisations, --threads is the number of runs at once (one OpenMP thread each), as in
+  // `study characterisation`; one realisation keeps it as the run's OpenMP threads.
+  study::ConvergenceEnsemble ensemble;
+  ensemble.realisations = o.realisations;
+  if (o.realisations > 1) ensemble.threads = o.spec.threads;
+  const auto t = study::run_convergence(
+      apply_solver_flag(o.spec, o.solver), levels, o.tolerance_pct / 100, {},
+      [](const study::ConvergenceRow& r) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "ppf %.1f %s %.1f s Fc %.2f Ft %.2f hc %.2f (%d realisation%s)",
+                      r.particles_per_feed, r.ok ? "ok" : "FAILED", r.wall_s, r.fc_n_per_mm, r.ft_n_per_mm,
+                      r.chip_thickness_um, r.realisations, r.realisations == 1 ? "" : "s");
+        print_progress("convergence", buf);
+      },
+      ensemble);
   if (!o.png.empty()) study::write_convergence_png(o.png, t);
   std::cout << (format == OutputFormat::kJson ? study::convergence_table_json(t) + "\n"
                                               : study::convergence_table_text(t));
@@ -170,6 +180,13 @@ void setup_study(CLI::App& app) {
   add_cut_flags(conv, c->spec, true);
   conv->add_option("--particles-per-feed", c->levels, "resolutions to run")->capture_default_str();
   conv->add_option("--tolerance-pct", c->tolerance_pct, "error target for the recommendation (%)")->capture_default_str();
+  conv->add_option("--realisations", c->realisations,
+                   "runs per level (seeded lattice jitter): mean +- standard error; with >= 2, --threads is the "
+                   "number of runs at once, one OpenMP thread each")
+      ->capture_default_str();
+  conv->add_option("--realisation-seed", c->spec.realisation_seed, "seed of the first realisation (0 = unperturbed)")
+      ->capture_default_str();
+  conv->add_option("--solver", c->solver, "as in `sphcut orthogonal run`: " + solver_flag_help());
   conv->add_option("--png", c->png, "PNG of error against run time");
   conv->add_option("--format", c->format, "table | json")->capture_default_str();
   conv->callback([c]() { run_convergence_command(*c); });

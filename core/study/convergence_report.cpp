@@ -30,10 +30,12 @@ nlohmann::json estimate_json(const RichardsonEstimate& e) {
 
 std::string convergence_table_text(const ConvergenceTable& t) {
   std::string out;
-  char buf[512];
+  char buf[640];
+  bool ensemble = false;
+  for (const auto& r : t.rows) ensemble = ensemble || r.realisations > 1;
   std::snprintf(buf, sizeof buf, "%5s %7s %8s %8s %8s %9s %9s %9s | %7s %7s %7s | %7s %7s %7s\n", "ppf", "dx_um",
-                "particles", "steps", "wall_s", "Fc_N/mm", "Ft_N/mm", "hc_um", "eFc_fin", "eFt_fin", "ehc_fin",
-                "eFc_est", "eFt_est", "ehc_est");
+                "particles", "steps", ensemble ? "cost_s" : "wall_s", "Fc_N/mm", "Ft_N/mm", "hc_um", "eFc_fin",
+                "eFt_fin", "ehc_fin", "eFc_est", "eFt_est", "ehc_est");
   out += buf;
   for (const auto& r : t.rows) {
     if (!r.ok) {
@@ -47,6 +49,14 @@ std::string convergence_table_text(const ConvergenceTable& t) {
                   r.chip_thickness_um, 100 * r.fc_err_finest, 100 * r.ft_err_finest, 100 * r.hc_err_finest,
                   100 * r.fc_err_est, 100 * r.ft_err_est, 100 * r.hc_err_est, r.steady_found ? "" : "  (not steady)");
     out += buf;
+    if (r.realisations > 1) {
+      std::snprintf(buf, sizeof buf,
+                    "      over %d realisations: standard error Fc %.2f Ft %.2f N/mm hc %.2f um; noise of the "
+                    "errors %.1f%% %.1f%% %.1f%%\n",
+                    r.realisations, r.fc_se_n_per_mm, r.ft_se_n_per_mm, r.hc_se_um, 100 * r.fc_err_noise,
+                    100 * r.ft_err_noise, 100 * r.hc_err_noise);
+      out += buf;
+    }
   }
   if (t.richardson_available) {
     out += "Richardson (three finest levels):\n";
@@ -56,12 +66,14 @@ std::string convergence_table_text(const ConvergenceTable& t) {
   } else {
     out += "Richardson: fewer than 3 successful levels; errors are against the finest\n";
   }
+  const char* with_noise = ensemble ? " (error + 2 x noise)" : "";
   if (t.recommended >= 0) {
     const auto& r = t.rows[t.recommended];
-    std::snprintf(buf, sizeof buf, "cheapest within %.0f %%: particles_per_feed %.1f (%.1f s)\n", 100 * t.tolerance,
-                  r.particles_per_feed, r.wall_s);
+    std::snprintf(buf, sizeof buf, "cheapest within %.0f %%%s: particles_per_feed %.1f (%.1f s)\n",
+                  100 * t.tolerance, with_noise, r.particles_per_feed, r.wall_s);
   } else {
-    std::snprintf(buf, sizeof buf, "no level within %.0f %% on Fc, Ft and chip thickness\n", 100 * t.tolerance);
+    std::snprintf(buf, sizeof buf, "no level within %.0f %%%s on Fc, Ft and chip thickness\n", 100 * t.tolerance,
+                  with_noise);
   }
   out += buf;
   return out;
@@ -77,13 +89,17 @@ std::string convergence_table_json(const ConvergenceTable& t) {
                     {"particles", r.particles},
                     {"steps", r.steps},
                     {"wall_s", r.wall_s},
+                    {"realisations", r.realisations},
                     {"fc_n_per_mm", r.fc_n_per_mm},
                     {"ft_n_per_mm", r.ft_n_per_mm},
                     {"chip_thickness_um", r.chip_thickness_um},
                     {"energy_imbalance", r.energy_imbalance},
                     {"steady_found", r.steady_found},
                     {"error_vs_finest", {{"fc", r.fc_err_finest}, {"ft", r.ft_err_finest}, {"hc", r.hc_err_finest}}},
-                    {"error_estimated", {{"fc", r.fc_err_est}, {"ft", r.ft_err_est}, {"hc", r.hc_err_est}}}});
+                    {"error_estimated", {{"fc", r.fc_err_est}, {"ft", r.ft_err_est}, {"hc", r.hc_err_est}}},
+                    {"standard_error", {{"fc_n_per_mm", r.fc_se_n_per_mm}, {"ft_n_per_mm", r.ft_se_n_per_mm},
+                                        {"hc_um", r.hc_se_um}}},
+                    {"error_noise", {{"fc", r.fc_err_noise}, {"ft", r.ft_err_noise}, {"hc", r.hc_err_noise}}}});
   nlohmann::json j{{"rows", rows}, {"tolerance", t.tolerance}, {"richardson_available", t.richardson_available}};
   if (t.richardson_available)
     j["richardson"] = {{"fc", estimate_json(t.fc)}, {"ft", estimate_json(t.ft)}, {"hc", estimate_json(t.hc)}};
@@ -99,9 +115,10 @@ void write_convergence_png(const std::string& path, const ConvergenceTable& t) {
     // A zero error (the finest level against itself) has no place on a log axis: NaN breaks the
     // line there instead of drawing a made-up floor.
     auto pct = [](double e) { return e > 0 ? 100 * e : NAN; };
-    fc.x.push_back(r.wall_s), fc.y.push_back(pct(r.fc_err_est));
-    ft.x.push_back(r.wall_s), ft.y.push_back(pct(r.ft_err_est));
-    hc.x.push_back(r.wall_s), hc.y.push_back(pct(r.hc_err_est));
+    // The bound the recommendation uses: the error plus twice its noise (= the error for single runs).
+    fc.x.push_back(r.wall_s), fc.y.push_back(pct(r.fc_err_est + 2 * r.fc_err_noise));
+    ft.x.push_back(r.wall_s), ft.y.push_back(pct(r.ft_err_est + 2 * r.ft_err_noise));
+    hc.x.push_back(r.wall_s), hc.y.push_back(pct(r.hc_err_est + 2 * r.hc_err_noise));
   }
   io::PlotSeries tol{"tolerance", {}, {}, io::PlotSeries::Style::kDashed};
   if (!fc.x.empty()) {
@@ -112,7 +129,7 @@ void write_convergence_png(const std::string& path, const ConvergenceTable& t) {
   }
   io::LinePlotOptions o;
   o.title = t.richardson_available ? "error vs Richardson estimate" : "error vs finest level";
-  o.x_label = "wall time (s)";
+  o.x_label = "run time (s, summed over realisations)";
   o.y_label = "relative error (%)";
   o.log_x = o.log_y = true;
   o.markers = true;

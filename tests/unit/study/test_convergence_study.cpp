@@ -99,3 +99,86 @@ TEST(ConvergenceStudy, NonMonotoneSweepNeverRecommendsTheFinestOnItsOwnSay) {
   EXPECT_DOUBLE_EQ(t.rows[t.recommended].particles_per_feed, 8);  // 90 vs 95: 5.3 % <= 6 %
   EXPECT_EQ(analyse_convergence(rows, 0.05).recommended, -1);
 }
+
+namespace {
+// The fake solver plus a realisation-dependent offset: seed k adds (-1)^(k+1) (k + 1) N/mm to Fc,
+// so realisations 0..3 add -1, +2, -3, +4; Ft and hc get the same offset scaled by 0.5 and 0.25.
+double offset(int seed) { return (seed % 2 == 0 ? -1.0 : 1.0) * (seed + 1); }
+sph::OrthogonalResult noisy_fake(const sph::OrthogonalSpec& s) {
+  auto r = fake(s);
+  r.fc_n_per_mm += offset(s.realisation_seed);
+  r.ft_n_per_mm += 0.5 * offset(s.realisation_seed);
+  r.chip_thickness_um += 0.25 * offset(s.realisation_seed);
+  return r;
+}
+}  // namespace
+
+TEST(ConvergenceStudy, EnsembleLevelsCarryTheMeanAndStandardErrorOfTheirRealisations) {
+  ConvergenceEnsemble e;
+  e.realisations = 4, e.threads = 2;
+  const auto t = run_convergence(base_spec(), {8, 16}, 0.05, noisy_fake, {}, e);
+  ASSERT_EQ(t.rows.size(), 2u);
+  // Offsets -1, +2, -3, +4: mean 0.5, sample variance (2.25 + 2.25 + 12.25 + 12.25) / 3 = 29/3.
+  const double mean = 0.5, se = std::sqrt(29.0 / 3.0) / 2.0;
+  for (const auto& r : t.rows) {
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.realisations, 4);
+    const double dx = 100 / r.particles_per_feed;
+    EXPECT_NEAR(r.fc_n_per_mm, 200 * (1 + 0.002 * dx * dx) + mean, 1e-9);
+    EXPECT_NEAR(r.fc_se_n_per_mm, se, 1e-9);
+    EXPECT_NEAR(r.ft_se_n_per_mm, 0.5 * se, 1e-9);
+    EXPECT_NEAR(r.hc_se_um, 0.25 * se, 1e-9);
+    EXPECT_NEAR(r.wall_s, 4 * std::pow(r.particles_per_feed, 3) * 1e-3, 1e-12);  // the level's cost: 4 runs
+  }
+  // The coarse level's error noise: the two levels' standard errors added in quadrature, over the finest.
+  EXPECT_NEAR(t.rows[0].fc_err_noise, std::sqrt(2.0) * se / t.rows[1].fc_n_per_mm, 1e-12);
+  EXPECT_EQ(t.rows[1].fc_err_noise, 0);  // the finest against itself
+  // The same numbers with one run at a time: the answer does not depend on the concurrency.
+  e.threads = 1;
+  const auto serial = run_convergence(base_spec(), {8, 16}, 0.05, noisy_fake, {}, e);
+  EXPECT_EQ(serial.rows[0].fc_n_per_mm, t.rows[0].fc_n_per_mm);
+  EXPECT_EQ(serial.rows[0].ft_se_n_per_mm, t.rows[0].ft_se_n_per_mm);
+}
+
+TEST(ConvergenceStudy, NoiseKeepsALevelOutOfTheRecommendation) {
+  // Two levels, the finest at 100 N/mm, the coarse one 3 % off. Without noise it is within 5 %;
+  // with a relative noise of 1.5 % (3 % + 2 x 1.5 % = 6 %) it is not.
+  std::vector<ConvergenceRow> rows(2);
+  const double ppf[] = {6, 12}, fc[] = {103, 100};
+  for (int i = 0; i < 2; ++i) {
+    rows[i].ok = true, rows[i].particles_per_feed = ppf[i], rows[i].dx_um = 100 / ppf[i];
+    rows[i].wall_s = ppf[i], rows[i].fc_n_per_mm = fc[i], rows[i].ft_n_per_mm = 50, rows[i].chip_thickness_um = 80;
+  }
+  const auto quiet = analyse_convergence(rows, 0.05);
+  ASSERT_GE(quiet.recommended, 0);
+  EXPECT_DOUBLE_EQ(quiet.rows[quiet.recommended].particles_per_feed, 6);
+  for (auto& r : rows) r.realisations = 3, r.fc_se_n_per_mm = 1.5 / std::sqrt(2.0);  // hypot = 1.5 N/mm
+  const auto noisy = analyse_convergence(rows, 0.05);
+  EXPECT_NEAR(noisy.rows[0].fc_err_noise, 0.015, 1e-12);
+  EXPECT_EQ(noisy.recommended, -1);
+  EXPECT_NE(convergence_table_text(noisy).find("over 3 realisations"), std::string::npos);
+}
+
+TEST(ConvergenceStudy, AFailedRealisationMarksItsLevelAndTheOthersGoOn) {
+  ConvergenceEnsemble e;
+  e.realisations = 2;
+  const auto t = run_convergence(base_spec(), {5, 8, 16}, 0.05, noisy_fake, {}, e);  // fake throws at ppf 5
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_FALSE(t.rows[0].ok);
+  EXPECT_NE(t.rows[0].error.find("fake blow-up"), std::string::npos);
+  EXPECT_TRUE(t.rows[1].ok);
+  EXPECT_TRUE(t.rows[2].ok);
+}
+
+TEST(ConvergenceStudy, RejectsABadEnsembleByName) {
+  ConvergenceEnsemble e;
+  e.realisations = 0;
+  try {
+    run_convergence(base_spec(), {4, 8}, 0.05, fake, {}, e);
+    FAIL() << "realisations 0 accepted";
+  } catch (const InvalidArgument& ex) {
+    EXPECT_NE(std::string(ex.what()).find("realisations"), std::string::npos);
+  }
+  e.realisations = 2, e.threads = -1;
+  EXPECT_THROW(run_convergence(base_spec(), {4, 8}, 0.05, fake, {}, e), InvalidArgument);
+}
