@@ -12,6 +12,7 @@
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
 #include "client/commands/cut_flags.hpp"
+#include "core/common/error.hpp"
 #include "client/remote/printing.hpp"
 #include "client/remote/session.hpp"
 
@@ -29,6 +30,7 @@ struct CharacterizeOptions {
 void run_characterize(const CharacterizeOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const bool json = parse_format(o.format) == OutputFormat::kJson;
+  require_in_range("--realisations", o.realisations, 1, 1000);  // the API's 0 (= 1) is not a CLI value
   Session session(o.session);
   v1::CharacterizeRequest req;
   *req.mutable_spec() = to_characterize_spec(o.cut, parse_number_list("--feeds-um", o.feeds_um));

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "core/io/plot.hpp"
 #include "core/study/convergence_study.hpp"
@@ -128,7 +129,13 @@ void write_convergence_png(const std::string& path, const ConvergenceTable& t) {
     tol.y = {100 * t.tolerance, 100 * t.tolerance};
   }
   io::LinePlotOptions o;
-  o.title = t.richardson_available ? "error vs Richardson estimate" : "error vs finest level";
+  // Per quantity the estimate falls back to the finest level where Richardson is not valid.
+  const int valid = t.richardson_available ? int(t.fc.valid) + int(t.ft.valid) + int(t.hc.valid) : 0;
+  bool ensemble = false;
+  for (const auto& r : t.rows) ensemble = ensemble || r.realisations > 1;
+  o.title = std::string(valid == 3 ? "error vs Richardson estimate"
+                                   : valid == 0 ? "error vs finest level" : "error vs Richardson or finest level") +
+            (ensemble ? " (+ 2 x noise)" : "");
   o.x_label = "run time (s, summed over realisations)";
   o.y_label = "relative error (%)";
   o.log_x = o.log_y = true;
