@@ -111,10 +111,8 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
     throw InvalidArgument("feeds_um", "needs at least 2 distinct feeds (um) to fit a line");
   if (spec.realisations() < 0 || spec.realisations() > 1000)
     throw InvalidArgument("realisations", "must be in [0, 1000] (0 = 1), got " + std::to_string(spec.realisations()));
-  if (std::int64_t(spec.solver().realisation_seed()) + characterization_realisations(spec) - 1 >
-      std::int64_t(sph::kMaxRealisationSeed))
-    throw InvalidArgument("solver.realisation_seed", "plus realisations - 1 must not exceed " +
-                                                         std::to_string(sph::kMaxRealisationSeed));
+  sph::require_ensemble_seeds("solver.realisation_seed", spec.solver().realisation_seed(),
+                              characterization_realisations(spec));
   for (double feed : spec.feeds_um()) runner.validate(feed_run_spec(spec, feed));
 }
 

@@ -15,7 +15,8 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
   // One parallel region: bounding box and cell indices by thread blocks, the counting sort serial
   // (stable, cheap), the in-cell x sort by cells. The result does not depend on the thread count.
   threads = std::max(1, threads);
-  std::vector<double> box(5 * std::size_t(threads));  // per thread: x_lo, x_hi, y_lo, y_hi, sum
+  box_.resize(5 * std::size_t(threads));  // per thread: x_lo, x_hi, y_lo, y_hi, sum
+  double* box = box_.data();
   std::string failure;
   const double inv_h = 1.0 / support_m, inv_w = kSubCells / support_m;
   double x_lo = 0, y_lo = 0;
@@ -35,7 +36,7 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
         lo_y = std::min(lo_y, y_m[i]);
         hi_y = std::max(hi_y, y_m[i]);
       }
-      double* b = box.data() + 5 * t;
+      double* b = box + 5 * t;
       b[0] = lo_x, b[1] = hi_x, b[2] = lo_y, b[3] = hi_y, b[4] = sum;
     }
 #pragma omp barrier
@@ -43,7 +44,7 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
     {
       double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY, sum = 0;
       for (int k = 0; k < team; ++k) {
-        const double* b = box.data() + 5 * k;
+        const double* b = box + 5 * k;
         lo_x = std::min(lo_x, b[0]), hi_x = std::max(hi_x, b[1]);
         lo_y = std::min(lo_y, b[2]), hi_y = std::max(hi_y, b[3]);
         sum += b[4];

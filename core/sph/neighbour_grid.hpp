@@ -138,6 +138,7 @@ class NeighbourGrid {
   std::vector<std::int32_t> cell_of_old_;     // scratch
   std::vector<std::int32_t> order_;
   std::vector<std::int32_t> fill_;         // scratch of the counting sort
+  std::vector<double> box_;                // scratch: per-thread bounding box and coordinate sum
 };
 
 /// Reorders v in place by order (v_new[k] = v_old[order[k]]), using scratch (resized as needed).

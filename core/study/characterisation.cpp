@@ -59,9 +59,7 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
     throw InvalidArgument("feeds_um", "needs at least two distinct feeds");
   require_in_range("realisations", o.realisations, 1, 1000);
   require_in_range("threads", o.threads, 0, 256);
-  if (double(base.realisation_seed) + o.realisations - 1 > sph::kMaxRealisationSeed)
-    throw InvalidArgument("realisation_seed", "base seed + realisations - 1 must not exceed " +
-                                                  std::to_string(sph::kMaxRealisationSeed));
+  sph::require_ensemble_seeds("realisation_seed", base.realisation_seed, o.realisations);
   const auto t0 = std::chrono::steady_clock::now();
   const int n = o.realisations;
   CharacterisationTiming t;

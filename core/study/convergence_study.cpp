@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/common/error.hpp"
+#include "core/sph/cutting/realisation.hpp"
 #include "core/study/ensemble_stat.hpp"
 #include "core/study/run_pool.hpp"
 
@@ -141,6 +142,7 @@ ConvergenceTable run_convergence(const sph::OrthogonalSpec& base, const std::vec
   require_in_range("realisations", ensemble.realisations, 1, 1000);
   require_in_range("threads", ensemble.threads, 0, 256);
   sph::validate(base);
+  sph::require_ensemble_seeds("realisation_seed", base.realisation_seed, ensemble.realisations);
   const OrthogonalRunner run = runner ? runner : [](const sph::OrthogonalSpec& s) { return sph::run_orthogonal(s); };
   std::vector<ConvergenceRow> rows;
   if (ensemble.realisations == 1) {

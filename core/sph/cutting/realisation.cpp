@@ -30,4 +30,9 @@ void jitter_initial_lattice(ParticleSet& ps, int seed, double dx_m) {
   }
 }
 
+void require_ensemble_seeds(const char* seed_field, int first_seed, int realisations) {
+  if (std::int64_t(first_seed) + realisations - 1 > std::int64_t(kMaxRealisationSeed))
+    throw InvalidArgument(seed_field, "plus realisations - 1 must not exceed " + std::to_string(kMaxRealisationSeed));
+}
+
 }  // namespace sphcut::sph

@@ -21,4 +21,8 @@ inline constexpr int kMaxRealisationSeed = 2147483647;
 /// and thread count. Seed 0 is the unperturbed run and leaves `ps` untouched (bit for bit).
 void jitter_initial_lattice(ParticleSet& ps, int seed, double dx_m);
 
+/// An ensemble of `realisations` runs takes seeds first_seed .. first_seed + realisations - 1:
+/// InvalidArgument `seed_field` when the last one passes kMaxRealisationSeed.
+void require_ensemble_seeds(const char* seed_field, int first_seed, int realisations);
+
 }  // namespace sphcut::sph

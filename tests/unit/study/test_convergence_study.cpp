@@ -181,4 +181,8 @@ TEST(ConvergenceStudy, RejectsABadEnsembleByName) {
   }
   e.realisations = 2, e.threads = -1;
   EXPECT_THROW(run_convergence(base_spec(), {4, 8}, 0.05, fake, {}, e), InvalidArgument);
+  e.threads = 0;
+  auto last = base_spec();
+  last.realisation_seed = 2147483647;  // the largest seed: a second realisation would pass it
+  EXPECT_THROW(run_convergence(last, {4, 8}, 0.05, fake, {}, e), InvalidArgument);
 }

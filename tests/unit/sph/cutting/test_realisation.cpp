@@ -113,3 +113,15 @@ TEST(Realisation, AJitteredCutIsAnotherSampleOfTheSameForce) {
   EXPECT_NE(r0.fc_series_n_per_mm, r7.fc_series_n_per_mm);
   EXPECT_NEAR(r7.fc_n_per_mm, r0.fc_n_per_mm, 0.15 * r0.fc_n_per_mm);
 }
+
+// An ensemble's last seed is the first plus realisations - 1: it may reach the largest seed, not pass it.
+TEST(Realisation, EnsembleSeedsStayWithinTheSeedRange) {
+  EXPECT_NO_THROW(sphcut::sph::require_ensemble_seeds("realisation_seed", sphcut::sph::kMaxRealisationSeed, 1));
+  EXPECT_NO_THROW(sphcut::sph::require_ensemble_seeds("realisation_seed", sphcut::sph::kMaxRealisationSeed - 3, 4));
+  try {
+    sphcut::sph::require_ensemble_seeds("solver.realisation_seed", sphcut::sph::kMaxRealisationSeed - 3, 5);
+    FAIL() << "seed past the range accepted";
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "solver.realisation_seed");
+  }
+}
