@@ -1,6 +1,9 @@
 #include "server/cutting_convert.hpp"
 
+#include <initializer_list>
 #include <map>
+#include <string>
+#include <utility>
 
 #include "core/common/error.hpp"
 #include "server/material_convert.hpp"
@@ -9,6 +12,19 @@ namespace sphcut::server {
 namespace {
 
 double or_default(double v, double fallback) { return v != 0.0 ? v : fallback; }
+
+// The enum named by `value` among `choices`; "" keeps `current`; anything else is refused by field.
+template <class E>
+E named_choice(const char* field, const std::string& value, std::initializer_list<std::pair<const char*, E>> choices,
+               E current) {
+  if (value.empty()) return current;
+  std::string allowed;
+  for (const auto& [name, e] : choices) {
+    if (value == name) return e;
+    allowed += std::string(allowed.empty() ? "'" : " or '") + name + "'";
+  }
+  throw InvalidArgument(field, "must be " + allowed + ", got '" + value + "'");
+}
 
 const char* kernel_name(sph::KernelKind k) {
   return k == sph::KernelKind::kCubicSpline ? "cubic" : "wendland";
@@ -20,27 +36,16 @@ const char* form_name(sph::ArtificialStressForm f) {
 
 // Named as in the run's settings JSON (core canonical_json), so a client reads back what it sent.
 void apply_numerics(const v1::SolverSettings& p, sph::SolverOptions& o) {
-  if (p.kernel() == "cubic")
-    o.kernel = sph::KernelKind::kCubicSpline;
-  else if (p.kernel() == "wendland")
-    o.kernel = sph::KernelKind::kWendlandC2;
-  else if (!p.kernel().empty())
-    throw InvalidArgument("solver.kernel", "must be 'cubic' or 'wendland', got '" + p.kernel() + "'");
-  const std::string& form = p.artificial_stress_form();
-  if (form == "gray_monaghan")
-    o.artificial_stress_form = sph::ArtificialStressForm::kGrayMonaghan;
-  else if (form == "closing_pairs")
-    o.artificial_stress_form = sph::ArtificialStressForm::kClosingPairs;
-  else if (!form.empty())
-    throw InvalidArgument("solver.artificial_stress_form",
-                          "must be 'gray_monaghan' or 'closing_pairs', got '" + form + "'");
-  const std::string& precision = p.pair_precision();
-  if (precision == "double")
-    o.pair_precision = sph::PairPrecision::kDouble;
-  else if (precision == "float")
-    o.pair_precision = sph::PairPrecision::kFloat;
-  else if (!precision.empty())
-    throw InvalidArgument("solver.pair_precision", "must be 'double' or 'float', got '" + precision + "'");
+  o.kernel = named_choice("solver.kernel", p.kernel(),
+                          {{"cubic", sph::KernelKind::kCubicSpline}, {"wendland", sph::KernelKind::kWendlandC2}},
+                          o.kernel);
+  o.artificial_stress_form = named_choice("solver.artificial_stress_form", p.artificial_stress_form(),
+                                          {{"gray_monaghan", sph::ArtificialStressForm::kGrayMonaghan},
+                                           {"closing_pairs", sph::ArtificialStressForm::kClosingPairs}},
+                                          o.artificial_stress_form);
+  o.pair_precision = named_choice("solver.pair_precision", p.pair_precision(),
+                                  {{"double", sph::PairPrecision::kDouble}, {"float", sph::PairPrecision::kFloat}},
+                                  o.pair_precision);
   if (p.has_h_over_dx()) o.h_over_dx = p.h_over_dx();
   if (p.has_cfl()) o.cfl = p.cfl();
   if (p.has_av_alpha()) o.av_alpha = p.av_alpha();
