@@ -13,6 +13,7 @@
 #include "core/common/version.hpp"
 #include "server/material_convert.hpp"
 
+#include "core/coeff/missing_chip_thickness.hpp"
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/sph/cutting/realisation.hpp"
 #include "core/study/ensemble_stat.hpp"
@@ -117,28 +118,12 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
 }
 
 v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg) {
-  // A coarse run may measure no chip (hc = 0): such rows take the mean chip ratio of the runs
-  // that did, so their forces still enter the force lines; the set's fit_note says so.
-  double ratio_sum = 0;
-  int measured = 0;
-  std::string note;
-  for (const auto& r : runs)
-    if (r.chip_thickness_um() > 0) {
-      ratio_sum += r.feed_um() / r.chip_thickness_um();
-      ++measured;
-    }
-  if (measured == 0)
-    throw FailedPrecondition("no run measured a chip thickness: refine the runs (particles_per_feed)");
+  // A coarse run may measure no chip (hc = 0): its row takes the mean chip ratio of the others, so
+  // its forces still enter the force lines; the set's fit_note says so.
   std::vector<coeff::OrthogonalSample> samples;
-  for (const auto& r : runs) {
-    const double h_mm = r.feed_um() * 1e-3;
-    double hc_mm = r.chip_thickness_um() * 1e-3;
-    if (hc_mm <= 0) {
-      hc_mm = h_mm * measured / ratio_sum;
-      note += "feed " + std::to_string(std::lround(r.feed_um())) + " um measured no chip, used the mean chip ratio; ";
-    }
-    samples.push_back({h_mm, r.fc_n_per_mm(), r.ft_n_per_mm(), hc_mm});  // width 1 mm
-  }
+  for (const auto& r : runs)  // width 1 mm
+    samples.push_back({r.feed_um() * 1e-3, r.fc_n_per_mm(), r.ft_n_per_mm(), r.chip_thickness_um() * 1e-3});
+  const std::string note = coeff::fill_missing_chip_thickness(samples);
   const coeff::OrthogonalFit fit = coeff::fit_orthogonal(samples, 1.0, rake_deg);
   v1::CoefficientSet set;
   set.set_fit_note(note);
@@ -183,7 +168,7 @@ v1::CoefficientSet fit_ensemble(const std::vector<v1::OrthogonalResult>& runs, i
     }
     v1::OrthogonalResult m;
     m.set_feed_um(runs[k * n].feed_um());
-    const auto sfc = study::ensemble_stat(fc), sft = study::ensemble_stat(ft), shc = study::ensemble_stat(hc);
+    const auto sfc = study::ensemble_stat(fc), sft = study::ensemble_stat(ft), shc = study::ensemble_stat_of_measured(hc);
     m.set_fc_n_per_mm(sfc.mean), m.set_fc_stderr_n_per_mm(sfc.stderr_);
     m.set_ft_n_per_mm(sft.mean), m.set_ft_stderr_n_per_mm(sft.stderr_);
     m.set_chip_thickness_um(shc.mean);
@@ -212,8 +197,9 @@ v1::CoefficientSet fit_ensemble(const std::vector<v1::OrthogonalResult>& runs, i
   e->set_kre_n_per_mm(se(&v1::CoefficientSet::kre_n_per_mm));
   set.clear_samples();
   for (const auto& r : runs) *set.add_samples() = r;
-  for (const auto& f : fits)
-    if (!f.fit_note().empty()) set.set_fit_note(set.fit_note() + f.fit_note());
+  for (int r = 0; r < n; ++r)
+    if (!fits[r].fit_note().empty())
+      set.set_fit_note(set.fit_note() + "realisation " + std::to_string(r) + ": " + fits[r].fit_note());
   return set;
 }
 

@@ -94,10 +94,11 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
       const auto& res = t.runs[k * n + r].result;
       fc.push_back(res.fc_n_per_mm), ft.push_back(res.ft_n_per_mm), hc.push_back(res.chip_thickness_um);
     }
-    t.feeds.push_back({feeds_um[k], ensemble_stat(fc), ensemble_stat(ft), ensemble_stat(hc)});
+    t.feeds.push_back({feeds_um[k], ensemble_stat(fc), ensemble_stat(ft), ensemble_stat_of_measured(hc)});
     const auto& f = t.feeds.back();
     mean_samples.push_back(sample(f.feed_um, f.fc_n_per_mm.mean, f.ft_n_per_mm.mean, f.hc_um.mean));
   }
+  t.fit_note = coeff::fill_missing_chip_thickness(mean_samples);
   t.fit = coeff::fit_orthogonal(mean_samples, 1.0, base.rake_deg);
   if (n >= 2) {
     for (int r = 0; r < n; ++r) {
@@ -106,6 +107,7 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
         const auto& res = t.runs[k * n + r].result;
         samples.push_back(sample(feeds_um[k], res.fc_n_per_mm, res.ft_n_per_mm, res.chip_thickness_um));
       }
+      coeff::fill_missing_chip_thickness(samples);
       t.realisation_fits.push_back(coeff::fit_orthogonal(samples, 1.0, base.rake_deg));
     }
   } else {
@@ -139,6 +141,7 @@ std::string characterisation_text(const CharacterisationTiming& t) {
     }
   }
   const auto& f = t.fit;
+  if (!t.fit_note.empty()) out += "note: " + t.fit_note + "\n";
   std::snprintf(buf, sizeof buf,
                 "fit%s: Kte %.2f N/mm, Kre %.2f N/mm, Ktc %.1f N/mm2, Kfc %.1f N/mm2; phi_c %.2f deg, tau_s %.1f MPa, "
                 "beta_a %.2f deg\n",
@@ -202,6 +205,7 @@ std::string characterisation_json(const CharacterisationTiming& t) {
                    {"runs", runs},
                    {"feeds", feeds},
                    {"fit_on_mean_forces", fit_json(f)},
+                   {"fit_note", t.fit_note},
                    {"realisation_fits", fits},
                    {"error_method", "standard error of the mean over the per-realisation fits"},
                    {"error",

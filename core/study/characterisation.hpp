@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/coeff/missing_chip_thickness.hpp"
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/study/convergence_study.hpp"
 #include "core/study/ensemble_stat.hpp"
@@ -39,6 +40,7 @@ struct CharacterisationTiming {
   std::vector<CharacterisationRun> runs;  ///< feed-major: feed 0 realisations 0..N-1, feed 1, ...
   std::vector<CharacterisationFeed> feeds;
   coeff::OrthogonalFit fit{};             ///< on the mean Fc, Ft, hc of each feed
+  std::string fit_note;                   ///< feeds that measured no chip (coeff::fill_missing_chip_thickness)
   std::vector<coeff::OrthogonalFit> realisation_fits;  ///< one per realisation (N >= 2 only)
   CoefficientError error{};               ///< from realisation_fits (NaN errors when N = 1)
   double total_wall_s = 0;                ///< all runs plus the fits

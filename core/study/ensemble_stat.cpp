@@ -24,4 +24,15 @@ EnsembleStat ensemble_stat(const std::vector<double>& values) {
   return s;
 }
 
+EnsembleStat ensemble_stat_of_measured(const std::vector<double>& values) {
+  std::vector<double> measured;
+  for (double v : values)
+    if (v > 0) measured.push_back(v);
+  if (measured.empty()) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {0, 0.0, nan, nan};
+  }
+  return ensemble_stat(measured);
+}
+
 }  // namespace sphcut::study

@@ -15,4 +15,9 @@ struct EnsembleStat {
 /// Statistics of `values` (at least one, InvalidArgument "values" otherwise).
 EnsembleStat ensemble_stat(const std::vector<double>& values);
 
+/// Statistics of the strictly positive values only: a chip thickness of 0 means "not measured"
+/// (the run ended before its chip left the primary zone), not a thin chip. n = 0, mean 0 and NaN
+/// spread when no value is positive.
+EnsembleStat ensemble_stat_of_measured(const std::vector<double>& values);
+
 }  // namespace sphcut::study

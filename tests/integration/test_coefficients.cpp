@@ -206,6 +206,33 @@ TEST(FitEnsemble, FitsTheMeanForcesWithTheRealisationsStandardError) {
   EXPECT_THROW(server::fit_ensemble(runs, 2, 0), sphcut::InvalidArgument);  // 9 runs are not 2 per feed
 }
 
+// A realisation that measured no chip (hc = 0) is left out of its feed's mean chip thickness
+// instead of dragging it toward 0; a feed where none did takes the other feeds' chip ratio.
+TEST(FitEnsemble, RunsWithoutAMeasuredChipDoNotThinTheMeanChip) {
+  std::vector<v1::OrthogonalResult> runs;
+  for (double feed : {50.0, 200.0, 250.0})
+    for (int r = 0; r < 2; ++r) {
+      v1::OrthogonalResult o;
+      const double h = feed * 1e-3;
+      o.set_feed_um(feed);
+      o.set_fc_n_per_mm(15 + 1744 * h);
+      o.set_ft_n_per_mm(29 + 1398 * h);
+      const bool measured = feed > 100 ? (feed != 200 || r == 0) : false;
+      o.set_chip_thickness_um(measured ? feed / 0.667 : 0);
+      runs.push_back(o);
+    }
+  const v1::CoefficientSet set = server::fit_ensemble(runs, 2, 0);
+  EXPECT_NEAR(set.shear_angle_deg(), std::atan(0.667) * 180 / M_PI, 1e-9);  // eq. 6 at rake 0
+  // The fit on the means fills only the 50 um feed; the per-realisation fits say which of theirs.
+  EXPECT_EQ(set.fit_note().rfind("feed 50 um measured no chip", 0), 0u) << set.fit_note();
+  EXPECT_NE(set.fit_note().find("realisation 1: feed 50 um measured no chip, used the mean chip ratio; feed 200 um"),
+            std::string::npos)
+      << set.fit_note();
+  EXPECT_EQ(set.fit_note().find("realisation 0: feed 50 um measured no chip, used the mean chip ratio; feed 200"),
+            std::string::npos)
+      << set.fit_note();
+}
+
 TEST_F(CoefficientsTest, ListMaterialsHasTheLibrary) {
   grpc::ClientContext ctx;
   v1::ListMaterialsResponse out;

@@ -105,6 +105,37 @@ TEST(EnsembleStat, MeanSdAndStandardErrorAgainstHandValues) {
   EXPECT_THROW(ensemble_stat({}), InvalidArgument);
 }
 
+TEST(EnsembleStat, ChipThicknessMeanLeavesOutRunsThatMeasuredNoChip) {
+  const auto s = ensemble_stat_of_measured({100, 0, 110});
+  EXPECT_EQ(s.n, 2);
+  EXPECT_DOUBLE_EQ(s.mean, 105);  // not 70: a 0 is "no chip measured", not a thin chip
+  const auto none = ensemble_stat_of_measured({0, 0});
+  EXPECT_EQ(none.n, 0);
+  EXPECT_EQ(none.mean, 0);
+  EXPECT_TRUE(std::isnan(none.stderr_));
+}
+
+TEST(Characterisation, AFeedWithoutAMeasuredChipTakesTheOthersChipRatio) {
+  // A short cut at the small feed ends before its chip leaves the primary zone (hc = 0).
+  auto short_small_feed = [](const sph::OrthogonalSpec& s) {
+    auto r = seed_lines(s);
+    if (s.feed_um < 100) r.chip_thickness_um = 0;
+    return r;
+  };
+  const auto t = time_characterisation(seed_characterisation_spec(), {50, 200, 250}, short_small_feed);
+  EXPECT_NEAR(t.fit.shear_angle_deg, 33.7, 1e-6);  // the two measured feeds share the seed's ratio
+  EXPECT_NEAR(t.fit.kte_n_per_mm, 15, 1e-6);       // the 50 um forces still enter the lines
+  EXPECT_NE(t.fit_note.find("feed 50 um measured no chip"), std::string::npos);
+  EXPECT_NE(characterisation_text(t).find("note: feed 50 um"), std::string::npos);
+  // No feed measured a chip: refused, not fitted with hc = 0.
+  auto no_chip = [](const sph::OrthogonalSpec& s) {
+    auto r = seed_lines(s);
+    r.chip_thickness_um = 0;
+    return r;
+  };
+  EXPECT_THROW(time_characterisation(seed_characterisation_spec(), {50, 200, 250}, no_chip), FailedPrecondition);
+}
+
 TEST(Characterisation, EnsembleReportsMeanAndStandardErrorPerFeedAndFitsTheMeans) {
   CharacterisationOptions o;
   o.realisations = 3;
