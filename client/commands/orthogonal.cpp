@@ -74,7 +74,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
   }
   if (!o.solver.empty()) {
     const std::string keys =
-        "kernel_wendland,h_over_dx,renormalise,renormalise_min_det,av_alpha,av_beta,av_heating,artificial_stress_eps,"
+        "kernel_wendland,h_over_dx,renormalise,renormalise_momentum,renormalise_min_det,av_alpha,av_beta,av_heating,artificial_stress_eps,"
         "artificial_stress_n,artificial_stress_closing,second_order_gradient,xsph_eps,cfl,heat_conduction,thermal_softening,"
         "rate_hardening,tool_stress_from_material,tool_shear_from_material,stress_estimate_from_actual_rate,float_pairs";
     const auto kv = parse_key_values("--solver", o.solver, keys);
@@ -83,6 +83,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       if (k == "kernel_wendland") s.solver.kernel = flag(v) ? sph::KernelKind::kWendlandC2 : sph::KernelKind::kCubicSpline;
       else if (k == "h_over_dx") s.solver.h_over_dx = v;
       else if (k == "renormalise") s.solver.renormalise = flag(v);
+      else if (k == "renormalise_momentum") s.solver.renormalise_momentum = flag(v);
       else if (k == "renormalise_min_det") s.solver.renormalise_min_det = v;
       else if (k == "av_alpha") s.solver.av_alpha = v;
       else if (k == "av_beta") s.solver.av_beta = v;
@@ -264,7 +265,8 @@ CommandRegistrar reg{"orthogonal", setup_orthogonal};
 
 std::string solver_flag_help() {
   return "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, av_heating (0/1), renormalise_min_det, "
-         "artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, kernel_wendland, heat_conduction, "
+         "artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, renormalise_momentum (corrected stress term too), "
+         "kernel_wendland, heat_conduction, "
          "thermal_softening, rate_hardening, tool_stress_from_material, tool_shear_from_material (sticking tool wall), "
          "artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
          "stress_estimate_from_actual_rate (no first-order dt force bias), float_pairs (float pair sums) (0/1)";

@@ -38,6 +38,7 @@ v1::SolverSettings all_options_changed() {
   s.set_xsph_eps(0);
   s.set_renormalise(false);
   s.set_renormalise_min_det(0.3);
+  s.set_renormalise_momentum(false);
   s.set_heat_conduction(true);
   s.set_thermal_softening(false);
   s.set_rate_hardening(false);
@@ -115,6 +116,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(solver["xsph_eps"], p.xsph_eps());
   EXPECT_EQ(solver["renormalise"], p.renormalise());
   EXPECT_EQ(solver["renormalise_min_det"], p.renormalise_min_det());
+  EXPECT_EQ(solver["renormalise_momentum"], p.renormalise_momentum());
   EXPECT_EQ(solver["heat_conduction"], p.heat_conduction());
   EXPECT_EQ(solver["thermal_softening"], p.thermal_softening());
   EXPECT_EQ(solver["rate_hardening"], p.rate_hardening());

@@ -26,6 +26,7 @@ nlohmann::json material_json(const Material& m) {
 
 nlohmann::json solver_json(const SolverOptions& s) {
   return {{"kernel", kernel_name(s.kernel)}, {"h_over_dx", s.h_over_dx}, {"renormalise", s.renormalise},
+          {"renormalise_momentum", s.renormalise_momentum},
           {"renormalise_min_det", s.renormalise_min_det}, {"av_alpha", s.av_alpha}, {"av_beta", s.av_beta},
           {"av_heating", s.av_heating}, {"artificial_stress_eps", s.artificial_stress_eps},
           {"artificial_stress_n", s.artificial_stress_n},
