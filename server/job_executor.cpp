@@ -2,8 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <mutex>
 
+#include "core/common/concurrent_tasks.hpp"
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
 #include "server/characterization.hpp"
@@ -41,27 +44,36 @@ void JobExecutor::run_characterization(v1::Job& job, const RunContext& ctx) cons
     job.set_cache_hit(true);
     return;
   }
-  // Runs one after another, feed-major: the job holds one worker's thread budget; concurrency
-  // across runs is the worker pool's (several jobs), as for orthogonal jobs.
-  std::vector<v1::OrthogonalResult> runs;
+  // The job's runs are independent: with a thread budget of T they run T at a time with one
+  // OpenMP thread each (2 single-thread runs on 2 cores beat one 2-thread run by ~1.3x), one at
+  // a time with T threads when there is only one. Results keep the feed-major order, and a run's
+  // numbers do not depend on its thread count, so the set is the same either way.
   const int n = spec.feeds_um_size(), m = characterization_realisations(spec), total = n * m;
-  for (int i = 0; i < n; ++i)
-    for (int r = 0; r < m; ++r) {
-      const double feed = spec.feeds_um(i);
-      const int k = i * m + r;
-      RunContext run = ctx;
-      run.out_h5_path = result_path(job, feed, r);
-      const std::string label = m > 1 ? "run " + std::to_string(k + 1) + "/" + std::to_string(total) + " (feed " +
-                                            std::to_string(i + 1) + "/" + std::to_string(n) + ", realisation " +
-                                            std::to_string(r) + ")"
-                                      : "feed " + std::to_string(i + 1) + "/" + std::to_string(n);
-      run.on_progress = [&, k, label](double f, const std::string& note) {
-        ctx.on_progress((k + f) / total, label + ": " + note);
-      };
-      runs.push_back(runner_.run(feed_run_spec(spec, feed, r), run));
-      spdlog::info("job {}: feed {} um realisation {} -> Fc {:.2f} N/mm, Ft {:.2f} N/mm", job.name(), feed, r,
-                   runs.back().fc_n_per_mm(), runs.back().ft_n_per_mm());
-    }
+  const int at_once = std::max(1, std::min(total, ctx.threads));
+  std::vector<v1::OrthogonalResult> runs(total);
+  std::vector<double> fraction(total, 0.0);
+  std::mutex progress_mu;  // serialises ctx.on_progress and guards fraction
+  run_tasks_concurrently(std::size_t(total), std::size_t(at_once), [&](std::size_t task) {
+    const int k = int(task), i = k / m, r = k % m;
+    const double feed = spec.feeds_um(i);
+    RunContext run = ctx;
+    run.threads = std::max(1, ctx.threads / at_once);
+    run.out_h5_path = result_path(job, feed, r);
+    const std::string label = m > 1 ? "run " + std::to_string(k + 1) + "/" + std::to_string(total) + " (feed " +
+                                          std::to_string(i + 1) + "/" + std::to_string(n) + ", realisation " +
+                                          std::to_string(r) + ")"
+                                    : "feed " + std::to_string(i + 1) + "/" + std::to_string(n);
+    run.on_progress = [&, k, label](double f, const std::string& note) {
+      std::lock_guard<std::mutex> lock(progress_mu);
+      fraction[k] = f;
+      double sum = 0;
+      for (double x : fraction) sum += x;
+      ctx.on_progress(sum / total, label + ": " + note);
+    };
+    runs[k] = runner_.run(feed_run_spec(spec, feed, r), run);
+    spdlog::info("job {}: feed {} um realisation {} -> Fc {:.2f} N/mm, Ft {:.2f} N/mm", job.name(), feed, r,
+                 runs[k].fc_n_per_mm(), runs[k].ft_n_per_mm());
+  });
   v1::CoefficientSet set = make_coefficient_set(spec, runs, job.name(), runner_.name(), hash);
   store_.put_coefficient_set(set);
   spdlog::info("job {}: stored {} (Kte {:.2f} N/mm, Ktc {:.1f} N/mm2)", job.name(), set.name(),

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   app.add_option("--listen", options.listen, "host:port to serve on (port 0 = any free port)")->capture_default_str();
   app.add_option("--data-dir", options.data_dir, "directory for the SQLite store and HDF5 results")->capture_default_str();
   app.add_option("--workers", options.workers, "SPH jobs run at once")->capture_default_str();
-  app.add_option("--threads-per-job", options.threads_per_job, "OpenMP threads per SPH job")->capture_default_str();
+  app.add_option("--threads-per-job", options.threads_per_job, "threads per SPH job (a characterization runs that many of its runs at once, one OpenMP thread each)")->capture_default_str();
   app.add_option("--max-queued", options.max_queued, "queued jobs before RESOURCE_EXHAUSTED")->capture_default_str();
   app.add_option("--runner", options.runner, "orthogonal runner: sph | synthetic (test double)")->capture_default_str();
   app.add_option("--synthetic-run-ms", options.synthetic_run_ms, "wall time of one synthetic run")->capture_default_str();

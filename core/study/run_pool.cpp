@@ -3,11 +3,10 @@
 #include <time.h>
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <mutex>
 #include <thread>
 
+#include "core/common/concurrent_tasks.hpp"
 #include "core/common/error.hpp"
 
 namespace sphcut::study {
@@ -28,37 +27,18 @@ std::vector<PoolRun> run_concurrently(const std::vector<sph::OrthogonalSpec>& sp
   const int hw = std::max(1, int(std::thread::hardware_concurrency()));
   const std::size_t workers = std::min<std::size_t>(n, std::size_t(threads > 0 ? threads : hw));
   std::vector<PoolRun> out(n);
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex mu;  // guards done, first_error and on_done
+  std::mutex mu;  // guards done and on_done
   std::size_t done = 0;
-  std::exception_ptr first_error;
-  auto work = [&]() {
-    while (!failed.load()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= n) break;
-      auto s = specs[i];
-      s.threads = 1;
-      try {
-        const double c0 = thread_cpu_s();
-        out[i].result = run(s);
-        out[i].cpu_s = thread_cpu_s() - c0;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!first_error) first_error = std::current_exception();
-        failed = true;
-        continue;
-      }
-      std::lock_guard<std::mutex> lock(mu);
-      ++done;
-      if (on_done) on_done({i, done, n, out[i].cpu_s, &out[i].result});
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
-  if (workers > 0) work();  // the calling thread is one of the workers
-  for (auto& t : pool) t.join();
-  if (first_error) std::rethrow_exception(first_error);
+  run_tasks_concurrently(n, workers, [&](std::size_t i) {
+    auto s = specs[i];
+    s.threads = 1;
+    const double c0 = thread_cpu_s();
+    out[i].result = run(s);
+    out[i].cpu_s = thread_cpu_s() - c0;
+    std::lock_guard<std::mutex> lock(mu);
+    ++done;
+    if (on_done) on_done({i, done, n, out[i].cpu_s, &out[i].result});
+  });
   return out;
 }
 

@@ -181,6 +181,34 @@ TEST_F(CoefficientsTest, EnsembleRunsEveryRealisationAndKeysOnTheirNumber) {
   EXPECT_NE(s.error_message().find("[0, 1000]"), std::string::npos) << s.error_message();
 }
 
+// A characterization job runs its runs --threads-per-job at a time; the set is the same as
+// one run at a time (results keep the feed-major order).
+TEST(CharacterizationJob, ConcurrentRunsGiveTheSequentialSet) {
+  v1::CharacterizeSpec spec = seed_characterization();
+  spec.set_realisations(2);
+  std::vector<v1::CoefficientSet> sets;
+  for (const char* threads : {"1", "3"}) {
+    ServerProcess server(fresh_data_dir(std::string("ConcurrentRuns") + threads),
+                         {"--runner", "synthetic", "--synthetic-run-ms", "100", "--threads-per-job", threads});
+    grpc::ClientContext ctx;
+    v1::CharacterizeRequest req;
+    *req.mutable_spec() = spec;
+    v1::Job job;
+    ASSERT_TRUE(server.coefficients().Characterize(&ctx, req, &job).ok());
+    const v1::Job done = wait_terminal(server.jobs(), job.name());
+    ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
+    sets.push_back(done.coefficient_set());
+  }
+  ASSERT_EQ(sets[0].samples_size(), 6);
+  ASSERT_EQ(sets[1].samples_size(), 6);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(sets[0].samples(i).feed_um(), sets[1].samples(i).feed_um()) << i;
+    EXPECT_EQ(sets[0].samples(i).ft_n_per_mm(), sets[1].samples(i).ft_n_per_mm()) << i;
+  }
+  EXPECT_EQ(sets[0].kfc_n_per_mm2(), sets[1].kfc_n_per_mm2());
+  EXPECT_EQ(sets[0].spec_hash(), sets[1].spec_hash());
+}
+
 // Ensemble arithmetic against hand values: Ft of realisation r is the seed line + (r - 1) x 10
 // N/mm, so the mean is on the line and Kre's standard error over the three fits is 10 / sqrt 3.
 TEST(FitEnsemble, FitsTheMeanForcesWithTheRealisationsStandardError) {
