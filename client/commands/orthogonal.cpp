@@ -123,6 +123,13 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"chip_band_thickness_um", r.chip_band_thickness_um},
           {"chip_type", r.chip_type},
           {"segment_pitch_um", r.segment_pitch_um},
+          {"segmentation_degree", r.segmentation_degree},
+          {"thickness_segmented", r.thickness_segmented},
+          {"shear_band_strain_contrast", r.shear_band_strain_contrast},
+          {"chip_profile",
+           {{"s_um", r.chip_profile_s_um},
+            {"thickness_um", r.chip_profile_thickness_um},
+            {"eps_p", r.chip_profile_eps_p}}},
           {"steady_window_us", {r.steady_window_start_us, r.steady_window_end_us}},
           {"steady_found", r.steady_found},
           {"energy_imbalance", r.energy_imbalance},
@@ -188,7 +195,8 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   if (format == OutputFormat::kCsv) {
     std::cout << "key,value\n";
     for (auto it = j.begin(); it != j.end(); ++it)
-      if (it.key() != "settings") std::cout << it.key() << "," << it.value().dump() << "\n";
+      if (it.key() != "settings" && it.key() != "chip_profile")
+        std::cout << it.key() << "," << it.value().dump() << "\n";
     return;
   }
   std::printf("Fc  %9.2f +- %.2f N/mm   (cutting: force on the tool against its motion)\n", r.fc_n_per_mm,
@@ -198,6 +206,9 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   std::printf("chip %s, thickness %.1f um (peak %.1f, valley %.1f), ratio h/hc %.3f, pitch %.1f um\n",
               r.chip_type.c_str(), r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio,
               r.segment_pitch_um);
+  std::printf("chip evidence: thickness degree %.2f (%s), shear-band strain contrast %.2f\n",
+              r.segmentation_degree, r.thickness_segmented ? "periodic" : "not periodic",
+              r.shear_band_strain_contrast);
   std::printf("steady window %.2f..%.2f us%s, energy imbalance %.3f\n", r.steady_window_start_us,
               r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
   std::printf("%ld particles (%zu runaway retired), %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles,

@@ -38,14 +38,17 @@ inline int validation_threads() {
 }
 
 inline void report(const std::string& label, const sph::OrthogonalResult& r) {
-  std::printf("[cutting] %-28s Fc %7.1f +- %5.1f  Ft %7.1f +- %5.1f N/mm  hc %6.1f um (pk %6.1f vl %6.1f) "
-              "r %.3f (flow %.3f, band %.1f um)  %s pitch %.1f um  steady %s [%.1f, %.1f] us  imbalance %.3f  %ld particles %ld steps "
-              "%.0f s  %.3g p-steps/s  retired %zu\n",
-              label.c_str(), r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
-              r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio, r.chip_flow_ratio,
-              r.chip_band_thickness_um, r.chip_type.c_str(),
-              r.segment_pitch_um, r.steady_found ? "yes" : "NO", r.steady_window_start_us, r.steady_window_end_us,
-              r.energy_imbalance, r.particles, r.steps, r.wall_s, r.particle_steps_per_s, r.retired_particles);
+  std::printf(
+      "[cutting] %-28s Fc %7.1f +- %5.1f  Ft %7.1f +- %5.1f N/mm  hc %6.1f um (pk %6.1f vl %6.1f) "
+      "r %.3f (flow %.3f, band %.1f um)  %s pitch %.1f um (degree %.2f%s, band contrast %.2f)  steady %s "
+      "[%.1f, %.1f] us  imbalance %.3f  %ld particles %ld steps "
+      "%.0f s  %.3g p-steps/s  retired %zu\n",
+      label.c_str(), r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
+      r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio, r.chip_flow_ratio,
+      r.chip_band_thickness_um, r.chip_type.c_str(), r.segment_pitch_um, r.segmentation_degree,
+      r.thickness_segmented ? " periodic" : "", r.shear_band_strain_contrast, r.steady_found ? "yes" : "NO",
+      r.steady_window_start_us, r.steady_window_end_us, r.energy_imbalance, r.particles, r.steps, r.wall_s,
+      r.particle_steps_per_s, r.retired_particles);
   std::fflush(stdout);
 }
 

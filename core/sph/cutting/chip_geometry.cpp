@@ -72,13 +72,18 @@ std::pair<double, double> best_sinusoid(const std::vector<double>& x, const std:
 
 ChipProfile measure_chip_profile(const std::vector<double>& x, const std::vector<double>& y,
                                  const Eigen::Vector2d& origin, const Eigen::Vector2d& flow_dir, double u_min,
-                                 double u_max, double w_min, double w_max, double slice_m, double dx_m) {
+                                 double u_max, double w_min, double w_max, double slice_m, double dx_m,
+                                 const std::vector<double>& eps_p) {
   require_positive("slice_m", slice_m);
   require_positive("dx_m", dx_m);
   if (!(u_max > u_min) || !(w_max > w_min)) throw InvalidArgument("band", "u_max > u_min and w_max > w_min required");
+  if (!eps_p.empty() && eps_p.size() != x.size())
+    throw InvalidArgument("eps_p", "one value per particle required (" + std::to_string(x.size()) +
+                                       "), got " + std::to_string(eps_p.size()));
   const Eigen::Vector2d d = flow_dir.normalized(), n(-d.y(), d.x());
   const int slices = std::max(1, int(std::floor((u_max - u_min) / slice_m)));
   std::vector<double> lo(slices, std::numeric_limits<double>::infinity()), hi(slices, -lo[0]);
+  std::vector<std::vector<double>> strain(eps_p.empty() ? 0 : slices);
   ChipProfile out;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Eigen::Vector2d p(x[i] - origin.x(), y[i] - origin.y());
@@ -86,12 +91,14 @@ ChipProfile measure_chip_profile(const std::vector<double>& x, const std::vector
     if (u < u_min || u >= u_min + slices * slice_m || w < w_min || w > w_max) continue;
     const int k = std::min(slices - 1, int((u - u_min) / slice_m));
     lo[k] = std::min(lo[k], w), hi[k] = std::max(hi[k], w);
+    if (!eps_p.empty()) strain[k].push_back(eps_p[i]);
     ++out.particles;
   }
   for (int k = 0; k < slices; ++k) {
     if (!(hi[k] >= lo[k])) continue;
     out.u_m.push_back(u_min + (k + 0.5) * slice_m);
     out.thickness_m.push_back(hi[k] - lo[k] + dx_m);
+    if (!eps_p.empty()) out.eps_p.push_back(median(std::move(strain[k])));
   }
   if (!out.thickness_m.empty()) {
     double s = 0;
@@ -115,6 +122,29 @@ SegmentAnalysis analyse_segments(const ChipProfile& p, double min_periods, doubl
   a.pitch_m = frac > 0.3 ? lambda : 0;
   a.segmented = a.degree > degree_threshold && frac > 0.3;
   return a;
+}
+
+double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
+
+ShearBandAnalysis analyse_shear_bands(const ChipProfile& p, double tip_excluded_m,
+                                      double contrast_threshold) {
+  ShearBandAnalysis a;
+  if (p.eps_p.size() != p.u_m.size() || p.u_m.empty()) return a;
+  std::vector<double> strain;
+  for (std::size_t k = 0; k < p.u_m.size(); ++k)
+    if (p.u_m[k] <= p.u_m.back() - tip_excluded_m) strain.push_back(p.eps_p[k]);
+  if (strain.size() < 6) return a;
+  a.band_strain = percentile(strain, 0.9);
+  a.segment_strain = percentile(strain, 0.1);
+  if (!(a.band_strain > 0)) return a;  // no plastic strain: nothing to localise
+  // Segments below 1 % strain count as 1 %: practically undeformed, and the ratio stays finite.
+  a.strain_contrast = a.band_strain / std::max(a.segment_strain, 0.01);
+  a.localised = a.strain_contrast > contrast_threshold;
+  return a;
+}
+
+std::string chip_type(const SegmentAnalysis& thickness, const ShearBandAnalysis& strain) {
+  return thickness.segmented && strain.localised ? "segmented" : "continuous";
 }
 
 DominantPeriod dominant_period(const std::vector<double>& v, double dt, double min_periods) {

@@ -1,8 +1,9 @@
 #pragma once
 // Chip measurements from particle positions: thickness normal to the chip flow along a strip,
-// and the segmentation (degree and pitch) of its thickness profile.
+// the segmentation (degree and pitch) of its thickness profile, and the localisation of plastic
+// strain along it (shear bands).
 #include <Eigen/Core>
-
+#include <string>
 #include <vector>
 
 namespace sphcut::sph {
@@ -10,6 +11,10 @@ namespace sphcut::sph {
 /// Thickness profile of a strip of particles. u runs along the flow, thickness across it.
 struct ChipProfile {
   std::vector<double> u_m, thickness_m;  ///< one entry per slice holding particles
+  /// Per slice: median equivalent plastic strain of its particles (empty when not measured).
+  /// The median, not the mean or max: the rake-side layer (secondary shear zone) carries strains
+  /// several times the bulk in every slice, while a shear band crosses the whole chip.
+  std::vector<double> eps_p;
   double mean_m = 0;                     ///< mean slice thickness
   double peak_m = 0, valley_m = 0;       ///< 90th / 10th percentile of slice thickness
   std::size_t particles = 0;             ///< particles inside the measured band
@@ -18,10 +23,11 @@ struct ChipProfile {
 /// Cuts the band u in [u_min, u_max], w in [w_min, w_max] (u = (p - origin).flow_dir, w across)
 /// into slices `slice_m` long; a slice's thickness is the extent of its particles across the flow
 /// plus one spacing `dx_m` (each particle stands for a cell dx wide). Requires slice_m, dx_m > 0.
+/// `eps_p`, when not empty (one value per particle), gives the slices' median plastic strain.
 ChipProfile measure_chip_profile(const std::vector<double>& x_m, const std::vector<double>& y_m,
                                  const Eigen::Vector2d& origin_m, const Eigen::Vector2d& flow_dir,
                                  double u_min_m, double u_max_m, double w_min_m, double w_max_m,
-                                 double slice_m, double dx_m);
+                                 double slice_m, double dx_m, const std::vector<double>& eps_p = {});
 
 /// Segmentation of a thickness profile.
 struct SegmentAnalysis {
@@ -35,6 +41,39 @@ struct SegmentAnalysis {
 /// segmented when degree > degree_threshold and that sinusoid explains > 30 % of the variance.
 SegmentAnalysis analyse_segments(const ChipProfile& profile, double min_periods = 2.0,
                                  double degree_threshold = 0.25);
+
+/// Median of `values` (0 when empty).
+double median(std::vector<double> values);
+
+/// Strain localisation along a chip. An adiabatic shear band is a narrow zone whose plastic
+/// strain is several times that of the nearly undeformed segments between bands (Ti6Al4V: band
+/// strains 5-10 against 1-2 inside the segments); a continuous chip has left the primary shear
+/// zone with nearly the same strain in every slice.
+struct ShearBandAnalysis {
+  bool localised = false;
+  double band_strain = 0;      ///< 90th percentile of the slices' strain (the bands)
+  double segment_strain = 0;   ///< 10th percentile of the slices' strain (between bands)
+  double strain_contrast = 0;  ///< band_strain / max(segment_strain, 0.01) (1 = uniform; 0: not measured)
+};
+
+/// Band strain at or above this multiple of the segment strain is a shear band. Real Ti6Al4V bands
+/// carry >= 3x (shear strain ~5-10 against ~1-2 inside the segments, Molinari, Musquar & Sutter
+/// 2002); a band narrower than a slice shows diluted, hence the margin below 3. Continuous SPH
+/// chips measured 1.25-1.98 (core/sph/cutting/README.md section 7).
+inline constexpr double kShearBandStrainContrast = 2.5;
+
+/// Contrast of the profile's slice strains; localised when it exceeds `contrast_threshold`.
+/// Slices within `tip_excluded_m` of the profile's far end are left out: the chip tip was cut
+/// while the tool entered, before the primary shear zone had formed, and is less strained.
+/// Segment strains below 0.01 count as 0.01. Needs >= 6 slices with strain and some plastic
+/// strain, else not localised, contrast 0.
+ShearBandAnalysis analyse_shear_bands(const ChipProfile& profile, double tip_excluded_m = 0,
+                                      double contrast_threshold = kShearBandStrainContrast);
+
+/// "segmented" only when the thickness oscillates (segments) and the strain is localised (bands
+/// between them): a wavy free side alone is surface roughness of a coarse chip, not segmentation.
+/// "continuous" otherwise.
+std::string chip_type(const SegmentAnalysis& thickness, const ShearBandAnalysis& strain);
 
 /// Dominant period (in samples' time units) of a uniformly sampled signal, with the fraction of
 /// the detrended variance it explains; used on force histories. Periods in [2 dt, T / min_periods].

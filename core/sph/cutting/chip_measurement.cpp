@@ -35,11 +35,12 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
   ChipMeasurement m;
   const double h = s.feed_m, dx = s.dx_m;
   // Chip: workpiece material above the uncut surface.
-  std::vector<Eigen::Vector2d> p, v;
+  std::vector<Eigen::Vector2d> p;
+  std::vector<double> eps;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece) || ps.y_m[i] <= 0.5 * dx) continue;
     p.emplace_back(ps.x_m[i], ps.y_m[i]);
-    v.emplace_back(ps.vx_m_per_s[i], ps.vy_m_per_s[i]);
+    eps.push_back(ps.eps_p[i]);
   }
   m.chip_particles = p.size();
   if (p.size() < 8) return m;
@@ -65,7 +66,7 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
 
   // Local flow direction: the arc-length gradient (least squares over neighbours); thickness at
   // a particle: the contiguous run of chip particles on the line through it across the flow.
-  std::vector<double> probe_s, probe_t;
+  std::vector<double> probe_s, probe_t, probe_e;
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(s_along[i]) || p[i].y() < h) continue;  // still in the shear zone
     Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
@@ -95,6 +96,7 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
     while (hi + 1 < w.size() && w[hi + 1] - w[hi] < 2.2 * dx) ++hi;
     probe_s.push_back(s_along[i]);
     probe_t.push_back(w[hi] - w[lo] + dx);
+    probe_e.push_back(eps[i]);
   }
   if (probe_t.size() < 4) return m;
   // Profile along the chip: mean thickness per arc-length slice.
@@ -102,15 +104,17 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
   const double s_max = *std::max_element(probe_s.begin(), probe_s.end());
   const int slices = std::max(1, int(std::ceil(s_max / slice)));
   std::vector<double> sum(slices, 0), cnt(slices, 0);
+  std::vector<std::vector<double>> strain(slices);
   for (std::size_t k = 0; k < probe_s.size(); ++k) {
     const int b = std::min(slices - 1, int(probe_s[k] / slice));
     sum[b] += probe_t[k], cnt[b] += 1;
+    strain[b].push_back(probe_e[k]);
   }
-  std::vector<double> all;
   for (int b = 0; b < slices; ++b) {
     if (cnt[b] == 0) continue;
     m.profile.u_m.push_back((b + 0.5) * slice);
     m.profile.thickness_m.push_back(sum[b] / cnt[b]);
+    m.profile.eps_p.push_back(median(std::move(strain[b])));
   }
   m.profile.particles = probe_t.size();
   std::vector<double> sorted = m.profile.thickness_m;
@@ -125,9 +129,14 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
   m.valley_m = m.profile.valley_m;
   m.chip_ratio = h / m.thickness_m;
   const auto seg = analyse_segments(m.profile);
+  // The last feed of arc length is the chip tip, formed as the tool entered (measured: strain
+  // 0.5-1.0 there against 1.1-2.5 along the rest of every chip, README section 7).
+  const auto bands = analyse_shear_bands(m.profile, h);
   m.segmentation_degree = seg.degree;
-  m.chip_type = seg.segmented ? "segmented" : "continuous";
-  m.segment_pitch_m = seg.segmented ? seg.pitch_m : 0;
+  m.thickness_segmented = seg.segmented;
+  m.shear_band_strain_contrast = bands.strain_contrast;
+  m.chip_type = chip_type(seg, bands);
+  m.segment_pitch_m = m.chip_type == "segmented" ? seg.pitch_m : 0;
   return m;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Chip measurements of a cutting scene: which material forms the chip, its thickness normal to
-// the flow along the rake face, chip ratio, type and segment pitch.
+// the flow along the rake face, chip ratio, type (thickness segments and shear bands) and pitch.
 #include <Eigen/Core>
 
 #include <string>
@@ -20,14 +20,18 @@ struct ChipMeasurement {
   std::string chip_type = "none";   ///< "continuous", "segmented" or "none"
   double segment_pitch_m = 0;       ///< wavelength of the thickness oscillation (segmented only)
   double segmentation_degree = 0;   ///< (peak - valley) / peak
-  ChipProfile profile;              ///< the measured thickness profile
+  bool thickness_segmented = false;       ///< the thickness profile alone is periodically wavy
+  double shear_band_strain_contrast = 0;  ///< slices' strain, 90th / 10th percentile (0: not measured)
+  ChipProfile profile;                    ///< the measured thickness and strain profile
 };
 
 /// Chip = workpiece particles above the uncut surface. Arc length along the chip is the shortest
 /// path through the particle graph from the chip root; at each chip particle more than one feed
 /// above the uncut surface the thickness is the contiguous run of chip particles on the line
 /// across the local flow (the arc-length gradient), so a curled chip is measured across itself.
-/// The profile (thickness per arc-length slice) gives mean, peak/valley and segmentation.
+/// The profile (thickness and median plastic strain per arc-length slice) gives mean, peak/valley,
+/// the thickness segmentation and the strain contrast; the chip is "segmented" only when both
+/// the thickness oscillates and the strain is localised (chip_type in chip_geometry.hpp).
 /// `tool_origin_m` is the tool-frame origin in the world frame now.
 ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& layout,
                              const Eigen::Vector2d& tool_origin_m);

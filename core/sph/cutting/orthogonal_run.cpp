@@ -280,6 +280,14 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.chip_type = chip.chip_type;
   r.segment_pitch_um = chip.segment_pitch_m * 1e6;
   r.chip_peak_um = chip.peak_m * 1e6, r.chip_valley_um = chip.valley_m * 1e6;
+  r.segmentation_degree = chip.segmentation_degree;
+  r.thickness_segmented = chip.thickness_segmented;
+  r.shear_band_strain_contrast = chip.shear_band_strain_contrast;
+  for (std::size_t k = 0; k < chip.profile.u_m.size(); ++k) {
+    r.chip_profile_s_um.push_back(chip.profile.u_m[k] * 1e6);
+    r.chip_profile_thickness_um.push_back(chip.profile.thickness_m[k] * 1e6);
+    r.chip_profile_eps_p.push_back(chip.profile.eps_p[k]);
+  }
   r.chip_particles = chip.chip_particles;
   r.energy_imbalance = solver.energy().imbalance;
   r.retired_particles = strays.retired();

@@ -38,6 +38,14 @@ struct OrthogonalResult {
   // Extensions:
   bool steady_found = false;                       ///< false: no window passed the drift test
   double chip_peak_um = 0, chip_valley_um = 0;
+  /// Chip type evidence, from the final chip: thickness (peak - valley) / peak, whether the
+  /// thickness alone oscillates, and the shear-band strain contrast (slices' plastic strain,
+  /// 90th / 10th percentile; segmented needs both the oscillation and the contrast).
+  double segmentation_degree = 0;
+  bool thickness_segmented = false;
+  double shear_band_strain_contrast = 0;
+  /// The final chip per arc-length slice from its root: position, thickness, median plastic strain.
+  std::vector<double> chip_profile_s_um, chip_profile_thickness_um, chip_profile_eps_p;
   std::size_t chip_particles = 0;
   std::size_t retired_particles = 0;               ///< runaway particles parked (StrayParticleGuard)
   /// Chip ratio h/hc from the chip speed up the rake face (mass conservation, measure_chip_flow),
