@@ -56,10 +56,10 @@ struct ShearBandAnalysis {
   double strain_contrast = 0;  ///< band_strain / max(segment_strain, 0.01) (1 = uniform; 0: not measured)
 };
 
-/// Band strain at or above this multiple of the segment strain is a shear band. Real Ti6Al4V bands
+/// Band strain above this multiple of the segment strain is a shear band. Real Ti6Al4V bands
 /// carry >= 3x (shear strain ~5-10 against ~1-2 inside the segments, Molinari, Musquar & Sutter
-/// 2002); a band narrower than a slice shows diluted, hence the margin below 3. Continuous SPH
-/// chips measured 1.25-1.98 (core/sph/cutting/README.md section 7).
+/// 2002); a band narrower than a slice shows diluted, hence the margin below 3. Unbanded SPH
+/// chips (Al6061, AA7075, Ti6Al4V) measured 1.14-1.98 (core/sph/cutting/README.md section 7).
 inline constexpr double kShearBandStrainContrast = 2.5;
 
 /// Contrast of the profile's slice strains; localised when it exceeds `contrast_threshold`.

@@ -1,4 +1,5 @@
-// Chip thickness and segmentation on synthetic particle strips with known geometry.
+// Chip thickness, segmentation and shear-band strain contrast on synthetic particle strips with
+// known geometry and strain.
 #include <gtest/gtest.h>
 
 #include <cmath>
