@@ -46,9 +46,9 @@ SegmentAnalysis analyse_segments(const ChipProfile& profile, double min_periods 
 double median(std::vector<double> values);
 
 /// Strain localisation along a chip. An adiabatic shear band is a narrow zone whose plastic
-/// strain is several times that of the nearly undeformed segments between bands (Ti6Al4V: band
-/// strains 5-10 against 1-2 inside the segments); a continuous chip has left the primary shear
-/// zone with nearly the same strain in every slice.
+/// strain is several times that of the nearly undeformed segments between bands (Ti6Al4V:
+/// shear strains ~5-10 in the bands against ~1-2 inside the segments); a continuous chip has
+/// left the primary shear zone with nearly the same strain in every slice.
 struct ShearBandAnalysis {
   bool localised = false;
   double band_strain = 0;      ///< 90th percentile of the slices' strain (the bands)
