@@ -49,6 +49,10 @@ class SphRunner final : public OrthogonalRunner {
     out.set_wall_s(r.wall_s);
     out.set_result_file(ctx.out_h5_path);
     out.set_settings_json(r.settings_json);
+    out.set_steady_found(r.steady_found);
+    out.set_segmentation_degree(r.segmentation_degree);
+    out.set_thickness_segmented(r.thickness_segmented);
+    out.set_shear_band_strain_contrast(r.shear_band_strain_contrast);
     return out;
   }
 };

@@ -4,8 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 
+#include "core/sph/cutting/chip_geometry.hpp"
 #include "core/sph/material.hpp"
 #include "server_process.hpp"
 
@@ -38,6 +40,14 @@ TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
   EXPECT_GT(r.fc_n_per_mm(), 189.0 / 2);
   EXPECT_LT(r.fc_n_per_mm(), 189.0 * 2);
   EXPECT_GT(r.ft_n_per_mm(), 0.0);
+  // The chip-type evidence comes with the verdict: segmented = periodic thickness and shear bands.
+  EXPECT_TRUE(std::isfinite(r.shear_band_strain_contrast()));
+  EXPECT_GE(r.shear_band_strain_contrast(), 0.0);
+  EXPECT_GE(r.segmentation_degree(), 0.0);
+  if (r.chip_type() != "none") {
+    EXPECT_EQ(r.chip_type() == "segmented",
+              r.thickness_segmented() && r.shear_band_strain_contrast() > sph::kShearBandStrainContrast);
+  }
   EXPECT_GT(r.particles(), 100);
   EXPECT_GT(r.steps(), 100);
   ASSERT_FALSE(r.result_file().empty());
