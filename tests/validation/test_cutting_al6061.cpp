@@ -15,6 +15,9 @@ TEST(CuttingValidation, Al6061SeedSection31ContinuousChip) {
   s.clearance_deg = 7;
   s.edge_radius_um = 25;
   s.speed_m_per_s = 10;
+  // 20 feeds of cut: the forces rise for 7-10 feeds (core/study/README.md, "How long must a cut
+  // be?"), so the auto length (10 feeds) leaves no steady window (steady_found false at ppf 5).
+  s.cut_length_mm = 20 * s.feed_um * 1e-3;
   s.particles_per_feed = validation::validation_particles_per_feed();
   s.threads = validation::validation_threads();
   s.solver = validation::validation_solver_options();

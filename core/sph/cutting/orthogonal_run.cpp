@@ -182,7 +182,11 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   double bin_t0 = solver.time_s(), impulse_x = 0, impulse_y = 0;
   double next_snap = (std::floor(solver.time_s() / snap_s + 1e-9) + 1) * snap_s;
   const long steps0 = solver.steps();
-  StrayParticleGuard strays(scene, v_sim, 30.0, 2 * solver.h_m());
+  // Flow stress at unit strain (A + B) sets the stress waves' particle speed: the floor that keeps
+  // a slow cut's chip (1 m/s Ti6Al4V: 30 x V = 30 m/s against ~160 m/s) from being retired.
+  const double wave_floor = elastic_wave_particle_speed_m_per_s(mat.jc.a_pa + mat.jc.b_pa, mat.density_kg_m3,
+                                                                mat.sound_speed_m_per_s());
+  StrayParticleGuard strays(scene, v_sim, 30.0, 2 * solver.h_m(), wave_floor);
   // Steady-stop: tested every 1 % of the run on a window of at least kSteadyStopWindowFeeds of
   // tool travel (several chip segments of a segmented chip).
   const std::size_t check_every = kForceSamples / 100;

@@ -5,9 +5,15 @@
 
 namespace sphcut::sph {
 
-StrayParticleGuard::StrayParticleGuard(const SceneLayout& s, double v, double factor, double support_m)
+double elastic_wave_particle_speed_m_per_s(double stress_pa, double density_kg_m3, double sound_speed_m_per_s) {
+  return 2 * stress_pa / (density_kg_m3 * sound_speed_m_per_s);
+}
+
+StrayParticleGuard::StrayParticleGuard(const SceneLayout& s, double v, double factor, double support_m,
+                                       double wave_speed_floor_m_per_s)
     : layout_(s) {
-  v2_max_ = (factor * v) * (factor * v);
+  const double v_max = std::max(factor * v, wave_speed_floor_m_per_s);
+  v2_max_ = v_max * v_max;
   const double h = s.feed_m;
   x_lo_ = -20 * h;
   x_hi_ = s.workpiece_length_m + 20 * h;

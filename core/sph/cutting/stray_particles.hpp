@@ -15,11 +15,13 @@ class StrayParticleGuard {
  public:
   /// A workpiece particle is a stray when outside the box around workpiece and chip reach
   /// (x in [-20 h, L + 20 h], y in [-H - 2 h, cut + 20 h]; this bounds the neighbour grid) or
-  /// faster than `speed_factor` x the tool speed (it would leave the box within a few steps).
-  /// The factor is high on purpose: particles inside a coarse chip jitter at up to ~8x the tool
-  /// speed and must not be removed, that would take mass out of the chip.
+  /// faster than max(`speed_factor` x the tool speed, `wave_speed_floor_m_per_s`) (it would leave
+  /// the box within a few steps). The factor is high on purpose: particles inside a coarse chip
+  /// jitter at up to ~8x the tool speed and must not be removed, that would take mass out of the
+  /// chip. The floor is for slow cuts: a stress wave of the flow stress sets material moving at
+  /// sigma / (rho c0) whatever the tool speed (tens of m/s in metals; elastic_wave_particle_speed).
   StrayParticleGuard(const SceneLayout& layout, double tool_speed_m_per_s, double speed_factor = 30.0,
-                     double support_m = 0);
+                     double support_m = 0, double wave_speed_floor_m_per_s = 0);
 
   /// Retires the strays of `ps` (between solver steps); returns how many it retired now.
   std::size_t retire(ParticleSet& ps);
@@ -30,5 +32,9 @@ class StrayParticleGuard {
   double v2_max_, x_lo_, x_hi_, y_lo_, y_hi_, pitch_m_;
   std::size_t retired_ = 0;
 };
+
+/// Particle speed a stress wave of `stress_pa` carries where it reflects at a free surface,
+/// 2 sigma / (rho c0): the fastest a particle of intact material moves from stress alone.
+double elastic_wave_particle_speed_m_per_s(double stress_pa, double density_kg_m3, double sound_speed_m_per_s);
 
 }  // namespace sphcut::sph

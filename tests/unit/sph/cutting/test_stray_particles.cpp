@@ -34,6 +34,26 @@ TEST(StrayParticles, RunawayParticlesAreParkedApartUnderTheWorkpiece) {
   EXPECT_GE(gap, 3 * s.dx_m - 1e-12);
 }
 
+TEST(StrayParticles, ASlowCutKeepsParticlesMovingAtStressWaveSpeeds) {
+  ToolProfile tool({0, 7, 0, 0, 0});
+  SceneOptions o;
+  o.feed_m = 100e-6;
+  o.particles_per_feed = 4;
+  const auto s = plan_scene(o, tool);
+  // Ti6Al4V (Lesuer): A + B = 2190 MPa, rho 4430, c0 ~ 6170 m/s -> 2 sigma / (rho c0) ~ 160 m/s.
+  const double floor = elastic_wave_particle_speed_m_per_s(2190e6, 4430, 6170);
+  EXPECT_NEAR(floor, 2 * 2190e6 / (4430.0 * 6170), 1e-9);
+  EXPECT_GT(floor, 150);
+  for (double f : {0.0, floor}) {
+    auto ps = build_scene_particles(s, tool, 4430, 293, false);
+    ps.vx_m_per_s[12] = 60;   // 60x a 1 m/s tool, but a stress wave's speed
+    ps.vx_m_per_s[11] = 400;  // beyond both: a runaway
+    StrayParticleGuard guard(s, 1.0, 30.0, 0, f);
+    EXPECT_EQ(guard.retire(ps), f > 0 ? 1u : 2u) << "floor " << f;
+    EXPECT_EQ(ps.kind[11], std::uint8_t(ParticleKind::kFixed));
+  }
+}
+
 TEST(ParticleSnapshot, VonMisesOfUniaxialStressIsTheStress) {
   const double sigma = 300e6;  // deviator of uniaxial sigma along x (plane strain szz carried)
   EXPECT_NEAR(von_mises_pa(2 * sigma / 3, -sigma / 3, -sigma / 3, 0), sigma, 1e-6);
