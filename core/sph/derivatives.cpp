@@ -21,7 +21,9 @@ namespace {
 // kN > 0: artificial-stress exponent fixed at compile time (the common n = 4); 0: off; -1: runtime;
 // -2: runtime, ArtificialStressForm::kClosingPairs.
 // Real: the pair arithmetic (double, or float with float inputs and 16-wide rows).
-template <class Real, class Kernel, bool kHeat, int kN>
+// kB: also sum the moment matrix M_a and apply B_a = M_a^-1 of this evaluation to the velocity
+// gradient (PassParams::renormalise), instead of the given in.bxx..
+template <class Real, class Kernel, bool kHeat, int kN, bool kB>
 [[gnu::always_inline]] inline void pass_body(const NeighbourGrid& grid, std::size_t a0, std::size_t a1,
                                              const PassInputsT<Real>& in, const PassOutputs& out,
                                              const PassParams& prm, const Kernel& kern) {
@@ -52,6 +54,10 @@ template <class Real, class Kernel, bool kHeat, int kN>
     if (in.skip && in.skip[a]) {  // held by the active zone: no rates
       out.ax[a] = out.ay[a] = out.lxx[a] = out.lxy[a] = out.lyx[a] = out.lyy[a] = 0.0;
       out.av_heating[a] = out.as_power[a] = out.xsph_vx[a] = out.xsph_vy[a] = out.conduction[a] = 0.0;
+      if constexpr (kB) {
+        out.bxx[a] = out.byy[a] = 1.0;
+        out.bxy[a] = 0.0;
+      }
       continue;
     }
     IndexRange local[3];
@@ -66,7 +72,7 @@ template <class Real, class Kernel, bool kHeat, int kN>
     const T ta = kHeat ? temp[a] : T(0);
     // The terms of one pair (a, b), added to the given sums.
     auto pair = [&](std::int32_t b, T& sax, T& say, T& lxx, T& lxy, T& lyx, T& lyy, T& sq, T& sas, T& sxs, T& sys,
-                    T& scond) __attribute__((always_inline)) {
+                    T& scond, T& mxx, T& mxy, T& myy) __attribute__((always_inline)) {
       const T dx = xa - x[b], dy = ya - y[b];
       const T r2 = dx * dx + dy * dy;
       T w, f;
@@ -106,6 +112,12 @@ template <class Real, class Kernel, bool kHeat, int kN>
       lxy -= vb * dvx * gy;
       lyx -= vb * dvy * gx;
       lyy -= vb * dvy * gy;
+      if constexpr (kB) {  // M_a = sum_b V_b (x_b - x_a) (x) grad_a W_ab
+        const T vgx = vb * gx, vgy = vb * gy;
+        mxx -= vgx * dx;
+        mxy -= vgx * dy;
+        myy -= vgy * dy;
+      }
       sq += mb * pi_ab * (dvx * gx + dvy * gy);
       const T xw = mb * inv_rho_bar * w;
       sxs -= xw * dvx;
@@ -115,25 +127,47 @@ template <class Real, class Kernel, bool kHeat, int kN>
     // One vector of partial sums per term across all rows, reduced once per particle: per-row
     // omp-simd reductions cost ~15 % of the pass (rows are only ~3 vectors long).
     T vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
-           vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {};
+           vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {}, vmxx[kL] = {}, vmxy[kL] = {}, vmyy[kL] = {};
     for (int k = 0; k < 3; ++k) {
       const IndexRange row = rows[k];
       const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
       for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
 #pragma omp simd
         for (int l = 0; l < kL; ++l)
-          pair(b0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l], vscond[l]);
+          pair(b0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l], vscond[l],
+               vmxx[l], vmxy[l], vmyy[l]);
       }
       // rare: no room to pad the row to whole vectors (ends of the particle array)
       for (std::int32_t b = whole_end; b < row.end; ++b)
-        pair(b, vsax[0], vsay[0], vlxx[0], vlxy[0], vlyx[0], vlyy[0], vsq[0], vsas[0], vsxs[0], vsys[0], vscond[0]);
+        pair(b, vsax[0], vsay[0], vlxx[0], vlxy[0], vlyx[0], vlyy[0], vsq[0], vsas[0], vsxs[0], vsys[0], vscond[0],
+             vmxx[0], vmxy[0], vmyy[0]);
     }
     const double sax = lane_sum(vsax), say = lane_sum(vsay), lxx = lane_sum(vlxx), lxy = lane_sum(vlxy),
                  lyx = lane_sum(vlyx), lyy = lane_sum(vlyy), sq = lane_sum(vsq), sas = lane_sum(vsas),
                  sxs = lane_sum(vsxs), sys = lane_sum(vsys), scond = lane_sum(vscond);
     out.ax[a] = sax;
     out.ay[a] = say;
-    const double bxx = in.bxx[a], bxy = in.bxy[a], byy = in.byy[a];
+    double bxx, bxy, byy;
+    if constexpr (kB) {  // as renormalisation.cpp: identity for the tool and for a near-singular M
+      const double mxx = lane_sum(vmxx), mxy = lane_sum(vmxy), myy = lane_sum(vmyy);
+      const double det = mxx * myy - mxy * mxy;
+      if ((in.identity_b && in.identity_b[a]) || std::abs(det) < prm.renormalise_min_det) {
+        bxx = byy = 1.0;
+        bxy = 0.0;
+      } else {
+        const double inv = 1.0 / det;
+        bxx = myy * inv;
+        bxy = -mxy * inv;
+        byy = mxx * inv;
+      }
+      out.bxx[a] = bxx;
+      out.bxy[a] = bxy;
+      out.byy[a] = byy;
+    } else {
+      bxx = in.bxx[a];
+      bxy = in.bxy[a];
+      byy = in.byy[a];
+    }
     out.lxx[a] = lxx * bxx + lxy * bxy;
     out.lxy[a] = lxx * bxy + lxy * byy;
     out.lyx[a] = lyx * bxx + lyy * bxy;
@@ -152,54 +186,59 @@ using RangeFn = void (*)(const NeighbourGrid&, std::size_t, std::size_t, const P
 
 // One entry point per instruction set (different names: same-named functions with different
 // target attributes would be GCC function multiversions).
-template <class Real, class Kernel, bool kHeat, int kN>
+template <class Real, class Kernel, bool kHeat, int kN, bool kB>
 void range_generic(const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputsT<Real>& in,
                    const PassOutputs& out, const PassParams& prm, const Kernel& k) {
-  pass_body<Real, Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+  pass_body<Real, Kernel, kHeat, kN, kB>(g, a0, a1, in, out, prm, k);
 }
 #if defined(__x86_64__)
-template <class Real, class Kernel, bool kHeat, int kN>
+template <class Real, class Kernel, bool kHeat, int kN, bool kB>
 [[gnu::target("avx2,fma")]] void range_avx2(const NeighbourGrid& g, std::size_t a0, std::size_t a1,
                                             const PassInputsT<Real>& in, const PassOutputs& out,
                                             const PassParams& prm, const Kernel& k) {
-  pass_body<Real, Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+  pass_body<Real, Kernel, kHeat, kN, kB>(g, a0, a1, in, out, prm, k);
 }
-template <class Real, class Kernel, bool kHeat, int kN>
+template <class Real, class Kernel, bool kHeat, int kN, bool kB>
 [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void range_avx512(
     const NeighbourGrid& g, std::size_t a0, std::size_t a1, const PassInputsT<Real>& in, const PassOutputs& out,
     const PassParams& prm, const Kernel& k) {
-  pass_body<Real, Kernel, kHeat, kN>(g, a0, a1, in, out, prm, k);
+  pass_body<Real, Kernel, kHeat, kN, kB>(g, a0, a1, in, out, prm, k);
 }
 #endif
 
-template <class Real, class Kernel, bool kHeat, int kN>
+template <class Real, class Kernel, bool kHeat, int kN, bool kB>
 RangeFn<Real, Kernel> pick_isa() {
 #if defined(__x86_64__)
   switch (simd_level()) {
-    case SimdLevel::kAvx512: return &range_avx512<Real, Kernel, kHeat, kN>;
-    case SimdLevel::kAvx2: return &range_avx2<Real, Kernel, kHeat, kN>;
+    case SimdLevel::kAvx512: return &range_avx512<Real, Kernel, kHeat, kN, kB>;
+    case SimdLevel::kAvx2: return &range_avx2<Real, Kernel, kHeat, kN, kB>;
     default: break;
   }
 #endif
-  return &range_generic<Real, Kernel, kHeat, kN>;
+  return &range_generic<Real, Kernel, kHeat, kN, kB>;
 }
 
-template <class Real, class Kernel>
-RangeFn<Real, Kernel> pick(const PassParams& prm) {
+template <class Real, class Kernel, bool kB>
+RangeFn<Real, Kernel> pick_terms(const PassParams& prm) {
   const int mode = !prm.artificial_stress          ? 0
                    : prm.artificial_stress_closing ? -2
                    : prm.artificial_stress_n == 4  ? 4
                                                    : -1;
   if (prm.conduction) {
-    if (mode == 0) return pick_isa<Real, Kernel, true, 0>();
-    if (mode == 4) return pick_isa<Real, Kernel, true, 4>();
-    if (mode == -2) return pick_isa<Real, Kernel, true, -2>();
-    return pick_isa<Real, Kernel, true, -1>();
+    if (mode == 0) return pick_isa<Real, Kernel, true, 0, kB>();
+    if (mode == 4) return pick_isa<Real, Kernel, true, 4, kB>();
+    if (mode == -2) return pick_isa<Real, Kernel, true, -2, kB>();
+    return pick_isa<Real, Kernel, true, -1, kB>();
   }
-  if (mode == 0) return pick_isa<Real, Kernel, false, 0>();
-  if (mode == 4) return pick_isa<Real, Kernel, false, 4>();
-  if (mode == -2) return pick_isa<Real, Kernel, false, -2>();
-  return pick_isa<Real, Kernel, false, -1>();
+  if (mode == 0) return pick_isa<Real, Kernel, false, 0, kB>();
+  if (mode == 4) return pick_isa<Real, Kernel, false, 4, kB>();
+  if (mode == -2) return pick_isa<Real, Kernel, false, -2, kB>();
+  return pick_isa<Real, Kernel, false, -1, kB>();
+}
+
+template <class Real, class Kernel>
+RangeFn<Real, Kernel> pick(const PassParams& prm) {
+  return prm.renormalise ? pick_terms<Real, Kernel, true>(prm) : pick_terms<Real, Kernel, false>(prm);
 }
 
 template <class Real, class Kernel>

@@ -2,7 +2,8 @@
 // The fused neighbour pass: one gather loop over the 3x3 cell candidates of each particle that
 // sums, in one go, the momentum (stress + artificial viscosity + artificial stress), the raw
 // velocity gradient, the artificial-viscosity heating, the XSPH correction and (optionally)
-// heat conduction. Each particle writes only its own outputs, so the OpenMP loop is race-free.
+// heat conduction, and optionally (PassParams::renormalise) the particle's own renormalisation
+// matrix B. Each particle writes only its own outputs, so the OpenMP loop is race-free.
 #include <cstddef>
 #include <cstdint>
 
@@ -22,11 +23,14 @@ struct PassInputsT {
   const Real *cxx, *cxy, *cyx, *cyy;      ///< (sigma/rho^2) B: stress term with the particle's own correction
   const Real *rxx, *rxy, *ryy;            ///< artificial stress tensor (already /rho^2)
   const Real *temperature_k;              ///< for conduction
-  const double *bxx, *bxy, *byy;          ///< renormalisation matrices (applied per particle, in double)
+  const double *bxx, *bxy, *byy;          ///< renormalisation matrices (applied per particle, in double);
+                                          ///< unused with PassParams::renormalise (B computed in the pass)
   const std::uint8_t* skip = nullptr;     ///< active zone: 1 = held particle, outputs zero, no sum
   const IndexRange* rows = nullptr;       ///< 3 per particle: NeighbourGrid::padded_rows with x_m, 2h and
                                           ///< pair_row_multiple<Real> (from the renormalisation pass), or
                                           ///< null to compute them here
+  const std::uint8_t* identity_b = nullptr;  ///< with PassParams::renormalise: 1 = B is the identity
+                                             ///< (rigid tool particles); held particles get it too
 };
 using PassInputs = PassInputsT<double>;
 using PassInputsFloat = PassInputsT<float>;
@@ -39,6 +43,8 @@ struct PassOutputs {
   double *as_power;                  ///< power of the artificial-stress forces per mass (W/kg), ledger only
   double *xsph_vx, *xsph_vy;         ///< XSPH velocity correction (m/s), already times eps
   double *conduction;                ///< conduction sum (K/m^2); dT/dt = 2k/(rho cp) * this
+  double *bxx = nullptr, *bxy = nullptr, *byy = nullptr;  ///< with PassParams::renormalise: this
+                                     ///< evaluation's B (renormalisation.hpp), which the velocity gradient uses
 };
 
 /// Constants of the pass.
@@ -52,6 +58,8 @@ struct PassParams {
   bool artificial_stress_closing = false;  ///< ArtificialStressForm::kClosingPairs
   double xsph_eps = 0.5;
   bool conduction = false;
+  bool renormalise = false;     ///< compute B = M^-1 in the pass (out.bxx..): SolverOptions::fused_renormalisation
+  double renormalise_min_det = 0.05;  ///< |det M| below this: B = identity (renormalisation.hpp)
   int threads = 1;
   BalancedBlocks* balance = nullptr;  ///< thread split kept between calls (balanced_blocks.hpp); null: equal blocks
 };

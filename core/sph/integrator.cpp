@@ -31,8 +31,10 @@ void SolverState::sort_by_cell() {
   std::vector<double>* fields[] = {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3,
                                    &p.p_pa, &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p,
                                    &p.eps_p_rate_per_s, &p.temperature_k, &ax_p, &ay_p, &drho_p, &dsxx_p, &dsyy_p,
-                                   &dsxy_p, &dszz_p, &dt_p};
-  constexpr int kFields = sizeof(fields) / sizeof(fields[0]);
+                                   &dsxy_p, &dszz_p, &dt_p, &bxx, &bxy, &byy};
+  // B of the last evaluation only where the next one reads it (fused renormalisation)
+  lagged_b = lagged_b && bxx.size() == n && bxy.size() == n && byy.size() == n;
+  const int kFields = int(sizeof(fields) / sizeof(fields[0])) - (lagged_b ? 0 : 3);
   // One scratch array per field so the threads permute whole fields independently (the serial
   // permutation was ~3 % of a step, so it capped the 2-thread speed-up). Per-thread blocks of
   // every field instead measured ~5 % slower on 2 threads (48 streams per thread at once).
@@ -162,6 +164,10 @@ double SolverState::step() {
     renorm_skip_p = renorm_skip.data();
   }
 
+  // Fused renormalisation: the force pass computes this evaluation's B for the velocity gradient;
+  // the momentum stress terms take the last evaluation's (the first step computes B first).
+  const bool fuse_b = opt.renormalise && opt.fused_renormalisation && !opt.second_order_gradient;
+  const bool b_in_pass = fuse_b && lagged_b;
   if (opt.renormalise) {  // the pass writes B of every particle (identity where skipped)
     for (auto* v : {&bxx, &bxy, &byy}) v->resize(n);
   } else {
@@ -170,7 +176,9 @@ double SolverState::step() {
     byy.assign(n, 1.0);
   }
   const bool f32 = opt.pair_precision == PairPrecision::kFloat;
-  if (opt.renormalise && f32) {
+  if (b_in_pass) {
+    for (auto* v : {&bxx_new, &bxy_new, &byy_new}) v->resize(n);
+  } else if (opt.renormalise && f32) {
     rows_f.resize(3 * n);
     renormalisation_matrices(grid, x_f.data(), y_f.data(), vol_f.data(), n, opt.kernel, h, opt.renormalise_min_det,
                              renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads, rows_f.data(), &renorm_split);
@@ -226,20 +234,33 @@ double SolverState::step() {
   prm.conduction = opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
   prm.threads = threads;
   prm.balance = &fused_split;
+  prm.renormalise = b_in_pass;
+  prm.renormalise_min_det = opt.renormalise_min_det;
   const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
                       vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
-                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held};
-  const PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
-                        qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
+                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held, nullptr, rigid_mask.data()};
+  PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
+                  qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
+  if (b_in_pass) {
+    out.bxx = bxx_new.data();
+    out.bxy = bxy_new.data();
+    out.byy = byy_new.data();
+  }
   if (f32)
     fused_pass(grid, n,
                PassInputsFloat{x_f.data(), y_f.data(), vx_f.data(), vy_f.data(), mass_f.data(), inv_rho_f.data(),
                                vol_f.data(), cxx_f.data(), cxy_f.data(), cyx_f.data(), cyy_f.data(), rxx_f.data(),
                                rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held,
-                               opt.renormalise ? rows_f.data() : nullptr},
+                               opt.renormalise && !b_in_pass ? rows_f.data() : nullptr, rigid_mask.data()},
                out, prm);
   else
     fused_pass(grid, n, in, out, prm);
+  if (b_in_pass) {  // this evaluation's B: the next one's momentum terms
+    bxx.swap(bxx_new);
+    bxy.swap(bxy_new);
+    byy.swap(byy_new);
+  }
+  lagged_b = fuse_b;
   if (opt.second_order_gradient)
     quadratic_stress_pass(grid, n, opt.kernel, h, opt.renormalise_min_det,
                           {p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), vol.data(), rho_e.data(), txx.data(),

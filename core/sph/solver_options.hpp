@@ -41,6 +41,12 @@ struct SolverOptions {
                                        ///< 0.6 leaves the outermost surface layer uncorrected: needed
                                        ///< for colliding free surfaces (rubber rings gain energy at
                                        ///< 0.05 and 0.3), but the plate then runs 13 % longer at N=6
+  bool fused_renormalisation = false;  ///< B computed inside the force pass instead of a pass of its
+                                       ///< own (one neighbour pass fewer): the velocity gradient uses
+                                       ///< this evaluation's B (exact for linear fields), the momentum
+                                       ///< stress terms (renormalise_momentum) the previous evaluation's
+                                       ///< (particles move ~1e-3 dx per step; the pair term stays
+                                       ///< antisymmetric). The first step computes B first
   bool second_order_gradient = false;  ///< quadratic-exact gradient in the stress and velocity-gradient
                                        ///< terms (quadratic_gradient.hpp): bending at coarse resolution
                                        ///< (plate at 8 across: period 1.12 -> 1.075 T_thin); two extra

@@ -45,6 +45,10 @@ class SolverState {
   std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, inv_rho, txx, txy, tyy, cxx, cxy, cyx, cyy, rxx, rxy, ryy, bxx,
       bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, qas, xsx, xsy, cond;
   std::vector<std::uint8_t> rigid_mask;
+  // SolverOptions::fused_renormalisation: bxx.. hold the last evaluation's B (permuted with the
+  // particles while lagged_b), the pass writes this evaluation's into bxx_new..
+  std::vector<double> bxx_new, bxy_new, byy_new;
+  bool lagged_b = false;
   // float copies of the pair-pass inputs (PairPrecision::kFloat only), written by the loops that
   // produce the double values; positions relative to the grid centre
   std::vector<float> x_f, y_f, vx_f, vy_f, mass_f, inv_rho_f, vol_f, t_f, cxx_f, cxy_f, cyx_f, cyy_f, rxx_f, rxy_f,

@@ -1,13 +1,14 @@
 // A fixed-work companion of bench_cutting for profilers and accuracy checks (no Google Benchmark
 // loop, so a callgrind run measures exactly `steps` solver steps):
-//   bench_cutting_profile steps [threads] [penalty] [float]   the bench_cutting scene (Ti6Al4V, feed
-//       100 um, 10 particles per feed, 300 warm-up steps), then `steps` timed steps; prints particles,
-//       particle-steps per CPU-second and the mean tool force of the timed steps. float = 1: float
-//       pair sums (SolverOptions::pair_precision).
-//   bench_cutting_profile ortho [particles_per_feed] [float] [cfl]  the coarse AA7075-T6 cut of the
-//       unit tests (feed 200 um, 1 mm): Fc, Ft, chip thickness, for comparing numerical variants.
-//   bench_cutting_profile stability [cases] [float]  `sphcut study stability --defaults-only` with
-//       the given pair precision (the study CLI has no solver options): summary table.
+//   bench_cutting_profile steps [threads] [penalty] [float] [fused]   the bench_cutting scene (Ti6Al4V,
+//       feed 100 um, 10 particles per feed, 300 warm-up steps), then `steps` timed steps; prints
+//       particles, particle-steps per CPU-second and the mean tool force of the timed steps. float = 1:
+//       float pair sums (SolverOptions::pair_precision).
+//   bench_cutting_profile ortho [particles_per_feed] [float] [cfl] [fused]  the coarse AA7075-T6 cut of
+//       the unit tests (feed 200 um, 1 mm): Fc, Ft, chip thickness, for comparing numerical variants.
+//   bench_cutting_profile stability [cases] [float] [fused]  `sphcut study stability --defaults-only`
+//       with the given pair precision (the study CLI has no solver options): summary table.
+// fused: SolverOptions::fused_renormalisation, 0 or 1; left out: the default.
 // Profile the timed steps only:
 //   valgrind --tool=callgrind --dump-instr=no --toggle-collect='*timed_steps*' bench_cutting_profile 20
 #include <time.h>
@@ -43,8 +44,8 @@ double cpu_s() {
   }
 }
 
-int run_steps(int steps, int threads, bool penalty, PairPrecision precision) {
-  Solver solver = sphcut::bench::make_cutting_bench_solver(threads, penalty, precision);
+int run_steps(int steps, int threads, bool penalty, PairPrecision precision, const SolverOptions& opts) {
+  Solver solver = sphcut::bench::make_cutting_bench_solver(threads, penalty, precision, opts);
   double fx = 0, fy = 0;
   const double c0 = cpu_s();
   const auto w0 = std::chrono::steady_clock::now();
@@ -52,36 +53,41 @@ int run_steps(int steps, int threads, bool penalty, PairPrecision precision) {
   const double cpu = cpu_s() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double n = double(solver.particles().size());
-  std::printf("%s particles %.0f steps %d threads %d cpu_s %.3f wall_s %.3f particle_steps_per_cpu_s %.4g "
+  std::printf("%s fused %d particles %.0f steps %d threads %d cpu_s %.3f wall_s %.3f particle_steps_per_cpu_s %.4g "
               "particle_steps_per_wall_s %.4g fx_n_per_mm %.6f fy_n_per_mm %.6f\n",
-              precision == PairPrecision::kFloat ? "float" : "double", n, steps, threads, cpu, wall, n * steps / cpu, n * steps / wall, 1e-3 * fx / steps, 1e-3 * fy / steps);
+              precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation), n, steps, threads, cpu, wall, n * steps / cpu, n * steps / wall, 1e-3 * fx / steps, 1e-3 * fy / steps);
   return 0;
 }
 
-int run_ortho(double ppf, PairPrecision precision, double cfl) {
+int run_ortho(double ppf, PairPrecision precision, double cfl, const SolverOptions& opts) {
   OrthogonalSpec s = sphcut::study::seed_characterisation_spec();  // AA7075-T6, rake 0, r 20 um, 10 m/s
   s.feed_um = 200;
   s.particles_per_feed = ppf;
   s.cut_length_mm = 1.0;
   s.threads = 1;
+  s.solver = opts;
   s.solver.pair_precision = precision;
   s.solver.cfl = cfl;
   const auto r = run_orthogonal(s);
-  std::printf("%s cfl %.3f ppf %.0f particles %ld steps %ld fc_n_per_mm %.4f +- %.4f ft_n_per_mm %.4f +- %.4f "
+  std::printf("%s fused %d cfl %.3f ppf %.0f particles %ld steps %ld fc_n_per_mm %.4f +- %.4f ft_n_per_mm %.4f +- %.4f "
               "chip_thickness_um %.3f chip_type %s energy_imbalance %.5f wall_s %.2f\n",
-              precision == PairPrecision::kFloat ? "float" : "double", cfl, ppf, r.particles, r.steps, r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
+              precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation), cfl, ppf, r.particles, r.steps, r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
               r.chip_thickness_um, r.chip_type.c_str(), r.energy_imbalance, r.wall_s);
   return 0;
 }
-int run_stability(int cases, PairPrecision precision) {
+int run_stability(int cases, PairPrecision precision, const SolverOptions& opts) {
   auto specs = sphcut::study::default_settings_cases(cases);
-  for (auto& s : specs) s.solver.pair_precision = precision;
+  for (auto& s : specs) {
+    s.solver.pair_precision = precision;
+    s.solver.fused_renormalisation = opts.fused_renormalisation;
+  }
   const auto outcomes = sphcut::study::run_stability_matrix(specs);
   for (const auto& c : outcomes)
     std::printf("%s %s v=%.3g feed=%.0f: %s, %ld steps, %.2f dx, imb %.4f\n", c.spec.material_name.c_str(),
                 c.spec.contact.c_str(), c.spec.speed_m_per_s, c.spec.feed_um, sphcut::study::to_string(c.verdict).c_str(),
                 c.steps, c.travel_dx, c.energy_imbalance);
-  std::printf("pair precision %s\n%s", precision == PairPrecision::kFloat ? "float" : "double",
+  std::printf("pair precision %s fused %d\n%s", precision == PairPrecision::kFloat ? "float" : "double",
+              int(opts.fused_renormalisation),
               sphcut::study::stability_summary_text(outcomes).c_str());
   return 0;
 }
@@ -91,17 +97,23 @@ int main(int argc, char** argv) {
   auto precision_arg = [&](int k) {
     return argc > k && std::atoi(argv[k]) != 0 ? PairPrecision::kFloat : PairPrecision::kDouble;
   };
+  auto options_arg = [&](int k) {
+    SolverOptions o;
+    if (argc > k) o.fused_renormalisation = std::atoi(argv[k]) != 0;
+    return o;
+  };
   if (argc >= 2 && std::strcmp(argv[1], "ortho") == 0)
-    return run_ortho(argc >= 3 ? std::atof(argv[2]) : 4.0, precision_arg(3), argc >= 5 ? std::atof(argv[4]) : 0.3);
+    return run_ortho(argc >= 3 ? std::atof(argv[2]) : 4.0, precision_arg(3), argc >= 5 ? std::atof(argv[4]) : 0.3,
+                     options_arg(5));
   if (argc >= 2 && std::strcmp(argv[1], "stability") == 0)
-    return run_stability(argc >= 3 ? std::atoi(argv[2]) : 12, precision_arg(3));
+    return run_stability(argc >= 3 ? std::atoi(argv[2]) : 12, precision_arg(3), options_arg(4));
   const int steps = argc >= 2 ? std::atoi(argv[1]) : 200;
   const int threads = argc >= 3 ? std::atoi(argv[2]) : 1;
   const bool penalty = argc >= 4 && std::atoi(argv[3]) != 0;
   if (steps <= 0 || threads <= 0) {
-    std::fprintf(stderr, "usage: bench_cutting_profile steps [threads] [penalty 0|1] [float 0|1] | ortho [ppf] "
-                         "[float 0|1] [cfl]\n");
+    std::fprintf(stderr, "usage: bench_cutting_profile steps [threads] [penalty 0|1] [float 0|1] [fused 0|1] | "
+                         "ortho [ppf] [float 0|1] [cfl] [fused 0|1] | stability [cases] [float 0|1] [fused 0|1]\n");
     return 2;
   }
-  return run_steps(steps, threads, penalty, precision_arg(4));
+  return run_steps(steps, threads, penalty, precision_arg(4), options_arg(5));
 }

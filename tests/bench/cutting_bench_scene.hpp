@@ -11,8 +11,10 @@
 
 namespace sphcut::bench {
 
+/// opts: the solver options apart from threads and pair precision (defaults unless given).
 inline sph::Solver make_cutting_bench_solver(int threads, bool penalty,
-                                             sph::PairPrecision precision = sph::PairPrecision::kDouble) {
+                                             sph::PairPrecision precision = sph::PairPrecision::kDouble,
+                                             sph::SolverOptions opts = {}) {
   using namespace sph;
   const Material mat = find_material("Ti6Al4V-Johnson");
   const ToolProfile tool({0, 7, 10e-6, 0, 0}, 4e-3);
@@ -21,7 +23,6 @@ inline sph::Solver make_cutting_bench_solver(int threads, bool penalty,
   so.particles_per_feed = 10;
   so.cut_length_m = 1e-3;
   const SceneLayout scene = plan_scene(so, tool);
-  SolverOptions opts;
   opts.threads = threads;
   opts.pair_precision = precision;
   Solver solver(build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, !penalty), mat, opts,

@@ -38,7 +38,8 @@ nlohmann::json solver_json(const SolverOptions& s) {
           {"rate_hardening", s.rate_hardening}, {"tool_stress_from_material", s.tool_stress_from_material},
           {"tool_shear_from_material", s.tool_shear_from_material},
           {"stress_estimate_from_actual_rate", s.stress_estimate_from_actual_rate},
-          {"pair_precision", s.pair_precision == PairPrecision::kFloat ? "float" : "double"}};
+          {"pair_precision", s.pair_precision == PairPrecision::kFloat ? "float" : "double"},
+          {"fused_renormalisation", s.fused_renormalisation}};
 }
 }  // namespace
 

@@ -182,13 +182,18 @@ TEST(SolverThreads, TheCuttingBenchmarkSceneGivesTheSameBitsOnOneAndTwoThreads) 
   struct Case {
     bool penalty;
     PairPrecision precision;
+    bool fused;  // SolverOptions::fused_renormalisation
     const char* what;
   };
-  for (const Case c : {Case{false, PairPrecision::kDouble, "tool particles, double"},
-                       Case{true, PairPrecision::kDouble, "penalty, double"},
-                       Case{false, PairPrecision::kFloat, "tool particles, float"}}) {
-    Solver one = sphcut::bench::make_cutting_bench_solver(1, c.penalty, c.precision);
-    Solver two = sphcut::bench::make_cutting_bench_solver(2, c.penalty, c.precision);
+  for (const Case c : {Case{false, PairPrecision::kDouble, false, "tool particles, double"},
+                       Case{true, PairPrecision::kDouble, false, "penalty, double"},
+                       Case{false, PairPrecision::kFloat, false, "tool particles, float"},
+                       Case{false, PairPrecision::kDouble, true, "tool particles, double, fused renormalisation"},
+                       Case{false, PairPrecision::kFloat, true, "tool particles, float, fused renormalisation"}}) {
+    SolverOptions opts;
+    opts.fused_renormalisation = c.fused;
+    Solver one = sphcut::bench::make_cutting_bench_solver(1, c.penalty, c.precision, opts);
+    Solver two = sphcut::bench::make_cutting_bench_solver(2, c.penalty, c.precision, opts);
     ASSERT_GE(two.particles().size(), 4096u) << "below 2 x 2048 particles the solver runs one thread";
     // The penalty tool reaches the material only after ~1000 steps of this scene.
     const int steps = c.penalty ? 1400 : 40;
