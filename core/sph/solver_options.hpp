@@ -46,7 +46,9 @@ struct SolverOptions {
                                        ///< this evaluation's B (exact for linear fields), the momentum
                                        ///< stress terms (renormalise_momentum) the previous evaluation's
                                        ///< (particles move ~1e-3 dx per step; the pair term stays
-                                       ///< antisymmetric). The first step computes B first
+                                       ///< antisymmetric). The first step computes B first. +1.5-4.7 %
+                                       ///< particle-steps/s (README); not the default: the coarse-cut
+                                       ///< regression test (a chaotic single run) finds no steady window
   bool second_order_gradient = false;  ///< quadratic-exact gradient in the stress and velocity-gradient
                                        ///< terms (quadratic_gradient.hpp): bending at coarse resolution
                                        ///< (plate at 8 across: period 1.12 -> 1.075 T_thin); two extra
