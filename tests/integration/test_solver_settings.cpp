@@ -39,6 +39,7 @@ v1::SolverSettings all_options_changed() {
   s.set_renormalise(false);
   s.set_renormalise_min_det(0.3);
   s.set_renormalise_momentum(false);
+  s.set_fused_renormalisation(true);
   s.set_heat_conduction(true);
   s.set_thermal_softening(false);
   s.set_rate_hardening(false);
@@ -117,6 +118,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(solver["renormalise"], p.renormalise());
   EXPECT_EQ(solver["renormalise_min_det"], p.renormalise_min_det());
   EXPECT_EQ(solver["renormalise_momentum"], p.renormalise_momentum());
+  EXPECT_EQ(solver["fused_renormalisation"], p.fused_renormalisation());
   EXPECT_EQ(solver["heat_conduction"], p.heat_conduction());
   EXPECT_EQ(solver["thermal_softening"], p.thermal_softening());
   EXPECT_EQ(solver["rate_hardening"], p.rate_hardening());
