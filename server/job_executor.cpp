@@ -45,8 +45,9 @@ void JobExecutor::run_characterization(v1::Job& job, const RunContext& ctx) cons
     return;
   }
   // The job's runs are independent: with a thread budget of T they run T at a time with one
-  // OpenMP thread each (2 single-thread runs on 2 cores beat one 2-thread run by ~1.3x), one at
-  // a time with T threads when there is only one. Results keep the feed-major order, and a run's
+  // OpenMP thread each (2 single-thread runs on 2 cores beat one 2-thread run by ~1.3x, and a
+  // characterisation scene of ~1800 particles uses one thread anyway: one per 2048 particles),
+  // one at a time with T threads when there is only one. Results keep the feed-major order, and a run's
   // numbers do not depend on its thread count, so the set is the same either way.
   const int n = spec.feeds_um_size(), m = characterization_realisations(spec), total = n * m;
   const int at_once = std::max(1, std::min(total, ctx.threads));
