@@ -13,10 +13,9 @@
 #include "core/common/version.hpp"
 #include "server/material_convert.hpp"
 
-#include "core/coeff/missing_chip_thickness.hpp"
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/sph/cutting/realisation.hpp"
-#include "core/study/ensemble_stat.hpp"
+#include "core/study/ensemble_fit.hpp"
 
 namespace sphcut::server {
 namespace {
@@ -117,16 +116,14 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
   for (double feed : spec.feeds_um()) runner.validate(feed_run_spec(spec, feed));
 }
 
-v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg) {
-  // A coarse run may measure no chip (hc = 0): its row takes the mean chip ratio of the others, so
-  // its forces still enter the force lines; the set's fit_note says so.
-  std::vector<coeff::OrthogonalSample> samples;
-  for (const auto& r : runs)  // width 1 mm
-    samples.push_back({r.feed_um() * 1e-3, r.fc_n_per_mm(), r.ft_n_per_mm(), r.chip_thickness_um() * 1e-3});
-  const std::string note = coeff::fill_missing_chip_thickness(samples);
-  const coeff::OrthogonalFit fit = coeff::fit_orthogonal(samples, 1.0, rake_deg);
+v1::CoefficientSet fit_ensemble(const std::vector<v1::OrthogonalResult>& runs, int n, double rake_deg) {
+  // The fit itself is the core's (study::fit_ensemble): this only maps it onto the proto.
+  std::vector<study::RunForces> forces;
+  for (const auto& r : runs) forces.push_back({r.feed_um(), r.fc_n_per_mm(), r.ft_n_per_mm(), r.chip_thickness_um()});
+  const study::EnsembleFit e = study::fit_ensemble(forces, n, rake_deg);
+  const coeff::OrthogonalFit& fit = e.fit;
   v1::CoefficientSet set;
-  set.set_fit_note(note);
+  set.set_fit_note(e.fit_note);
   set.set_kte_n_per_mm(fit.kte_n_per_mm);
   set.set_kre_n_per_mm(fit.kre_n_per_mm);
   set.set_ktc_n_per_mm2(fit.ktc_n_per_mm2);
@@ -142,64 +139,16 @@ v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& run
   set.set_friction_angle_deg(fit.friction_angle_deg);
   set.set_rake_deg(rake_deg);
   for (const auto& r : runs) *set.add_samples() = r;
-  // One realisation per feed: no ensemble spread to report.
-  const double nan = std::nan("");
-  v1::EnsembleError* e = set.mutable_ensemble_error();
-  e->set_realisations(1);
-  for (auto setter : {&v1::EnsembleError::set_shear_angle_deg, &v1::EnsembleError::set_shear_stress_mpa,
-                      &v1::EnsembleError::set_friction_angle_deg, &v1::EnsembleError::set_ktc_n_per_mm2,
-                      &v1::EnsembleError::set_kfc_n_per_mm2, &v1::EnsembleError::set_kte_n_per_mm,
-                      &v1::EnsembleError::set_kre_n_per_mm})
-    (e->*setter)(nan);
-  return set;
-}
-
-v1::CoefficientSet fit_ensemble(const std::vector<v1::OrthogonalResult>& runs, int n, double rake_deg) {
-  if (n < 1 || runs.size() % std::size_t(n) != 0)
-    throw InvalidArgument("realisations", "the runs are not a whole number of ensembles");
-  if (n == 1) return fit_coefficients(runs, rake_deg);
-  const std::size_t feeds = runs.size() / std::size_t(n);
-  std::vector<v1::OrthogonalResult> means;
-  for (std::size_t k = 0; k < feeds; ++k) {
-    std::vector<double> fc, ft, hc;
-    for (int r = 0; r < n; ++r) {
-      const auto& run = runs[k * n + r];
-      fc.push_back(run.fc_n_per_mm()), ft.push_back(run.ft_n_per_mm()), hc.push_back(run.chip_thickness_um());
-    }
-    v1::OrthogonalResult m;
-    m.set_feed_um(runs[k * n].feed_um());
-    const auto sfc = study::ensemble_stat(fc), sft = study::ensemble_stat(ft), shc = study::ensemble_stat_of_measured(hc);
-    m.set_fc_n_per_mm(sfc.mean), m.set_fc_stderr_n_per_mm(sfc.stderr_);
-    m.set_ft_n_per_mm(sft.mean), m.set_ft_stderr_n_per_mm(sft.stderr_);
-    m.set_chip_thickness_um(shc.mean);
-    means.push_back(m);
-  }
-  v1::CoefficientSet set = fit_coefficients(means, rake_deg);
-  std::vector<v1::CoefficientSet> fits;
-  for (int r = 0; r < n; ++r) {
-    std::vector<v1::OrthogonalResult> one;
-    for (std::size_t k = 0; k < feeds; ++k) one.push_back(runs[k * n + r]);
-    fits.push_back(fit_coefficients(one, rake_deg));
-  }
-  auto se = [&](double (v1::CoefficientSet::*get)() const) {
-    std::vector<double> v;
-    for (const auto& f : fits) v.push_back((f.*get)());
-    return study::ensemble_stat(v).stderr_;
-  };
-  v1::EnsembleError* e = set.mutable_ensemble_error();
-  e->set_realisations(n);
-  e->set_shear_angle_deg(se(&v1::CoefficientSet::shear_angle_deg));
-  e->set_shear_stress_mpa(se(&v1::CoefficientSet::shear_stress_mpa));
-  e->set_friction_angle_deg(se(&v1::CoefficientSet::friction_angle_deg));
-  e->set_ktc_n_per_mm2(se(&v1::CoefficientSet::ktc_n_per_mm2));
-  e->set_kfc_n_per_mm2(se(&v1::CoefficientSet::kfc_n_per_mm2));
-  e->set_kte_n_per_mm(se(&v1::CoefficientSet::kte_n_per_mm));
-  e->set_kre_n_per_mm(se(&v1::CoefficientSet::kre_n_per_mm));
-  set.clear_samples();
-  for (const auto& r : runs) *set.add_samples() = r;
-  for (int r = 0; r < n; ++r)
-    if (!fits[r].fit_note().empty())
-      set.set_fit_note(set.fit_note() + "realisation " + std::to_string(r) + ": " + fits[r].fit_note());
+  // Standard errors over the N per-realisation fits (NaN for one realisation: no spread).
+  v1::EnsembleError* err = set.mutable_ensemble_error();
+  err->set_realisations(n);
+  err->set_shear_angle_deg(e.error.shear_angle_deg.stderr_);
+  err->set_shear_stress_mpa(e.error.shear_stress_mpa.stderr_);
+  err->set_friction_angle_deg(e.error.friction_angle_deg.stderr_);
+  err->set_ktc_n_per_mm2(e.error.ktc_n_per_mm2.stderr_);
+  err->set_kfc_n_per_mm2(e.error.kfc_n_per_mm2.stderr_);
+  err->set_kte_n_per_mm(e.error.kte_n_per_mm.stderr_);
+  err->set_kre_n_per_mm(e.error.kre_n_per_mm.stderr_);
   return set;
 }
 

@@ -39,14 +39,10 @@ v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_u
 /// run spec valid.
 void validate_characterization(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner);
 
-/// Fits Kte, Kre, Ktc, Kfc and phi_c, tau_s, beta_a from runs at >= 2 feeds (forces per mm
-/// width). Fills values and fit statistics; the caller adds name and provenance. Throws
-/// FailedPrecondition when the core fit is not in this build.
-v1::CoefficientSet fit_coefficients(const std::vector<v1::OrthogonalResult>& runs, double rake_deg);
-
-/// An ensemble: `runs` feed-major (feed 0 realisations 0..N-1, feed 1, ...). N = 1 is
-/// fit_coefficients. Otherwise the fit is on each feed's mean Fc, Ft, hc (the samples are all
-/// runs) and ensemble_error holds the standard errors over the N per-realisation fits.
+/// Fits Kte, Kre, Ktc, Kfc and phi_c, tau_s, beta_a (study::fit_ensemble) from `runs` at >= 2
+/// feeds (forces per mm width), feed-major (feed 0 realisations 0..N-1, feed 1, ...): on each
+/// feed's mean Fc, Ft, hc; ensemble_error holds the standard errors over the N per-realisation
+/// fits (NaN for N = 1). The samples are all runs; the caller adds name and provenance.
 v1::CoefficientSet fit_ensemble(const std::vector<v1::OrthogonalResult>& runs, int realisations, double rake_deg);
 
 }  // namespace sphcut::server

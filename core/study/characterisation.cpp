@@ -16,23 +16,6 @@
 
 namespace sphcut::study {
 namespace {
-// Forces are per mm of width, so width 1 mm gives them in N.
-coeff::OrthogonalSample sample(double feed_um, double fc, double ft, double hc_um) {
-  return {feed_um * 1e-3, fc, ft, hc_um * 1e-3};
-}
-
-CoefficientError coefficient_error(const std::vector<coeff::OrthogonalFit>& fits) {
-  auto stat = [&](double coeff::OrthogonalFit::*m) {
-    std::vector<double> v;
-    for (const auto& f : fits) v.push_back(f.*m);
-    return ensemble_stat(v);
-  };
-  using F = coeff::OrthogonalFit;
-  return {stat(&F::shear_angle_deg), stat(&F::shear_stress_mpa), stat(&F::friction_angle_deg),
-          stat(&F::ktc_n_per_mm2),   stat(&F::kfc_n_per_mm2),    stat(&F::kte_n_per_mm),
-          stat(&F::kre_n_per_mm)};
-}
-
 // Standard error as a percentage of the mean-force fit's value.
 double pct(const EnsembleStat& s, double value) { return 100 * s.stderr_ / std::fabs(value); }
 
@@ -87,33 +70,15 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
     t.particle_steps += double(done[i].result.particles) * double(done[i].result.steps);
   }
 
-  std::vector<coeff::OrthogonalSample> mean_samples;
-  for (std::size_t k = 0; k < feeds_um.size(); ++k) {
-    std::vector<double> fc, ft, hc;
-    for (int r = 0; r < n; ++r) {
-      const auto& res = t.runs[k * n + r].result;
-      fc.push_back(res.fc_n_per_mm), ft.push_back(res.ft_n_per_mm), hc.push_back(res.chip_thickness_um);
-    }
-    t.feeds.push_back({feeds_um[k], ensemble_stat(fc), ensemble_stat(ft), ensemble_stat_of_measured(hc)});
-    const auto& f = t.feeds.back();
-    mean_samples.push_back(sample(f.feed_um, f.fc_n_per_mm.mean, f.ft_n_per_mm.mean, f.hc_um.mean));
-  }
-  t.fit_note = coeff::fill_missing_chip_thickness(mean_samples);
-  t.fit = coeff::fit_orthogonal(mean_samples, 1.0, base.rake_deg);
-  if (n >= 2) {
-    for (int r = 0; r < n; ++r) {
-      std::vector<coeff::OrthogonalSample> samples;
-      for (std::size_t k = 0; k < feeds_um.size(); ++k) {
-        const auto& res = t.runs[k * n + r].result;
-        samples.push_back(sample(feeds_um[k], res.fc_n_per_mm, res.ft_n_per_mm, res.chip_thickness_um));
-      }
-      coeff::fill_missing_chip_thickness(samples);
-      t.realisation_fits.push_back(coeff::fit_orthogonal(samples, 1.0, base.rake_deg));
-    }
-  } else {
-    t.realisation_fits.push_back(t.fit);
-  }
-  t.error = coefficient_error(t.realisation_fits);
+  std::vector<RunForces> forces;
+  for (const auto& r : t.runs)
+    forces.push_back({r.feed_um, r.result.fc_n_per_mm, r.result.ft_n_per_mm, r.result.chip_thickness_um});
+  EnsembleFit e = fit_ensemble(forces, n, base.rake_deg);
+  t.feeds = std::move(e.feeds);
+  t.fit = e.fit;
+  t.fit_note = std::move(e.fit_note);
+  t.realisation_fits = std::move(e.realisation_fits);
+  t.error = e.error;
   t.total_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return t;
 }

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/coeff/missing_chip_thickness.hpp"
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/study/convergence_study.hpp"
+#include "core/study/ensemble_fit.hpp"
 #include "core/study/ensemble_stat.hpp"
 
 namespace sphcut::study {
@@ -23,25 +23,13 @@ struct CharacterisationRun {
   sph::OrthogonalResult result;
 };
 
-/// One feed over its realisations.
-struct CharacterisationFeed {
-  double feed_um = 0;
-  EnsembleStat fc_n_per_mm, ft_n_per_mm, hc_um;
-};
-
-/// Mean and standard error over the N per-realisation fits (realisation r of every feed).
-struct CoefficientError {
-  EnsembleStat shear_angle_deg, shear_stress_mpa, friction_angle_deg, ktc_n_per_mm2, kfc_n_per_mm2, kte_n_per_mm,
-      kre_n_per_mm;
-};
-
 struct CharacterisationTiming {
   int realisations = 1, threads = 1;     ///< ensemble size per feed; runs at once
   std::vector<CharacterisationRun> runs;  ///< feed-major: feed 0 realisations 0..N-1, feed 1, ...
   std::vector<CharacterisationFeed> feeds;
   coeff::OrthogonalFit fit{};             ///< on the mean Fc, Ft, hc of each feed
-  std::string fit_note;                   ///< feeds that measured no chip (coeff::fill_missing_chip_thickness)
-  std::vector<coeff::OrthogonalFit> realisation_fits;  ///< one per realisation (N >= 2 only)
+  std::string fit_note;                   ///< feeds that measured no chip (study::fit_ensemble)
+  std::vector<coeff::OrthogonalFit> realisation_fits;  ///< one per realisation (the mean fit when N = 1)
   CoefficientError error{};               ///< from realisation_fits (NaN errors when N = 1)
   double total_wall_s = 0;                ///< all runs plus the fits
   double total_cpu_s = 0;                 ///< sum of the runs' CPU seconds
