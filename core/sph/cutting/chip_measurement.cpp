@@ -130,7 +130,7 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
   m.chip_ratio = h / m.thickness_m;
   const auto seg = analyse_segments(m.profile);
   // The last feed of arc length is the chip tip, formed as the tool entered (measured: strain
-  // 0.5-1.0 there against 1.1-2.5 along the rest of every chip, README section 7).
+  // 0.39-0.83 in its last slice against 0.92-2.78 along the rest, 9 of 10 chips, README section 7).
   const auto bands = analyse_shear_bands(m.profile, h);
   m.segmentation_degree = seg.degree;
   m.thickness_segmented = seg.segmented;
