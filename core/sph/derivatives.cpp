@@ -29,7 +29,7 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
                                              const PassParams& prm, const Kernel& kern) {
   using T = Real;
   const T h = T(prm.h_m), eta2 = T(0.01 * prm.h_m * prm.h_m), c0 = T(prm.c0_m_per_s);
-  const double support = 2.0 * prm.h_m;
+  const double support = prm.trim_support_m > 0 ? prm.trim_support_m : 2.0 * prm.h_m;
   const T alpha = T(prm.av_alpha), beta = T(prm.av_beta), inv_wdx = T(prm.inv_w_dx);
   const int n_runtime = prm.artificial_stress_n;
   const T* __restrict x = in.x_m;
@@ -48,6 +48,7 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
   const T* __restrict ryy = in.ryy;
   const T* __restrict temp = in.temperature_k;
   constexpr int kL = pair_row_multiple<T>;
+  const T* __restrict trim_x = in.trim_x ? in.trim_x : x;
   NeighbourGrid::RowTrim trim;
 
   for (std::size_t a = a0; a < a1; ++a) {
@@ -65,7 +66,7 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
     if (in.rows)
       rows = in.rows + 3 * a;
     else
-      grid.padded_rows<T>(a, local, kL, x, support, trim);
+      grid.padded_rows<T>(a, local, kL, trim_x, support, trim);
     const T xa = x[a], ya = y[a], vxa = vx[a], vya = vy[a], inv_rhoa = inv_rho[a];
     const T cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const T rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];

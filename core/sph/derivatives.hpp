@@ -31,6 +31,8 @@ struct PassInputsT {
                                           ///< null to compute them here
   const std::uint8_t* identity_b = nullptr;  ///< with PassParams::renormalise: 1 = B is the identity
                                              ///< (rigid tool particles); held particles get it too
+  const Real* trim_x = nullptr;  ///< x (same origin as x_m) at the last cell sort, which orders the rows
+                                 ///< (SolverOptions::neighbour_skin); null: x_m
 };
 using PassInputs = PassInputsT<double>;
 using PassInputsFloat = PassInputsT<float>;
@@ -60,6 +62,7 @@ struct PassParams {
   bool conduction = false;
   bool renormalise = false;     ///< compute B = M^-1 in the pass (out.bxx..): SolverOptions::fused_renormalisation
   double renormalise_min_det = 0.05;  ///< |det M| below this: B = identity (renormalisation.hpp)
+  double trim_support_m = 0;    ///< half-width of the row trims: the grid's support (2h + skin); 0: 2h
   int threads = 1;
   BalancedBlocks* balance = nullptr;  ///< thread split kept between calls (balanced_blocks.hpp); null: equal blocks
 };

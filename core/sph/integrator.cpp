@@ -26,7 +26,22 @@ using detail::kWork;
 
 void SolverState::sort_by_cell() {
   const std::size_t n = p.size();
-  grid.build(p.x_m.data(), p.y_m.data(), n, 2.0 * h, threads);
+  // Verlet skin: cells one support + skin tall keep every pair closer than 2h in each other's 3x3
+  // cells until some particle has moved skin/2 from where the last sort saw it.
+  const double skin = opt.neighbour_skin * 2.0 * h;
+  if (skin > 0 && built_n == n && x_built.size() == n) {
+    const double limit2 = 0.25 * skin * skin;
+    double d2max = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : d2max)
+    for (std::size_t a = 0; a < n; ++a) {
+      const double ddx = p.x_m[a] - x_built[a], ddy = p.y_m[a] - y_built[a];
+      d2max = std::max(d2max, ddx * ddx + ddy * ddy);
+    }
+    if (d2max < limit2) return;  // NaN positions fail this test too: the build reports them
+  }
+  grid_support_m = 2.0 * h + skin;
+  ++grid_builds;
+  grid.build(p.x_m.data(), p.y_m.data(), n, grid_support_m, threads);
   const auto& order = grid.order();
   std::vector<double>* fields[] = {&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.mass_kg_per_m, &p.rho_kg_per_m3,
                                    &p.p_pa, &p.sxx_pa, &p.sxy_pa, &p.syy_pa, &p.szz_pa, &p.eps_p,
@@ -46,6 +61,16 @@ void SolverState::sort_by_cell() {
     } else {
       apply_order(p.kind, order, scratch_u8);
       apply_order(p.id, order, scratch_i32);
+    }
+  }
+  if (skin > 0) {
+    x_built = p.x_m;
+    y_built = p.y_m;
+    built_n = n;
+    if (opt.pair_precision == PairPrecision::kFloat) {
+      xf_built.resize(n);
+      const double x0 = grid.centre_x_m();
+      for (std::size_t a = 0; a < n; ++a) xf_built[a] = float(p.x_m[a] - x0);
     }
   }
 }
@@ -181,7 +206,8 @@ double SolverState::step() {
   } else if (opt.renormalise && f32) {
     rows_f.resize(3 * n);
     renormalisation_matrices(grid, x_f.data(), y_f.data(), vol_f.data(), n, opt.kernel, h, opt.renormalise_min_det,
-                             renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads, rows_f.data(), &renorm_split);
+                             renorm_skip_p, bxx.data(), bxy.data(), byy.data(), threads, rows_f.data(), &renorm_split,
+                             opt.neighbour_skin > 0 ? xf_built.data() : nullptr, grid_support_m);
   }
   else if (opt.renormalise)
     renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
@@ -236,9 +262,12 @@ double SolverState::step() {
   prm.balance = &fused_split;
   prm.renormalise = b_in_pass;
   prm.renormalise_min_det = opt.renormalise_min_det;
+  prm.trim_support_m = grid_support_m;
+  const bool skin = opt.neighbour_skin > 0;
   const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
                       vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
-                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held, nullptr, rigid_mask.data()};
+                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held, nullptr, rigid_mask.data(),
+                      skin ? x_built.data() : nullptr};
   PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                   qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
   if (b_in_pass) {
@@ -251,7 +280,8 @@ double SolverState::step() {
                PassInputsFloat{x_f.data(), y_f.data(), vx_f.data(), vy_f.data(), mass_f.data(), inv_rho_f.data(),
                                vol_f.data(), cxx_f.data(), cxy_f.data(), cyx_f.data(), cyy_f.data(), rxx_f.data(),
                                rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held,
-                               opt.renormalise && !b_in_pass ? rows_f.data() : nullptr, rigid_mask.data()},
+                               opt.renormalise && !b_in_pass ? rows_f.data() : nullptr, rigid_mask.data(),
+                               skin ? xf_built.data() : nullptr},
                out, prm);
   else
     fused_pass(grid, n, in, out, prm);

@@ -23,13 +23,14 @@ template <class Real, class Kernel>
                                                         const Real* vol, std::size_t a0, std::size_t a1,
                                                         const Kernel& kern, double support_m, double min_det,
                                                         const std::uint8_t* skip, double* bxx, double* bxy,
-                                                        double* byy, IndexRange* rows_out) {
+                                                        double* byy, IndexRange* rows_out, const Real* trim_src) {
   std::size_t fallbacks = 0;
   // Double: no x trimming, the scans cost more than this cheap pair body saves (callgrind +19 %).
   // Float: trimming makes a row one 16-lane vector instead of two, and the rows are the fused
   // pass's own (same positions, support and width): handed on in rows_out when given.
   constexpr int kL = pair_row_multiple<Real>;
-  const Real* trim_x = sizeof(Real) == 4 ? x : nullptr;
+  // trim_src: the positions that ordered the rows (SolverOptions::neighbour_skin), else x
+  const Real* trim_x = sizeof(Real) == 4 ? (trim_src ? trim_src : x) : nullptr;
   NeighbourGrid::RowTrim trim;
   for (std::size_t a = a0; a < a1; ++a) {
     IndexRange local[3];
@@ -77,34 +78,35 @@ template <class Real, class Kernel>
 template <class Real, class Kernel>
 using RangeFn = std::size_t (*)(const NeighbourGrid&, const Real*, const Real*, const Real*, std::size_t,
                                 std::size_t, const Kernel&, double, double, const std::uint8_t*, double*, double*,
-                                double*, IndexRange*);
+                                double*, IndexRange*, const Real*);
 
 template <class Real, class Kernel>
 std::size_t range_generic(const NeighbourGrid& g, const Real* x, const Real* y, const Real* vol,
                           std::size_t a0, std::size_t a1, const Kernel& k, double support_m, double min_det,
-                          const std::uint8_t* skip, double* bxx, double* bxy, double* byy, IndexRange* rows) {
-  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows);
+                          const std::uint8_t* skip, double* bxx, double* bxy, double* byy, IndexRange* rows, const Real* trim_src) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows, trim_src);
 }
 #if defined(__x86_64__)
 template <class Real, class Kernel>
 [[gnu::target("avx2,fma")]] std::size_t range_avx2(const NeighbourGrid& g, const Real* x, const Real* y,
                                                    const Real* vol, std::size_t a0, std::size_t a1,
                                                    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip,
-                                                   double* bxx, double* bxy, double* byy, IndexRange* rows) {
-  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows);
+                                                   double* bxx, double* bxy, double* byy, IndexRange* rows, const Real* trim_src) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows, trim_src);
 }
 template <class Real, class Kernel>
 [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] std::size_t range_avx512(
     const NeighbourGrid& g, const Real* x, const Real* y, const Real* vol, std::size_t a0, std::size_t a1,
-    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy, IndexRange* rows) {
-  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows);
+    const Kernel& k, double support_m, double min_det, const std::uint8_t* skip, double* bxx, double* bxy, double* byy, IndexRange* rows, const Real* trim_src) {
+  return matrices_body(g, x, y, vol, a0, a1, k, support_m, min_det, skip, bxx, bxy, byy, rows, trim_src);
 }
 #endif
 
 template <class Real, class Kernel>
 std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, const Real* vol,
                      std::size_t n, const Kernel& kern, double support_m, double min_det, const std::uint8_t* skip, double* bxx,
-                     double* bxy, double* byy, int threads, IndexRange* rows, BalancedBlocks* balance) {
+                     double* bxy, double* byy, int threads, IndexRange* rows, BalancedBlocks* balance,
+                     const Real* trim_src = nullptr) {
   RangeFn<Real, Kernel> fn = &range_generic<Real, Kernel>;
 #if defined(__x86_64__)
   if (simd_level() == SimdLevel::kAvx512) fn = &range_avx512<Real, Kernel>;
@@ -114,7 +116,7 @@ std::size_t matrices(const NeighbourGrid& grid, const Real* x, const Real* y, co
   // else the split of the step's other loops (thread_blocks.hpp).
   std::size_t fallbacks = 0;
   auto block = [&](std::size_t a0, std::size_t a1) {
-    const std::size_t f = fn(grid, x, y, vol, a0, a1, kern, support_m, min_det, skip, bxx, bxy, byy, rows);
+    const std::size_t f = fn(grid, x, y, vol, a0, a1, kern, support_m, min_det, skip, bxx, bxy, byy, rows, trim_src);
 #pragma omp atomic
     fallbacks += f;
   };
@@ -145,12 +147,14 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x,
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x, const float* y, const float* vol,
                                      std::size_t n, KernelKind kernel, double h_m, double min_det,
                                      const std::uint8_t* skip, double* bxx, double* bxy, double* byy,
-                                     int threads, IndexRange* rows, BalancedBlocks* balance) {
+                                     int threads, IndexRange* rows, BalancedBlocks* balance,
+                                     const float* trim_x, double trim_support_m) {
+  const double support = trim_support_m > 0 ? trim_support_m : 2.0 * h_m;
   if (kernel == KernelKind::kWendlandC2)
-    return matrices(grid, x, y, vol, n, WendlandC2KernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                    threads, rows, balance);
-  return matrices(grid, x, y, vol, n, CubicSplineKernelT<float>(h_m), 2.0 * h_m, min_det, skip, bxx, bxy, byy,
-                  threads, rows, balance);
+    return matrices(grid, x, y, vol, n, WendlandC2KernelT<float>(h_m), support, min_det, skip, bxx, bxy, byy,
+                    threads, rows, balance, trim_x);
+  return matrices(grid, x, y, vol, n, CubicSplineKernelT<float>(h_m), support, min_det, skip, bxx, bxy, byy,
+                  threads, rows, balance, trim_x);
 }
 
 std::vector<Eigen::Vector2d> sph_gradient(const ParticleSet& p, const std::vector<double>& f, double h_m,

@@ -25,10 +25,13 @@ std::size_t renormalisation_matrices(const NeighbourGrid& grid, const double* x_
 /// and lane sums (SolverOptions::pair_precision = kFloat); det M and B in double. rows (may be
 /// null; else 3 n entries): the padded, x-trimmed candidate rows of every particle (skipped ones
 /// included), the fused pass's own, handed on (PassInputsT::rows) so that it need not redo them.
+/// trim_x, trim_support_m (SolverOptions::neighbour_skin): the positions that ordered the rows and
+/// the trims' half-width; null / 0: x_m and 2h.
 std::size_t renormalisation_matrices(const NeighbourGrid& grid, const float* x_m, const float* y_m,
                                      const float* volume_m2, std::size_t n, KernelKind kernel, double h_m,
                                      double min_det, const std::uint8_t* skip_mask, double* bxx, double* bxy,
                                      double* byy, int threads, IndexRange* rows = nullptr,
-                                     BalancedBlocks* balance = nullptr);
+                                     BalancedBlocks* balance = nullptr, const float* trim_x = nullptr,
+                                     double trim_support_m = 0);
 
 }  // namespace sphcut::sph

@@ -74,6 +74,7 @@ Solver& Solver::operator=(Solver&&) noexcept = default;
 double Solver::step() { return state_->step(); }
 double Solver::time_s() const { return state_->time; }
 long Solver::steps() const { return state_->steps; }
+long Solver::cell_sorts() const { return state_->grid_builds; }
 double Solver::dx_m() const { return state_->dx; }
 double Solver::h_m() const { return state_->h; }
 double Solver::last_dt_s() const { return state_->last_dt; }

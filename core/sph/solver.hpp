@@ -33,6 +33,7 @@ class Solver {
   double step();
   double time_s() const;   ///< simulated time
   long steps() const;      ///< steps taken
+  long cell_sorts() const;  ///< cell sorts done (every step unless SolverOptions::neighbour_skin)
   double dx_m() const;     ///< initial particle spacing
   double h_m() const;      ///< smoothing length
   double last_dt_s() const;  ///< dt of the last step (0 before the first)

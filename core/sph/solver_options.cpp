@@ -18,6 +18,7 @@ void validate(const SolverOptions& o) {
     throw InvalidArgument("solver.artificial_stress_form", "must be kGrayMonaghan or kClosingPairs");
   require_in_range("solver.xsph_eps", o.xsph_eps, 0.0, 1.0);
   require_in_range("solver.cfl", o.cfl, 1e-6, 1.0);
+  require_in_range("solver.neighbour_skin", o.neighbour_skin, 0.0, 0.5);
   if (!(o.max_dt_s > 0)) throw InvalidArgument("solver.max_dt_s", "must be > 0 (infinity = no bound)");
   if (o.pair_precision != PairPrecision::kDouble && o.pair_precision != PairPrecision::kFloat)
     throw InvalidArgument("solver.pair_precision", "must be kDouble or kFloat");

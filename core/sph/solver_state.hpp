@@ -55,6 +55,13 @@ class SolverState {
       ryy_f;
   std::vector<IndexRange> rows_f;  // padded candidate rows of the float passes (3 per particle)
   NeighbourGrid grid;
+  // SolverOptions::neighbour_skin: positions at the last cell sort (sorted order; float ones relative
+  // to the grid centre for the float passes), which the row trims use, and the sort's support
+  std::vector<double> x_built, y_built;
+  std::vector<float> xf_built;
+  std::size_t built_n = 0;
+  double grid_support_m = 0;
+  long grid_builds = 0;
   BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;

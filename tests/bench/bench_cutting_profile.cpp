@@ -53,9 +53,10 @@ int run_steps(int steps, int threads, bool penalty, PairPrecision precision, con
   const double cpu = cpu_s() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double n = double(solver.particles().size());
-  std::printf("%s fused %d particles %.0f steps %d threads %d cpu_s %.3f wall_s %.3f particle_steps_per_cpu_s %.4g "
+  std::printf("%s fused %d skin %g sorts %ld particles %.0f steps %d threads %d cpu_s %.3f wall_s %.3f particle_steps_per_cpu_s %.4g "
               "particle_steps_per_wall_s %.4g fx_n_per_mm %.6f fy_n_per_mm %.6f\n",
-              precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation), n, steps, threads, cpu, wall, n * steps / cpu, n * steps / wall, 1e-3 * fx / steps, 1e-3 * fy / steps);
+              precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation),
+              opts.neighbour_skin, solver.cell_sorts(), n, steps, threads, cpu, wall, n * steps / cpu, n * steps / wall, 1e-3 * fx / steps, 1e-3 * fy / steps);
   return 0;
 }
 
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
   auto options_arg = [&](int k) {
     SolverOptions o;
     if (argc > k) o.fused_renormalisation = std::atoi(argv[k]) != 0;
+    if (argc > k + 1) o.neighbour_skin = std::atof(argv[k + 1]);  // SolverOptions::neighbour_skin
     return o;
   };
   if (argc >= 2 && std::strcmp(argv[1], "ortho") == 0)
@@ -111,8 +113,9 @@ int main(int argc, char** argv) {
   const int threads = argc >= 3 ? std::atoi(argv[2]) : 1;
   const bool penalty = argc >= 4 && std::atoi(argv[3]) != 0;
   if (steps <= 0 || threads <= 0) {
-    std::fprintf(stderr, "usage: bench_cutting_profile steps [threads] [penalty 0|1] [float 0|1] [fused 0|1] | "
-                         "ortho [ppf] [float 0|1] [cfl] [fused 0|1] | stability [cases] [float 0|1] [fused 0|1]\n");
+    std::fprintf(stderr, "usage: bench_cutting_profile steps [threads] [penalty 0|1] [float 0|1] [fused 0|1] [skin] | "
+                         "ortho [ppf] [float 0|1] [cfl] [fused 0|1] [skin] | stability [cases] [float 0|1] [fused 0|1] "
+                         "[skin]\n");
     return 2;
   }
   return run_steps(steps, threads, penalty, precision_arg(4), options_arg(5));

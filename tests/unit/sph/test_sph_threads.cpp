@@ -184,14 +184,18 @@ TEST(SolverThreads, TheCuttingBenchmarkSceneGivesTheSameBitsOnOneAndTwoThreads) 
     PairPrecision precision;
     bool fused;  // SolverOptions::fused_renormalisation
     const char* what;
+    double skin = 0;  // SolverOptions::neighbour_skin
   };
   for (const Case c : {Case{false, PairPrecision::kDouble, false, "tool particles, double"},
                        Case{true, PairPrecision::kDouble, false, "penalty, double"},
                        Case{false, PairPrecision::kFloat, false, "tool particles, float"},
                        Case{false, PairPrecision::kDouble, true, "tool particles, double, fused renormalisation"},
-                       Case{false, PairPrecision::kFloat, true, "tool particles, float, fused renormalisation"}}) {
+                       Case{false, PairPrecision::kFloat, true, "tool particles, float, fused renormalisation"},
+                       Case{false, PairPrecision::kDouble, false, "tool particles, double, skin 0.02", 0.02},
+                       Case{false, PairPrecision::kFloat, true, "tool particles, float, fused, skin 0.02", 0.02}}) {
     SolverOptions opts;
     opts.fused_renormalisation = c.fused;
+    opts.neighbour_skin = c.skin;
     Solver one = sphcut::bench::make_cutting_bench_solver(1, c.penalty, c.precision, opts);
     Solver two = sphcut::bench::make_cutting_bench_solver(2, c.penalty, c.precision, opts);
     ASSERT_GE(two.particles().size(), 4096u) << "below 2 x 2048 particles the solver runs one thread";
