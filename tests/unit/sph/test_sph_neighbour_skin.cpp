@@ -35,6 +35,7 @@ TEST(NeighbourSkin, FlyingBlockMatchesTheSolverThatSortsEveryStep) {
     SolverOptions every;
     every.threads = 1;
     every.pair_precision = precision;
+    every.neighbour_skin = 0;
     SolverOptions skin = every;
     skin.neighbour_skin = 0.1;
     Solver a(p, mat, every, dx), b(p, mat, skin, dx);
@@ -99,6 +100,7 @@ TEST(NeighbourSkin, SortsAgainOnceAParticleHasMovedHalfTheSkin) {
 TEST(NeighbourSkin, CuttingSceneToolForceMatchesTheEveryStepSort) {
   for (const PairPrecision precision : {PairPrecision::kDouble, PairPrecision::kFloat}) {
     SolverOptions every, skin;
+    every.neighbour_skin = 0;
     skin.neighbour_skin = 0.02;
     Solver a = sphcut::bench::make_cutting_bench_solver(1, false, precision, every);
     Solver b = sphcut::bench::make_cutting_bench_solver(1, false, precision, skin);
