@@ -39,7 +39,7 @@ nlohmann::json solver_json(const SolverOptions& s) {
           {"tool_shear_from_material", s.tool_shear_from_material},
           {"stress_estimate_from_actual_rate", s.stress_estimate_from_actual_rate},
           {"pair_precision", s.pair_precision == PairPrecision::kFloat ? "float" : "double"},
-          {"fused_renormalisation", s.fused_renormalisation}};
+          {"fused_renormalisation", s.fused_renormalisation}, {"neighbour_skin", s.neighbour_skin}};
 }
 }  // namespace
 
