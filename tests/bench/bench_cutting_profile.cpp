@@ -70,9 +70,10 @@ int run_ortho(double ppf, PairPrecision precision, double cfl, const SolverOptio
   s.solver.pair_precision = precision;
   s.solver.cfl = cfl;
   const auto r = run_orthogonal(s);
-  std::printf("%s fused %d cfl %.3f ppf %.0f particles %ld steps %ld fc_n_per_mm %.4f +- %.4f ft_n_per_mm %.4f +- %.4f "
+  std::printf("%s fused %d skin %g cfl %.3f ppf %.0f particles %ld steps %ld fc_n_per_mm %.4f +- %.4f ft_n_per_mm %.4f +- %.4f "
               "chip_thickness_um %.3f chip_type %s energy_imbalance %.5f wall_s %.2f\n",
-              precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation), cfl, ppf, r.particles, r.steps, r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
+              precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation),
+              opts.neighbour_skin, cfl, ppf, r.particles, r.steps, r.fc_n_per_mm, r.fc_stderr_n_per_mm, r.ft_n_per_mm, r.ft_stderr_n_per_mm,
               r.chip_thickness_um, r.chip_type.c_str(), r.energy_imbalance, r.wall_s);
   return 0;
 }
@@ -81,14 +82,15 @@ int run_stability(int cases, PairPrecision precision, const SolverOptions& opts)
   for (auto& s : specs) {
     s.solver.pair_precision = precision;
     s.solver.fused_renormalisation = opts.fused_renormalisation;
+    s.solver.neighbour_skin = opts.neighbour_skin;
   }
   const auto outcomes = sphcut::study::run_stability_matrix(specs);
   for (const auto& c : outcomes)
     std::printf("%s %s v=%.3g feed=%.0f: %s, %ld steps, %.2f dx, imb %.4f\n", c.spec.material_name.c_str(),
                 c.spec.contact.c_str(), c.spec.speed_m_per_s, c.spec.feed_um, sphcut::study::to_string(c.verdict).c_str(),
                 c.steps, c.travel_dx, c.energy_imbalance);
-  std::printf("pair precision %s fused %d\n%s", precision == PairPrecision::kFloat ? "float" : "double",
-              int(opts.fused_renormalisation),
+  std::printf("pair precision %s fused %d skin %g\n%s", precision == PairPrecision::kFloat ? "float" : "double",
+              int(opts.fused_renormalisation), opts.neighbour_skin,
               sphcut::study::stability_summary_text(outcomes).c_str());
   return 0;
 }
