@@ -25,7 +25,7 @@ nlohmann::json material_json(const Material& m) {
 }
 
 nlohmann::json solver_json(const SolverOptions& s) {
-  return {{"kernel", kernel_name(s.kernel)}, {"h_over_dx", s.h_over_dx}, {"renormalise", s.renormalise},
+  nlohmann::json j = {{"kernel", kernel_name(s.kernel)}, {"h_over_dx", s.h_over_dx}, {"renormalise", s.renormalise},
           {"renormalise_momentum", s.renormalise_momentum},
           {"renormalise_min_det", s.renormalise_min_det}, {"av_alpha", s.av_alpha}, {"av_beta", s.av_beta},
           {"av_heating", s.av_heating}, {"artificial_stress_eps", s.artificial_stress_eps},
@@ -39,7 +39,10 @@ nlohmann::json solver_json(const SolverOptions& s) {
           {"tool_shear_from_material", s.tool_shear_from_material},
           {"stress_estimate_from_actual_rate", s.stress_estimate_from_actual_rate},
           {"pair_precision", s.pair_precision == PairPrecision::kFloat ? "float" : "double"},
-          {"fused_renormalisation", s.fused_renormalisation}, {"neighbour_skin", s.neighbour_skin}};
+          {"fused_renormalisation", s.fused_renormalisation}};
+  // only when set, so that the canonical text (a cache key) of every earlier spec stays the same
+  if (s.neighbour_skin != 0) j["neighbour_skin"] = s.neighbour_skin;
+  return j;
 }
 }  // namespace
 

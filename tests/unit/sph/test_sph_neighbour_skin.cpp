@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <random>
 
@@ -95,9 +96,10 @@ TEST(NeighbourSkin, SortsAgainOnceAParticleHasMovedHalfTheSkin) {
   EXPECT_EQ(s.cell_sorts(), 2) << "measured from the new sort";
 }
 
-// The cutting benchmark scene (tool particles in contact): the tool force of 300 steps agrees with
-// the every-step sort to round-off, with ~30x fewer sorts.
+// The cutting benchmark scene (tool particles in contact): the tool force and the energy ledger of
+// 300 steps (SKIN_STEPS overrides) agree with the every-step sort to round-off, with ~30x fewer sorts.
 TEST(NeighbourSkin, CuttingSceneToolForceMatchesTheEveryStepSort) {
+  const int kSteps = std::getenv("SKIN_STEPS") ? std::atoi(std::getenv("SKIN_STEPS")) : 300;
   for (const PairPrecision precision : {PairPrecision::kDouble, PairPrecision::kFloat}) {
     SolverOptions every, skin;
     every.neighbour_skin = 0;
@@ -106,18 +108,23 @@ TEST(NeighbourSkin, CuttingSceneToolForceMatchesTheEveryStepSort) {
     Solver b = sphcut::bench::make_cutting_bench_solver(1, false, precision, skin);
     const long sorts0 = b.cell_sorts();
     Eigen::Vector2d fa(0, 0), fb(0, 0);
-    for (int k = 0; k < 300; ++k) {
+    for (int k = 0; k < kSteps; ++k) {
       a.step();
       b.step();
       fa += a.tool_force_n_per_m();
       fb += b.tool_force_n_per_m();
     }
     const double rel = (fa - fb).norm() / fa.norm();
-    std::printf("%s: tool force of 300 steps, skin 0.02 vs every-step sort: %.1e relative, %ld sorts\n",
-                precision == PairPrecision::kFloat ? "float" : "double", rel, b.cell_sorts() - sorts0);
+    const EnergyLedger ea = a.energy(), eb = b.energy();
+    std::printf("%s: tool force of %d steps, skin 0.02 vs every-step sort: %.1e relative, %ld sorts; "
+                "ledger: work %.6e / %.6e, contact %.6e / %.6e, imbalance %.3e / %.3e\n",
+                precision == PairPrecision::kFloat ? "float" : "double", kSteps, rel, b.cell_sorts() - sorts0,
+                ea.external_work_j_per_m, eb.external_work_j_per_m, ea.contact_j_per_m, eb.contact_j_per_m,
+                ea.imbalance, eb.imbalance);
+    EXPECT_NEAR(eb.imbalance, ea.imbalance, 1e-6) << "the ledger closes as well";
     EXPECT_GT(std::abs(fa.x()), 1e3 * 300) << "the tool is cutting";
     EXPECT_LT(rel, precision == PairPrecision::kFloat ? 1e-5 : 1e-9);
-    EXPECT_LT(b.cell_sorts() - sorts0, 60);
+    EXPECT_LT(b.cell_sorts() - sorts0, kSteps / 5);
   }
 }
 
