@@ -55,8 +55,8 @@ struct SolverOptions {
                                        ///< than 2h stays in the sums, so only their order changes; 0.02 saves
                                        ///< the sort and grid build of ~29 in 30 steps, for (1 + skin)^2 more
                                        ///< pair candidates: +5-8 % on 1 thread, +8-12 % on 2. Not the default:
-                                       ///< 2 of 8 coarse Ti6Al4V worn-tool cuts with it closed their energy
-                                       ///< ledger to 42-48 % against <= 16 % in 8 without (README). In [0, 0.5]
+                                       ///< 4 of 12 coarse Ti6Al4V worn-tool cuts with it closed their energy
+                                       ///< ledger only to 26-48 %, 1 of 12 without (README). In [0, 0.5]
   bool second_order_gradient = false;  ///< quadratic-exact gradient in the stress and velocity-gradient
                                        ///< terms (quadratic_gradient.hpp): bending at coarse resolution
                                        ///< (plate at 8 across: period 1.12 -> 1.075 T_thin); two extra
