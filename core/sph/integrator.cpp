@@ -29,7 +29,7 @@ void SolverState::sort_by_cell() {
   // Verlet skin: cells one support + skin tall keep every pair closer than 2h in each other's 3x3
   // cells until some particle has moved skin/2 from where the last sort saw it.
   const double skin = opt.neighbour_skin * 2.0 * h;
-  if (skin > 0 && built_n == n && x_built.size() == n) {
+  if (skin > 0 && x_built.size() == n) {  // a changed particle count sorts again
     const double limit2 = 0.25 * skin * skin;
     double d2max = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(max : d2max)
@@ -66,7 +66,6 @@ void SolverState::sort_by_cell() {
   if (skin > 0) {
     x_built = p.x_m;
     y_built = p.y_m;
-    built_n = n;
     if (opt.pair_precision == PairPrecision::kFloat) {
       xf_built.resize(n);
       const double x0 = grid.centre_x_m();

@@ -59,7 +59,6 @@ class SolverState {
   // to the grid centre for the float passes), which the row trims use, and the sort's support
   std::vector<double> x_built, y_built;
   std::vector<float> xf_built;
-  std::size_t built_n = 0;
   double grid_support_m = 0;
   long grid_builds = 0;
   BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time

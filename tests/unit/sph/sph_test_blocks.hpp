@@ -2,6 +2,7 @@
 // Helpers for the SPH verification tests: rectangular particle blocks and simple materials.
 #include <cmath>
 #include <cstdint>
+#include <random>
 
 #include "core/sph/material.hpp"
 #include "core/sph/particles.hpp"
@@ -22,6 +23,18 @@ inline void add_block(ParticleSet& p, int nx, int ny, double dx_m, double x0, do
       p.kind.push_back(static_cast<std::uint8_t>(kind));
       p.id.push_back(static_cast<std::int32_t>(p.id.size()));
     }
+}
+
+/// Sets every particle's velocity to (vx0, vy0) plus a uniform random part in [-spread, spread]
+/// per component (mt19937 with `seed`, drawn vx then vy particle by particle).
+inline void set_random_velocities(ParticleSet& p, unsigned seed, double spread_m_per_s, double vx0_m_per_s = 0,
+                                  double vy0_m_per_s = 0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> vel(-spread_m_per_s, spread_m_per_s);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vx_m_per_s[i] = vx0_m_per_s + vel(rng);
+    p.vy_m_per_s[i] = vy0_m_per_s + vel(rng);
+  }
 }
 
 /// Linear-elastic material (no yield) with the given constants.

@@ -73,12 +73,7 @@ TEST_P(FusedRenormalisation, FreeBlockConservesLinearMomentum) {
   const Material mat = testing::elastic_material(70e9, 0.33, rho0);
   ParticleSet p;
   testing::add_block(p, 16, 12, dx, 0.0, 0.0, rho0, ParticleKind::kWorkpiece);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> vel(-2.0, 2.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.vx_m_per_s[i] = vel(rng);
-    p.vy_m_per_s[i] = vel(rng);
-  }
+  testing::set_random_velocities(p, 11, 2.0);
   SolverOptions opt;
   opt.threads = 1;
   opt.fused_renormalisation = GetParam();

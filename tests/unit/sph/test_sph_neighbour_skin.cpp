@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
-#include <random>
 
 #include "core/common/error.hpp"
 #include "core/sph/solver.hpp"
@@ -27,12 +26,7 @@ TEST(NeighbourSkin, FlyingBlockMatchesTheSolverThatSortsEveryStep) {
     const Material mat = testing::elastic_material(70e9, 0.33, rho0);
     ParticleSet p;
     testing::add_block(p, 20, 12, dx, 0.0, 0.0, rho0, ParticleKind::kWorkpiece);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> vel(-20.0, 20.0);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      p.vx_m_per_s[i] = 300.0 + vel(rng);
-      p.vy_m_per_s[i] = -150.0 + vel(rng);
-    }
+    testing::set_random_velocities(p, 5, 20.0, 300.0, -150.0);
     SolverOptions every;
     every.threads = 1;
     every.pair_precision = precision;
