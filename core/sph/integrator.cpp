@@ -50,17 +50,22 @@ void SolverState::sort_by_cell() {
   // B of the last evaluation only where the next one reads it (fused renormalisation)
   lagged_b = lagged_b && bxx.size() == n && bxy.size() == n && byy.size() == n;
   const int kFields = int(sizeof(fields) / sizeof(fields[0])) - (lagged_b ? 0 : 3);
-  // One scratch array per field so the threads permute whole fields independently (the serial
-  // permutation was ~3 % of a step, so it capped the 2-thread speed-up). Per-thread blocks of
-  // every field instead measured ~5 % slower on 2 threads (48 streams per thread at once).
+  // Only the places whose particle changed (moved_range): on the bench scene half the sorts
+  // change nothing and the rest ~20 % of the places. One scratch array per field so the threads
+  // permute whole fields independently (the serial permutation was ~3 % of a step, so it capped
+  // the 2-thread speed-up). Per-thread blocks of every field instead measured ~5 % slower on 2
+  // threads (48 streams per thread at once).
+  const auto [k0, k1] = grid.moved_range();
   scratch_fields.resize(kFields);
+  if (k0 < k1) {
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (int k = 0; k < kFields + 1; ++k) {
-    if (k < kFields) {
-      apply_order(*fields[k], order, scratch_fields[k]);
-    } else {
-      apply_order(p.kind, order, scratch_u8);
-      apply_order(p.id, order, scratch_i32);
+    for (int k = 0; k < kFields + 1; ++k) {
+      if (k < kFields) {
+        apply_order(*fields[k], order, scratch_fields[k], k0, k1);
+      } else {
+        apply_order(p.kind, order, scratch_u8, k0, k1);
+        apply_order(p.id, order, scratch_i32, k0, k1);
+      }
     }
   }
   if (skin > 0) {

@@ -12,8 +12,11 @@
 namespace sphcut::sph {
 
 void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, double support_m, int threads) {
-  // One parallel region: bounding box and cell indices by thread blocks, the counting sort serial
-  // (stable, cheap), the in-cell x sort by cells. The result does not depend on the thread count.
+  // One parallel region: bounding box, cell indices and per-thread cell counts by thread blocks,
+  // the counting sort's scatter by the same blocks (thread t's particles of a cell after those of
+  // threads < t: the stable serial order), the in-cell x sort by cells. The result does not depend
+  // on the thread count. (A serial counting sort between the barriers made the build slower on 2
+  // threads than on 1: 56 against 33 us a step on the 4511-particle bench scene.)
   threads = std::max(1, threads);
   box_.resize(5 * std::size_t(threads));  // per thread: x_lo, x_hi, y_lo, y_hi, sum
   double* box = box_.data();
@@ -63,36 +66,61 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
         ncx_ = static_cast<std::int32_t>(nx);
         ncy_ = static_cast<std::int32_t>(ny);
         ncells = static_cast<std::size_t>(ncx_) * ncy_;
-        cell_start_.assign(ncells + 1, 0);
+        cell_start_.resize(ncells + 1);
+        counts_.assign(ncells * std::size_t(team), 0);
+        moved_of_thread_.assign(2 * std::size_t(team), 0);
         cell_of_old_.resize(n);
         order_.resize(n);
         cell_of_sorted_.resize(n);
       }
     }
-    if (failure.empty())
+    std::int32_t* count = failure.empty() ? counts_.data() + std::size_t(t) * ncells : nullptr;
+    if (count)
       for (std::size_t i = i0; i < i1; ++i) {
         const auto cx = std::min<std::int32_t>(static_cast<std::int32_t>((x_m[i] - x_lo) * inv_w), ncx_ - 1);
         const auto cy = std::min<std::int32_t>(static_cast<std::int32_t>((y_m[i] - y_lo) * inv_h), ncy_ - 1);
-        cell_of_old_[i] = cy * ncx_ + cx;
+        const std::int32_t c = cy * ncx_ + cx;
+        cell_of_old_[i] = c;
+        ++count[c];
       }
 #pragma omp barrier
 #pragma omp single
-    if (failure.empty()) {
-      for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_old_[i] + 1];
-      for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
-      // Counting sort, stable so that particle order inside a cell stays deterministic.
-      fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-      for (std::size_t i = 0; i < n; ++i) {
+    if (failure.empty()) {  // counts -> each thread's first slot in each cell (cell-major, then thread)
+      std::int32_t next = 0;
+      for (std::size_t c = 0; c < ncells; ++c) {
+        cell_start_[c] = next;
+        for (int k = 0; k < team; ++k) {
+          std::int32_t& slot = counts_[std::size_t(k) * ncells + c];
+          const std::int32_t here = slot;
+          slot = next;
+          next += here;
+        }
+      }
+      cell_start_[ncells] = next;
+    }
+    // Counting sort's scatter, stable so that particle order inside a cell stays deterministic.
+    if (count)
+      for (std::size_t i = i0; i < i1; ++i) {
         const std::int32_t c = cell_of_old_[i];
-        const std::int32_t k = fill_[c]++;
+        const std::int32_t k = count[c]++;
         order_[k] = static_cast<std::int32_t>(i);
         cell_of_sorted_[k] = c;
       }
-    }
+#pragma omp barrier
     // Inside each cell, by x (stable insertion sort: a handful per cell, and nearly sorted from the
     // last step). A cell row is then sorted by x, so padded_rows can trim it to the support in x.
-#pragma omp for schedule(static)
-    for (std::size_t c = 0; c < ncells; ++c) {
+    // Each thread takes the cells that start in its particle block: cells split evenly gave the
+    // first thread the dense workpiece rows and the second the mostly empty rows above them.
+    std::size_t c_begin = 0, c_end = 0;
+    if (failure.empty()) {
+      const auto first_cell_from = [&](std::size_t i) {
+        return std::size_t(std::lower_bound(cell_start_.begin(), cell_start_.begin() + std::ptrdiff_t(ncells),
+                                            static_cast<std::int32_t>(i)) - cell_start_.begin());
+      };
+      c_begin = t == 0 ? 0 : first_cell_from(i0);
+      c_end = t + 1 == team ? ncells : first_cell_from(i1);
+    }
+    for (std::size_t c = c_begin; c < c_end; ++c) {
       for (std::int32_t k = cell_start_[c] + 1; k < cell_start_[c + 1]; ++k) {
         const std::int32_t moving = order_[k];
         const double xm = x_m[moving];
@@ -101,6 +129,25 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
         order_[j] = moving;
       }
     }
+#pragma omp barrier
+    if (failure.empty()) {  // this thread's first and last changed place (n, 0: none)
+      std::size_t first = n, last = 0;
+      for (std::size_t k = i0; k < i1; ++k)
+        if (order_[k] != static_cast<std::int32_t>(k)) {
+          first = std::min(first, k);
+          last = k + 1;
+        }
+      moved_of_thread_[2 * std::size_t(t)] = first;
+      moved_of_thread_[2 * std::size_t(t) + 1] = last;
+    }
+  }
+  if (failure.empty()) {
+    std::size_t first = n, last = 0;
+    for (std::size_t k = 0; k < moved_of_thread_.size() / 2; ++k) {
+      first = std::min(first, moved_of_thread_[2 * k]);
+      last = std::max(last, moved_of_thread_[2 * k + 1]);
+    }
+    moved_ = first < last ? std::make_pair(first, last) : std::make_pair(std::size_t(0), std::size_t(0));
   }
   if (!failure.empty()) throw NumericalFailure(failure);
 }

@@ -6,8 +6,10 @@
 // sorted by x and padded_rows trims it to the support. Cells are one support tall and 1/kSubCells support wide;
 // narrower cells (2, 4) give up to 25 % fewer candidates but shorter rows for `omp simd`, and
 // measured no faster, so the default is square cells (3x3 neighbourhood).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace sphcut::sph {
@@ -28,6 +30,10 @@ class NeighbourGrid {
 
   /// order()[k] = the old index of the particle that goes to sorted place k.
   const std::vector<std::int32_t>& order() const { return order_; }
+  /// [begin, end) of the sorted places whose particle changed (order()[k] != k): outside it the
+  /// order is the identity. Particles move a small fraction of a cell per step, so on the cutting
+  /// bench scene half the builds change nothing and the rest ~20 % of the places on average.
+  std::pair<std::size_t, std::size_t> moved_range() const { return moved_; }
 
   /// The three row ranges of candidates of sorted particle i (empty rows have begin == end).
   inline void rows(std::size_t i, IndexRange out[3]) const {
@@ -137,17 +143,20 @@ class NeighbourGrid {
   std::vector<std::int32_t> cell_of_sorted_;  // cell index of each sorted particle
   std::vector<std::int32_t> cell_of_old_;     // scratch
   std::vector<std::int32_t> order_;
-  std::vector<std::int32_t> fill_;         // scratch of the counting sort
+  std::vector<std::int32_t> counts_;       // scratch of the counting sort: per thread, per cell
   std::vector<double> box_;                // scratch: per-thread bounding box and coordinate sum
+  std::vector<std::size_t> moved_of_thread_;  // scratch: per-thread first and last changed place + 1
+  std::pair<std::size_t, std::size_t> moved_{0, 0};
 };
 
-/// Reorders v in place by order (v_new[k] = v_old[order[k]]), using scratch (resized as needed).
+/// Reorders v in place by order (v_new[k] = v_old[order[k]]) over the sorted places [begin, end),
+/// outside which order must be the identity (NeighbourGrid::moved_range); scratch: resized as needed.
 template <class T>
-void apply_order(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& scratch) {
-  scratch.resize(v.size());
-  const std::size_t n = order.size();
-  for (std::size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
-  v.swap(scratch);
+void apply_order(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& scratch,
+                 std::size_t begin, std::size_t end) {
+  scratch.resize(end - begin);
+  for (std::size_t k = begin; k < end; ++k) scratch[k - begin] = v[order[k]];
+  std::copy(scratch.begin(), scratch.end(), v.begin() + std::ptrdiff_t(begin));
 }
 
 }  // namespace sphcut::sph

@@ -8,12 +8,19 @@
 //       the unit tests (feed 200 um, 1 mm): Fc, Ft, chip thickness, for comparing numerical variants.
 //   bench_cutting_profile stability [cases] [float] [fused]  `sphcut study stability --defaults-only`
 //       with the given pair precision (the study CLI has no solver options): summary table.
+//   bench_cutting_profile scaling [rounds] [steps] [float] [fused] [skin]  the bench scene on 1 and 2 threads
+//       side by side (two solvers, identical states), `steps` timed steps on each in turn per round: per-round
+//       speed-up, the 2-thread run's CPU time against the 1-thread run's, and their medians. On a shared
+//       virtual machine a 2-thread run is slowed whenever one of its vCPUs is, so the speed-up varies from
+//       round to round far more than each rate; paired short rounds keep the ratio honest.
 // fused: SolverOptions::fused_renormalisation, 0 or 1; left out: the default.
 // Profile the timed steps only:
 //   valgrind --tool=callgrind --dump-instr=no --toggle-collect='*timed_steps*' bench_cutting_profile 20
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include <cstdio>
 #include <cstdlib>
@@ -57,6 +64,45 @@ int run_steps(int steps, int threads, bool penalty, PairPrecision precision, con
               "particle_steps_per_wall_s %.4g fx_n_per_mm %.6f fy_n_per_mm %.6f\n",
               precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation),
               opts.neighbour_skin, solver.cell_sorts(), n, steps, threads, cpu, wall, n * steps / cpu, n * steps / wall, 1e-3 * fx / steps, 1e-3 * fy / steps);
+  return 0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+int run_scaling(int rounds, int steps, PairPrecision precision, const SolverOptions& opts) {
+  Solver one = sphcut::bench::make_cutting_bench_solver(1, false, precision, opts);
+  Solver two = sphcut::bench::make_cutting_bench_solver(2, false, precision, opts);
+  const double n = double(one.particles().size());
+  std::vector<double> rate1, rate2, speedup, cpu_ratio;
+  auto timed = [&](Solver& s, double& cpu, double& wall) {
+    double fx = 0, fy = 0;
+    const double c0 = cpu_s();
+    const auto w0 = std::chrono::steady_clock::now();
+    timed_steps(s, steps, fx, fy);
+    cpu = cpu_s() - c0;
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  };
+  std::printf("%s fused %d skin %g particles %.0f steps per round %d\n", precision == PairPrecision::kFloat ? "float" : "double",
+              int(opts.fused_renormalisation), opts.neighbour_skin, n, steps);
+  std::printf("round  1-thread particle-steps/s  2-thread particle-steps/s  speed-up  2-thread CPU / 1-thread CPU\n");
+  for (int r = 0; r < rounds; ++r) {
+    double cpu1, wall1, cpu2, wall2;
+    timed(one, cpu1, wall1);
+    timed(two, cpu2, wall2);
+    rate1.push_back(n * steps / wall1);
+    rate2.push_back(n * steps / wall2);
+    speedup.push_back(wall1 / wall2);
+    cpu_ratio.push_back(cpu2 / cpu1);
+    std::printf("%5d  %26.4g  %25.4g  %8.3f  %27.3f\n", r + 1, rate1.back(), rate2.back(), speedup.back(), cpu_ratio.back());
+  }
+  std::printf("median %26.4g  %25.4g  %8.3f  %27.3f\n", median(rate1), median(rate2), median(speedup), median(cpu_ratio));
+  std::printf("speed-up min %.3f max %.3f; same state on both: %s\n", *std::min_element(speedup.begin(), speedup.end()),
+              *std::max_element(speedup.begin(), speedup.end()),
+              one.tool_force_n_per_m() == two.tool_force_n_per_m() ? "yes" : "NO");
   return 0;
 }
 
@@ -109,6 +155,14 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "ortho") == 0)
     return run_ortho(argc >= 3 ? std::atof(argv[2]) : 4.0, precision_arg(3), argc >= 5 ? std::atof(argv[4]) : 0.3,
                      options_arg(5));
+  if (argc >= 2 && std::strcmp(argv[1], "scaling") == 0) {
+    const int rounds = argc >= 3 ? std::atoi(argv[2]) : 9, steps = argc >= 4 ? std::atoi(argv[3]) : 300;
+    if (rounds <= 0 || steps <= 0) {
+      std::fprintf(stderr, "scaling: rounds and steps must be positive\n");
+      return 2;
+    }
+    return run_scaling(rounds, steps, precision_arg(4), options_arg(5));
+  }
   if (argc >= 2 && std::strcmp(argv[1], "stability") == 0)
     return run_stability(argc >= 3 ? std::atoi(argv[2]) : 12, precision_arg(3), options_arg(4));
   const int steps = argc >= 2 ? std::atoi(argv[1]) : 200;
@@ -116,7 +170,7 @@ int main(int argc, char** argv) {
   const bool penalty = argc >= 4 && std::atoi(argv[3]) != 0;
   if (steps <= 0 || threads <= 0) {
     std::fprintf(stderr, "usage: bench_cutting_profile steps [threads] [penalty 0|1] [float 0|1] [fused 0|1] [skin] | "
-                         "ortho [ppf] [float 0|1] [cfl] [fused 0|1] [skin] | stability [cases] [float 0|1] [fused 0|1] "
+                         "ortho [ppf] [float 0|1] [cfl] [fused 0|1] [skin] | scaling [rounds] [steps] [float 0|1] [fused 0|1] [skin] | stability [cases] [float 0|1] [fused 0|1] "
                          "[skin]\n");
     return 2;
   }

@@ -77,6 +77,43 @@ TEST(NeighbourGrid, BuildGivesTheSameOrderAndRowsForAnyThreadCount) {
   }
 }
 
+TEST(NeighbourGrid, MovedRangeHoldsEveryChangedPlaceAndTheRangedReorderEqualsTheFullOne) {
+  std::vector<double> x, y;
+  scattered_points(6000, x, y);
+  const double support = 2.6e-5;
+  std::vector<double> scratch;
+  auto full_order = [](std::vector<double> v, const std::vector<std::int32_t>& order) {
+    std::vector<double> out(v.size());
+    for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[order[k]];
+    return out;
+  };
+  for (int threads : {1, 2, 3}) {
+    NeighbourGrid g;
+    g.build(x.data(), y.data(), x.size(), support, threads);
+    auto xs = x, ys = y;  // sorted once: the next build of the same points changes nothing
+    apply_order(xs, g.order(), scratch, 0, xs.size());
+    apply_order(ys, g.order(), scratch, 0, ys.size());
+    ASSERT_EQ(xs, full_order(x, g.order()));
+    g.build(xs.data(), ys.data(), xs.size(), support, threads);
+    EXPECT_EQ(g.moved_range(), std::make_pair(std::size_t(0), std::size_t(0))) << threads << " threads";
+    // Two particles move one cell up, one slides past its in-cell neighbour in x.
+    ys[1500] += support;
+    ys[4200] += support;
+    std::swap(xs[3000], xs[3001]);
+    g.build(xs.data(), ys.data(), xs.size(), support, threads);
+    const auto& order = g.order();
+    std::size_t first = xs.size(), last = 0;
+    for (std::size_t k = 0; k < order.size(); ++k)
+      if (order[k] != std::int32_t(k)) first = std::min(first, k), last = k + 1;
+    ASSERT_LT(first, last);
+    EXPECT_EQ(g.moved_range(), std::make_pair(first, last)) << threads << " threads";
+    EXPECT_LT(last - first, xs.size() / 2);  // a local change, a local range
+    const auto expected = full_order(xs, order);
+    apply_order(xs, order, scratch, first, last);
+    EXPECT_EQ(xs, expected) << threads << " threads";
+  }
+}
+
 TEST(NeighbourGrid, ParallelBuildStillRejectsNonFinitePositions) {
   std::vector<double> x, y;
   scattered_points(5000, x, y);
