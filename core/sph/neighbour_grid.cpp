@@ -16,7 +16,8 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
   // the counting sort's scatter by the same blocks (thread t's particles of a cell after those of
   // threads < t: the stable serial order), the in-cell x sort by cells. The result does not depend
   // on the thread count. (A serial counting sort between the barriers made the build slower on 2
-  // threads than on 1: 56 against 33 us a step on the 4511-particle bench scene.)
+  // threads than on 1: 56 against 33 us a step on the 4511-particle bench scene; now 42-44 against
+  // 36-41 us, what is left being the five barriers and the serial prefix over the cells.)
   threads = std::max(1, threads);
   box_.resize(5 * std::size_t(threads));  // per thread: x_lo, x_hi, y_lo, y_hi, sum
   double* box = box_.data();
