@@ -49,14 +49,14 @@ struct SolverOptions {
                                        ///< antisymmetric). The first step computes B first. +1.5-4.7 %
                                        ///< particle-steps/s (README); not the default: the coarse-cut
                                        ///< regression test (a chaotic single run) finds no steady window
-  double neighbour_skin = 0.0;         ///< cells and row trims widened by this fraction of the support 2h,
+  double neighbour_skin = 0.02;        ///< cells and row trims widened by this fraction of the support 2h,
                                        ///< and the cell sort redone only once a particle has moved half the
                                        ///< widening (a Verlet skin); 0 = sorted every step. Every pair closer
                                        ///< than 2h stays in the sums, so only their order changes; 0.02 saves
                                        ///< the sort and grid build of ~29 in 30 steps, for (1 + skin)^2 more
-                                       ///< pair candidates: +5-8 % on 1 thread, +8-12 % on 2. Not the default:
-                                       ///< 4 of 12 coarse Ti6Al4V worn-tool cuts with it closed their energy
-                                       ///< ledger only to 26-48 %, 1 of 12 without (README). In [0, 0.5]
+                                       ///< pair candidates: +5-8 % on 1 thread, +8-12 % on 2. Long cuts close
+                                       ///< their energy ledger as well with it as without (22 realisations
+                                       ///< each, Ti6Al4V and Al6061, README). In [0, 0.5]
   bool second_order_gradient = false;  ///< quadratic-exact gradient in the stress and velocity-gradient
                                        ///< terms (quadratic_gradient.hpp): bending at coarse resolution
                                        ///< (plate at 8 across: period 1.12 -> 1.075 T_thin); two extra

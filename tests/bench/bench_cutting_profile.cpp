@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   auto options_arg = [&](int k) {
     SolverOptions o;
     if (argc > k) o.fused_renormalisation = std::atoi(argv[k]) != 0;
-    if (argc > k + 1) o.neighbour_skin = std::atof(argv[k + 1]);  // SolverOptions::neighbour_skin
+    if (argc > k + 1) o.neighbour_skin = std::atof(argv[k + 1]);  // SolverOptions::neighbour_skin (default 0.02)
     return o;
   };
   if (argc >= 2 && std::strcmp(argv[1], "ortho") == 0)

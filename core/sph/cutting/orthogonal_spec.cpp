@@ -40,7 +40,9 @@ nlohmann::json solver_json(const SolverOptions& s) {
           {"stress_estimate_from_actual_rate", s.stress_estimate_from_actual_rate},
           {"pair_precision", s.pair_precision == PairPrecision::kFloat ? "float" : "double"},
           {"fused_renormalisation", s.fused_renormalisation}};
-  // only when set, so that the canonical text (a cache key) of every earlier spec stays the same
+  // Only when non-zero: a spec with the every-step sort keeps the canonical text (the cache key) it
+  // had before the skin existed, which is right, since its results are the same bits; a default
+  // spec (0.02 since session 8) gets a new key.
   if (s.neighbour_skin != 0) j["neighbour_skin"] = s.neighbour_skin;
   return j;
 }
