@@ -12,7 +12,7 @@
 //       side by side (two solvers, identical states), `steps` timed steps on each in turn per round: per-round
 //       speed-up, the 2-thread run's CPU time against the 1-thread run's, and their medians. On a shared
 //       virtual machine a 2-thread run is slowed whenever one of its vCPUs is, so the speed-up varies from
-//       round to round far more than each rate; paired short rounds keep the ratio honest.
+//       round to round far more than each rate: paired short rounds show that spread instead of one number.
 // fused: SolverOptions::fused_renormalisation, 0 or 1; left out: the default.
 // Profile the timed steps only:
 //   valgrind --tool=callgrind --dump-instr=no --toggle-collect='*timed_steps*' bench_cutting_profile 20
