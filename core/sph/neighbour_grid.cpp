@@ -17,7 +17,7 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
   // threads < t: the stable serial order), the in-cell x sort by cells. The result does not depend
   // on the thread count. (A serial counting sort between the barriers made the build slower on 2
   // threads than on 1: 56 against 33 us a step on the 4511-particle bench scene; now 42-44 against
-  // 36-41 us, what is left being the five barriers and the serial prefix over the cells.)
+  // 36-41 us, what is left being the barriers and the serial prefix over the cells.)
   threads = std::max(1, threads);
   box_.resize(5 * std::size_t(threads));  // per thread: x_lo, x_hi, y_lo, y_hi, sum
   double* box = box_.data();
@@ -130,10 +130,10 @@ void NeighbourGrid::build(const double* x_m, const double* y_m, std::size_t n, d
         order_[j] = moving;
       }
     }
-#pragma omp barrier
-    if (failure.empty()) {  // this thread's first and last changed place (n, 0: none)
+    if (failure.empty()) {  // first and last changed place among this thread's cells (n, 0: none)
       std::size_t first = n, last = 0;
-      for (std::size_t k = i0; k < i1; ++k)
+      const std::size_t k_end = std::size_t(cell_start_[c_end]);
+      for (std::size_t k = std::size_t(cell_start_[c_begin]); k < k_end; ++k)
         if (order_[k] != static_cast<std::int32_t>(k)) {
           first = std::min(first, k);
           last = k + 1;

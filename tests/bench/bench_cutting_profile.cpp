@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/sph/cutting/chip_geometry.hpp"
 #include "core/sph/cutting/orthogonal_run.hpp"
 #include "core/sph/solver.hpp"
 #include "core/study/characterisation.hpp"
@@ -65,12 +66,6 @@ int run_steps(int steps, int threads, bool penalty, PairPrecision precision, con
               precision == PairPrecision::kFloat ? "float" : "double", int(opts.fused_renormalisation),
               opts.neighbour_skin, solver.cell_sorts(), n, steps, threads, cpu, wall, n * steps / cpu, n * steps / wall, 1e-3 * fx / steps, 1e-3 * fy / steps);
   return 0;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 int run_scaling(int rounds, int steps, PairPrecision precision, const SolverOptions& opts) {
