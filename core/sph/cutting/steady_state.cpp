@@ -77,19 +77,28 @@ SteadyWindow find_steady_window(const std::vector<double>& v, const SteadyOption
     const double mser = var / (len * len);
     if (mser <= best) best = mser, best_s = s;
   }
-  w.begin = n * best_s / nb;
-  const auto bm = batch_means(v, w.begin, n);
-  w.mean = bm.mean, w.stderr_ = bm.stderr_;
   // Steady only if the window shows no trend beyond tolerance*|mean| plus twice its own error.
-  std::vector<double> win(block.begin() + best_s, block.end());
-  if (win.size() >= 4) {
+  double scale = 0;
+  for (double b : block) scale = std::max(scale, std::abs(b));
+  auto passes = [&](std::size_t start) {
+    std::vector<double> win(block.begin() + start, block.end());
+    if (win.size() < 4) return false;
     double slope, slope_se;
     trend(win, slope, slope_se);
-    double scale = 0;
-    for (double b : block) scale = std::max(scale, std::abs(b));
     const double drift = std::abs(slope) * win.size();
-    w.found = drift <= o.tolerance * std::max(std::abs(w.mean), 1e-6 * scale) + 2 * slope_se * win.size();
-  }
+    return drift <= o.tolerance * std::max(std::abs(mean_of(v, n * start / nb, n)), 1e-6 * scale) +
+                        2 * slope_se * win.size();
+  };
+  // MSER favours long tails (len^2), so a slow rise of the forces (a cut still building its chip)
+  // can pull its start into the rise; then the latest transient is later: the longest tail after
+  // the MSER start that passes the trend test is the window.
+  std::size_t start = best_s;
+  while (start < last_start && !passes(start)) ++start;
+  w.found = passes(start);
+  if (!w.found) start = best_s;
+  w.begin = n * start / nb;
+  const auto bm = batch_means(v, w.begin, n);
+  w.mean = bm.mean, w.stderr_ = bm.stderr_;
   return w;
 }
 

@@ -29,7 +29,9 @@ struct SteadyWindow {
 
 /// Window start by MSER truncation (White 1997: minimise var(tail)/len(tail)^2 over batch means,
 /// start at most 1 - min_fraction into the series); `found` when the window's linear trend is
-/// below tolerance*|mean| plus twice the trend's own standard error.
+/// below tolerance*|mean| plus twice the trend's own standard error. When the MSER window fails
+/// that test, later starts are tried (up to 1 - min_fraction): the first that passes is the window
+/// (a slow rise can pull MSER's start into it; session 9).
 SteadyWindow find_steady_window(const std::vector<double>& values, const SteadyOptions& options = {});
 
 /// Mean and batch-means standard error of `values` over a window found on another series.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "core/sph/cutting/steady_state.hpp"
@@ -23,6 +24,24 @@ TEST(SteadyState, FindsTheWindowAfterAnExponentialTransient) {
   // noise sigma 2 over >= 2400 samples: error ~0.04 plus what is left of the transient
   EXPECT_GT(w.stderr_, 0.01);
   EXPECT_LT(w.stderr_, 0.3);
+}
+
+// A cut that builds its chip: a slow rise over 60 % of the history under noise of 15 % (as a
+// coarse SPH force), then a plateau. MSER alone puts the start inside the rise here (its len^2
+// favours long tails) and that window fails the trend test; the window must be the plateau's.
+TEST(SteadyState, ASlowRiseUnderNoiseEndsWhereThePlateauBegins) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0, 15.0);
+  const int n = 1000, rise = 600;
+  const double f0 = 100;
+  std::vector<double> f(n);
+  for (int i = 0; i < n; ++i) f[i] = f0 * (i < rise ? 0.7 + 0.3 * i / rise : 1.0) + noise(rng);
+  const auto w = find_steady_window(f);
+  ASSERT_TRUE(w.found);
+  EXPECT_GE(w.begin, std::size_t(rise / 2));  // past most of the rise
+  EXPECT_LE(w.begin, std::size_t(rise + 100));  // and not needlessly short
+  EXPECT_NEAR(w.mean, f0, 3.0);
+  std::printf("slow rise: window [%zu, %zu), mean %.2f +- %.2f\n", w.begin, w.end, w.mean, w.stderr_);
 }
 
 TEST(SteadyState, ARampNeverSettles) {
