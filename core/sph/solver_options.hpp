@@ -41,14 +41,14 @@ struct SolverOptions {
                                        ///< 0.6 leaves the outermost surface layer uncorrected: needed
                                        ///< for colliding free surfaces (rubber rings gain energy at
                                        ///< 0.05 and 0.3), but the plate then runs 13 % longer at N=6
-  bool fused_renormalisation = false;  ///< B computed inside the force pass instead of a pass of its
+  bool fused_renormalisation = true;   ///< B computed inside the force pass instead of a pass of its
                                        ///< own (one neighbour pass fewer): the velocity gradient uses
                                        ///< this evaluation's B (exact for linear fields), the momentum
                                        ///< stress terms (renormalise_momentum) the previous evaluation's
                                        ///< (particles move ~1e-3 dx per step; the pair term stays
                                        ///< antisymmetric). The first step computes B first. +1.5-4.7 %
-                                       ///< particle-steps/s (README); not the default: the coarse-cut
-                                       ///< regression test (a chaotic single run) finds no steady window
+                                       ///< particle-steps/s; the default since session 9, with float pairs
+                                       ///< (10-realisation cut ensembles: forces within their SE, README)
   double neighbour_skin = 0.02;        ///< cells and row trims widened by this fraction of the support 2h,
                                        ///< and the cell sort redone only once a particle has moved half the
                                        ///< widening (a Verlet skin); 0 = sorted every step. Every pair closer
@@ -83,8 +83,9 @@ struct SolverOptions {
                                        ///< first-order dt bias of the forces (fast AA7075 cut: Fc 296-311
                                        ///< -> 289.6 N/mm at any CFL 0.075-0.3). Off by default until the
                                        ///< coarse-cut regression tests (chaotic at 3-4 ppf) are replaced
-  PairPrecision pair_precision = PairPrecision::kDouble;  ///< see the enum: float 1.29x faster than double
-                                       ///< (bench_cutting_profile); not the default (README)
+  PairPrecision pair_precision = PairPrecision::kFloat;  ///< see the enum: float 1.29x faster than double
+                                       ///< (bench_cutting_profile); the default since session 9 (README:
+                                       ///< linear gradients exact to 5e-7, cut ensembles unchanged)
   bool tool_stress_from_material = true;  ///< kTool particles keep their density and carry the mean
                                        ///< pressure of the material next to them (tool_boundary.hpp);
                                        ///< false: EOS pressure of a density integrated by continuity,

@@ -1,6 +1,7 @@
 // Particle-steps per second of the solver on the standard cutting case (cutting_bench_scene.hpp,
 // ~4500 particles), 1 and 2 threads, with tool particles ("particles") and with the analytic
-// tool ("penalty"), pair sums in double and in float (float = 1, SolverOptions::pair_precision).
+// tool ("penalty"), pair sums in double and in float (float = 1, SolverOptions::pair_precision;
+// float is the library default since session 9), fused renormalisation (the default) in every line.
 // Peer (reference §6): ~4.1e5 per core.
 //   build/bin/bench_cutting --benchmark_counters_tabular=true
 // Every repetition times the same work: a fresh solver (300 untimed warm-up steps) and then

@@ -138,12 +138,13 @@ int run_stability(int cases, PairPrecision precision, const SolverOptions& opts)
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto precision_arg = [&](int k) {
-    return argc > k && std::atoi(argv[k]) != 0 ? PairPrecision::kFloat : PairPrecision::kDouble;
+  auto precision_arg = [&](int k) {  // not given: the library default (float since session 9)
+    if (argc <= k) return SolverOptions{}.pair_precision;
+    return std::atoi(argv[k]) != 0 ? PairPrecision::kFloat : PairPrecision::kDouble;
   };
   auto options_arg = [&](int k) {
     SolverOptions o;
-    if (argc > k) o.fused_renormalisation = std::atoi(argv[k]) != 0;
+    if (argc > k) o.fused_renormalisation = std::atoi(argv[k]) != 0;  // default: on (session 9)
     if (argc > k + 1) o.neighbour_skin = std::atof(argv[k + 1]);  // SolverOptions::neighbour_skin (default 0.02)
     return o;
   };

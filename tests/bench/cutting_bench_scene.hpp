@@ -13,7 +13,7 @@ namespace sphcut::bench {
 
 /// opts: the solver options apart from threads and pair precision (defaults unless given).
 inline sph::Solver make_cutting_bench_solver(int threads, bool penalty,
-                                             sph::PairPrecision precision = sph::PairPrecision::kDouble,
+                                             sph::PairPrecision precision = sph::SolverOptions{}.pair_precision,
                                              sph::SolverOptions opts = {}) {
   using namespace sph;
   const Material mat = find_material("Ti6Al4V-Johnson");

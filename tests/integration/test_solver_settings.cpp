@@ -39,7 +39,7 @@ v1::SolverSettings all_options_changed() {
   s.set_renormalise(false);
   s.set_renormalise_min_det(0.3);
   s.set_renormalise_momentum(false);
-  s.set_fused_renormalisation(true);
+  s.set_fused_renormalisation(false);
   s.set_neighbour_skin(0.05);
   s.set_heat_conduction(true);
   s.set_thermal_softening(false);
@@ -47,7 +47,7 @@ v1::SolverSettings all_options_changed() {
   s.set_tool_stress_from_material(false);
   s.set_second_order_gradient(true);
   s.set_stress_estimate_from_actual_rate(true);
-  s.set_pair_precision("float");
+  s.set_pair_precision("double");
   s.set_tool_shear_from_material(true);
   s.set_realisation_seed(3);
   return s;

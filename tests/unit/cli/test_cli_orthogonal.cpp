@@ -32,11 +32,11 @@ TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreRep
       {"stress_estimate_from_actual_rate", true, false},
       {"tool_shear_from_material", true, false},
       {"renormalise_momentum", false, true},
-      {"pair_precision", "float", "double"},
-      {"fused_renormalisation", true, false}};
+      {"pair_precision", "double", "float"},
+      {"fused_renormalisation", false, true}};
   const nlohmann::json on = solver_settings(
       "--solver artificial_stress_closing=1,second_order_gradient=1,stress_estimate_from_actual_rate=1,"
-      "tool_shear_from_material=1,renormalise_momentum=0,float_pairs=1,fused_renormalisation=1");
+      "tool_shear_from_material=1,renormalise_momentum=0,float_pairs=0,fused_renormalisation=0");
   const nlohmann::json off = solver_settings("");
   for (const auto& [key, with_keys, by_default] : expected) {
     EXPECT_EQ(on[key], with_keys) << key;

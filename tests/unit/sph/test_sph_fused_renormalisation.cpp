@@ -38,6 +38,7 @@ TEST_P(FusedRenormalisation, VelocityGradientOfALinearFieldIsExactEverywhere) {
   SolverOptions opt;
   opt.threads = 1;
   opt.xsph_eps = 0;
+  opt.pair_precision = PairPrecision::kDouble;  // exactness to double round-off (float: test_sph_float_pairs)
   opt.fused_renormalisation = GetParam();
   Solver solver(std::move(p), mat, opt, dx);
   solver.set_external_force([](const ParticleSet&, std::vector<double>& ax, std::vector<double>& ay, double) {
@@ -76,6 +77,7 @@ TEST_P(FusedRenormalisation, FreeBlockConservesLinearMomentum) {
   testing::set_random_velocities(p, 11, 2.0);
   SolverOptions opt;
   opt.threads = 1;
+  opt.pair_precision = PairPrecision::kDouble;  // conservation to double round-off
   opt.fused_renormalisation = GetParam();
   Solver solver(std::move(p), mat, opt, dx);
   auto momentum = [&](double& abs_sum) {
