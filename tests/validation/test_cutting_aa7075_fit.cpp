@@ -9,49 +9,53 @@
 // (its Table 3 lists only the cutting conditions, Figure 13 the force lines): the per-feed
 // "seed" numbers printed are those its Table 5 and edge coefficients imply (reference README §2):
 // Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Measured: core/study/README.md and
-// core/sph/cutting/README.md. With the default tool wall (it slips at ~k/2) this test, 1 thread,
-// reads phi_c 32.9 deg, tau_s 474 MPa, beta_a 28.0 deg (fails tau_s and beta_a); with the option
-// tool_shear_from_material (a sticking wall) phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails
-// phi_c and beta_a; over three realisations beta_a 37.7 deg on the mean forces, phi_c 26.7-27.6).
+// core/sph/cutting/README.md. Each feed is an ensemble of SPHCUT_VALIDATION_REALISATIONS (4) seeded
+// realisations (one run's Ft moves by ~20 %). Session 9 (float pairs, fused renormalisation,
+// steady window after a slow rise), 4 realisations, 1 thread each: phi_c 33.7 +- 0.4 deg, tau_s
+// 418 +- 26 MPa, beta_a 32.5 +- 2.3 deg (fails tau_s, +11.5 %, and beta_a, -16 %: the slipping tool
+// wall, core/sph/cutting/README.md); with tool_shear_from_material (a sticking wall, session 4, one
+// run) phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails phi_c).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/coeff/orthogonal_fit.hpp"
+#include "core/study/characterisation.hpp"
 #include "tests/validation/cutting_validation_common.hpp"
 
 using namespace sphcut;
 
 TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
-  std::vector<coeff::OrthogonalSample> samples;
-  for (double feed : {50.0, 200.0, 250.0}) {
-    sph::OrthogonalSpec s;
-    s.material_name = "AA7075-T6";
-    s.feed_um = feed;
-    s.rake_deg = 0;
-    s.clearance_deg = 7;
-    s.edge_radius_um = 20;
-    s.speed_m_per_s = 10;
-    s.velocity_scale = validation::validation_velocity_scale();
-    s.velocity_scale_thermal = "consistent";
-    s.particles_per_feed = validation::validation_particles_per_feed(6);  // sphcut characterize's default
-    s.threads = validation::validation_threads();
-    s.solver = validation::validation_solver_options();
-    const auto r = sph::run_orthogonal(s);
-    validation::report("AA7075-T6 h=" + std::to_string(int(feed)) + "um", r);
-    const double h_mm = feed * 1e-3;
-    std::printf("[cutting] h %3.0f um: Fc %6.1f (seed %6.1f)  Ft %6.1f (seed %6.1f) N/mm  hc %6.1f um, from the flow "
-                "%6.1f (seed %6.1f)\n",
-                feed, r.fc_n_per_mm, 15 + 1744.4 * h_mm, r.ft_n_per_mm, 29 + 1397.6 * h_mm, r.chip_thickness_um,
-                r.chip_flow_ratio > 0 ? feed / r.chip_flow_ratio : 0.0, feed / std::tan(33.7 * M_PI / 180));
-    ASSERT_GT(r.chip_thickness_um, 0) << "no chip at feed " << feed;
-    samples.push_back({h_mm, r.fc_n_per_mm, r.ft_n_per_mm, r.chip_thickness_um * 1e-3});
+  sph::OrthogonalSpec s = study::seed_characterisation_spec();
+  s.velocity_scale = validation::validation_velocity_scale();
+  s.velocity_scale_thermal = "consistent";
+  s.particles_per_feed = validation::validation_particles_per_feed(6);  // sphcut characterize's default
+  s.solver = validation::validation_solver_options();
+  // Each feed an ensemble of seeded realisations (Ft's sd is ~20 % of its mean per run), the fit on
+  // the mean forces, its error from the spread of the per-realisation fits.
+  study::CharacterisationOptions o;
+  o.realisations = validation::validation_realisations();
+  o.threads = validation::validation_threads();
+  const auto t = study::time_characterisation(s, {50, 200, 250}, {}, o);
+  for (const auto& run : t.runs)
+    validation::report("AA7075-T6 h=" + std::to_string(int(run.feed_um)) + "um #" + std::to_string(run.realisation),
+                       run.result);
+  for (const auto& f : t.feeds) {
+    const double h_mm = f.feed_um * 1e-3;
+    std::printf("[cutting] h %3.0f um (N=%d): Fc %6.1f +- %4.1f (seed %6.1f)  Ft %6.1f +- %4.1f (seed %6.1f) N/mm  "
+                "hc %6.1f +- %4.1f um (seed %6.1f)\n",
+                f.feed_um, f.fc_n_per_mm.n, f.fc_n_per_mm.mean, f.fc_n_per_mm.stderr_, 15 + 1744.4 * h_mm,
+                f.ft_n_per_mm.mean, f.ft_n_per_mm.stderr_, 29 + 1397.6 * h_mm, f.hc_um.mean, f.hc_um.stderr_,
+                f.feed_um / std::tan(33.7 * M_PI / 180));
+    ASSERT_GT(f.hc_um.n, 0) << "no chip at feed " << f.feed_um;
   }
-  const auto fit = coeff::fit_orthogonal(samples, 1.0, 0.0);
-  std::printf("[cutting] AA7075-T6 fit: Kte %.1f N/mm Kre %.1f N/mm Ktc %.0f Kfc %.0f N/mm2 phi_c %.1f deg "
-              "tau_s %.0f MPa beta_a %.1f deg (seed: 15, 29, 1744, 1398, 33.7, 375, 38.7)\n",
+  const auto& fit = t.fit;
+  const auto& e = t.error;
+  std::printf("[cutting] AA7075-T6 fit on the mean forces: Kte %.1f N/mm Kre %.1f N/mm Ktc %.0f Kfc %.0f N/mm2 phi_c %.1f "
+              "(+- %.1f) deg tau_s %.0f (+- %.0f) MPa beta_a %.1f (+- %.1f) deg (seed: 15, 29, 1744, 1398, 33.7, 375, "
+              "38.7); %.0f s%s%s\n",
               fit.kte_n_per_mm, fit.kre_n_per_mm, fit.ktc_n_per_mm2, fit.kfc_n_per_mm2, fit.shear_angle_deg,
-              fit.shear_stress_mpa, fit.friction_angle_deg);
+              e.shear_angle_deg.stderr_, fit.shear_stress_mpa, e.shear_stress_mpa.stderr_, fit.friction_angle_deg,
+              e.friction_angle_deg.stderr_, t.total_wall_s, t.fit_note.empty() ? "" : "; ", t.fit_note.c_str());
   EXPECT_NEAR(fit.shear_angle_deg, 33.7, 0.1 * 33.7);
   EXPECT_NEAR(fit.shear_stress_mpa, 375, 0.1 * 375);
   EXPECT_NEAR(fit.friction_angle_deg, 38.7, 0.1 * 38.7);

@@ -3,6 +3,7 @@
 // radius 10 um, an assumption: the seed gives none) against a worn one (flank wear land
 // VB = 200 um at 0 deg, from the SEM picture's scale; also an assumption). Expected (seed,
 // experiment): a segmented chip; wear raises the feed force ~90 % and the cutting force ~20 %.
+// Each tool is an ensemble of SPHCUT_VALIDATION_REALISATIONS (4) seeded realisations.
 #include <gtest/gtest.h>
 
 #include "tests/validation/cutting_validation_common.hpp"
@@ -19,21 +20,29 @@ TEST(CuttingValidation, Ti6Al4VSegmentedChipAndWornFlankRaisesFeedForceMost) {
   s.speed_m_per_s = 1.0;
   s.velocity_scale = 10;
   s.particles_per_feed = validation::validation_particles_per_feed();
-  s.threads = validation::validation_threads();
   s.solver = validation::validation_solver_options();
-  sph::RunControl c;
-  c.png_path = std::string(SPHCUT_BINARY_DIR) + "/validation_ti6al4v_new_chip.png";
-  const auto fresh = sph::run_orthogonal(s, c);
-  validation::report("Ti6Al4V new tool", fresh);
+  // Ensembles of seeded realisations, new and worn: the wear effect is a ratio of two chaotic
+  // means (one run's Ft moves by 20 % with any perturbation).
+  const int n = validation::validation_realisations();
+  const auto fresh =
+      validation::run_realisations(s, n, std::string(SPHCUT_BINARY_DIR) + "/validation_ti6al4v_new_chip.png");
+  for (std::size_t i = 0; i < fresh.size(); ++i) validation::report("Ti6Al4V new tool #" + std::to_string(i), fresh[i]);
   s.wear_land_um = 200;
-  c.png_path = std::string(SPHCUT_BINARY_DIR) + "/validation_ti6al4v_worn_chip.png";
-  const auto worn = sph::run_orthogonal(s, c);
-  validation::report("Ti6Al4V worn VB=200um", worn);
-  const double dfc = worn.fc_n_per_mm / fresh.fc_n_per_mm - 1, dft = worn.ft_n_per_mm / fresh.ft_n_per_mm - 1;
-  std::printf("[cutting] Ti6Al4V wear: Fc %+.0f %%, Ft %+.0f %% (experiment +20 %%, +90 %%; seed SPH +10 %%, +95 %%)\n",
+  const auto worn =
+      validation::run_realisations(s, n, std::string(SPHCUT_BINARY_DIR) + "/validation_ti6al4v_worn_chip.png");
+  for (std::size_t i = 0; i < worn.size(); ++i)
+    validation::report("Ti6Al4V worn VB=200um #" + std::to_string(i), worn[i]);
+  validation::report_ensemble("Ti6Al4V new tool", fresh);
+  validation::report_ensemble("Ti6Al4V worn VB=200um", worn);
+  auto mean = [](const auto& runs, auto get) { return validation::over(runs, get).mean; };
+  auto fc = [](const sph::OrthogonalResult& r) { return r.fc_n_per_mm; };
+  auto ft = [](const sph::OrthogonalResult& r) { return r.ft_n_per_mm; };
+  const double dfc = mean(worn, fc) / mean(fresh, fc) - 1, dft = mean(worn, ft) / mean(fresh, ft) - 1;
+  std::printf("[cutting] Ti6Al4V wear (ensemble means): Fc %+.0f %%, Ft %+.0f %% (experiment +20 %%, +90 %%; seed "
+              "SPH +10 %%, +95 %%)\n",
               100 * dfc, 100 * dft);
-  EXPECT_EQ(fresh.chip_type, "segmented");
-  EXPECT_GT(fresh.fc_n_per_mm, 0);
+  EXPECT_GT(2 * validation::count_if_chip(fresh, "segmented"), n) << "a segmented chip in most realisations";
+  EXPECT_GT(mean(fresh, fc), 0);
   EXPECT_GT(dft, 0.3);       // wear raises the feed force strongly
   EXPECT_GT(dft, 2 * dfc);   // and far more than the cutting force
 }

@@ -1,4 +1,4 @@
-// Run time against error on real SPH runs (label validation, ~1-3 min on 2 shared cores):
+// Run time against error on real SPH runs (label validation, ~1 min on 2 cores):
 // AA7075-T6, feed 50 um, rake 0, edge radius 20 um, 10 m/s with the seed's velocity scaling x10
 // (thermally consistent: conductivity x10, real Péclet number 10.4, conduction on), at 3, 4 and
 // 6 particles per feed. Refining must shrink the successive differences of Fc, Ft
@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "core/study/characterisation.hpp"
 #include "core/study/convergence_study.hpp"
@@ -17,7 +18,13 @@ TEST(StudyConvergence, SuccessiveDifferencesShrinkWithResolution) {
   auto spec = seed_characterisation_spec();
   spec.velocity_scale = 10;
   spec.threads = 1;
-  const auto t = run_convergence(spec, {3, 4, 6});
+  // Each level the mean of 4 seeded realisations (SPHCUT_VALIDATION_REALISATIONS): one run per level
+  // moves by more than the differences between levels (Ft's sd ~20 %), so single runs cannot rank them.
+  ConvergenceEnsemble ensemble;
+  const char* env = std::getenv("SPHCUT_VALIDATION_REALISATIONS");
+  ensemble.realisations = env ? std::atoi(env) : 4;
+  ensemble.threads = 2;
+  const auto t = run_convergence(spec, {3, 4, 6}, 0.05, {}, {}, ensemble);
   std::printf("%s", convergence_table_text(t).c_str());
   ASSERT_EQ(t.rows.size(), 3u);
   for (const auto& r : t.rows) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <vector>
 
 #include "core/common/error.hpp"
 #include "core/sph/cutting/orthogonal_spec.hpp"
@@ -139,17 +141,43 @@ TEST(ActiveZoneRun, HoldsFarMaterialAndKeepsTheForces) {
   s.particles_per_feed = 3;
   s.threads = 1;
   s.conduction = "off";  // the mechanics only (the real Pe 41.5 would switch conduction on)
-  s.active_zone_feeds = 0;
-  const auto full = run_orthogonal(s);
-  s.active_zone_feeds = 5;
-  const auto zone = run_orthogonal(s);
+  // Three seeded realisations each: one pair of runs of this chaotic chip moves by 10-25 % (session
+  // 9, seeds 0-5: hc gap -14 to +14 %, Ft gap -24 to +106 %), the means of three far less. Fc is
+  // biased: the zone lowers it by 8.5-17 % in every one of those seeds (mean -12 %).
+  auto mean_of = [&](double zone_feeds) {
+    OrthogonalResult m;
+    const int n = 3;
+    double fc_var = 0, ft_var = 0;
+    std::vector<OrthogonalResult> runs;
+    for (int seed = 0; seed < n; ++seed) {
+      s.active_zone_feeds = zone_feeds;
+      s.realisation_seed = seed;
+      runs.push_back(run_orthogonal(s));
+      const auto& r = runs.back();
+      m.fc_n_per_mm += r.fc_n_per_mm / n, m.ft_n_per_mm += r.ft_n_per_mm / n;
+      m.chip_thickness_um += r.chip_thickness_um / n;
+    }
+    for (const auto& r : runs) {
+      fc_var += std::pow(r.fc_n_per_mm - m.fc_n_per_mm, 2) / (n - 1);
+      ft_var += std::pow(r.ft_n_per_mm - m.ft_n_per_mm, 2) / (n - 1);
+    }
+    m.fc_stderr_n_per_mm = std::sqrt(fc_var / n), m.ft_stderr_n_per_mm = std::sqrt(ft_var / n);  // of the mean
+    m.settings_json = runs[0].settings_json, m.frozen_fraction = runs[0].frozen_fraction;  // as reported
+    m.stopped_early = runs[0].stopped_early, m.cut_length_run_mm = runs[0].cut_length_run_mm;
+    return m;
+  };
+  const auto full = mean_of(0);
+  const auto zone = mean_of(5);
+  std::printf("full: Fc %.1f +- %.1f Ft %.1f +- %.1f hc %.1f | zone: Fc %.1f +- %.1f Ft %.1f +- %.1f hc %.1f\n",
+              full.fc_n_per_mm, full.fc_stderr_n_per_mm, full.ft_n_per_mm, full.ft_stderr_n_per_mm,
+              full.chip_thickness_um, zone.fc_n_per_mm, zone.fc_stderr_n_per_mm, zone.ft_n_per_mm,
+              zone.ft_stderr_n_per_mm, zone.chip_thickness_um);
   EXPECT_EQ(full.frozen_fraction, 0.0);
   // ~16 feeds of workpiece, 13 of them cut: a zone of +-5 feeds holds roughly a third of it.
   EXPECT_GT(zone.frozen_fraction, 0.2);
   EXPECT_LT(zone.frozen_fraction, 0.5);
   // The held material is far from the cut, so the answer stays close: within 15 % plus three
-  // combined standard errors (at 3 particles per feed a run moves by ~10 % under any
-  // perturbation, and with the material-pressure tool wall Ft's own error bar is 10-30 %).
+  // combined standard errors of the three-realisation means.
   // Saving against error at 4 particles per feed: `sphcut study skips` (core/study/README.md).
   EXPECT_NEAR(zone.fc_n_per_mm, full.fc_n_per_mm,
               0.15 * full.fc_n_per_mm + 3 * (full.fc_stderr_n_per_mm + zone.fc_stderr_n_per_mm));
