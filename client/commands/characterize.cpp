@@ -24,7 +24,7 @@ struct CharacterizeOptions {
   CutFlags cut;
   std::string feeds_um = "50,200,250", request_id, format = "table";
   bool detach = false;
-  int realisations = 1;
+  int realisations = 3;  // one run per feed fits beta_a anywhere in 14-33 deg (session 9): an ensemble by default
 };
 
 void run_characterize(const CharacterizeOptions& o) {
