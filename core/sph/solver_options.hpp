@@ -81,8 +81,10 @@ struct SolverOptions {
                                        ///< plastic heat included) instead of the elastic trial rate,
                                        ///< which overshoots the yield surface by O(dt): removes a
                                        ///< first-order dt bias of the forces (fast AA7075 cut: Fc 296-311
-                                       ///< -> 289.6 N/mm at any CFL 0.075-0.3). Off by default until the
-                                       ///< coarse-cut regression tests (chaotic at 3-4 ppf) are replaced
+                                       ///< -> 289.6 N/mm at any CFL 0.075-0.3). Off by default: on the
+                                       ///< coarse 10 m/s cut (10 seeds) Ft is not converged in dt with either
+                                       ///< estimate, and CFL 0.3 -> 0.075 moves them in opposite directions
+                                       ///< (core/study/README.md, session 9)
   PairPrecision pair_precision = PairPrecision::kFloat;  ///< see the enum: float 1.29x faster than double
                                        ///< (bench_cutting_profile); the default since session 9 (README:
                                        ///< linear gradients exact to 5e-7, cut ensembles unchanged)

@@ -90,8 +90,8 @@ SteadyWindow find_steady_window(const std::vector<double>& v, const SteadyOption
                         2 * slope_se * win.size();
   };
   // MSER favours long tails (len^2), so a slow rise of the forces (a cut still building its chip)
-  // can pull its start into the rise; then the latest transient is later: the longest tail after
-  // the MSER start that passes the trend test is the window.
+  // can pull its start into the rise, and that window fails the trend test. The transient then
+  // ends later: the longest tail after the MSER start that passes the test is the window.
   std::size_t start = best_s;
   while (start < last_start && !passes(start)) ++start;
   w.found = passes(start);
