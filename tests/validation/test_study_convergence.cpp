@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 
 #include "core/study/characterisation.hpp"
 #include "core/study/convergence_study.hpp"
+#include "tests/validation/cutting_validation_common.hpp"
 
 using namespace sphcut;
 using namespace sphcut::study;
@@ -21,9 +21,8 @@ TEST(StudyConvergence, SuccessiveDifferencesShrinkWithResolution) {
   // Each level the mean of 4 seeded realisations (SPHCUT_VALIDATION_REALISATIONS): one run per level
   // moves by more than the differences between levels (Ft's sd ~20 %), so single runs cannot rank them.
   ConvergenceEnsemble ensemble;
-  const char* env = std::getenv("SPHCUT_VALIDATION_REALISATIONS");
-  ensemble.realisations = env ? std::atoi(env) : 4;
-  ensemble.threads = 2;
+  ensemble.realisations = validation::validation_realisations();
+  ensemble.threads = validation::validation_threads();
   const auto t = run_convergence(spec, {3, 4, 6}, 0.05, {}, {}, ensemble);
   std::printf("%s", convergence_table_text(t).c_str());
   ASSERT_EQ(t.rows.size(), 3u);

@@ -15,19 +15,19 @@ double mean_of(const std::vector<double>& v, std::size_t b, std::size_t e) {
 }
 
 // Least-squares slope of y against its index, and the slope's standard error.
-void trend(const std::vector<double>& y, double& slope, double& slope_se) {
-  const double n = double(y.size());
+void trend(const double* y, std::size_t count, double& slope, double& slope_se) {
+  const double n = double(count);
   double mx = (n - 1) / 2, my = 0;
-  for (double v : y) my += v;
+  for (std::size_t i = 0; i < count; ++i) my += y[i];
   my /= n;
   double sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     sxx += (i - mx) * (i - mx);
     sxy += (i - mx) * (y[i] - my);
   }
   slope = sxy / sxx;
   double rss = 0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const double r = y[i] - my - slope * (i - mx);
     rss += r * r;
   }
@@ -81,13 +81,13 @@ SteadyWindow find_steady_window(const std::vector<double>& v, const SteadyOption
   double scale = 0;
   for (double b : block) scale = std::max(scale, std::abs(b));
   auto passes = [&](std::size_t start) {
-    std::vector<double> win(block.begin() + start, block.end());
-    if (win.size() < 4) return false;
+    const std::size_t len = nb - start;  // the window's blocks, block[start..nb)
+    if (len < 4) return false;
     double slope, slope_se;
-    trend(win, slope, slope_se);
-    const double drift = std::abs(slope) * win.size();
+    trend(block.data() + start, len, slope, slope_se);
+    const double drift = std::abs(slope) * len;
     return drift <= o.tolerance * std::max(std::abs(mean_of(v, n * start / nb, n)), 1e-6 * scale) +
-                        2 * slope_se * win.size();
+                        2 * slope_se * len;
   };
   // MSER favours long tails (len^2), so a slow rise of the forces (a cut still building its chip)
   // can pull its start into the rise, and that window fails the trend test. The transient then
@@ -124,7 +124,7 @@ bool forces_steady(const std::vector<double>& fc, const std::vector<double>& ft,
     const std::size_t n = w.end - w.begin;
     for (int k = 0; k < kBatches; ++k) m[k] = mean_of(*v, w.begin + n * k / kBatches, w.begin + n * (k + 1) / kBatches);
     double slope, slope_se;
-    trend(m, slope, slope_se);
+    trend(m.data(), m.size(), slope, slope_se);
     const double allowed = tolerance * std::abs(w.mean);
     if ((std::abs(slope) + 2 * slope_se) * kBatches > allowed) return false;
     if (2 * w.stderr_ > allowed) return false;
