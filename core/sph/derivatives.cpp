@@ -129,28 +129,54 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
     // omp-simd reductions cost ~15 % of the pass (rows are only ~3 vectors long).
     T vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
            vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {}, vmxx[kL] = {}, vmxy[kL] = {}, vmyy[kL] = {};
+    // The whole vectors of the three rows as one list of starts: one loop instead of three
+    // short ones (a row is ~1 vector), so the loop's setup is paid once per particle.
+    constexpr int kMaxStarts = 24;
+    std::int32_t starts[kMaxStarts];
+    int n_starts = 0;
     for (int k = 0; k < 3; ++k) {
       const IndexRange row = rows[k];
       const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
       for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
+        if (n_starts == kMaxStarts) {  // never on a cutting scene: flush the list
+          for (int j = 0; j < n_starts; ++j) {
+            const std::int32_t s0 = starts[j];
 #pragma omp simd
-        for (int l = 0; l < kL; ++l)
-          pair(b0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l], vscond[l],
-               vmxx[l], vmxy[l], vmyy[l]);
+            for (int l = 0; l < kL; ++l)
+              pair(s0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l],
+                   vscond[l], vmxx[l], vmxy[l], vmyy[l]);
+          }
+          n_starts = 0;
+        }
+        starts[n_starts++] = b0;
       }
       // rare: no room to pad the row to whole vectors (ends of the particle array)
       for (std::int32_t b = whole_end; b < row.end; ++b)
         pair(b, vsax[0], vsay[0], vlxx[0], vlxy[0], vlyx[0], vlyy[0], vsq[0], vsas[0], vsxs[0], vsys[0], vscond[0],
              vmxx[0], vmxy[0], vmyy[0]);
     }
-    const double sax = lane_sum(vsax), say = lane_sum(vsay), lxx = lane_sum(vlxx), lxy = lane_sum(vlxy),
-                 lyx = lane_sum(vlyx), lyy = lane_sum(vlyy), sq = lane_sum(vsq), sas = lane_sum(vsas),
-                 sxs = lane_sum(vsxs), sys = lane_sum(vsys), scond = lane_sum(vscond);
+    for (int j = 0; j < n_starts; ++j) {
+      const std::int32_t s0 = starts[j];
+#pragma omp simd
+      for (int l = 0; l < kL; ++l)
+        pair(s0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l], vscond[l],
+             vmxx[l], vmxy[l], vmyy[l]);
+    }
+    double sums[14];
+    if constexpr (sizeof(T) == 4 && kL == 16) {  // all sums at once (simd_level.hpp), same bits
+      const float* v[14] = {vsax, vsay, vlxx, vlxy, vlyx, vlyy, vsq, vsas, vsxs, vsys, vscond, vmxx, vmxy, vmyy};
+      lane_sums16(v, kB ? 14 : 11, sums);
+    } else {
+      const T* v[14] = {vsax, vsay, vlxx, vlxy, vlyx, vlyy, vsq, vsas, vsxs, vsys, vscond, vmxx, vmxy, vmyy};
+      for (int k = 0; k < (kB ? 14 : 11); ++k) sums[k] = lane_sum(*reinterpret_cast<const T(*)[kL]>(v[k]));
+    }
+    const double sax = sums[0], say = sums[1], lxx = sums[2], lxy = sums[3], lyx = sums[4], lyy = sums[5],
+                 sq = sums[6], sas = sums[7], sxs = sums[8], sys = sums[9], scond = sums[10];
     out.ax[a] = sax;
     out.ay[a] = say;
     double bxx, bxy, byy;
     if constexpr (kB) {  // as renormalisation.cpp: identity for the tool and for a near-singular M
-      const double mxx = lane_sum(vmxx), mxy = lane_sum(vmxy), myy = lane_sum(vmyy);
+      const double mxx = sums[11], mxy = sums[12], myy = sums[13];
       const double det = mxx * myy - mxy * mxy;
       if ((in.identity_b && in.identity_b[a]) || std::abs(det) < prm.renormalise_min_det) {
         bxx = byy = 1.0;

@@ -2,6 +2,8 @@
 // estimates at the whole step (from the last step's rates: the elastic trial rate, or with
 // stress_estimate_from_actual_rate the actual one, radial return and plastic heat included)
 // feeding one fused derivative pass per step.
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -15,7 +17,9 @@
 #include "core/sph/plasticity.hpp"
 #include "core/sph/quadratic_gradient.hpp"
 #include "core/sph/renormalisation.hpp"
+#include "core/sph/simd_level.hpp"
 #include "core/sph/solver_state.hpp"
+#include "core/sph/thread_blocks.hpp"
 #include "core/sph/tool_boundary.hpp"
 
 namespace sphcut::sph {
@@ -79,7 +83,54 @@ void SolverState::sort_by_cell() {
   }
 }
 
-void SolverState::estimates_and_stress_terms(double& vmax) {
+const IndexRange* SolverState::cached_pass_rows(bool f32) {
+  const std::size_t n = p.size();
+  if (pass_rows_build == grid_builds && pass_rows.size() == 3 * n) return pass_rows.data();
+  pass_rows.resize(3 * n);
+  // Each thread trims its own block in increasing order, continuing from the last particle's
+  // bounds (RowTrim): the rows padded_rows gives the pass, bit for bit.
+#pragma omp parallel num_threads(threads)
+  {
+    const auto [a0, a1] = thread_block(n, omp_get_thread_num(), omp_get_num_threads());
+    NeighbourGrid::RowTrim trim;
+    for (std::size_t a = a0; a < a1; ++a) {
+      if (f32)
+        grid.padded_rows<float>(a, pass_rows.data() + 3 * a, pair_row_multiple<float>, xf_built.data(),
+                                grid_support_m, trim);
+      else
+        grid.padded_rows<double>(a, pass_rows.data() + 3 * a, pair_row_multiple<double>, x_built.data(),
+                                 grid_support_m, trim);
+    }
+  }
+  pass_rows_build = grid_builds;
+  return pass_rows.data();
+}
+
+[[gnu::always_inline]] inline void SolverState::stress_terms(std::size_t a, bool correct_momentum, bool f32) {
+  if (opt.second_order_gradient) {  // the stress term comes from quadratic_stress_pass
+    cxx[a] = cxy[a] = cyx[a] = cyy[a] = 0.0;
+  } else if (correct_momentum) {
+    cxx[a] = txx[a] * bxx[a] + txy[a] * bxy[a];
+    cxy[a] = txx[a] * bxy[a] + txy[a] * byy[a];
+    cyx[a] = txy[a] * bxx[a] + tyy[a] * bxy[a];
+    cyy[a] = txy[a] * bxy[a] + tyy[a] * byy[a];
+  } else {
+    cxx[a] = txx[a];
+    cxy[a] = cyx[a] = txy[a];
+    cyy[a] = tyy[a];
+  }
+  if (f32) {
+    cxx_f[a] = float(cxx[a]);
+    cxy_f[a] = float(cxy[a]);
+    cyx_f[a] = float(cyx[a]);
+    cyy_f[a] = float(cyy[a]);
+    rxx_f[a] = float(rxx[a]);
+    rxy_f[a] = float(rxy[a]);
+    ryy_f[a] = float(ryy[a]);
+  }
+}
+
+void SolverState::estimates_and_stress_terms(double& vmax, bool early_terms, bool correct_momentum) {
   const std::size_t n = p.size();
   for (auto* v : {&vx_e, &vy_e, &rho_e, &sxx_e, &syy_e, &sxy_e, &szz_e, &t_e, &vol, &inv_rho, &txx, &txy, &tyy, &cxx, &cxy, &cyx, &cyy, &rxx, &rxy,
                   &ryy, &ax, &ay, &lxx, &lxy, &lyx, &lyy, &qav, &qas, &xsx, &xsy, &cond})
@@ -141,6 +192,8 @@ void SolverState::estimates_and_stress_terms(double& vmax) {
       vol_f[a] = float(vol[a]);
       t_f[a] = float(t_e[a]);
     }
+    // final unless the tool's stress comes from the material (tool_boundary_stress below)
+    if (early_terms && !(k == kRigid && opt.tool_stress_from_material)) stress_terms(a, correct_momentum, f32);
   }
   vmax = std::sqrt(v2max);
   if (!opt.tool_stress_from_material) return;
@@ -184,8 +237,16 @@ double SolverState::step() {
     frozen_particle_steps += double(count);
     if (count > 0) held = frozen.data();
   }
+  // Fused renormalisation: the force pass computes this evaluation's B for the velocity gradient;
+  // the momentum stress terms take the last evaluation's (the first step computes B first).
+  const bool fuse_b = opt.renormalise && opt.fused_renormalisation && !opt.second_order_gradient;
+  const bool b_in_pass = fuse_b && lagged_b;
+  const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
+  // The momentum stress terms in the estimates loop already (saves a loop over every particle)
+  // when the B they take is known before this step's sums: the lagged one, or none at all.
+  const bool early_terms = b_in_pass || !correct_momentum;
   double vmax = 0;
-  estimates_and_stress_terms(vmax);
+  estimates_and_stress_terms(vmax, early_terms, correct_momentum);
   const std::uint8_t* renorm_skip_p = rigid_mask.data();
   if (held) {
     renorm_skip.resize(n);
@@ -193,10 +254,6 @@ double SolverState::step() {
     renorm_skip_p = renorm_skip.data();
   }
 
-  // Fused renormalisation: the force pass computes this evaluation's B for the velocity gradient;
-  // the momentum stress terms take the last evaluation's (the first step computes B first).
-  const bool fuse_b = opt.renormalise && opt.fused_renormalisation && !opt.second_order_gradient;
-  const bool b_in_pass = fuse_b && lagged_b;
   if (opt.renormalise) {  // the pass writes B of every particle (identity where skipped)
     for (auto* v : {&bxx, &bxy, &byy}) v->resize(n);
   } else {
@@ -217,37 +274,19 @@ double SolverState::step() {
     renormalisation_matrices(grid, p.x_m.data(), p.y_m.data(), vol.data(), n, opt.kernel, h,
                              opt.renormalise_min_det, renorm_skip_p, bxx.data(), bxy.data(), byy.data(),
                              threads, &renorm_split);
-  const bool correct_momentum = opt.renormalise && opt.renormalise_momentum;
-  // The stress terms are final here (tool particles included): their float copies too.
+  // The stress terms are final here (tool particles included): their float copies too. Those
+  // the estimates loop already wrote (early_terms) are skipped.
   const double as_eps = opt.artificial_stress_eps;
   const bool rigid_as = opt.tool_stress_from_material && as_eps > 0;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
+    const bool tool_from_material = rigid_mask[a] && opt.tool_stress_from_material;
+    if (early_terms && !tool_from_material) continue;
     if (rigid_as && rigid_mask[a]) {  // tool particles: the artificial stress of their material stress
       const double rho2 = rho_e[a] * rho_e[a];
       artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
     }
-    if (opt.second_order_gradient) {  // the stress term comes from quadratic_stress_pass below
-      cxx[a] = cxy[a] = cyx[a] = cyy[a] = 0.0;
-    } else if (correct_momentum) {
-      cxx[a] = txx[a] * bxx[a] + txy[a] * bxy[a];
-      cxy[a] = txx[a] * bxy[a] + txy[a] * byy[a];
-      cyx[a] = txy[a] * bxx[a] + tyy[a] * bxy[a];
-      cyy[a] = txy[a] * bxy[a] + tyy[a] * byy[a];
-    } else {
-      cxx[a] = txx[a];
-      cxy[a] = cyx[a] = txy[a];
-      cyy[a] = tyy[a];
-    }
-    if (f32) {
-      cxx_f[a] = float(cxx[a]);
-      cxy_f[a] = float(cxy[a]);
-      cyx_f[a] = float(cyx[a]);
-      cyy_f[a] = float(cyy[a]);
-      rxx_f[a] = float(rxx[a]);
-      rxy_f[a] = float(rxy[a]);
-      ryy_f[a] = float(ryy[a]);
-    }
+    stress_terms(a, correct_momentum, f32);
   }
 
   PassParams prm;
@@ -268,9 +307,12 @@ double SolverState::step() {
   prm.renormalise_min_det = opt.renormalise_min_det;
   prm.trim_support_m = grid_support_m;
   const bool skin = opt.neighbour_skin > 0;
+  // Rows from the renormalisation pass when it ran this step, else (with a skin) from the last sort.
+  const bool rows_from_renorm = f32 && opt.renormalise && !b_in_pass;
+  const IndexRange* sorted_rows = !rows_from_renorm && skin ? cached_pass_rows(f32) : nullptr;
   const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
                       vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
-                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held, nullptr, rigid_mask.data(),
+                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held, sorted_rows, rigid_mask.data(),
                       skin ? x_built.data() : nullptr};
   PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                   qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
@@ -284,7 +326,7 @@ double SolverState::step() {
                PassInputsFloat{x_f.data(), y_f.data(), vx_f.data(), vy_f.data(), mass_f.data(), inv_rho_f.data(),
                                vol_f.data(), cxx_f.data(), cxy_f.data(), cyx_f.data(), cyy_f.data(), rxx_f.data(),
                                rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held,
-                               opt.renormalise && !b_in_pass ? rows_f.data() : nullptr, rigid_mask.data(),
+                               rows_from_renorm ? rows_f.data() : sorted_rows, rigid_mask.data(),
                                skin ? xf_built.data() : nullptr},
                out, prm);
   else

@@ -44,6 +44,34 @@ template <class T, int L>
   }
 }
 
+/// lane_sum of up to 16 float vectors of 16 lanes at once: out[k] = lane_sum(*v[k]) bit for bit (the
+/// same pairwise tree: lanes l and l+8, then l and l+4, l and l+2, l and l+1), but the vectors are
+/// merged two by two at every level, 14 merges of 3 instructions for 14 sums instead of 8 each.
+/// v: n_vectors pointers to 16 floats (n_vectors <= 16).
+[[gnu::always_inline]] inline void lane_sums16(const float* const* v, int n_vectors, double* out) {
+  using F16 = float __attribute__((vector_size(64)));
+  F16 x[16];
+  for (int k = 0; k < 16; ++k) {
+    if (k < n_vectors)
+      std::memcpy(&x[k], v[k], sizeof(F16));
+    else
+      x[k] = F16{};
+  }
+  F16 l1[8], l2[4], l3[2];
+  for (int i = 0; i < 8; ++i)  // lanes 0-7: vector 2i's l + l+8; 8-15: vector 2i+1's
+    l1[i] = __builtin_shufflevector(x[2 * i], x[2 * i + 1], 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23) +
+            __builtin_shufflevector(x[2 * i], x[2 * i + 1], 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31);
+  for (int i = 0; i < 4; ++i)  // four lanes per vector: l + l+4
+    l2[i] = __builtin_shufflevector(l1[2 * i], l1[2 * i + 1], 0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18, 19, 24, 25, 26, 27) +
+            __builtin_shufflevector(l1[2 * i], l1[2 * i + 1], 4, 5, 6, 7, 12, 13, 14, 15, 20, 21, 22, 23, 28, 29, 30, 31);
+  for (int i = 0; i < 2; ++i)  // two lanes per vector: l + l+2
+    l3[i] = __builtin_shufflevector(l2[2 * i], l2[2 * i + 1], 0, 1, 4, 5, 8, 9, 12, 13, 16, 17, 20, 21, 24, 25, 28, 29) +
+            __builtin_shufflevector(l2[2 * i], l2[2 * i + 1], 2, 3, 6, 7, 10, 11, 14, 15, 18, 19, 22, 23, 26, 27, 30, 31);
+  const F16 sums = __builtin_shufflevector(l3[0], l3[1], 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30) +
+                   __builtin_shufflevector(l3[0], l3[1], 1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  for (int k = 0; k < n_vectors; ++k) out[k] = double(sums[k]);
+}
+
 /// Instruction-set level of the SPH pair loops, ordered: a level implies those below it.
 enum class SimdLevel { kGeneric = 0, kAvx2 = 1, kAvx512 = 2 };
 

@@ -61,6 +61,10 @@ class SolverState {
   std::vector<float> xf_built;
   double grid_support_m = 0;
   long grid_builds = 0;
+  // With a skin the force pass's padded rows (3 per particle) depend only on the last sort:
+  // computed once per cell sort (pass_rows_build = grid_builds then) instead of every step.
+  std::vector<IndexRange> pass_rows;
+  long pass_rows_build = -1;
   BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
@@ -74,7 +78,11 @@ class SolverState {
          w_contact = 0;
 
   void sort_by_cell();
-  void estimates_and_stress_terms(double& vmax);
+  const IndexRange* cached_pass_rows(bool f32);  // the rows above, rebuilt after a sort
+  // estimates at the evaluation time; early_terms: also the momentum stress terms (stress_terms)
+  // of every particle whose stress is final there (all but a tool taking the material's)
+  void estimates_and_stress_terms(double& vmax, bool early_terms, bool correct_momentum);
+  void stress_terms(std::size_t a, bool correct_momentum, bool f32);  // cxx.. (and float copies) of a
   double step();
   void stored_energies(double& kinetic, double& elastic) const;  // of the stored (half-step) state
 };
