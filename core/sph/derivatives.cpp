@@ -167,8 +167,8 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
       const float* v[14] = {vsax, vsay, vlxx, vlxy, vlyx, vlyy, vsq, vsas, vsxs, vsys, vscond, vmxx, vmxy, vmyy};
       lane_sums16(v, kB ? 14 : 11, sums);
     } else {
-      const T* v[14] = {vsax, vsay, vlxx, vlxy, vlyx, vlyy, vsq, vsas, vsxs, vsys, vscond, vmxx, vmxy, vmyy};
-      for (int k = 0; k < (kB ? 14 : 11); ++k) sums[k] = lane_sum(*reinterpret_cast<const T(*)[kL]>(v[k]));
+      const T(*v[14])[kL] = {&vsax, &vsay, &vlxx, &vlxy, &vlyx, &vlyy, &vsq, &vsas, &vsxs, &vsys, &vscond, &vmxx, &vmxy, &vmyy};
+      for (int k = 0; k < (kB ? 14 : 11); ++k) sums[k] = lane_sum(*v[k]);
     }
     const double sax = sums[0], say = sums[1], lxx = sums[2], lxy = sums[3], lyx = sums[4], lyy = sums[5],
                  sq = sums[6], sas = sums[7], sxs = sums[8], sys = sums[9], scond = sums[10];
