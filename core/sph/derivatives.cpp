@@ -130,7 +130,9 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
     T vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
            vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {}, vmxx[kL] = {}, vmxy[kL] = {}, vmyy[kL] = {};
     // The whole vectors of the three rows as one list of starts: one loop instead of three
-    // short ones (a row is ~1 vector), so the loop's setup is paid once per particle.
+    // short ones (a row is ~1 vector), so the loop's setup is paid once per particle. (A row's
+    // scalar remainder, only at the ends of the particle array, is now summed before the
+    // vectors: a round-off change for those few particles.)
     constexpr int kMaxStarts = 24;
     std::int32_t starts[kMaxStarts];
     int n_starts = 0;
