@@ -130,39 +130,43 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
     T vsax[kL] = {}, vsay[kL] = {}, vlxx[kL] = {}, vlxy[kL] = {}, vlyx[kL] = {}, vlyy[kL] = {}, vsq[kL] = {},
            vsas[kL] = {}, vsxs[kL] = {}, vsys[kL] = {}, vscond[kL] = {}, vmxx[kL] = {}, vmxy[kL] = {}, vmyy[kL] = {};
     // The whole vectors of the three rows as one list of starts: one loop instead of three
-    // short ones (a row is ~1 vector), so the loop's setup is paid once per particle. (A row's
-    // scalar remainder, only at the ends of the particle array, is now summed before the
-    // vectors: a round-off change for those few particles.)
+    // short ones (a row is ~1 vector), so the loop's setup is paid once per particle. A row with a
+    // scalar remainder (no room to pad it: only at the ends of the particle array) keeps the
+    // row-by-row order, so the sums are the same bits either way.
     constexpr int kMaxStarts = 24;
     std::int32_t starts[kMaxStarts];
     int n_starts = 0;
-    for (int k = 0; k < 3; ++k) {
+    bool flat = true;
+    for (int k = 0; k < 3 && flat; ++k) {
       const IndexRange row = rows[k];
-      const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
-      for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
-        if (n_starts == kMaxStarts) {  // never on a cutting scene: flush the list
-          for (int j = 0; j < n_starts; ++j) {
-            const std::int32_t s0 = starts[j];
-#pragma omp simd
-            for (int l = 0; l < kL; ++l)
-              pair(s0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l],
-                   vscond[l], vmxx[l], vmxy[l], vmyy[l]);
-          }
-          n_starts = 0;
-        }
-        starts[n_starts++] = b0;
+      if ((row.end - row.begin) % kL != 0) flat = false;
+      for (std::int32_t b0 = row.begin; flat && b0 < row.end; b0 += kL) {
+        if (n_starts == kMaxStarts) flat = false;
+        else starts[n_starts++] = b0;
       }
-      // rare: no room to pad the row to whole vectors (ends of the particle array)
-      for (std::int32_t b = whole_end; b < row.end; ++b)
-        pair(b, vsax[0], vsay[0], vlxx[0], vlxy[0], vlyx[0], vlyy[0], vsq[0], vsas[0], vsxs[0], vsys[0], vscond[0],
-             vmxx[0], vmxy[0], vmyy[0]);
     }
-    for (int j = 0; j < n_starts; ++j) {
-      const std::int32_t s0 = starts[j];
+    if (flat) {
+      for (int j = 0; j < n_starts; ++j) {
+        const std::int32_t s0 = starts[j];
 #pragma omp simd
-      for (int l = 0; l < kL; ++l)
-        pair(s0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l], vscond[l],
-             vmxx[l], vmxy[l], vmyy[l]);
+        for (int l = 0; l < kL; ++l)
+          pair(s0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l],
+               vscond[l], vmxx[l], vmxy[l], vmyy[l]);
+      }
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const IndexRange row = rows[k];
+        const std::int32_t whole_end = row.begin + (row.end - row.begin) / kL * kL;
+        for (std::int32_t b0 = row.begin; b0 < whole_end; b0 += kL) {
+#pragma omp simd
+          for (int l = 0; l < kL; ++l)
+            pair(b0 + l, vsax[l], vsay[l], vlxx[l], vlxy[l], vlyx[l], vlyy[l], vsq[l], vsas[l], vsxs[l], vsys[l],
+                 vscond[l], vmxx[l], vmxy[l], vmyy[l]);
+        }
+        for (std::int32_t b = whole_end; b < row.end; ++b)
+          pair(b, vsax[0], vsay[0], vlxx[0], vlxy[0], vlyx[0], vlyy[0], vsq[0], vsas[0], vsxs[0], vsys[0], vscond[0],
+               vmxx[0], vmxy[0], vmyy[0]);
+      }
     }
     double sums[14];
     if constexpr (sizeof(T) == 4 && kL == 16) {  // all sums at once (simd_level.hpp), same bits
