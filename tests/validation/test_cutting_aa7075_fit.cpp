@@ -11,12 +11,12 @@
 // Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Measured: core/study/README.md and
 // core/sph/cutting/README.md. Each feed is an ensemble of SPHCUT_VALIDATION_REALISATIONS (4) seeded
 // realisations (one run's Ft moves by ~20 %). Session 10, fit on the mean forces (SE from the
-// per-realisation fits): seeds 0-11 (this test) phi_c 34.0 +- 0.2 deg, tau_s 397 +- 27 MPa, beta_a
-// 34.2 +- 1.8 deg (fails beta_a, -11.7 %); seeds 0-23 phi_c 34.2 +- 0.2, tau_s 426 +- 17 (+13.6 %),
-// beta_a 31.6 +- 1.3 (-18 %, 5.7 SE): Ft is low at the larger feeds (264 / 271 N/mm at 200 / 250 um
-// against the seed's 308 / 378), the slipping tool wall (core/sph/cutting/README.md); with
-// tool_shear_from_material (a sticking wall, session 4, one run) phi_c 27.6 deg, tau_s 396 MPa,
-// beta_a 43.7 deg (fails phi_c).
+// per-realisation fits): seeds 0-11 (this test, 766 s) phi_c 33.9 +- 0.2 deg, tau_s 417 +- 29 MPa
+// (+11 %), beta_a 32.8 +- 1.9 deg (-15 %): fails tau_s and beta_a; 24 realisations phi_c 34.2,
+// tau_s 436 +- 17 (+16 %), beta_a 30.9 +- 1.3 (-20 %, 6 SE): Ft is low at the larger feeds (267 /
+// 264 N/mm at 200 / 250 um against the seed's 308 / 378), the slipping tool wall
+// (core/sph/cutting/README.md); with tool_shear_from_material (a sticking wall, session 4, one run)
+// phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails phi_c).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,8 +35,8 @@ TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
   // Each feed an ensemble of seeded realisations (Ft's sd is ~20 % of its mean per run), the fit on
   // the mean forces, its error from the spread of the per-realisation fits.
   study::CharacterisationOptions o;
-  // 12, not the other validations' 4: with 4 the beta_a verdict was a coin flip (seeds 0-3 gave
-  // 32.5 deg, seeds 4-11 34.9 deg); the per-realisation fits' sd is ~6 deg (core/study/README.md,
+  // 12, not the other validations' 4: the per-realisation fits' sd is ~6 deg in beta_a, so 4 give
+  // a standard error (~3 deg) close to the 10 % band's half-width (3.9 deg) (core/study/README.md,
   // session 10).
   o.realisations = validation::validation_realisations(12);
   o.threads = validation::validation_threads();
