@@ -278,15 +278,18 @@ double SolverState::step() {
   // the estimates loop already wrote (early_terms) are skipped.
   const double as_eps = opt.artificial_stress_eps;
   const bool rigid_as = opt.tool_stress_from_material && as_eps > 0;
+  // With early_terms only a tool taking the material's stress is left: no loop without one.
+  if (!early_terms || opt.tool_stress_from_material) {
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t a = 0; a < n; ++a) {
-    const bool tool_from_material = rigid_mask[a] && opt.tool_stress_from_material;
-    if (early_terms && !tool_from_material) continue;
-    if (rigid_as && rigid_mask[a]) {  // tool particles: the artificial stress of their material stress
-      const double rho2 = rho_e[a] * rho_e[a];
-      artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
+    for (std::size_t a = 0; a < n; ++a) {
+      const bool tool_from_material = rigid_mask[a] && opt.tool_stress_from_material;
+      if (early_terms && !tool_from_material) continue;
+      if (rigid_as && rigid_mask[a]) {  // tool particles: the artificial stress of their material stress
+        const double rho2 = rho_e[a] * rho_e[a];
+        artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
+      }
+      stress_terms(a, correct_momentum, f32);
     }
-    stress_terms(a, correct_momentum, f32);
   }
 
   PassParams prm;

@@ -93,8 +93,7 @@ SteadyWindow find_steady_window(const std::vector<double>& v, const SteadyOption
   // can pull its start into the rise, and that window fails the trend test. The transient then
   // ends later: the longest tail after the MSER start that passes the test is the window.
   std::size_t start = best_s;
-  while (start < last_start && !passes(start)) ++start;
-  w.found = passes(start);
+  while (!(w.found = passes(start)) && start < last_start) ++start;
   if (!w.found) start = best_s;
   w.begin = n * start / nb;
   const auto bm = batch_means(v, w.begin, n);
