@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/common/error.hpp"
@@ -13,6 +14,7 @@
 #include "core/sph/chunked_sums.hpp"
 #include "core/sph/derivatives.hpp"
 #include "core/sph/heat.hpp"
+#include "core/sph/leapfrog_estimates.hpp"
 #include "core/sph/kernel.hpp"
 #include "core/sph/plasticity.hpp"
 #include "core/sph/quadratic_gradient.hpp"
@@ -106,28 +108,25 @@ const IndexRange* SolverState::cached_pass_rows(bool f32) {
   return pass_rows.data();
 }
 
-[[gnu::always_inline]] inline void SolverState::stress_terms(std::size_t a, bool correct_momentum, bool f32) {
-  if (opt.second_order_gradient) {  // the stress term comes from quadratic_stress_pass
-    cxx[a] = cxy[a] = cyx[a] = cyy[a] = 0.0;
-  } else if (correct_momentum) {
-    cxx[a] = txx[a] * bxx[a] + txy[a] * bxy[a];
-    cxy[a] = txx[a] * bxy[a] + txy[a] * byy[a];
-    cyx[a] = txy[a] * bxx[a] + tyy[a] * bxy[a];
-    cyy[a] = txy[a] * bxy[a] + tyy[a] * byy[a];
-  } else {
-    cxx[a] = txx[a];
-    cxy[a] = cyx[a] = txy[a];
-    cyy[a] = tyy[a];
-  }
+StressTermArrays SolverState::stress_term_arrays(bool f32) {
+  StressTermArrays s{txx.data(), txy.data(), tyy.data(), bxx.data(), bxy.data(), byy.data(), rxx.data(), rxy.data(),
+                     ryy.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), nullptr, nullptr, nullptr, nullptr,
+                     nullptr, nullptr, nullptr};
   if (f32) {
-    cxx_f[a] = float(cxx[a]);
-    cxy_f[a] = float(cxy[a]);
-    cyx_f[a] = float(cyx[a]);
-    cyy_f[a] = float(cyy[a]);
-    rxx_f[a] = float(rxx[a]);
-    rxy_f[a] = float(rxy[a]);
-    ryy_f[a] = float(ryy[a]);
+    s.cxx_f = cxx_f.data();
+    s.cxy_f = cxy_f.data();
+    s.cyx_f = cyx_f.data();
+    s.cyy_f = cyy_f.data();
+    s.rxx_f = rxx_f.data();
+    s.rxy_f = rxy_f.data();
+    s.ryy_f = ryy_f.data();
   }
+  return s;
+}
+
+StressTermForm SolverState::stress_term_form(bool correct_momentum) const {
+  if (opt.second_order_gradient) return StressTermForm::kZero;  // from quadratic_stress_pass
+  return correct_momentum ? StressTermForm::kCorrected : StressTermForm::kPlain;
 }
 
 void SolverState::estimates_and_stress_terms(double& vmax, bool early_terms, bool correct_momentum) {
@@ -141,60 +140,42 @@ void SolverState::estimates_and_stress_terms(double& vmax, bool early_terms, boo
     for (auto* v : {&x_f, &y_f, &vx_f, &vy_f, &mass_f, &inv_rho_f, &vol_f, &t_f, &cxx_f, &cxy_f, &cyx_f, &cyy_f, &rxx_f,
                     &rxy_f, &ryy_f})
       v->resize(n);
-  const double x0 = grid.centre_x_m(), y0 = grid.centre_y_m();
-  const double half = 0.5 * dt_prev;
-  const double as_eps = opt.artificial_stress_eps;
-  double v2max = v_tool.squaredNorm();
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : v2max)
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::uint8_t k = p.kind[a];
-    rigid_mask[a] = k == kRigid;
-    rho_e[a] = p.rho_kg_per_m3[a] + half * drho_p[a];
-    t_e[a] = p.temperature_k[a] + half * dt_p[a];
-    if (k == kRigid) {
-      vx_e[a] = v_tool.x();
-      vy_e[a] = v_tool.y();
-      sxx_e[a] = syy_e[a] = sxy_e[a] = szz_e[a] = 0.0;
-    } else {
-      if (k == kFix) {
-        vx_e[a] = vy_e[a] = 0.0;
-      } else {
-        vx_e[a] = p.vx_m_per_s[a] + half * ax_p[a];
-        vy_e[a] = p.vy_m_per_s[a] + half * ay_p[a];
-      }
-      sxx_e[a] = p.sxx_pa[a] + half * dsxx_p[a];
-      syy_e[a] = p.syy_pa[a] + half * dsyy_p[a];
-      sxy_e[a] = p.sxy_pa[a] + half * dsxy_p[a];
-      szz_e[a] = p.szz_pa[a] + half * dszz_p[a];
-    }
-    v2max = std::max(v2max, vx_e[a] * vx_e[a] + vy_e[a] * vy_e[a]);
-    const double rho = rho_e[a];
-    const double pres = eos.pressure_pa(rho, t_e[a]);
-    const double inv_rho_a = 1.0 / rho;  // one division for 1/rho, 1/rho^2 and the volume
-    const double inv_rho2 = inv_rho_a * inv_rho_a;
-    const double sig_xx = sxx_e[a] - pres, sig_yy = syy_e[a] - pres, sig_xy = sxy_e[a];
-    txx[a] = sig_xx * inv_rho2;
-    txy[a] = sig_xy * inv_rho2;
-    tyy[a] = sig_yy * inv_rho2;
-    if (as_eps > 0)
-      artificial_stress(sig_xx, sig_yy, sig_xy, rho, as_eps, rxx[a], ryy[a], rxy[a]);
-    else
-      rxx[a] = ryy[a] = rxy[a] = 0.0;
-    vol[a] = p.mass_kg_per_m[a] * inv_rho_a;
-    inv_rho[a] = inv_rho_a;
-    if (f32) {
-      x_f[a] = float(p.x_m[a] - x0);
-      y_f[a] = float(p.y_m[a] - y0);
-      vx_f[a] = float(vx_e[a]);
-      vy_f[a] = float(vy_e[a]);
-      mass_f[a] = float(p.mass_kg_per_m[a]);
-      inv_rho_f[a] = float(inv_rho_a);
-      vol_f[a] = float(vol[a]);
-      t_f[a] = float(t_e[a]);
-    }
-    // final unless the tool's stress comes from the material (tool_boundary_stress below)
-    if (early_terms && !(k == kRigid && opt.tool_stress_from_material)) stress_terms(a, correct_momentum, f32);
+  // With early terms B must be there already (the lagged one), or be the identity.
+  if (early_terms && correct_momentum && bxx.size() != n) throw std::logic_error("estimates: stress terms without B");
+  const EstimateInputs in{p.kind.data(),       p.x_m.data(),         p.y_m.data(),          p.mass_kg_per_m.data(),
+                          p.rho_kg_per_m3.data(), p.temperature_k.data(), p.vx_m_per_s.data(), p.vy_m_per_s.data(),
+                          p.sxx_pa.data(),     p.syy_pa.data(),      p.sxy_pa.data(),       p.szz_pa.data(),
+                          drho_p.data(),       dt_p.data(),          ax_p.data(),           ay_p.data(),
+                          dsxx_p.data(),       dsyy_p.data(),        dsxy_p.data(),         dszz_p.data()};
+  EstimateOutputs out{rigid_mask.data(), rho_e.data(), t_e.data(),  vx_e.data(), vy_e.data(), sxx_e.data(),
+                      syy_e.data(),      sxy_e.data(), szz_e.data(), txx.data(),  txy.data(),  tyy.data(),
+                      rxx.data(),        ryy.data(),   rxy.data(),   vol.data(),  inv_rho.data(),
+                      nullptr,           nullptr,      nullptr,      nullptr,     nullptr,     nullptr,
+                      nullptr,           nullptr,      stress_term_arrays(f32)};
+  if (f32) {
+    out.x_f = x_f.data();
+    out.y_f = y_f.data();
+    out.vx_f = vx_f.data();
+    out.vy_f = vy_f.data();
+    out.mass_f = mass_f.data();
+    out.inv_rho_f = inv_rho_f.data();
+    out.volume_f = vol_f.data();
+    out.t_f = t_f.data();
   }
+  EstimateParams prm;
+  prm.half_dt_s = 0.5 * dt_prev;
+  prm.tool_vx = v_tool.x();
+  prm.tool_vy = v_tool.y();
+  prm.artificial_stress_eps = opt.artificial_stress_eps;
+  prm.x0 = grid.centre_x_m();
+  prm.y0 = grid.centre_y_m();
+  prm.eos = eos;
+  // final for every particle but a tool taking the material's stress (tool_boundary_stress below;
+  // the step's stress-term loop writes those again)
+  prm.stress_terms = early_terms;
+  prm.form = stress_term_form(correct_momentum);
+  prm.threads = threads;
+  const double v2max = leapfrog_estimates(n, in, out, prm);
   vmax = std::sqrt(v2max);
   if (!opt.tool_stress_from_material) return;
   // Tool particles: the pressure (and optionally the shear) of the material next to them.
@@ -280,6 +261,8 @@ double SolverState::step() {
   const bool rigid_as = opt.tool_stress_from_material && as_eps > 0;
   // With early_terms only a tool taking the material's stress is left: no loop without one.
   if (!early_terms || opt.tool_stress_from_material) {
+    const StressTermArrays terms = stress_term_arrays(f32);
+    const StressTermForm form = stress_term_form(correct_momentum);
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t a = 0; a < n; ++a) {
       const bool tool_from_material = rigid_mask[a] && opt.tool_stress_from_material;
@@ -288,7 +271,7 @@ double SolverState::step() {
         const double rho2 = rho_e[a] * rho_e[a];
         artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
       }
-      stress_terms(a, correct_momentum, f32);
+      write_stress_terms(a, terms, form);
     }
   }
 

@@ -8,6 +8,7 @@
 
 #include "core/sph/balanced_blocks.hpp"
 #include "core/sph/equation_of_state.hpp"
+#include "core/sph/leapfrog_estimates.hpp"
 #include "core/sph/neighbour_grid.hpp"
 #include "core/sph/quadratic_gradient.hpp"
 #include "core/sph/solver.hpp"
@@ -82,7 +83,8 @@ class SolverState {
   // estimates at the evaluation time; early_terms: also the momentum stress terms (stress_terms)
   // of every particle whose stress is final there (all but a tool taking the material's)
   void estimates_and_stress_terms(double& vmax, bool early_terms, bool correct_momentum);
-  void stress_terms(std::size_t a, bool correct_momentum, bool f32);  // cxx.. (and float copies) of a
+  StressTermArrays stress_term_arrays(bool f32);  // where write_stress_terms reads and writes (float copies if f32)
+  StressTermForm stress_term_form(bool correct_momentum) const;
   double step();
   void stored_energies(double& kinetic, double& elastic) const;  // of the stored (half-step) state
 };
