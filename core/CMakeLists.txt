@@ -28,10 +28,10 @@ sphcut_layer(sphcut_milling milling sphcut_coeff sphcut_common Eigen3::Eigen)
 sphcut_layer(sphcut_sph sph sphcut_common sphcut_io Eigen3::Eigen OpenMP::OpenMP_CXX spdlog::spdlog)
 # sqrt must not set errno in the SPH pair loops: its error branch blocks `omp simd` vectorisation.
 set_source_files_properties(sph/derivatives.cpp sph/renormalisation.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=fast")
-# The estimates loop vectorises only without trapping math (its selects around divisions), and with
-# no FMA contraction its AVX2/AVX-512 clones give the bits of the SSE2 path (GCC contracts C++ by
+# The estimates and update loops vectorise only without trapping math (their selects around divisions), and with
+# no FMA contraction their AVX2/AVX-512 clones give the bits of the SSE2 path (GCC contracts C++ by
 # default, and AVX-512F brings FMA).
-set_source_files_properties(sph/leapfrog_estimates.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(sph/leapfrog_estimates.cpp sph/leapfrog_update.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # Studies (run time against error, stability matrix) drive the other layers.
 sphcut_layer(sphcut_study study sphcut_sph sphcut_milling sphcut_coeff sphcut_io sphcut_common)

@@ -30,15 +30,18 @@ struct EquationOfState {
   }
 
   /// Pressure (Pa, compression positive) at density rho and temperature T.
+  /// Every branch is computed and one selected, so that the per-particle loops calling it stay
+  /// free of jumps and vectorise.
   inline double pressure_pa(double rho, double t_k) const {
     const double mu = rho / rho0_kg_m3 - 1.0;
-    if (kind == EosKind::kLinear) return k_pa * mu;
+    const double linear = k_pa * mu;
     // Mie-Grueneisen with the Hugoniot as reference; thermal part from the heat above Tr.
     const double e_thermal = cp_j_per_kg_k * (t_k - tr_k);
-    if (mu <= 0) return k_pa * mu + gamma0 * rho0_kg_m3 * e_thermal;
+    const double expanded = k_pa * mu + gamma0 * rho0_kg_m3 * e_thermal;
     const double denom = 1.0 - (s - 1.0) * mu;
     const double hugoniot = k_pa * mu * (1.0 + (1.0 - 0.5 * gamma0) * mu) / (denom * denom);
-    return hugoniot + gamma0 * rho0_kg_m3 * e_thermal;
+    const double compressed = hugoniot + gamma0 * rho0_kg_m3 * e_thermal;
+    return kind == EosKind::kLinear ? linear : mu <= 0 ? expanded : compressed;
   }
 
   /// Volumetric strain energy per unit mass (J/kg) of the linear EOS, int p/rho^2 drho from rho0

@@ -15,6 +15,7 @@
 #include "core/sph/derivatives.hpp"
 #include "core/sph/heat.hpp"
 #include "core/sph/leapfrog_estimates.hpp"
+#include "core/sph/leapfrog_update.hpp"
 #include "core/sph/kernel.hpp"
 #include "core/sph/plasticity.hpp"
 #include "core/sph/quadratic_gradient.hpp"
@@ -410,125 +411,42 @@ double SolverState::step() {
     w_contact += dt_avg * (d_contact + hook_contact_power);
   }
 
-  // Leapfrog update: v, rho, s, T to the next half step; x to the next full step.
-  const double two_g = 2.0 * g_pa;
-  const double cp = mat.cp_j_per_kg_k;
-  const double cond_factor = 2.0 * mat.conductivity_w_per_m_k / cp;
-  const bool plastic = mat.plastic;
-  const bool av_heat = opt.av_heating;
-  const bool tool_fixed_density = opt.tool_stress_from_material;
-  const ElasticScreen screen(mat.jc, opt.thermal_softening);
-  const double inv_4g = 1.0 / (4.0 * g_pa);
-  const double inv_2g = 2.0 * inv_4g;
-  const bool actual_rate_estimate = opt.stress_estimate_from_actual_rate;
-  // Sums: plastic work, return dissipation, estimate lag (ledger), by chunks (chunked_sums.hpp).
-  auto update = [&](std::size_t a, double& wp_sum, double& wr_sum, double& we_sum) {
-    if (held && held[a]) {  // state stays as it is; zero rates keep the next estimates equal to it
-      drho_p[a] = ax_p[a] = ay_p[a] = dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
-      p.eps_p_rate_per_s[a] = 0.0;
-      return;
-    }
-    const std::uint8_t k = p.kind[a];
-    const double rho_e_a = rho_e[a];
-    // A rigid tool has no volumetric strain: its particles keep their initial density (their
-    // pressure comes from the material, tool_boundary.hpp). Integrated from the continuity sum
-    // (material sliding past gives a divergence nothing relaxes) it drifted to -38..+97 GPa of
-    // EOS pressure in an AA7075 cut.
-    const double drho = (k == kRigid && tool_fixed_density) ? 0.0 : -rho_e_a * (lxx[a] + lyy[a]);
-    p.rho_kg_per_m3[a] += dt_avg * drho;
-    drho_p[a] = drho;
-    ax_p[a] = ax[a];
-    ay_p[a] = ay[a];
-    if (k == kRigid) {
-      p.vx_m_per_s[a] = v_tool.x();
-      p.vy_m_per_s[a] = v_tool.y();
-      p.x_m[a] += dt * v_tool.x();
-      p.y_m[a] += dt * v_tool.y();
-      dsxx_p[a] = dsyy_p[a] = dsxy_p[a] = dszz_p[a] = dt_p[a] = 0.0;
-      p.sxx_pa[a] = p.syy_pa[a] = p.sxy_pa[a] = p.szz_pa[a] = 0.0;
-      p.p_pa[a] = eos.pressure_pa(p.rho_kg_per_m3[a], p.temperature_k[a]);
-      return;
-    }
-    // Jaumann rate of the deviatoric stress, evaluated with the estimated stress at this time.
-    const double tr3 = (lxx[a] + lyy[a]) / 3.0;
-    const double spin = 0.5 * (lxy[a] - lyx[a]);
-    const double dxy = 0.5 * (lxy[a] + lyx[a]);
-    const double ds_xx = two_g * (lxx[a] - tr3) + 2.0 * sxy_e[a] * spin;
-    const double ds_yy = two_g * (lyy[a] - tr3) - 2.0 * sxy_e[a] * spin;
-    const double ds_xy = two_g * dxy + spin * (syy_e[a] - sxx_e[a]);
-    const double ds_zz = -two_g * tr3;
-    dsxx_p[a] = ds_xx;
-    dsyy_p[a] = ds_yy;
-    dsxy_p[a] = ds_xy;
-    dszz_p[a] = ds_zz;
-    Deviatoric s{p.sxx_pa[a] + dt_avg * ds_xx, p.syy_pa[a] + dt_avg * ds_yy, p.szz_pa[a] + dt_avg * ds_zz,
-                 p.sxy_pa[a] + dt_avg * ds_xy};
-    // The trial stores V (s^{n-1/2} + s_tr):ds dt / 4G of elastic energy; the force pass supplied
-    // V s_e:ds dt / 2G (the spin terms do no work on s_e). The difference is the estimate's lag
-    // behind the trial midpoint; in plastic zones it is the trial's overshoot, which the tool never
-    // paid for (the return then removes it again, booked in wr_sum).
-    {
-      const double h_dt = 0.5 * dt_avg;
-      const double mxx = p.sxx_pa[a] + h_dt * ds_xx - sxx_e[a], myy = p.syy_pa[a] + h_dt * ds_yy - syy_e[a];
-      const double mzz = p.szz_pa[a] + h_dt * ds_zz - szz_e[a], mxy = p.sxy_pa[a] + h_dt * ds_xy - sxy_e[a];
-      we_sum += vol[a] * dt_avg * inv_2g * (mxx * ds_xx + myy * ds_yy + mzz * ds_zz + 2.0 * mxy * ds_xy);
-    }
-    double dtemp = (av_heat ? qav[a] / cp : 0.0) + cond_factor * cond[a] / rho_e_a;
-    dt_p[a] = dtemp;
-    double t_new = p.temperature_k[a] + dt_avg * dtemp;
-    if (plastic && dt_avg > 0 && screen.surely_elastic(von_mises_pa(s), p.temperature_k[a])) {
-      p.eps_p_rate_per_s[a] = 0.0;  // what radial_return gives an elastic trial
-    } else if (plastic && dt_avg > 0) {
-      const double trial_ss = deviatoric_square(s);
-      const ReturnResult r = radial_return(s, mat.jc, g_pa, p.eps_p[a], p.temperature_k[a], dt_avg,
-                                           opt.rate_hardening, opt.thermal_softening);
-      if (r.d_eps_p > 0) {
-        p.eps_p[a] += r.d_eps_p;
-        const double heat = plastic_heating_k(mat.taylor_quinney, r.flow_stress_pa, r.d_eps_p,
-                                              p.rho_kg_per_m3[a], cp);
-        t_new += heat;
-        // The return lowers the stored elastic energy V s:s/4G (at the new density) by more than
-        // sigma_y d_eps_p; the rest is the return's own dissipation, booked apart.
-        const double vol_new = p.mass_kg_per_m[a] / p.rho_kg_per_m3[a];
-        const double plastic_work = vol_new * r.flow_stress_pa * r.d_eps_p;
-        wp_sum += plastic_work;
-        wr_sum += vol_new * (trial_ss - deviatoric_square(s)) * inv_4g - plastic_work;
-        // The next estimates take the actual rates, return and plastic heat included: the trial
-        // rate overshoots the yield surface by O(dt), and with it the next step's forces.
-        if (actual_rate_estimate) {
-          const double inv_dt = 1.0 / dt_avg;
-          dsxx_p[a] = (s.sxx - p.sxx_pa[a]) * inv_dt;
-          dsyy_p[a] = (s.syy - p.syy_pa[a]) * inv_dt;
-          dsxy_p[a] = (s.sxy - p.sxy_pa[a]) * inv_dt;
-          dszz_p[a] = (s.szz - p.szz_pa[a]) * inv_dt;
-          dt_p[a] = (t_new - p.temperature_k[a]) * inv_dt;
-        }
-      }
-      p.eps_p_rate_per_s[a] = r.d_eps_p / dt_avg;
-    }
-    p.sxx_pa[a] = s.sxx;
-    p.syy_pa[a] = s.syy;
-    p.szz_pa[a] = s.szz;
-    p.sxy_pa[a] = s.sxy;
-    p.temperature_k[a] = t_new;
-    p.p_pa[a] = eos.pressure_pa(p.rho_kg_per_m3[a], t_new);
-    if (k == kWork) {
-      p.vx_m_per_s[a] += dt_avg * ax[a];
-      p.vy_m_per_s[a] += dt_avg * ay[a];
-      p.x_m[a] += dt * (p.vx_m_per_s[a] + xsx[a]);
-      p.y_m[a] += dt * (p.vy_m_per_s[a] + xsy[a]);
-    } else {
-      p.vx_m_per_s[a] = p.vy_m_per_s[a] = 0.0;
-      ax_p[a] = ay_p[a] = 0.0;
-    }
-  };
+  // Leapfrog update: v, rho, s, T to the next half step; x to the next full step (leapfrog_update.hpp).
+  UpdateParams up;
+  up.dt_s = dt;
+  up.dt_avg_s = dt_avg;
+  up.tool_vx = v_tool.x();
+  up.tool_vy = v_tool.y();
+  up.shear_modulus_pa = g_pa;
+  up.cp_j_per_kg_k = mat.cp_j_per_kg_k;
+  up.conduction_factor = 2.0 * mat.conductivity_w_per_m_k / mat.cp_j_per_kg_k;
+  up.plastic = mat.plastic;
+  up.av_heating = opt.av_heating;
+  up.tool_fixed_density = opt.tool_stress_from_material;
+  up.actual_rate_estimate = opt.stress_estimate_from_actual_rate;
+  up.rate_hardening = opt.rate_hardening;
+  up.thermal_softening = opt.thermal_softening;
+  up.taylor_quinney = mat.taylor_quinney;
+  up.jc = mat.jc;
+  up.eos = eos;
+  const LeapfrogUpdate update(up);
+  const UpdateState state{p.kind.data(), held, p.mass_kg_per_m.data(), p.x_m.data(), p.y_m.data(),
+                          p.vx_m_per_s.data(), p.vy_m_per_s.data(), p.rho_kg_per_m3.data(), p.p_pa.data(),
+                          p.sxx_pa.data(), p.syy_pa.data(), p.sxy_pa.data(), p.szz_pa.data(), p.eps_p.data(),
+                          p.eps_p_rate_per_s.data(), p.temperature_k.data()};
+  const UpdateRates rates{drho_p.data(), ax_p.data(), ay_p.data(), dsxx_p.data(),
+                          dsyy_p.data(), dsxy_p.data(), dszz_p.data(), dt_p.data()};
+  const UpdateInputs inputs{rho_e.data(), sxx_e.data(), syy_e.data(), sxy_e.data(), szz_e.data(), vol.data(),
+                            ax.data(),    ay.data(),    lxx.data(),   lxy.data(),   lyx.data(),   lyy.data(),
+                            qav.data(),   cond.data(),  xsx.data(),   xsy.data()};
+  update_lag.resize(n);
+  update_needs_return.resize(n);
+  const UpdateScratch scratch{update_lag.data(), update_needs_return.data()};
   // Balanced by time: the plastic particles (radial return, pow) gather in the shear zone, in one
-  // thread's half of the sorted order.
+  // thread's half of the sorted order. Sums: plastic work, return dissipation, estimate lag (ledger).
   const auto w = chunked_sums<3>(
       n, threads, chunk_sums,
-      [&](std::size_t a0, std::size_t a1, double* sum) {
-        for (std::size_t a = a0; a < a1; ++a) update(a, sum[0], sum[1], sum[2]);
-      },
+      [&](std::size_t a0, std::size_t a1, double* sum) { update(a0, a1, state, rates, inputs, scratch, sum); },
       &update_split);
   w_p += w[0];
   w_return += w[1];

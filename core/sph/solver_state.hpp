@@ -69,6 +69,8 @@ class SolverState {
   BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
+  std::vector<double> update_lag;  // the update's per-particle ledger terms (leapfrog_update.hpp)
+  std::vector<std::uint8_t> update_needs_return;
   std::vector<double> chunk_sums;  // per-chunk partial sums (chunked_sums.hpp)
   std::vector<std::vector<double>> scratch_fields;  // one per re-sorted double field
   std::vector<std::uint8_t> scratch_u8;
