@@ -181,8 +181,16 @@ void SolverState::estimates_and_stress_terms(double& vmax, bool early_terms, boo
   if (!opt.tool_stress_from_material) return;
   // Tool particles: the pressure (and optionally the shear) of the material next to them.
   // (Their artificial stress follows in step's stress-term loop, which saves a parallel region.)
+  // The same neighbour loop sums what the ledger's contact power takes (tool_contact_power).
+  for (auto* v : {&tool_gxx, &tool_gxy, &tool_gyx, &tool_gyy}) v->resize(n);
+  const ToolMotionSums motion = tool_motion_sums();
   tool_boundary_stress(grid, n, p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(), opt.kernel, h, threads,
-                       opt.tool_shear_from_material, txx.data(), tyy.data(), txy.data());
+                       opt.tool_shear_from_material, txx.data(), tyy.data(), txy.data(), &motion);
+}
+
+ToolMotionSums SolverState::tool_motion_sums() {
+  return {vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), tool_gxx.data(), tool_gxy.data(), tool_gyx.data(),
+          tool_gyy.data()};
 }
 
 void SolverState::stored_energies(double& kinetic, double& elastic) const {
@@ -402,9 +410,8 @@ double SolverState::step() {
     // Tool stress from the material: the tool stores nothing, so what its stress terms take out
     // of the material beyond the tool's own work is dissipated at the contact.
     const double d_contact = opt.tool_stress_from_material
-                                 ? -tool_contact_power(grid, n, p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(),
-                                                       p.mass_kg_per_m.data(), p.kind.data(), cxx.data(), cxy.data(),
-                                                       cyx.data(), cyy.data(), opt.kernel, h, threads)
+                                 ? -tool_contact_power(n, p.kind.data(), p.mass_kg_per_m.data(), cxx.data(), cxy.data(),
+                                                       cyx.data(), cyy.data(), tool_motion_sums(), threads)
                                  : 0.0;
     w_ext += dt_avg * -f_tool.dot(v_tool);
     w_art += dt_avg * q_sum;

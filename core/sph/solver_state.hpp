@@ -11,6 +11,7 @@
 #include "core/sph/leapfrog_estimates.hpp"
 #include "core/sph/neighbour_grid.hpp"
 #include "core/sph/quadratic_gradient.hpp"
+#include "core/sph/tool_boundary.hpp"
 #include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
@@ -71,6 +72,8 @@ class SolverState {
   std::vector<double> scratch_d;
   std::vector<double> update_lag;  // the update's per-particle ledger terms (leapfrog_update.hpp)
   std::vector<std::uint8_t> update_needs_return;
+  // per tool particle: sum_b m_b (v_a - v_b) (x) grad W_ab, for the ledger's contact power
+  std::vector<double> tool_gxx, tool_gxy, tool_gyx, tool_gyy;
   std::vector<double> chunk_sums;  // per-chunk partial sums (chunked_sums.hpp)
   std::vector<std::vector<double>> scratch_fields;  // one per re-sorted double field
   std::vector<std::uint8_t> scratch_u8;
@@ -87,6 +90,7 @@ class SolverState {
   void estimates_and_stress_terms(double& vmax, bool early_terms, bool correct_momentum);
   StressTermArrays stress_term_arrays(bool f32);  // where write_stress_terms reads and writes (float copies if f32)
   StressTermForm stress_term_form(bool correct_momentum) const;
+  ToolMotionSums tool_motion_sums();  // the contact-power sums' inputs and outputs (tool_boundary.hpp)
   double step();
   void stored_energies(double& kinetic, double& elastic) const;  // of the stored (half-step) state
 };

@@ -31,17 +31,26 @@ inline void for_material_neighbours(const NeighbourGrid& grid, std::size_t a, co
 template <class Kernel>
 void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const std::uint8_t* kind,
                  const double* rho, const Kernel kern, int threads, bool with_shear, double* txx, double* tyy,
-                 double* txy) {
+                 double* txy, const ToolMotionSums* motion) {
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
     if (kind[a] != kTool) continue;
     double sw = 0, wxx = 0, wyy = 0, wxy = 0;
-    for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double, double, double w, double) {
+    double gxx = 0, gxy = 0, gyx = 0, gyy = 0;
+    for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double dx, double dy, double w, double f) {
       const double rho2 = w * rho[b] * rho[b];
       sw += w;
       wxx += rho2 * txx[b];
       wyy += rho2 * tyy[b];
       wxy += rho2 * txy[b];
+      if (motion) {
+        const double mgx = motion->mass[b] * f * dx, mgy = motion->mass[b] * f * dy;
+        const double dvx = motion->vx[a] - motion->vx[b], dvy = motion->vy[a] - motion->vy[b];
+        gxx += dvx * mgx;
+        gxy += dvx * mgy;
+        gyx += dvy * mgx;
+        gyy += dvy * mgy;
+      }
     });
     // Only tool entries are written and only non-tool entries read: no race between threads.
     const double scale = sw > 0 ? 1.0 / (sw * rho[a] * rho[a]) : 0.0;
@@ -50,44 +59,36 @@ void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, cons
     // across the wall, so the wall transmits ~k/2 of a layer flowing at k (it slips); with it the
     // wall sticks.
     txy[a] = with_shear ? wxy * scale : 0.0;
+    if (motion) {
+      motion->g_xx[a] = gxx;
+      motion->g_xy[a] = gxy;
+      motion->g_yx[a] = gyx;
+      motion->g_yy[a] = gyy;
+    }
   }
 }
-template <class Kernel>
-double contact_power(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const double* vx,
-                     const double* vy, const double* mass, const std::uint8_t* kind, const double* cxx,
-                     const double* cxy, const double* cyx, const double* cyy, const Kernel kern, int threads) {
+
+}  // namespace
+
+double tool_contact_power(std::size_t n, const std::uint8_t* kind, const double* mass, const double* cxx,
+                          const double* cxy, const double* cyx, const double* cyy, const ToolMotionSums& g,
+                          int threads) {
   // By chunks added in order (chunked_sums.hpp): the same bits for any thread count.
   thread_local std::vector<double> scratch;
   return chunked_sums<1>(n, threads, scratch, [&](std::size_t a0, std::size_t a1, double* power) {
-    for (std::size_t a = a0; a < a1; ++a) {
-      if (kind[a] != kTool) continue;
-      double s = 0;
-      for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double dx, double dy, double, double f) {
-        const double gx = f * dx, gy = f * dy;
-        s += mass[b] * ((vx[a] - vx[b]) * (cxx[a] * gx + cxy[a] * gy) + (vy[a] - vy[b]) * (cyx[a] * gx + cyy[a] * gy));
-      });
-      power[0] += mass[a] * s;
-    }
+    for (std::size_t a = a0; a < a1; ++a)
+      if (kind[a] == kTool)
+        power[0] += mass[a] * (cxx[a] * g.g_xx[a] + cxy[a] * g.g_xy[a] + cyx[a] * g.g_yx[a] + cyy[a] * g.g_yy[a]);
   })[0];
-}
-}  // namespace
-
-double tool_contact_power(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y,
-                          const double* vx, const double* vy, const double* mass, const std::uint8_t* kind,
-                          const double* cxx, const double* cxy, const double* cyx, const double* cyy,
-                          KernelKind kernel, double h, int threads) {
-  if (kernel == KernelKind::kWendlandC2)
-    return contact_power(grid, n, x, y, vx, vy, mass, kind, cxx, cxy, cyx, cyy, WendlandC2Kernel(h), threads);
-  return contact_power(grid, n, x, y, vx, vy, mass, kind, cxx, cxy, cyx, cyy, CubicSplineKernel(h), threads);
 }
 
 void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y,
                           const std::uint8_t* kind, const double* rho, KernelKind kernel, double h, int threads,
-                          bool with_shear, double* txx, double* tyy, double* txy) {
+                          bool with_shear, double* txx, double* tyy, double* txy, const ToolMotionSums* motion) {
   if (kernel == KernelKind::kWendlandC2)
-    extrapolate(grid, n, x, y, kind, rho, WendlandC2Kernel(h), threads, with_shear, txx, tyy, txy);
+    extrapolate(grid, n, x, y, kind, rho, WendlandC2Kernel(h), threads, with_shear, txx, tyy, txy, motion);
   else
-    extrapolate(grid, n, x, y, kind, rho, CubicSplineKernel(h), threads, with_shear, txx, tyy, txy);
+    extrapolate(grid, n, x, y, kind, rho, CubicSplineKernel(h), threads, with_shear, txx, tyy, txy, motion);
 }
 
 }  // namespace sphcut::sph

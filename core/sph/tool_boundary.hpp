@@ -19,23 +19,32 @@
 
 namespace sphcut::sph {
 
+/// Velocities and masses for the contact-power sums of tool_boundary_stress, and where they go:
+/// g_ij[a] = sum_b m_b (v_a - v_b)_i (grad_a W_ab)_j over the non-tool b of each kTool particle a.
+struct ToolMotionSums {
+  const double *vx, *vy, *mass;
+  double *g_xx, *g_xy, *g_yx, *g_yy;
+};
+
 /// Arrays in the grid's sorted order; kind[] holds ParticleKind values; t_* = sigma / rho^2 (the
 /// momentum-equation stress terms, sigma = s - p I). For each kTool particle a, sets
 /// t_xx[a] = t_yy[a] = -p_bar / rho_a^2 and t_xy[a] = s_bar / rho_a^2 (0 without with_shear),
 /// p_bar = -sum_b W_ab (sxx_b + syy_b) / 2 / sum_b W_ab and s_bar = sum_b W_ab sxy_b / sum_b W_ab
 /// over the non-tool b within the support (zero when it has none). Non-tool entries are only read.
+/// motion (may be null): also the sums tool_contact_power takes, in the same neighbour loop.
 void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x_m, const double* y_m,
                           const std::uint8_t* kind, const double* rho_kg_per_m3, KernelKind kernel, double h_m,
-                          int threads, bool with_shear, double* t_xx, double* t_yy, double* t_xy);
+                          int threads, bool with_shear, double* t_xx, double* t_yy, double* t_xy,
+                          const ToolMotionSums* motion = nullptr);
 
 /// Power (W/m) the tool particles' stress terms take out of the material beyond the tool's own
 /// work: sum over kTool a and non-tool b of m_a m_b (v_a - v_b) . (C_a grad_a W_ab), C = the
-/// corrected stress term of the momentum equation. With tool stress from the material the tool
+/// corrected stress term of the momentum equation, as sum_a m_a C_a : G_a with the sums G of
+/// tool_boundary_stress (one neighbour loop for both). With tool stress from the material the tool
 /// stores no energy of its own, so this is the energy the contact dissipates (rake-face friction
 /// and the wall's normal work); the ledger books it as contact dissipation (negated).
-double tool_contact_power(const NeighbourGrid& grid, std::size_t n, const double* x_m, const double* y_m,
-                          const double* vx, const double* vy, const double* mass, const std::uint8_t* kind,
-                          const double* c_xx, const double* c_xy, const double* c_yx, const double* c_yy,
-                          KernelKind kernel, double h_m, int threads);
+double tool_contact_power(std::size_t n, const std::uint8_t* kind, const double* mass, const double* c_xx,
+                          const double* c_xy, const double* c_yx, const double* c_yy, const ToolMotionSums& sums,
+                          int threads);
 
 }  // namespace sphcut::sph
