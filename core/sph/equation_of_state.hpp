@@ -30,18 +30,19 @@ struct EquationOfState {
   }
 
   /// Pressure (Pa, compression positive) at density rho and temperature T.
-  /// Every branch is computed and one selected, so that the per-particle loops calling it stay
-  /// free of jumps and vectorise.
+  /// The per-particle branch (expanded or compressed) is a select, so that the loops calling this
+  /// vectorise; the kind is a branch, which the compiler hoists out of a loop (a select on it,
+  /// invariant in the loop, is what GCC 12 cannot vectorise).
   inline double pressure_pa(double rho, double t_k) const {
     const double mu = rho / rho0_kg_m3 - 1.0;
-    const double linear = k_pa * mu;
+    if (kind == EosKind::kLinear) return k_pa * mu;
     // Mie-Grueneisen with the Hugoniot as reference; thermal part from the heat above Tr.
     const double e_thermal = cp_j_per_kg_k * (t_k - tr_k);
     const double expanded = k_pa * mu + gamma0 * rho0_kg_m3 * e_thermal;
     const double denom = 1.0 - (s - 1.0) * mu;
     const double hugoniot = k_pa * mu * (1.0 + (1.0 - 0.5 * gamma0) * mu) / (denom * denom);
     const double compressed = hugoniot + gamma0 * rho0_kg_m3 * e_thermal;
-    return kind == EosKind::kLinear ? linear : mu <= 0 ? expanded : compressed;
+    return mu <= 0 ? expanded : compressed;
   }
 
   /// Volumetric strain energy per unit mass (J/kg) of the linear EOS, int p/rho^2 drho from rho0

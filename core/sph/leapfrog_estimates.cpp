@@ -92,7 +92,9 @@ template <bool kF32, bool kAs, bool kTerms>
   std::int64_t v2max_bits = 0;
 #pragma GCC ivdep  // (omp simd with the max reduction left the AVX-512 clones scalar)
   for (std::size_t a = a0; a < a1; ++a) {
-    const std::uint8_t k = kind[a];
+    // kind widened to the doubles' lane width: masks from byte lanes did not convert to the
+    // doubles' in GCC 12's AVX-512 code, which left the loop scalar
+    const std::int64_t k = kind[a];
     const bool tool = k == kRigid, fixed = k == kFix;
     rigid[a] = tool;
     const double rho = rho_s[a] + half * drho[a];

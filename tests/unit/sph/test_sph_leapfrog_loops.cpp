@@ -305,7 +305,9 @@ TEST(LeapfrogLoops, UpdateKeepsHeldParticlesMovesTheToolAndReturnsPlasticTrials)
       EXPECT_EQ(r.s.rho[a], s.rho[a]);
       EXPECT_EQ(r.s.temp[a], s.temp[a]);
     } else {
-      if (s.kind[a] == kFixK) EXPECT_EQ(r.s.vx[a], 0.0);
+      if (s.kind[a] == kFixK) {
+        EXPECT_EQ(r.s.vx[a], 0.0);
+      }
       if (r.s.eps_p[a] > s.eps_p[a]) {  // returned: on the yield surface, strain rate = increment / dt
         ++returned;
         const Deviatoric d{r.s.sxx[a], r.s.syy[a], r.s.szz[a], r.s.sxy[a]};
