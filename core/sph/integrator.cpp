@@ -148,7 +148,8 @@ void SolverState::estimates_and_stress_terms(double& vmax, bool early_terms, boo
                           p.sxx_pa.data(),     p.syy_pa.data(),      p.sxy_pa.data(),       p.szz_pa.data(),
                           drho_p.data(),       dt_p.data(),          ax_p.data(),           ay_p.data(),
                           dsxx_p.data(),       dsyy_p.data(),        dsxy_p.data(),         dszz_p.data()};
-  EstimateOutputs out{rigid_mask.data(), rho_e.data(), t_e.data(),  vx_e.data(), vy_e.data(), sxx_e.data(),
+  kind_wide.resize(n);
+  EstimateOutputs out{rigid_mask.data(), kind_wide.data(), rho_e.data(), t_e.data(),  vx_e.data(), vy_e.data(), sxx_e.data(),
                       syy_e.data(),      sxy_e.data(), szz_e.data(), txx.data(),  txy.data(),  tyy.data(),
                       rxx.data(),        ryy.data(),   rxy.data(),   vol.data(),  inv_rho.data(),
                       nullptr,           nullptr,      nullptr,      nullptr,     nullptr,     nullptr,
@@ -448,7 +449,8 @@ double SolverState::step() {
                             qav.data(),   cond.data(),  xsx.data(),   xsy.data()};
   update_lag.resize(n);
   update_needs_return.resize(n);
-  const UpdateScratch scratch{update_lag.data(), update_needs_return.data()};
+  update_lane_kind.resize(n);
+  const UpdateScratch scratch{update_lag.data(), update_needs_return.data(), update_lane_kind.data()};
   // Balanced by time: the plastic particles (radial return, pow) gather in the shear zone, in one
   // thread's half of the sorted order. Sums: plastic work, return dissipation, estimate lag (ledger).
   const auto w = chunked_sums<3>(

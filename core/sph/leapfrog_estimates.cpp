@@ -45,6 +45,7 @@ template <bool kF32, bool kAs, bool kTerms>
   const double* __restrict xs = in.x;
   const double* __restrict ys = in.y;
   std::uint8_t* __restrict rigid = out.rigid;
+  std::int64_t* __restrict kind_wide = out.kind_wide;
   double* __restrict rho_e = out.rho;
   double* __restrict t_e = out.temperature;
   double* __restrict vx_e = out.vx;
@@ -90,13 +91,17 @@ template <bool kF32, bool kAs, bool kTerms>
   // The largest v^2 as the largest bit pattern: for doubles >= 0 the order of their bits as
   // integers is theirs, and an integer maximum vectorises (a double one kept the loop scalar).
   std::int64_t v2max_bits = 0;
+  // The byte arrays in a loop of their own: in the main loop byte lanes made GCC run 64 particles
+  // per AVX-512 iteration (8 registers per double value, most of them spilled) or, as masks, left
+  // it scalar; widened, the main loop runs 8 doubles per iteration.
+  for (std::size_t a = a0; a < a1; ++a) {
+    rigid[a] = kind[a] == kRigid;
+    kind_wide[a] = kind[a];
+  }
 #pragma GCC ivdep  // (omp simd with the max reduction left the AVX-512 clones scalar)
   for (std::size_t a = a0; a < a1; ++a) {
-    // kind widened to the doubles' lane width: masks from byte lanes did not convert to the
-    // doubles' in GCC 12's AVX-512 code, which left the loop scalar
-    const std::int64_t k = kind[a];
+    const std::int64_t k = kind_wide[a];
     const bool tool = k == kRigid, fixed = k == kFix;
-    rigid[a] = tool;
     const double rho = rho_s[a] + half * drho[a];
     const double t = t_s[a] + half * dtemp[a];
     rho_e[a] = rho;

@@ -61,6 +61,7 @@ struct EstimateInputs {
 /// of `terms`) are written only when x_f is not null.
 struct EstimateOutputs {
   std::uint8_t* rigid;
+  std::int64_t* kind_wide;  ///< scratch: kind[] in the doubles' lane width (see leapfrog_estimates.cpp)
   double *rho, *temperature, *vx, *vy, *sxx, *syy, *sxy, *szz;
   double *txx, *txy, *tyy, *rxx, *ryy, *rxy, *volume, *inv_rho;
   float *x_f, *y_f, *vx_f, *vy_f, *mass_f, *inv_rho_f, *volume_f, *t_f;

@@ -61,7 +61,8 @@ template <bool kHeld, bool kAvHeat>
   const double* __restrict xsx = in.xsph_vx;
   const double* __restrict xsy = in.xsph_vy;
   double* __restrict lag = sc.estimate_lag;
-  std::uint8_t* __restrict needs_return = sc.needs_return;
+  std::int64_t* __restrict needs_return = sc.needs_return;
+  std::int64_t* __restrict lane_kind = sc.lane_kind;
   const double dt = p.dt_s, dt_avg = p.dt_avg_s, tool_vx = p.tool_vx, tool_vy = p.tool_vy;
   const double two_g = 2.0 * p.shear_modulus_pa, cp = p.cp_j_per_kg_k, cond_factor = p.conduction_factor;
   const double inv_4g = 1.0 / (4.0 * p.shear_modulus_pa);
@@ -70,10 +71,13 @@ template <bool kHeld, bool kAvHeat>
   const bool may_return = p.plastic && dt_avg > 0;
   const EquationOfState eos = p.eos;
   const ElasticScreen scr = screen;
+  // The byte inputs widened in a loop of their own: byte lanes in the main loop made GCC run 64
+  // particles per AVX-512 iteration and spill most of their values to the stack.
+  for (std::size_t a = a0; a < a1; ++a) lane_kind[a] = std::int64_t(kind[a]) + (kHeld && held[a] ? 256 : 0);
 #pragma GCC ivdep
   for (std::size_t a = a0; a < a1; ++a) {
-    const bool hold = kHeld & (held[a] != 0);
-    const std::uint8_t k = kind[a];
+    const std::int64_t code = lane_kind[a], k = code & 255;
+    const bool hold = code >= 256;
     const bool tool = k == kRigid, work = k == kWork;
     const double rho_e_a = rho_e[a];
     // A rigid tool has no volumetric strain: its particles keep their initial density (their

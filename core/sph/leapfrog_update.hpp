@@ -53,8 +53,9 @@ struct UpdateParams {
 
 /// Scratch of the update, one entry per particle (sized by the caller).
 struct UpdateScratch {
-  double* estimate_lag;       ///< the ledger's estimate-lag term of each particle
-  std::uint8_t* needs_return; ///< trial stress not cleared by the elastic screen
+  double* estimate_lag;        ///< the ledger's estimate-lag term of each particle
+  std::int64_t* needs_return;  ///< trial stress not cleared by the elastic screen
+  std::int64_t* lane_kind;     ///< kind + 256 held, widened to the doubles' lanes (leapfrog_update.cpp)
 };
 
 /// The update of particles [a0, a1): sums[0] += plastic work, sums[1] += the return's own

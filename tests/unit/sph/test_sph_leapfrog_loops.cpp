@@ -112,6 +112,7 @@ struct EstimateResult {
 EstimateResult run_estimates(const Scene& s, const Material& mat, StressTermForm form, int threads) {
   EstimateResult r;
   r.rigid.resize(s.n);
+  std::vector<std::int64_t> kind_wide(s.n, -1);
   for (auto* v : r.doubles()) v->assign(s.n, -7.0);
   for (auto* v : r.floats()) v->assign(s.n, -7.0f);
   const EstimateInputs in{s.kind.data(), s.x.data(),    s.y.data(),    s.mass.data(), s.rho.data(),  s.temp.data(),
@@ -122,7 +123,7 @@ EstimateResult run_estimates(const Scene& s, const Material& mat, StressTermForm
                                s.byy.data(),   r.rxx.data(),   r.rxy.data(),   r.ryy.data(),   r.cxx.data(),
                                r.cxy.data(),   r.cyx.data(),   r.cyy.data(),   r.cxx_f.data(), r.cxy_f.data(),
                                r.cyx_f.data(), r.cyy_f.data(), r.rxx_f.data(), r.rxy_f.data(), r.ryy_f.data()};
-  const EstimateOutputs out{r.rigid.data(), r.rho.data(),  r.temp.data(),   r.vx.data(),     r.vy.data(),
+  const EstimateOutputs out{r.rigid.data(), kind_wide.data(), r.rho.data(),  r.temp.data(),   r.vx.data(),     r.vy.data(),
                             r.sxx.data(),   r.syy.data(),  r.sxy.data(),    r.szz.data(),    r.txx.data(),
                             r.txy.data(),   r.tyy.data(),  r.rxx.data(),    r.ryy.data(),    r.rxy.data(),
                             r.vol.data(),   r.inv_rho.data(), r.x_f.data(), r.y_f.data(),    r.vx_f.data(),
@@ -168,7 +169,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
     vol[a] = s.mass[a] / e.rho[a];
   }
   std::vector<double> lag(n, -1.0);
-  std::vector<std::uint8_t> needs(n, 2);
+  std::vector<std::int64_t> needs(n, 2), lane_kind(n, -1);
   UpdateParams p;
   p.dt_s = 1.1e-9;
   p.dt_avg_s = 1.0e-9;
@@ -195,7 +196,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
   const UpdateInputs in{e.rho.data(), e.sxx.data(), e.syy.data(), e.sxy.data(), e.szz.data(), vol.data(),
                         e.ax.data(),  e.ay.data(),  lxx.data(),   lxy.data(),   lyx.data(),   lyy.data(),
                         qav.data(),   cond.data(),  xsx.data(),   xsy.data()};
-  const UpdateScratch sc{lag.data(), needs.data()};
+  const UpdateScratch sc{lag.data(), needs.data(), lane_kind.data()};
   for (std::size_t a0 = 0; a0 < n; a0 += 128) update(a0, std::min(n, a0 + 128), st, rt, in, sc, r.sums);
   return r;
 }
