@@ -39,7 +39,9 @@ void SolverState::sort_by_cell() {
   if (skin > 0 && x_built.size() == n) {  // a changed particle count sorts again
     const double limit2 = 0.25 * skin * skin;
     double d2max = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : d2max)
+    // Serial, like the other loops of a few microseconds per step: a parallel region's fork and
+    // join cost more than they save there, and much more when the worker thread has gone to sleep
+    // (OMP_WAIT_POLICY=passive: 2 threads 1.43x instead of 1.84x on the bench).
     for (std::size_t a = 0; a < n; ++a) {
       const double ddx = p.x_m[a] - x_built[a], ddy = p.y_m[a] - y_built[a];
       d2max = std::max(d2max, ddx * ddx + ddy * ddy);
@@ -273,7 +275,8 @@ double SolverState::step() {
   if (!early_terms || opt.tool_stress_from_material) {
     const StressTermArrays terms = stress_term_arrays(f32);
     const StressTermForm form = stress_term_form(correct_momentum);
-#pragma omp parallel for schedule(static) num_threads(threads)
+    // With early terms only the tool particles are left: serial (see sort_by_cell's skin test).
+#pragma omp parallel for schedule(static) num_threads(threads) if (!early_terms)
     for (std::size_t a = 0; a < n; ++a) {
       const bool tool_from_material = rigid_mask[a] && opt.tool_stress_from_material;
       if (early_terms && !tool_from_material) continue;
@@ -412,7 +415,7 @@ double SolverState::step() {
     // of the material beyond the tool's own work is dissipated at the contact.
     const double d_contact = opt.tool_stress_from_material
                                  ? -tool_contact_power(n, p.kind.data(), p.mass_kg_per_m.data(), cxx.data(), cxy.data(),
-                                                       cyx.data(), cyy.data(), tool_motion_sums(), threads)
+                                                       cyx.data(), cyy.data(), tool_motion_sums(), 1)  // serial: µs
                                  : 0.0;
     w_ext += dt_avg * -f_tool.dot(v_tool);
     w_art += dt_avg * q_sum;
