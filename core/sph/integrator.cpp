@@ -187,10 +187,8 @@ void SolverState::estimates_and_stress_terms(double& vmax, bool early_terms, boo
   // The same neighbour loop sums what the ledger's contact power takes (tool_contact_power).
   for (auto* v : {&tool_gxx, &tool_gxy, &tool_gyx, &tool_gyy}) v->resize(n);
   const ToolMotionSums motion = tool_motion_sums();
-  // With a skin, the force pass's trimmed rows of this cell sort (about half the candidates).
-  const IndexRange* rows = opt.neighbour_skin > 0 ? cached_pass_rows(f32) : nullptr;
   tool_boundary_stress(grid, n, p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(), opt.kernel, h, threads,
-                       opt.tool_shear_from_material, txx.data(), tyy.data(), txy.data(), &motion, rows);
+                       opt.tool_shear_from_material, txx.data(), tyy.data(), txy.data(), &motion);
 }
 
 ToolMotionSums SolverState::tool_motion_sums() {

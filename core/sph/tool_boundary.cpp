@@ -13,20 +13,12 @@ constexpr auto kTool = static_cast<std::uint8_t>(ParticleKind::kTool);
 
 // Calls visit(b, dx, dy, w, f) for every non-tool neighbour b of tool particle a (dx, dy = x_a - x_b;
 // W and F = (dW/dr)/r of the kernel): the one neighbour loop of both tool-wall sums.
-// sorted_rows (3 per particle, may be null): the pass's trimmed candidate rows, which hold every
-// neighbour in the grid's order and otherwise only particles whose terms are exactly zero.
 template <class Kernel, class Visit>
 inline void for_material_neighbours(const NeighbourGrid& grid, std::size_t a, const double* x, const double* y,
-                                    const std::uint8_t* kind, const Kernel& kern, const IndexRange* sorted_rows,
-                                    Visit&& visit) {
-  IndexRange local[3];
-  const IndexRange* rows = local;
-  if (sorted_rows)
-    rows = sorted_rows + 3 * a;
-  else
-    grid.rows(a, local);
-  for (int k = 0; k < 3; ++k) {
-    const IndexRange& row = rows[k];
+                                    const std::uint8_t* kind, const Kernel& kern, Visit&& visit) {
+  IndexRange rows[3];
+  grid.rows(a, rows);
+  for (const IndexRange& row : rows)
     for (std::int32_t b = row.begin; b < row.end; ++b) {
       if (kind[b] == kTool) continue;
       const double dx = x[a] - x[b], dy = y[a] - y[b];
@@ -34,20 +26,18 @@ inline void for_material_neighbours(const NeighbourGrid& grid, std::size_t a, co
       kern.eval(std::sqrt(dx * dx + dy * dy), w, f);
       visit(b, dx, dy, w, f);
     }
-  }
 }
 
 template <class Kernel>
 void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const std::uint8_t* kind,
                  const double* rho, const Kernel kern, int threads, bool with_shear, double* txx, double* tyy,
-                 double* txy, const ToolMotionSums* motion, const IndexRange* sorted_rows) {
+                 double* txy, const ToolMotionSums* motion) {
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads)
   for (std::size_t a = 0; a < n; ++a) {
     if (kind[a] != kTool) continue;
     double sw = 0, wxx = 0, wyy = 0, wxy = 0;
     double gxx = 0, gxy = 0, gyx = 0, gyy = 0;
-    for_material_neighbours(grid, a, x, y, kind, kern, sorted_rows, [&](std::int32_t b, double dx, double dy, double w,
-                                                                         double f) {
+    for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double dx, double dy, double w, double f) {
       const double rho2 = w * rho[b] * rho[b];
       sw += w;
       wxx += rho2 * txx[b];
@@ -94,13 +84,11 @@ double tool_contact_power(std::size_t n, const std::uint8_t* kind, const double*
 
 void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y,
                           const std::uint8_t* kind, const double* rho, KernelKind kernel, double h, int threads,
-                          bool with_shear, double* txx, double* tyy, double* txy, const ToolMotionSums* motion,
-                          const IndexRange* sorted_rows) {
+                          bool with_shear, double* txx, double* tyy, double* txy, const ToolMotionSums* motion) {
   if (kernel == KernelKind::kWendlandC2)
-    extrapolate(grid, n, x, y, kind, rho, WendlandC2Kernel(h), threads, with_shear, txx, tyy, txy, motion, sorted_rows);
+    extrapolate(grid, n, x, y, kind, rho, WendlandC2Kernel(h), threads, with_shear, txx, tyy, txy, motion);
   else
-    extrapolate(grid, n, x, y, kind, rho, CubicSplineKernel(h), threads, with_shear, txx, tyy, txy, motion,
-                sorted_rows);
+    extrapolate(grid, n, x, y, kind, rho, CubicSplineKernel(h), threads, with_shear, txx, tyy, txy, motion);
 }
 
 }  // namespace sphcut::sph

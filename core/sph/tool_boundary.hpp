@@ -32,13 +32,10 @@ struct ToolMotionSums {
 /// p_bar = -sum_b W_ab (sxx_b + syy_b) / 2 / sum_b W_ab and s_bar = sum_b W_ab sxy_b / sum_b W_ab
 /// over the non-tool b within the support (zero when it has none). Non-tool entries are only read.
 /// motion (may be null): also the sums tool_contact_power takes, in the same neighbour loop.
-/// sorted_rows (may be null): 3 candidate rows per particle as NeighbourGrid::padded_rows gives
-/// them (every neighbour, in the grid's order; every other candidate's terms exactly zero), so the
-/// sums are those over grid.rows() bit for bit with fewer candidates.
 void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x_m, const double* y_m,
                           const std::uint8_t* kind, const double* rho_kg_per_m3, KernelKind kernel, double h_m,
                           int threads, bool with_shear, double* t_xx, double* t_yy, double* t_xy,
-                          const ToolMotionSums* motion = nullptr, const IndexRange* sorted_rows = nullptr);
+                          const ToolMotionSums* motion = nullptr);
 
 /// Power (W/m) the tool particles' stress terms take out of the material beyond the tool's own
 /// work: sum over kTool a and non-tool b of m_a m_b (v_a - v_b) . (C_a grad_a W_ab), C = the
