@@ -441,7 +441,7 @@ double SolverState::step() {
   up.jc = mat.jc;
   up.eos = eos;
   const LeapfrogUpdate update(up);
-  const UpdateState state{p.kind.data(), held, p.mass_kg_per_m.data(), p.x_m.data(), p.y_m.data(),
+  const UpdateState state{kind_wide.data(), held, p.mass_kg_per_m.data(), p.x_m.data(), p.y_m.data(),
                           p.vx_m_per_s.data(), p.vy_m_per_s.data(), p.rho_kg_per_m3.data(), p.p_pa.data(),
                           p.sxx_pa.data(), p.syy_pa.data(), p.sxy_pa.data(), p.szz_pa.data(), p.eps_p.data(),
                           p.eps_p_rate_per_s.data(), p.temperature_k.data()};
@@ -452,8 +452,8 @@ double SolverState::step() {
                             qav.data(),   cond.data(),  xsx.data(),   xsy.data()};
   update_lag.resize(n);
   update_needs_return.resize(n);
-  update_lane_kind.resize(n);
-  const UpdateScratch scratch{update_lag.data(), update_needs_return.data(), update_lane_kind.data()};
+  if (held) update_held_wide.resize(n);
+  const UpdateScratch scratch{update_lag.data(), update_needs_return.data(), update_held_wide.data()};
   // Balanced by time: the plastic particles (radial return, pow) gather in the shear zone, in one
   // thread's half of the sorted order. Sums: plastic work, return dissipation, estimate lag (ledger).
   const auto w = chunked_sums<3>(

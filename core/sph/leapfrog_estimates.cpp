@@ -88,6 +88,7 @@ template <bool kF32, bool kAs, bool kTerms>
   const double tool_vx = p.tool_vx, tool_vy = p.tool_vy;
   const EquationOfState eos = p.eos;
   const StressTermForm form = p.form;
+  const bool corrected = form == StressTermForm::kCorrected;  // B is only read (and only sized) then
   // The largest v^2 as the largest bit pattern: for doubles >= 0 the order of their bits as
   // integers is theirs, and an integer maximum vectorises (a double one kept the loop scalar).
   std::int64_t v2max_bits = 0;
@@ -146,27 +147,21 @@ template <bool kF32, bool kAs, bool kTerms>
       vol_f[a] = float(vol_a);
       t_f[a] = float(t);
     }
-    if constexpr (kTerms) {  // as write_stress_terms
-      double c_xx = 0.0, c_xy = 0.0, c_yx = 0.0, c_yy = 0.0;
-      if (form == StressTermForm::kCorrected) {
-        c_xx = txx_a * bxx[a] + txy_a * bxy[a];
-        c_xy = txx_a * bxy[a] + txy_a * byy[a];
-        c_yx = txy_a * bxx[a] + tyy_a * bxy[a];
-        c_yy = txy_a * bxy[a] + tyy_a * byy[a];
-      } else if (form == StressTermForm::kPlain) {
-        c_xx = txx_a;
-        c_xy = c_yx = txy_a;
-        c_yy = tyy_a;
-      }
-      cxx[a] = c_xx;
-      cxy[a] = c_xy;
-      cyx[a] = c_yx;
-      cyy[a] = c_yy;
+    if constexpr (kTerms) {
+      double c[4];
+      if (corrected)
+        stress_terms_of(txx_a, txy_a, tyy_a, bxx[a], bxy[a], byy[a], form, c);
+      else
+        stress_terms_of(txx_a, txy_a, tyy_a, 1.0, 0.0, 1.0, form, c);
+      cxx[a] = c[0];
+      cxy[a] = c[1];
+      cyx[a] = c[2];
+      cyy[a] = c[3];
       if constexpr (kF32) {
-        cxx_f[a] = float(c_xx);
-        cxy_f[a] = float(c_xy);
-        cyx_f[a] = float(c_yx);
-        cyy_f[a] = float(c_yy);
+        cxx_f[a] = float(c[0]);
+        cxy_f[a] = float(c[1]);
+        cyx_f[a] = float(c[2]);
+        cyy_f[a] = float(c[3]);
         rxx_f[a] = float(rxx_a);
         rxy_f[a] = float(rxy_a);
         ryy_f[a] = float(ryy_a);
@@ -185,7 +180,7 @@ double range_generic(std::size_t a0, std::size_t a1, const EstimateInputs& in, c
   return range_body<kF32, kAs, kTerms>(a0, a1, in, out, p);
 }
 #if defined(__x86_64__)
-// No "fma" in the targets: with FMA contraction the paths would differ in round-off.
+// AVX-512F brings FMA: -ffp-contract=off for this file (core/CMakeLists.txt) keeps the paths' bits equal.
 template <bool kF32, bool kAs, bool kTerms>
 [[gnu::target("avx2")]] double range_avx2(std::size_t a0, std::size_t a1, const EstimateInputs& in,
                                           const EstimateOutputs& out, const EstimateParams& p) {

@@ -26,19 +26,31 @@ struct StressTermArrays {
 /// rho^2 (renormalised momentum) or sigma / rho^2.
 enum class StressTermForm : std::uint8_t { kZero, kCorrected, kPlain };
 
-[[gnu::always_inline]] inline void write_stress_terms(std::size_t a, const StressTermArrays& s, StressTermForm form) {
-  if (form == StressTermForm::kZero) {
-    s.cxx[a] = s.cxy[a] = s.cyx[a] = s.cyy[a] = 0.0;
-  } else if (form == StressTermForm::kCorrected) {
-    s.cxx[a] = s.txx[a] * s.bxx[a] + s.txy[a] * s.bxy[a];
-    s.cxy[a] = s.txx[a] * s.bxy[a] + s.txy[a] * s.byy[a];
-    s.cyx[a] = s.txy[a] * s.bxx[a] + s.tyy[a] * s.bxy[a];
-    s.cyy[a] = s.txy[a] * s.bxy[a] + s.tyy[a] * s.byy[a];
-  } else {
-    s.cxx[a] = s.txx[a];
-    s.cxy[a] = s.cyx[a] = s.txy[a];
-    s.cyy[a] = s.tyy[a];
+/// The terms c = (xx, xy, yx, yy) of one particle from its sigma / rho^2 and B.
+[[gnu::always_inline]] inline void stress_terms_of(double txx, double txy, double tyy, double bxx, double bxy,
+                                                   double byy, StressTermForm form, double c[4]) {
+  c[0] = c[1] = c[2] = c[3] = 0.0;
+  if (form == StressTermForm::kCorrected) {
+    c[0] = txx * bxx + txy * bxy;
+    c[1] = txx * bxy + txy * byy;
+    c[2] = txy * bxx + tyy * bxy;
+    c[3] = txy * bxy + tyy * byy;
+  } else if (form == StressTermForm::kPlain) {
+    c[0] = txx;
+    c[1] = c[2] = txy;
+    c[3] = tyy;
   }
+}
+
+[[gnu::always_inline]] inline void write_stress_terms(std::size_t a, const StressTermArrays& s, StressTermForm form) {
+  double c[4];
+  const bool b = form == StressTermForm::kCorrected;  // B is only read (and only sized) then
+  stress_terms_of(s.txx[a], s.txy[a], s.tyy[a], b ? s.bxx[a] : 1.0, b ? s.bxy[a] : 0.0, b ? s.byy[a] : 1.0, form,
+                  c);
+  s.cxx[a] = c[0];
+  s.cxy[a] = c[1];
+  s.cyx[a] = c[2];
+  s.cyy[a] = c[3];
   if (s.cxx_f) {
     s.cxx_f[a] = float(s.cxx[a]);
     s.cxy_f[a] = float(s.cxy[a]);

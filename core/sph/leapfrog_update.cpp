@@ -22,7 +22,7 @@ template <bool kHeld, bool kAvHeat>
                                                     const UpdateRates& rt, const UpdateInputs& in,
                                                     const UpdateScratch& sc, const UpdateParams& p,
                                                     const ElasticScreen& screen) {
-  const std::uint8_t* __restrict kind = st.kind;
+  const std::int64_t* __restrict kind = st.kind;
   const std::uint8_t* __restrict held = st.held;
   double* __restrict x = st.x;
   double* __restrict y = st.y;
@@ -62,7 +62,7 @@ template <bool kHeld, bool kAvHeat>
   const double* __restrict xsy = in.xsph_vy;
   double* __restrict lag = sc.estimate_lag;
   std::int64_t* __restrict needs_return = sc.needs_return;
-  std::int64_t* __restrict lane_kind = sc.lane_kind;
+  std::int64_t* __restrict held_wide = sc.held_wide;
   const double dt = p.dt_s, dt_avg = p.dt_avg_s, tool_vx = p.tool_vx, tool_vy = p.tool_vy;
   const double two_g = 2.0 * p.shear_modulus_pa, cp = p.cp_j_per_kg_k, cond_factor = p.conduction_factor;
   const double inv_4g = 1.0 / (4.0 * p.shear_modulus_pa);
@@ -71,13 +71,14 @@ template <bool kHeld, bool kAvHeat>
   const bool may_return = p.plastic && dt_avg > 0;
   const EquationOfState eos = p.eos;
   const ElasticScreen scr = screen;
-  // The byte inputs widened in a loop of their own: byte lanes in the main loop made GCC run 64
+  // The held bytes widened in a loop of their own: byte lanes in the main loop made GCC run 64
   // particles per AVX-512 iteration and spill most of their values to the stack.
-  for (std::size_t a = a0; a < a1; ++a) lane_kind[a] = std::int64_t(kind[a]) + (kHeld && held[a] ? 256 : 0);
+  if constexpr (kHeld)
+    for (std::size_t a = a0; a < a1; ++a) held_wide[a] = held[a];
 #pragma GCC ivdep
   for (std::size_t a = a0; a < a1; ++a) {
-    const std::int64_t code = lane_kind[a], k = code & 255;
-    const bool hold = code >= 256;
+    const std::int64_t k = kind[a];
+    const bool hold = kHeld && held_wide[a] != 0;
     const bool tool = k == kRigid, work = k == kWork;
     const double rho_e_a = rho_e[a];
     // A rigid tool has no volumetric strain: its particles keep their initial density (their
@@ -106,11 +107,7 @@ template <bool kHeld, bool kAvHeat>
     const double t_new = temp[a] + dt_avg * dtemp;
     const bool material = !hold & !tool;
     const Deviatoric trial{s_xx, s_yy, s_zz, s_xy};
-    // ElasticScreen::surely_elastic without its branches (bitwise: the loop must stay free of jumps)
-    const double vm = von_mises_pa(trial), t_old = temp[a];
-    const bool cold = !scr.use_thermal | (t_old <= scr.tr_k);
-    const bool screened = (cold & (vm <= scr.bound_cold_pa)) | (!cold & (t_old <= scr.t_warm_k) & (vm <= scr.bound_warm_pa));
-    const bool elastic = !may_return | screened;
+    const bool elastic = !may_return | scr.surely_elastic(von_mises_pa(trial), temp[a]);
     const bool ret = material & !elastic;
     lag[a] = material ? lag_a : 0.0;
     needs_return[a] = ret;
@@ -152,7 +149,7 @@ void elementwise_generic(std::size_t a0, std::size_t a1, const UpdateState& st, 
   elementwise_body<kHeld, kAvHeat>(a0, a1, st, rt, in, sc, p, screen);
 }
 #if defined(__x86_64__)
-// No "fma" in the targets (and -ffp-contract=off for this file): the bits of the generic path.
+// AVX-512F brings FMA: -ffp-contract=off for this file (core/CMakeLists.txt) keeps the paths' bits equal.
 template <bool kHeld, bool kAvHeat>
 [[gnu::target("avx2")]] void elementwise_avx2(std::size_t a0, std::size_t a1, const UpdateState& st,
                                               const UpdateRates& rt, const UpdateInputs& in, const UpdateScratch& sc,
@@ -169,28 +166,29 @@ template <bool kHeld, bool kAvHeat>
 
 }  // namespace
 
-LeapfrogUpdate::LeapfrogUpdate(const UpdateParams& p)
-    : prm_(p), screen_(p.jc, p.thermal_softening) {}
-
-void LeapfrogUpdate::operator()(std::size_t a0, std::size_t a1, const UpdateState& s, const UpdateRates& r,
-                                const UpdateInputs& in, const UpdateScratch& sc, double* sums) const {
-  const int variant = (s.held != nullptr ? 2 : 0) + (prm_.av_heating ? 1 : 0);
-  using Fn = void (*)(std::size_t, std::size_t, const UpdateState&, const UpdateRates&, const UpdateInputs&,
-                      const UpdateScratch&, const UpdateParams&, const ElasticScreen&);
-  static constexpr Fn kGeneric[4] = {&elementwise_generic<false, false>, &elementwise_generic<false, true>,
-                                     &elementwise_generic<true, false>, &elementwise_generic<true, true>};
-  Fn fn = kGeneric[variant];
+LeapfrogUpdate::LeapfrogUpdate(const UpdateParams& p) : prm_(p), screen_(p.jc, p.thermal_softening) {
+  const int av = p.av_heating ? 1 : 0;
+  static constexpr ElementwiseFn kGeneric[4] = {&elementwise_generic<false, false>, &elementwise_generic<false, true>,
+                                                &elementwise_generic<true, false>, &elementwise_generic<true, true>};
+  const ElementwiseFn* table = kGeneric;
 #if defined(__x86_64__)
-  static constexpr Fn kAvx2[4] = {&elementwise_avx2<false, false>, &elementwise_avx2<false, true>,
-                                  &elementwise_avx2<true, false>, &elementwise_avx2<true, true>};
-  static constexpr Fn kAvx512[4] = {&elementwise_avx512<false, false>, &elementwise_avx512<false, true>,
-                                    &elementwise_avx512<true, false>, &elementwise_avx512<true, true>};
+  static constexpr ElementwiseFn kAvx2[4] = {&elementwise_avx2<false, false>, &elementwise_avx2<false, true>,
+                                             &elementwise_avx2<true, false>, &elementwise_avx2<true, true>};
+  static constexpr ElementwiseFn kAvx512[4] = {&elementwise_avx512<false, false>, &elementwise_avx512<false, true>,
+                                               &elementwise_avx512<true, false>, &elementwise_avx512<true, true>};
   switch (simd_level()) {
-    case SimdLevel::kAvx512: fn = kAvx512[variant]; break;
-    case SimdLevel::kAvx2: fn = kAvx2[variant]; break;
+    case SimdLevel::kAvx512: table = kAvx512; break;
+    case SimdLevel::kAvx2: table = kAvx2; break;
     default: break;
   }
 #endif
+  elementwise_[0] = table[av];
+  elementwise_[1] = table[2 + av];
+}
+
+void LeapfrogUpdate::operator()(std::size_t a0, std::size_t a1, const UpdateState& s, const UpdateRates& r,
+                                const UpdateInputs& in, const UpdateScratch& sc, double* sums) const {
+  const ElementwiseFn fn = elementwise_[s.held != nullptr ? 1 : 0];
   fn(a0, a1, s, r, in, sc, prm_, screen_);
   const double dt_avg = prm_.dt_avg_s, cp = prm_.cp_j_per_kg_k;
   const double inv_4g = 1.0 / (4.0 * prm_.shear_modulus_pa);

@@ -17,7 +17,7 @@ namespace sphcut::sph {
 
 /// The stored particle state, updated in place (sorted order).
 struct UpdateState {
-  const std::uint8_t* kind;
+  const std::int64_t* kind;  ///< ParticleKind values widened to the doubles' lanes (the estimates' kind_wide)
   const std::uint8_t* held;  ///< active zone: particles kept as they are (null: none)
   const double* mass;
   double *x, *y, *vx, *vy, *rho, *pressure, *sxx, *syy, *sxy, *szz, *eps_p, *eps_p_rate, *temperature;
@@ -55,7 +55,7 @@ struct UpdateParams {
 struct UpdateScratch {
   double* estimate_lag;        ///< the ledger's estimate-lag term of each particle
   std::int64_t* needs_return;  ///< trial stress not cleared by the elastic screen
-  std::int64_t* lane_kind;     ///< kind + 256 held, widened to the doubles' lanes (leapfrog_update.cpp)
+  std::int64_t* held_wide;     ///< held[] widened to the doubles' lanes (written only with an active zone)
 };
 
 /// The update of particles [a0, a1): sums[0] += plastic work, sums[1] += the return's own
@@ -67,8 +67,12 @@ class LeapfrogUpdate {
                   const UpdateScratch& scratch, double* sums) const;
 
  private:
+  using ElementwiseFn = void (*)(std::size_t, std::size_t, const UpdateState&, const UpdateRates&,
+                                 const UpdateInputs&, const UpdateScratch&, const UpdateParams&,
+                                 const ElasticScreen&);
   UpdateParams prm_;
   ElasticScreen screen_;
+  ElementwiseFn elementwise_[2];  // for this instruction set and AV-heating option; [1]: with held particles
 };
 
 }  // namespace sphcut::sph

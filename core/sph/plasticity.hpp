@@ -41,10 +41,11 @@ struct ElasticScreen {
   double tr_k = 0, t_warm_k = 0;
   bool use_thermal = true;
   ElasticScreen(const JohnsonCook& jc, bool use_thermal);
-  /// True if a trial von Mises stress vm_pa at temperature_k is surely elastic.
+  /// True if a trial von Mises stress vm_pa at temperature_k is surely elastic. Bitwise, without
+  /// branches, so that the update loop calling it vectorises.
   bool surely_elastic(double vm_pa, double temperature_k) const {
-    if (!use_thermal || temperature_k <= tr_k) return vm_pa <= bound_cold_pa;
-    return temperature_k <= t_warm_k && vm_pa <= bound_warm_pa;
+    const bool cold = !use_thermal | (temperature_k <= tr_k);
+    return (cold & (vm_pa <= bound_cold_pa)) | (!cold & (temperature_k <= t_warm_k) & (vm_pa <= bound_warm_pa));
   }
 };
 

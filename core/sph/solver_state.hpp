@@ -71,8 +71,8 @@ class SolverState {
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
   std::vector<double> update_lag;  // the update's per-particle ledger terms (leapfrog_update.hpp)
-  std::vector<std::int64_t> update_needs_return, update_lane_kind;
-  std::vector<std::int64_t> kind_wide;  // the estimates loop's kind in the doubles' lane width
+  std::vector<std::int64_t> update_needs_return, update_held_wide;
+  std::vector<std::int64_t> kind_wide;  // kind in the doubles' lane width (estimates, then update)
   // per tool particle: sum_b m_b (v_a - v_b) (x) grad W_ab, for the ledger's contact power
   std::vector<double> tool_gxx, tool_gxy, tool_gyx, tool_gyy;
   std::vector<double> chunk_sums;  // per-chunk partial sums (chunked_sums.hpp)

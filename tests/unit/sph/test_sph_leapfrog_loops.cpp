@@ -169,7 +169,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
     vol[a] = s.mass[a] / e.rho[a];
   }
   std::vector<double> lag(n, -1.0);
-  std::vector<std::int64_t> needs(n, 2), lane_kind(n, -1);
+  std::vector<std::int64_t> needs(n, 2), held_wide(n, -1), kind_wide(s.kind.begin(), s.kind.end());
   UpdateParams p;
   p.dt_s = 1.1e-9;
   p.dt_avg_s = 1.0e-9;
@@ -183,7 +183,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
   p.jc = mat.jc;
   p.eos = EquationOfState::from(mat);
   const LeapfrogUpdate update(p);
-  const UpdateState st{s.kind.data(),     with_held ? s.held.data() : nullptr,
+  const UpdateState st{kind_wide.data(),  with_held ? s.held.data() : nullptr,
                        s.mass.data(),     s.x.data(),
                        s.y.data(),        s.vx.data(),
                        s.vy.data(),       s.rho.data(),
@@ -196,7 +196,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
   const UpdateInputs in{e.rho.data(), e.sxx.data(), e.syy.data(), e.sxy.data(), e.szz.data(), vol.data(),
                         e.ax.data(),  e.ay.data(),  lxx.data(),   lxy.data(),   lyx.data(),   lyy.data(),
                         qav.data(),   cond.data(),  xsx.data(),   xsy.data()};
-  const UpdateScratch sc{lag.data(), needs.data(), lane_kind.data()};
+  const UpdateScratch sc{lag.data(), needs.data(), held_wide.data()};
   for (std::size_t a0 = 0; a0 < n; a0 += 128) update(a0, std::min(n, a0 + 128), st, rt, in, sc, r.sums);
   return r;
 }
