@@ -32,6 +32,7 @@
 #include "core/study/characterisation.hpp"
 #include "core/study/stability_matrix.hpp"
 #include "core/study/stability_run.hpp"
+#include "tests/bench/core_round_trip.hpp"
 #include "tests/bench/cutting_bench_scene.hpp"
 
 using namespace sphcut::sph;
@@ -72,7 +73,7 @@ int run_scaling(int rounds, int steps, PairPrecision precision, const SolverOpti
   Solver one = sphcut::bench::make_cutting_bench_solver(1, false, precision, opts);
   Solver two = sphcut::bench::make_cutting_bench_solver(2, false, precision, opts);
   const double n = double(one.particles().size());
-  std::vector<double> rate1, rate2, speedup, cpu_ratio;
+  std::vector<double> rate1, rate2, speedup, cpu_ratio, trip_ns;
   auto timed = [&](Solver& s, double& cpu, double& wall) {
     double fx = 0, fy = 0;
     const double c0 = cpu_s();
@@ -83,18 +84,22 @@ int run_scaling(int rounds, int steps, PairPrecision precision, const SolverOpti
   };
   std::printf("%s fused %d skin %g particles %.0f steps per round %d\n", precision == PairPrecision::kFloat ? "float" : "double",
               int(opts.fused_renormalisation), opts.neighbour_skin, n, steps);
-  std::printf("round  1-thread particle-steps/s  2-thread particle-steps/s  speed-up  2-thread CPU / 1-thread CPU\n");
+  std::printf("round  1-thread particle-steps/s  2-thread particle-steps/s  speed-up  2-thread CPU / 1-thread CPU"
+              "  CPU 0-1 round trip ns\n");
   for (int r = 0; r < rounds; ++r) {
     double cpu1, wall1, cpu2, wall2;
+    trip_ns.push_back(sphcut::bench::cross_cpu_round_trip_ns());  // the host's placement of the vCPUs now
     timed(one, cpu1, wall1);
     timed(two, cpu2, wall2);
     rate1.push_back(n * steps / wall1);
     rate2.push_back(n * steps / wall2);
     speedup.push_back(wall1 / wall2);
     cpu_ratio.push_back(cpu2 / cpu1);
-    std::printf("%5d  %26.4g  %25.4g  %8.3f  %27.3f\n", r + 1, rate1.back(), rate2.back(), speedup.back(), cpu_ratio.back());
+    std::printf("%5d  %26.4g  %25.4g  %8.3f  %27.3f  %22.0f\n", r + 1, rate1.back(), rate2.back(), speedup.back(),
+                cpu_ratio.back(), trip_ns.back());
   }
-  std::printf("median %26.4g  %25.4g  %8.3f  %27.3f\n", median(rate1), median(rate2), median(speedup), median(cpu_ratio));
+  std::printf("median %26.4g  %25.4g  %8.3f  %27.3f  %22.0f\n", median(rate1), median(rate2), median(speedup),
+              median(cpu_ratio), median(trip_ns));
   std::printf("speed-up min %.3f max %.3f; same state on both: %s\n", *std::min_element(speedup.begin(), speedup.end()),
               *std::max_element(speedup.begin(), speedup.end()),
               one.tool_force_n_per_m() == two.tool_force_n_per_m() ? "yes" : "NO");
