@@ -92,12 +92,18 @@ struct SolverOptions {
                                        ///< pressure of the material next to them (tool_boundary.hpp);
                                        ///< false: EOS pressure of a density integrated by continuity,
                                        ///< which drifts to tens of GPa in a cut
-  bool tool_shear_from_material = false;  ///< with tool_stress_from_material: the tool particles also
-                                       ///< carry the material's mean shear stress (a sticking wall:
-                                       ///< a dragged plastic layer 0.90 k instead of 0.55 k, AA7075
-                                       ///< friction angle 39.4 instead of 32.9 deg, but shear angle
-                                       ///< 27.8 instead of 34.7 deg and the Ti6Al4V wear effect lost;
-                                       ///< core/sph/cutting/README.md). Off: the wall slips at ~k/2
+  bool tool_shear_from_material = true;  ///< with tool_stress_from_material: the tool particles also
+                                       ///< carry the material's mean shear stress (a sticking wall: a
+                                       ///< dragged plastic layer 0.90 k instead of 0.55 k). The default
+                                       ///< since session 12: the slipping wall's drag is artificial
+                                       ///< viscosity, so its feed force falls with resolution (AA7075
+                                       ///< 50 um x10: Ft 112 / 74 / 77 / 66 N/mm at ppf 4 / 6 / 9 /
+                                       ///< 13.5), the sticking wall's does not (89.1 / 89.3 / 88.3 at
+                                       ///< ppf 6 / 9 / 13.5), and the characterisation's realisation
+                                       ///< spread shrinks (tau_s 13.8 -> 4.2 %, beta_a 23.5 -> 0.3 %
+                                       ///< standard error at N = 3); it thickens the chip (AA7075 shear
+                                       ///< angle 27.8 instead of 33.9 deg) and weakens the Ti6Al4V wear
+                                       ///< effect (core/sph/cutting/README.md). Off: the wall slips at ~k/2
 };
 
 /// Throws InvalidArgument naming the bad field ("solver.cfl", ...) and its allowed range.

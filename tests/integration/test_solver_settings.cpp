@@ -48,7 +48,7 @@ v1::SolverSettings all_options_changed() {
   s.set_second_order_gradient(true);
   s.set_stress_estimate_from_actual_rate(true);
   s.set_pair_precision("double");
-  s.set_tool_shear_from_material(true);
+  s.set_tool_shear_from_material(false);
   s.set_realisation_seed(3);
   return s;
 }

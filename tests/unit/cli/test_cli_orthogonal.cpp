@@ -30,13 +30,13 @@ TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreRep
       {"artificial_stress_form", "closing_pairs", "gray_monaghan"},
       {"second_order_gradient", true, false},
       {"stress_estimate_from_actual_rate", true, false},
-      {"tool_shear_from_material", true, false},
+      {"tool_shear_from_material", false, true},
       {"renormalise_momentum", false, true},
       {"pair_precision", "double", "float"},
       {"fused_renormalisation", false, true}};
   const nlohmann::json on = solver_settings(
       "--solver artificial_stress_closing=1,second_order_gradient=1,stress_estimate_from_actual_rate=1,"
-      "tool_shear_from_material=1,renormalise_momentum=0,float_pairs=0,fused_renormalisation=0");
+      "tool_shear_from_material=0,renormalise_momentum=0,float_pairs=0,fused_renormalisation=0");
   const nlohmann::json off = solver_settings("");
   for (const auto& [key, with_keys, by_default] : expected) {
     EXPECT_EQ(on[key], with_keys) << key;
