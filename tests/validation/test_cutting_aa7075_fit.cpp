@@ -16,7 +16,10 @@
 // tau_s 436 +- 17 (+16 %), beta_a 30.9 +- 1.3 (-20 %, 6 SE): Ft is low at the larger feeds (267 /
 // 264 N/mm at 200 / 250 um against the seed's 308 / 378), the slipping tool wall
 // (core/sph/cutting/README.md); with tool_shear_from_material (a sticking wall, session 4, one run)
-// phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails phi_c).
+// phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails phi_c). Session 12, the sticking wall the
+// default, seeds 0-11 (498 s): phi_c 26.8 +- 0.1 deg (-20 %), tau_s 458 +- 6 MPa (+22 %), beta_a
+// 38.9 +- 0.8 deg (+0.5 %), Ktc 1918, Kfc 1547 N/mm2 (+10 %, +11 %): fails phi_c and tau_s; the
+// chip is 29-40 % thicker than the seed's implied one (hc 104.6 / 386.8 / 482.0 um).
 #include <gtest/gtest.h>
 
 #include <cmath>
