@@ -95,8 +95,8 @@ struct SolverOptions {
   bool tool_shear_from_material = true;  ///< with tool_stress_from_material: the tool particles also
                                        ///< carry the material's mean shear stress (a sticking wall: a
                                        ///< dragged plastic layer 0.90 k instead of 0.55 k). The default
-                                       ///< since session 12: the slipping wall's drag is artificial
-                                       ///< viscosity, so its feed force falls with resolution (AA7075
+                                       ///< since session 12: part of the slipping wall's drag is
+                                       ///< artificial viscosity, so its feed force falls with resolution (AA7075
                                        ///< 50 um x10: Ft 112 / 74 / 77 / 66 N/mm at ppf 4 / 6 / 9 /
                                        ///< 13.5), the sticking wall's does not (89.1 / 89.3 / 88.3 at
                                        ///< ppf 6 / 9 / 13.5), and the characterisation's realisation
