@@ -415,7 +415,7 @@ double SolverState::step() {
     // of the material beyond the tool's own work is dissipated at the contact.
     const double d_contact = opt.tool_stress_from_material
                                  ? -tool_contact_power(n, p.kind.data(), p.mass_kg_per_m.data(), cxx.data(), cxy.data(),
-                                                       cyx.data(), cyy.data(), tool_motion_sums(), 1)  // serial: µs
+                                                       cyx.data(), cyy.data(), tool_motion_sums())
                                  : 0.0;
     w_ext += dt_avg * -f_tool.dot(v_tool);
     w_art += dt_avg * q_sum;

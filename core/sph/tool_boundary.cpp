@@ -71,11 +71,11 @@ void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, cons
 }  // namespace
 
 double tool_contact_power(std::size_t n, const std::uint8_t* kind, const double* mass, const double* cxx,
-                          const double* cxy, const double* cyx, const double* cyy, const ToolMotionSums& g,
-                          int threads) {
-  // By chunks added in order (chunked_sums.hpp): the same bits for any thread count.
+                          const double* cxy, const double* cyx, const double* cyy, const ToolMotionSums& g) {
+  // Serial (a few microseconds: a parallel region costs more), by chunks added in order
+  // (chunked_sums.hpp), the order the threaded version of it summed in.
   thread_local std::vector<double> scratch;
-  return chunked_sums<1>(n, threads, scratch, [&](std::size_t a0, std::size_t a1, double* power) {
+  return chunked_sums<1>(n, 1, scratch, [&](std::size_t a0, std::size_t a1, double* power) {
     for (std::size_t a = a0; a < a1; ++a)
       if (kind[a] == kTool)
         power[0] += mass[a] * (cxx[a] * g.g_xx[a] + cxy[a] * g.g_xy[a] + cyx[a] * g.g_yx[a] + cyy[a] * g.g_yy[a]);

@@ -44,7 +44,6 @@ void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double
 /// stores no energy of its own, so this is the energy the contact dissipates (rake-face friction
 /// and the wall's normal work); the ledger books it as contact dissipation (negated).
 double tool_contact_power(std::size_t n, const std::uint8_t* kind, const double* mass, const double* c_xx,
-                          const double* c_xy, const double* c_yx, const double* c_yy, const ToolMotionSums& sums,
-                          int threads);
+                          const double* c_xy, const double* c_yx, const double* c_yy, const ToolMotionSums& sums);
 
 }  // namespace sphcut::sph
