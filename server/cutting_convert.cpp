@@ -72,6 +72,8 @@ void apply_numerics(const v1::SolverSettings& p, sph::SolverOptions& o) {
 void apply_settings(const v1::SolverSettings& p, sph::OrthogonalSpec& s) {
   s.particles_per_feed = or_default(p.particles_per_feed(), s.particles_per_feed);
   s.cut_length_mm = p.cut_length_mm();
+  s.workpiece_margin_um = p.workpiece_margin_um();
+  s.workpiece_depth_um = p.workpiece_depth_um();
   s.velocity_scale = or_default(p.velocity_scale(), s.velocity_scale);
   s.mass_scale = or_default(p.mass_scale(), s.mass_scale);
   if (!p.contact().empty()) s.contact = p.contact();
@@ -96,7 +98,7 @@ const std::map<std::string, std::string>& field_paths() {
     for (const char* f : {"rake_deg", "clearance_deg", "edge_radius_um", "wear_land_um", "wear_angle_deg"})
       m[f] = std::string("edge.") + f;
     for (const char* f :
-         {"particles_per_feed", "cut_length_mm", "velocity_scale", "mass_scale", "contact", "friction",
+         {"particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale", "mass_scale", "contact", "friction",
           "threads", "realisation_seed", "steady_stop_tol", "active_zone_feeds", "conduction",
           "velocity_scale_thermal"})
       m[f] = std::string("solver.") + f;
@@ -157,6 +159,8 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
     p.set_velocity_scale_thermal(s.velocity_scale_thermal);
   if (s.conduction != d.conduction) p.set_conduction(s.conduction);
   p.set_cut_length_mm(s.cut_length_mm);  // core default 0 = proto unset
+  p.set_workpiece_margin_um(s.workpiece_margin_um);
+  p.set_workpiece_depth_um(s.workpiece_depth_um);
   p.set_friction(s.friction);
   p.set_steady_stop_tol(s.steady_stop_tol);
   p.set_active_zone_feeds(s.active_zone_feeds);

@@ -20,6 +20,8 @@ void fill_edge(const CutFlags& f, v1::CuttingEdge* e) {
 void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_particles_per_feed(f.particles_per_feed);
   s->set_cut_length_mm(f.cut_length_mm);
+  s->set_workpiece_margin_um(f.workpiece_margin_um);
+  s->set_workpiece_depth_um(f.workpiece_depth_um);
   s->set_velocity_scale(f.velocity_scale);
   s->set_mass_scale(f.mass_scale);
   s->set_contact(f.contact);
@@ -48,6 +50,10 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--speed-m-per-s", f.speed_m_per_s, "cutting speed, m/s")->capture_default_str();
   cmd->add_option("--particles-per-feed", f.particles_per_feed, "SPH resolution across the feed (0 = solver default)");
   cmd->add_option("--cut-length-mm", f.cut_length_mm, "tool travel simulated, mm (0 = auto)");
+  cmd->add_option("--workpiece-margin-um", f.workpiece_margin_um,
+                  "material left ahead of the tool at the end of the cut, um (0 = auto: 3 feeds, >= 15 dx)");
+  cmd->add_option("--workpiece-depth-um", f.workpiece_depth_um,
+                  "material under the machined surface, um (0 = auto: 2 feeds, >= 3 edge radii, >= 10 dx)");
   cmd->add_option("--velocity-scale", f.velocity_scale, "velocity scaling of the seed (0 = 1)");
   cmd->add_option("--mass-scale", f.mass_scale, "mass scaling (0 = 1)");
   cmd->add_option("--contact", f.contact, "particles | penalty");

@@ -112,6 +112,18 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
   return s;
 }
 
+// The solver's energy ledger per mm of width (1 J/m = 1 mJ/mm): where the tool's work went.
+nlohmann::json energy_ledger_json(const sph::EnergyLedger& e) {
+  return {{"tool_work", e.external_work_j_per_m},
+          {"kinetic_change", e.kinetic_j_per_m - e.initial_kinetic_j_per_m},
+          {"elastic_change", e.elastic_j_per_m - e.initial_elastic_j_per_m},
+          {"plastic_dissipation", e.plastic_j_per_m},
+          {"return_mapping", e.return_mapping_j_per_m},
+          {"trial_estimate", e.estimate_j_per_m},
+          {"artificial_dissipation", e.artificial_j_per_m},
+          {"contact_dissipation", e.contact_j_per_m}};
+}
+
 nlohmann::json result_json(const sph::OrthogonalResult& r) {
   return {{"fc_n_per_mm", r.fc_n_per_mm},
           {"fc_stderr_n_per_mm", r.fc_stderr_n_per_mm},
@@ -137,6 +149,7 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"steady_window_us", {r.steady_window_start_us, r.steady_window_end_us}},
           {"steady_found", r.steady_found},
           {"energy_imbalance", r.energy_imbalance},
+          {"energy_ledger_mj_per_mm", energy_ledger_json(r.energy)},
           {"retired_particles", r.retired_particles},
           {"particles", r.particles},
           {"steps", r.steps},
@@ -248,6 +261,12 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--mass-scale", s.mass_scale, "density scaling factor (larger dt)")->capture_default_str();
   run->add_option("--particles-per-feed", s.particles_per_feed, "resolution: particles across the feed")->capture_default_str();
   run->add_option("--cut-length-mm", s.cut_length_mm, "tool travel (mm), 0 = auto")->capture_default_str();
+  run->add_option("--workpiece-margin-um", s.workpiece_margin_um,
+                  "material left ahead of the tool at the end of the cut (um), 0 = auto (3 feeds, >= 15 dx)")
+      ->capture_default_str();
+  run->add_option("--workpiece-depth-um", s.workpiece_depth_um,
+                  "material under the machined surface (um), 0 = auto (2 feeds, >= 3 edge radii, >= 10 dx)")
+      ->capture_default_str();
   run->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   run->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
@@ -263,7 +282,7 @@ void setup_orthogonal(CLI::App& app) {
       ->capture_default_str();
   run->add_option("--out", o->out, "HDF5 run file (+ .xmf sidecar for ParaView)");
   run->add_option("--png", o->png, "PNG of the chip");
-  run->add_option("--png-field", o->png_field, "von_mises | eps_p")->capture_default_str();
+  run->add_option("--png-field", o->png_field, "von_mises | eps_p | temperature")->capture_default_str();
   run->add_option("--snapshots", o->snapshots, "snapshots over the run")->capture_default_str();
   run->add_option("--restart", o->restart, "continue from the last snapshot of this run file");
   run->add_option("--solver", o->solver, solver_flag_help());

@@ -39,6 +39,12 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
   cmd->add_option("--velocity-scale", s.velocity_scale, "simulated speed = speed x K")->capture_default_str();
   cmd->add_option("--mass-scale", s.mass_scale, "density scaling factor")->capture_default_str();
   cmd->add_option("--cut-length-mm", s.cut_length_mm, "tool travel (mm), 0 = auto")->capture_default_str();
+  cmd->add_option("--workpiece-margin-um", s.workpiece_margin_um,
+                  "material left ahead of the tool at the end of the cut (um), 0 = auto (3 feeds, >= 15 dx)")
+      ->capture_default_str();
+  cmd->add_option("--workpiece-depth-um", s.workpiece_depth_um,
+                  "material under the machined surface (um), 0 = auto (2 feeds, >= 3 edge radii, >= 10 dx)")
+      ->capture_default_str();
   cmd->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   cmd->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,

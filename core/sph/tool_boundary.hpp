@@ -5,12 +5,13 @@
 // carry only half the contact pressure: a uniformly compressed block next to the tool would be
 // pulled into it. So each tool particle takes the kernel-weighted (Shepard) mean normal stress of
 // its material neighbours as an isotropic pressure: the wall pressure of Adami, Hu & Adams (2012)
-// for a wall at constant velocity. Shear: with the tool's shear at zero (default) the wall
+// for a wall at constant velocity. Shear: with the tool's shear at zero (with_shear false) the wall
 // transmits ~0.55 of the shear flow stress of a layer it drags (it slips; tests/unit/sph/cutting/
 // test_tool_wall_shear.cpp), which caps the rake-face friction of the chip near k/2; with_shear
 // (SolverOptions::tool_shear_from_material) the tool particles carry the Shepard mean shear stress
 // too: a sticking wall (traction 0.90-0.92 k). Neither reproduces the seed's AA7075 triple
-// (core/sph/cutting/README.md), so the choice is an option, the slipping wall the default.
+// (core/sph/cutting/README.md), so the choice is an option; the sticking wall is the default since
+// session 12 (the slipping wall's friction falls with resolution).
 #include <cstddef>
 #include <cstdint>
 

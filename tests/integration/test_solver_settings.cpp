@@ -50,6 +50,8 @@ v1::SolverSettings all_options_changed() {
   s.set_pair_precision("double");
   s.set_tool_shear_from_material(false);
   s.set_realisation_seed(3);
+  s.set_workpiece_margin_um(400);
+  s.set_workpiece_depth_um(250);
   return s;
 }
 
@@ -105,6 +107,8 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(got["conduction"], p.conduction());
   EXPECT_EQ(got["steady_stop_tol"], p.steady_stop_tol());
   EXPECT_EQ(got["active_zone_feeds"], p.active_zone_feeds());
+  EXPECT_EQ(got["workpiece_margin_um"], p.workpiece_margin_um());
+  EXPECT_EQ(got["workpiece_depth_um"], p.workpiece_depth_um());
   const nlohmann::json& solver = got["solver"];
   EXPECT_EQ(solver["kernel"], p.kernel());
   EXPECT_EQ(solver["artificial_stress_form"], p.artificial_stress_form());
@@ -159,6 +163,8 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.active_zone_feeds", [](auto& s) { s.set_active_zone_feeds(-1); }},
       {"solver.threads", [](auto& s) { s.set_threads(1000); }},
       {"solver.realisation_seed", [](auto& s) { s.set_realisation_seed(-1); }},
+      {"solver.workpiece_margin_um", [](auto& s) { s.set_workpiece_margin_um(-1); }},
+      {"solver.workpiece_depth_um", [](auto& s) { s.set_workpiece_depth_um(60000); }},
   };
   for (const auto& [field, mutate] : cases) {
     v1::OrthogonalSpec spec = orthogonal_spec(100);
@@ -276,7 +282,11 @@ TEST(SolverSettingsConvert, CoreSpecRoundTripsThroughTheApi) {
 // A setting the core adds to its canonical spec (the cache key and the run's settings) needs an
 // API field of the same name, or a remote run cannot reproduce a local one.
 TEST(SolverSettingsConvert, EveryCoreSettingHasAnApiField) {
-  const auto core = nlohmann::json::parse(sph::canonical_json(core_of_orthogonal_spec(80)));
+  sph::OrthogonalSpec with_workpiece = core_of_orthogonal_spec(80);  // keys present only when set
+  with_workpiece.workpiece_margin_um = 300;
+  with_workpiece.workpiece_depth_um = 200;
+  const auto core = nlohmann::json::parse(sph::canonical_json(with_workpiece));
+  EXPECT_TRUE(core.contains("workpiece_margin_um") && core.contains("workpiece_depth_um"));
   const google::protobuf::Descriptor* d = v1::SolverSettings::descriptor();
   const std::set<std::string> elsewhere = {
       "material_name", "material",       "feed_um",       "rake_deg", "clearance_deg",  "edge_radius_um",

@@ -25,11 +25,14 @@ constexpr double kSteadyStopWindowFeeds = 4;  // shortest steady window a steady
 
 // The chip picture: particles near the tool, coloured by the chosen field; tool particles grey.
 void write_chip_png(const std::string& path, const ParticleSet& ps, const SceneLayout& s,
-                    const ToolProfile& tool, const Eigen::Vector2d& origin, const std::string& field) {
+                    const ToolProfile& tool, const Eigen::Vector2d& origin, const std::string& field,
+                    const JohnsonCook& jc) {
   std::vector<double> x, y, v;
   const double h = s.feed_m;
+  // Retired strays are parked below the workpiece (stray_particles.cpp): not part of the picture.
+  const double y_floor = std::max(-4 * h, -s.workpiece_height_m - s.dx_m);
   auto inside = [&](double px, double py) {
-    return px > origin.x() - 10 * h && px < origin.x() + 5 * h && py > -4 * h && py < 9 * h;
+    return px > origin.x() - 10 * h && px < origin.x() + 5 * h && py > y_floor && py < 9 * h;
   };
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (!inside(ps.x_m[i], ps.y_m[i])) continue;
@@ -37,6 +40,7 @@ void write_chip_png(const std::string& path, const ParticleSet& ps, const SceneL
     y.push_back(ps.y_m[i]);
     if (ps.kind[i] == static_cast<std::uint8_t>(ParticleKind::kTool)) v.push_back(NAN);
     else if (field == "eps_p") v.push_back(ps.eps_p[i]);
+    else if (field == "temperature") v.push_back(ps.temperature_k[i]);
     else v.push_back(von_mises_pa(ps.sxx_pa[i], ps.syy_pa[i], ps.szz_pa[i], ps.sxy_pa[i]) * 1e-6);
   }
   for (const auto& q : tool.sample_offset_curve(0, 0.5 * s.dx_m, 12 * h)) {  // tool outline
@@ -46,7 +50,13 @@ void write_chip_png(const std::string& path, const ParticleSet& ps, const SceneL
   }
   io::ScatterPlotOptions o;
   o.title = "orthogonal cut, feed " + std::to_string(int(std::lround(h * 1e6))) + " um";
-  o.colorbar_label = field == "eps_p" ? "equivalent plastic strain" : "von Mises stress (MPa)";
+  o.colorbar_label = field == "eps_p"         ? "equivalent plastic strain"
+                     : field == "temperature" ? "temperature (K), melting and above at the top"
+                                              : "von Mises stress (MPa)";
+  if (field == "temperature") {  // the JC range: a few particles past melting would flatten the rest
+    o.value_min = jc.tr_k;
+    o.value_max = jc.tm_k;
+  }
   o.x_label = "x (mm)";
   o.y_label = "y (mm)";
   o.coordinate_scale = 1e3;
@@ -92,8 +102,8 @@ std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const
 OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& control) {
   validate(spec);
   if (control.snapshots < 1 || control.snapshots > 1000) throw InvalidArgument("snapshots", "must be in [1, 1000]");
-  if (control.png_field != "von_mises" && control.png_field != "eps_p")
-    throw InvalidArgument("png_field", "must be von_mises or eps_p");
+  if (control.png_field != "von_mises" && control.png_field != "eps_p" && control.png_field != "temperature")
+    throw InvalidArgument("png_field", "must be von_mises, eps_p or temperature");
   const auto wall0 = std::chrono::steady_clock::now();
   Material mat = resolve_material(spec);
   mat.density_kg_m3 *= spec.mass_scale;  // mass scaling: heavier particles, larger stable dt
@@ -103,6 +113,8 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   so.feed_m = spec.feed_um * 1e-6;
   so.particles_per_feed = spec.particles_per_feed;
   so.cut_length_m = spec.cut_length_mm * 1e-3;
+  so.margin_m = spec.workpiece_margin_um * 1e-6;
+  so.depth_below_cut_m = spec.workpiece_depth_um * 1e-6;
   const SceneLayout scene = plan_scene(so, tool);
   const bool tool_particles = spec.contact == "particles";
   const double v_sim = spec.speed_m_per_s * spec.velocity_scale;
@@ -293,13 +305,14 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     r.chip_profile_eps_p.push_back(chip.profile.eps_p[k]);
   }
   r.chip_particles = chip.chip_particles;
-  r.energy_imbalance = solver.energy().imbalance;
+  r.energy = solver.energy();
+  r.energy_imbalance = r.energy.imbalance;
   r.retired_particles = strays.retired();
   r.particles = long(solver.particles().size());
   r.steps = solver.steps();
   r.time_us = t_us, r.fc_series_n_per_mm = fc, r.ft_series_n_per_mm = ft;
   if (!control.png_path.empty())
-    write_chip_png(control.png_path, solver.particles(), scene, tool, origin, control.png_field);
+    write_chip_png(control.png_path, solver.particles(), scene, tool, origin, control.png_field, mat.jc);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.particle_steps_per_s = r.wall_s > 0 ? double(r.particles) * double(r.steps - steps0) / r.wall_s : 0;
   if (control.on_progress) control.on_progress(1.0, "done");

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/sph/cutting/orthogonal_spec.hpp"
+#include "core/sph/solver_options.hpp"
 
 namespace sphcut::sph {
 
@@ -15,11 +16,11 @@ struct RunControl {
   std::function<void(double fraction, const std::string& note)> on_progress;  ///< fraction in [0, 1]
   const std::atomic<bool>* cancel = nullptr;  ///< checked every few steps; set -> throws Cancelled
   std::string out_h5_path;                    ///< HDF5 run file (+ .xmf sidecar); empty = none
-  std::string png_path;                       ///< PNG of the chip coloured by von Mises stress; empty = none
+  std::string png_path;                       ///< PNG of the chip coloured by png_field; empty = none
   // Extensions:
   std::string restart_h5_path;   ///< continue from the last snapshot of this run file (same spec)
   int snapshots = 20;            ///< snapshots written over the run (plus the last), [1, 1000]
-  std::string png_field = "von_mises";  ///< "von_mises" or "eps_p"
+  std::string png_field = "von_mises";  ///< "von_mises", "eps_p" or "temperature"
 };
 
 /// Cutting force Fc = force on the tool opposing its motion (the tool moves along -x, so +x);
@@ -32,6 +33,7 @@ struct OrthogonalResult {
   double segment_pitch_um = 0;                     ///< segmented chips only
   double steady_window_start_us = 0, steady_window_end_us = 0;  ///< simulated time
   double energy_imbalance = 0;                     ///< solver energy ledger, relative
+  EnergyLedger energy;                             ///< the ledger itself at the end of the run (J/m)
   long particles = 0, steps = 0;
   double wall_s = 0, particle_steps_per_s = 0;
   std::string settings_json;                       ///< canonical spec plus derived scene/solver values

@@ -60,6 +60,8 @@ void validate(const OrthogonalSpec& s) {
   require_in_range("mass_scale", s.mass_scale, 1, 1e4);
   require_in_range("particles_per_feed", s.particles_per_feed, 2, 40);
   require_in_range("cut_length_mm", s.cut_length_mm, 0, 50);
+  require_in_range("workpiece_margin_um", s.workpiece_margin_um, 0, 50000);
+  require_in_range("workpiece_depth_um", s.workpiece_depth_um, 0, 50000);
   if (s.contact != "particles" && s.contact != "penalty")
     throw InvalidArgument("contact", "must be 'particles' or 'penalty', got '" + s.contact + "'");
   require_in_range("friction", s.friction, 0, 2);
@@ -142,6 +144,9 @@ std::string canonical_json(const OrthogonalSpec& s) {
   j["mass_scale"] = s.mass_scale;
   j["particles_per_feed"] = s.particles_per_feed;
   j["cut_length_mm"] = s.cut_length_mm;
+  // Only when set: a spec on the automatic workpiece keeps the key (and cached results) it had.
+  if (s.workpiece_margin_um > 0) j["workpiece_margin_um"] = s.workpiece_margin_um;
+  if (s.workpiece_depth_um > 0) j["workpiece_depth_um"] = s.workpiece_depth_um;
   j["contact"] = s.contact;
   j["friction"] = s.friction;
   j["realisation_seed"] = s.realisation_seed;

@@ -25,6 +25,10 @@ struct OrthogonalSpec {
   double mass_scale = 1;                   ///< density x this, larger dt (reported), [1, 1e4]
   double particles_per_feed = 6;           ///< resolution: dx = feed / this, [2, 40]
   double cut_length_mm = 0;                ///< tool travel, [0, 50]; 0 = auto (10 feeds, >= 40 dx)
+  double workpiece_margin_um = 0;          ///< material left ahead of the tool at the end of the cut,
+                                           ///< [0, 50000]; 0 = auto (max(3 feeds, 15 dx))
+  double workpiece_depth_um = 0;           ///< material under the machined surface above the fixed base,
+                                           ///< [0, 50000]; 0 = auto (max(2 feeds, 3 edge radii, 10 dx))
   std::string contact = "particles";       ///< "particles" (kTool particles, the seed's) | "penalty"
   double friction = 0;                     ///< Coulomb mu for "penalty", [0, 2]
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -51,6 +52,49 @@ TEST(CliOrthogonal, RealisationSeedReachesTheSettingsAndIsValidated) {
   const CliResult bad = run_sphcut(kTinyCut + "--realisation-seed -1");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("--realisation-seed: must be in [0, 2147483647]"), std::string::npos) << bad.err;
+}
+
+// The workpiece's margin and depth override the automatic sizing (whole lattice cells), leave the
+// canonical spec alone when unset, and are refused by flag name out of range.
+TEST(CliOrthogonal, WorkpieceMarginAndDepthSizeTheScene) {
+  const CliResult r = run_sphcut(kTinyCut + "--workpiece-margin-um 700 --workpiece-depth-um 500 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out)["settings"];
+  const double dx_mm = 0.1 / 3;
+  EXPECT_EQ(j["spec"]["workpiece_margin_um"], 700.0);
+  EXPECT_EQ(j["spec"]["workpiece_depth_um"], 500.0);
+  // length: cut 0.06 + margin 0.7 mm; height: feed 0.1 + depth 0.5 + 3 fixed rows; each rounded up
+  // to whole cells (the automatic ones here: margin 15 dx = 0.5 mm, depth 10 dx = 0.33 mm)
+  const double length_mm = j["derived"]["workpiece_length_mm"], height_mm = j["derived"]["workpiece_height_mm"];
+  EXPECT_GE(length_mm, 0.76 - 1e-9);
+  EXPECT_LT(length_mm, 0.76 + dx_mm);
+  EXPECT_GE(height_mm, 0.6 + 3 * dx_mm - 1e-9);
+  EXPECT_LT(height_mm, 0.6 + 4 * dx_mm);
+  const CliResult plain = run_sphcut(kTinyCut + "--format json");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto p = nlohmann::json::parse(plain.out)["settings"];
+  EXPECT_FALSE(p["spec"].contains("workpiece_margin_um"));
+  EXPECT_LT(p["derived"]["workpiece_length_mm"].get<double>(), length_mm);
+  EXPECT_LT(p["derived"]["workpiece_height_mm"].get<double>(), height_mm);
+  const CliResult bad = run_sphcut(kTinyCut + "--workpiece-margin-um -5");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--workpiece-margin-um: must be in [0, 50000]"), std::string::npos) << bad.err;
+}
+
+// The energy ledger in the JSON closes to the reported imbalance: the terms are the solver's own.
+TEST(CliOrthogonal, EnergyLedgerTermsCloseToTheReportedImbalance) {
+  const CliResult r = run_sphcut(kTinyCut + "--format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& e = j["energy_ledger_mj_per_mm"];
+  const double work = e["tool_work"];
+  ASSERT_GT(work, 0);  // the tool does work on the material
+  EXPECT_GT(e["plastic_dissipation"].get<double>(), 0.2 * work);  // a cut: most of it is plastic
+  const double change = e["kinetic_change"].get<double>() + e["elastic_change"].get<double>() +
+                        e["plastic_dissipation"].get<double>() + e["return_mapping"].get<double>() -
+                        e["trial_estimate"].get<double>() + e["artificial_dissipation"].get<double>() +
+                        e["contact_dissipation"].get<double>();
+  EXPECT_NEAR(std::abs(work - change) / work, j["energy_imbalance"].get<double>(), 1e-9);
 }
 
 // The characterisation refuses a bad ensemble size by name before any run starts.

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/io/png_image.hpp"
 #include "core/io/result_file.hpp"
 #include "core/sph/cutting/orthogonal_run.hpp"
 
@@ -126,4 +127,41 @@ TEST(OrthogonalRun, CancelThenRestartFinishesTheRunFromTheLastSnapshot) {
   EXPECT_THROW(run_orthogonal(other, r), sphcut::FailedPrecondition);
   std::filesystem::remove(h5);
   std::filesystem::remove(sphcut::io::xdmf_path_for(h5));
+}
+
+TEST(OrthogonalRun, ChipPictureColoursByTheChosenFieldAndRefusesAnUnknownOne) {
+  auto s = coarse_spec();
+  s.feed_um = 100;
+  s.particles_per_feed = 3;
+  s.cut_length_mm = 0.3;
+  s.conduction = "auto";
+  std::vector<sphcut::io::PngImage> pictures;
+  for (const std::string field : {"eps_p", "temperature"}) {
+    RunControl c;
+    c.png_path = temp_path(field + ".png");
+    c.png_field = field;
+    run_orthogonal(s, c);
+    pictures.push_back(sphcut::io::PngImage::read_png(c.png_path));
+    std::filesystem::remove(c.png_path);
+  }
+  // Same particles, other colours: the temperature picture is not the strain picture again.
+  ASSERT_EQ(pictures[0].width(), pictures[1].width());
+  ASSERT_EQ(pictures[0].height(), pictures[1].height());
+  long differing = 0;
+  for (int y = 0; y < pictures[0].height(); ++y)
+    for (int x = 0; x < pictures[0].width(); ++x) {
+      const auto a = pictures[0].pixel(x, y), b = pictures[1].pixel(x, y);
+      differing += a.r != b.r || a.g != b.g || a.b != b.b;
+    }
+  EXPECT_GT(differing, 1000);
+  RunControl bad;
+  bad.png_path = temp_path("bad.png");
+  bad.png_field = "pressure";
+  try {
+    run_orthogonal(s, bad);
+    FAIL();
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "png_field");
+    EXPECT_NE(std::string(e.what()).find("temperature"), std::string::npos);
+  }
 }
