@@ -93,6 +93,7 @@ void run_convergence_command(const ConvergenceOptions& o) {
 // ---- stability ----
 struct StabilityOptions {
   int cases = 200, max_steps = 800;
+  double travel_feeds = 3;
   unsigned long long seed = 1;
   std::string out, format = "table", solver;
   bool defaults_only = false;
@@ -117,6 +118,7 @@ void run_stability_command(const StabilityOptions& o) {
   const auto format = parse_format(o.format);
   study::StabilityRunOptions ro;
   ro.max_steps = o.max_steps;
+  ro.travel_feeds = o.travel_feeds;
   const auto specs = with_solver_flag(
       o.defaults_only ? study::default_settings_cases(o.cases) : study::stability_matrix(o.cases, o.seed), o.solver,
       !o.defaults_only);
@@ -219,6 +221,9 @@ void setup_study(CLI::App& app) {
   stab->add_option("--cases", s->cases, "number of cases")->capture_default_str();
   stab->add_option("--seed", s->seed, "matrix seed")->capture_default_str();
   stab->add_option("--max-steps", s->max_steps, "step cap per case")->capture_default_str();
+  stab->add_option("--travel-feeds", s->travel_feeds,
+                   "tool travel per case, in feeds (0, 100] (the step cap still applies)")
+      ->capture_default_str();
   stab->add_flag("--defaults-only", s->defaults_only, "cases at default solver settings only");
   stab->add_option("--solver", s->solver,
                    solver_flag_help() + "; applied to every case (in the matrix, the case's cfl and renormalise win)");

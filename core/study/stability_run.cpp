@@ -10,6 +10,7 @@
 
 #include "core/common/error.hpp"
 #include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/realisation.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/solver.hpp"
 
@@ -34,12 +35,9 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
   // the same numerical set-up.
   sph::Material mat = sph::resolve_material(spec);
   mat.density_kg_m3 *= spec.mass_scale;
+  mat.conductivity_w_per_m_k = sph::simulated_conductivity_w_per_m_k(spec);
   const sph::ToolProfile tool(sph::tool_geometry(spec), std::max(1e-3, 40 * spec.feed_um * 1e-6));
-  sph::SceneOptions so;
-  so.feed_m = spec.feed_um * 1e-6;
-  so.particles_per_feed = spec.particles_per_feed;
-  so.cut_length_m = spec.cut_length_mm * 1e-3;
-  const sph::SceneLayout scene = sph::plan_scene(so, tool);
+  const sph::SceneLayout scene = sph::plan_scene(sph::scene_options(spec), tool);
   const bool tool_particles = spec.contact == "particles";
   const double v = spec.speed_m_per_s * spec.velocity_scale;
   const double end_travel = std::min(scene.tool_travel_m, options.travel_feeds * scene.feed_m);
@@ -67,9 +65,11 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
   };
 
   sph::ParticleSet ps = sph::build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, tool_particles);
+  sph::jitter_initial_lattice(ps, spec.realisation_seed, scene.dx_m);
   out.particles = long(ps.size());
   sph::SolverOptions opts = spec.solver;
   if (spec.threads > 0) opts.threads = spec.threads;
+  opts.heat_conduction = sph::conduction_enabled(spec);
   std::unique_ptr<sph::Solver> solver;
   try {
     solver = std::make_unique<sph::Solver>(std::move(ps), mat, opts, scene.dx_m);

@@ -109,13 +109,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   mat.density_kg_m3 *= spec.mass_scale;  // mass scaling: heavier particles, larger stable dt
   mat.conductivity_w_per_m_k = simulated_conductivity_w_per_m_k(spec);  // thermally consistent velocity scaling
   const ToolProfile tool(tool_geometry(spec), std::max(1e-3, 40 * spec.feed_um * 1e-6));
-  SceneOptions so;
-  so.feed_m = spec.feed_um * 1e-6;
-  so.particles_per_feed = spec.particles_per_feed;
-  so.cut_length_m = spec.cut_length_mm * 1e-3;
-  so.margin_m = spec.workpiece_margin_um * 1e-6;
-  so.depth_below_cut_m = spec.workpiece_depth_um * 1e-6;
-  const SceneLayout scene = plan_scene(so, tool);
+  const SceneLayout scene = plan_scene(scene_options(spec), tool);
   const bool tool_particles = spec.contact == "particles";
   const double v_sim = spec.speed_m_per_s * spec.velocity_scale;
   const double end_time_s = scene.tool_travel_m / v_sim;

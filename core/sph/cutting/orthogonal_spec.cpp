@@ -124,6 +124,16 @@ ToolGeometry tool_geometry(const OrthogonalSpec& s) {
   return {s.rake_deg, s.clearance_deg, s.edge_radius_um * 1e-6, s.wear_land_um * 1e-6, s.wear_angle_deg};
 }
 
+SceneOptions scene_options(const OrthogonalSpec& s) {
+  SceneOptions o;
+  o.feed_m = s.feed_um * 1e-6;
+  o.particles_per_feed = s.particles_per_feed;
+  o.cut_length_m = s.cut_length_mm * 1e-3;
+  o.margin_m = s.workpiece_margin_um * 1e-6;
+  o.depth_below_cut_m = s.workpiece_depth_um * 1e-6;
+  return o;
+}
+
 std::string canonical_json(const OrthogonalSpec& s) {
   nlohmann::json j;
   j["material_name"] = s.material_name;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/sph/cutting/tool_profile.hpp"
+#include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/material.hpp"
 #include "core/sph/solver_options.hpp"
 
@@ -81,6 +82,10 @@ Material resolve_material(const OrthogonalSpec& spec);
 
 /// Tool geometry of the spec in SI units.
 ToolGeometry tool_geometry(const OrthogonalSpec& spec);
+
+/// Workpiece sizing of the spec in SI units (zeros stay "auto" for plan_scene): the one scene of a
+/// run and of a stability case.
+SceneOptions scene_options(const OrthogonalSpec& spec);
 
 /// Stable JSON of every field that determines the answer (sorted keys, resolved material law,
 /// all solver options, solver version): the cache-key input. `threads` is left out (it does not

@@ -1,5 +1,6 @@
 // CLI contract of `sphcut study stability --solver`: the keys reach every case (the defaults-only
-// subset takes them all; in the matrix the case's own CFL axis wins), an unknown key is refused.
+// subset takes them all; in the matrix the case's own CFL axis wins), an unknown key is refused;
+// --travel-feeds sets the length of each case.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -31,6 +32,18 @@ TEST(CliStudyStability, MatrixCaseKeepsItsOwnCfl) {
   };
   EXPECT_FALSE(cfl_of(plain.err).empty()) << plain.err;
   EXPECT_EQ(cfl_of(flagged.err), cfl_of(plain.err));
+}
+
+// --travel-feeds sets how far each case cuts (the step cap still applies); out of range is refused.
+TEST(CliStudyStability, TravelFeedsSetsTheCaseLength) {
+  const CliResult r = run_sphcut("study stability --cases 1 --max-steps 100000 --defaults-only --travel-feeds 0.05 "
+                                 "--format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("ppf=4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", 0.20 dx,"), std::string::npos) << r.err;  // 0.05 feeds at 4 particles per feed
+  const CliResult bad = run_sphcut("study stability --cases 1 --defaults-only --travel-feeds 0");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("travel_feeds: must be in"), std::string::npos) << bad.err;
 }
 
 TEST(CliStudyStability, UnknownSolverKeyIsRefusedByName) {
