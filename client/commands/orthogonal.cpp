@@ -151,6 +151,8 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"energy_imbalance", r.energy_imbalance},
           {"energy_ledger_mj_per_mm", energy_ledger_json(r.energy)},
           {"retired_particles", r.retired_particles},
+          {"max_temperature_k", r.max_temperature_k},
+          {"molten_fraction", r.molten_fraction},
           {"particles", r.particles},
           {"steps", r.steps},
           {"wall_s", r.wall_s},
@@ -230,6 +232,8 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
               r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
   std::printf("%ld particles (%zu runaway retired), %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles,
               r.retired_particles, r.steps, r.wall_s, r.particle_steps_per_s);
+  std::printf("temperature: max %.0f K, %.2f %% of the workpiece at or above melting%s\n", r.max_temperature_k,
+              100 * r.molten_fraction, r.molten_fraction > 0 ? " (zero strength there: check the contact layer)" : "");
   std::printf("economy: cut %.3f mm%s, %.1f %% of particle-steps held (active zone), conduction %s "
               "(Pe real %.3g, simulated %.3g, k %.4g W/m K)\n",
               r.cut_length_run_mm, r.stopped_early ? " (stopped early: forces steady)" : "",

@@ -50,6 +50,8 @@ void print_job(const v1::Job& job, bool json) {
     std::printf("  chip evidence: thickness degree %.2f%s, shear-band strain contrast %.2f; forces %s\n",
                 r.segmentation_degree(), r.thickness_segmented() ? " (periodic)" : "", r.shear_band_strain_contrast(),
                 r.steady_found() ? "steady" : "NOT steady (last 20 % of the run)");
+    std::printf("  temperature max %.0f K, %.2f %% of the workpiece at or above melting\n", r.max_temperature_k(),
+                100 * r.molten_fraction());
   }
   if (job.has_coefficient_set()) print_coefficient_set(job.coefficient_set(), false);
 }

@@ -302,6 +302,17 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.energy = solver.energy();
   r.energy_imbalance = r.energy.imbalance;
   r.retired_particles = strays.retired();
+  {
+    const ParticleSet& ps = solver.particles();
+    std::size_t work = 0, molten = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece)) continue;
+      ++work;
+      molten += ps.temperature_k[i] >= mat.jc.tm_k;
+      r.max_temperature_k = std::max(r.max_temperature_k, ps.temperature_k[i]);
+    }
+    r.molten_fraction = work ? double(molten) / double(work) : 0.0;
+  }
   r.particles = long(solver.particles().size());
   r.steps = solver.steps();
   r.time_us = t_us, r.fc_series_n_per_mm = fc, r.ft_series_n_per_mm = ft;

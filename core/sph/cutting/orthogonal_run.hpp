@@ -50,6 +50,10 @@ struct OrthogonalResult {
   std::vector<double> chip_profile_s_um, chip_profile_thickness_um, chip_profile_eps_p;
   std::size_t chip_particles = 0;
   std::size_t retired_particles = 0;               ///< runaway particles parked (StrayParticleGuard)
+  double max_temperature_k = 0;                    ///< hottest workpiece particle at the end of the run
+  double molten_fraction = 0;                      ///< share of workpiece particles at or above the JC
+                                                   ///< melting temperature at the end (zero strength:
+                                                   ///< a cut that melts its contact layer is suspect)
   /// Chip ratio h/hc from the chip speed up the rake face (mass conservation, measure_chip_flow),
   /// and the chip thickness across the same band, both averaged over the steady force window.
   double chip_flow_ratio = 0, chip_band_thickness_um = 0;

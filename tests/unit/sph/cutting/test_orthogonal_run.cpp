@@ -165,3 +165,25 @@ TEST(OrthogonalRun, ChipPictureColoursByTheChosenFieldAndRefusesAnUnknownOne) {
     EXPECT_NE(std::string(e.what()).find("temperature"), std::string::npos);
   }
 }
+
+// The run reports its heat: plastic work warms the workpiece; with no heat source (Taylor-Quinney
+// 0, no artificial-viscosity heating) every particle keeps the reference temperature exactly.
+TEST(OrthogonalRun, ReportsTheHottestParticleAndTheMoltenShare) {
+  auto s = coarse_spec();
+  s.feed_um = 100;
+  s.particles_per_feed = 3;
+  s.cut_length_mm = 0.3;
+  const auto heated = run_orthogonal(s);
+  const auto& law = find_material("AA7075-T6");
+  EXPECT_GT(heated.max_temperature_k, law.jc.tr_k + 20);
+  EXPECT_GE(heated.molten_fraction, 0.0);
+  EXPECT_LT(heated.molten_fraction, 0.1);
+  Material cold = law;
+  cold.taylor_quinney = 0;
+  s.material_name.clear();
+  s.custom_material = cold;
+  s.solver.av_heating = false;
+  const auto r = run_orthogonal(s);
+  EXPECT_EQ(r.max_temperature_k, law.jc.tr_k);
+  EXPECT_EQ(r.molten_fraction, 0.0);
+}
