@@ -433,6 +433,7 @@ double SolverState::step() {
   up.conduction_factor = 2.0 * mat.conductivity_w_per_m_k / mat.cp_j_per_kg_k;
   up.plastic = mat.plastic;
   up.av_heating = opt.av_heating;
+  up.av_heating_fraction = opt.av_heating_fraction;
   up.tool_fixed_density = opt.tool_stress_from_material;
   up.actual_rate_estimate = opt.stress_estimate_from_actual_rate;
   up.rate_hardening = opt.rate_hardening;

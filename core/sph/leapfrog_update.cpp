@@ -65,6 +65,7 @@ template <bool kHeld, bool kAvHeat>
   std::int64_t* __restrict held_wide = sc.held_wide;
   const double dt = p.dt_s, dt_avg = p.dt_avg_s, tool_vx = p.tool_vx, tool_vy = p.tool_vy;
   const double two_g = 2.0 * p.shear_modulus_pa, cp = p.cp_j_per_kg_k, cond_factor = p.conduction_factor;
+  const double av_share = p.av_heating_fraction;
   const double inv_4g = 1.0 / (4.0 * p.shear_modulus_pa);
   const double inv_2g = 2.0 * inv_4g;
   const bool tool_fixed_density = p.tool_fixed_density;
@@ -103,7 +104,7 @@ template <bool kHeld, bool kAvHeat>
     const double mxx = sxx[a] + h_dt * ds_xx - sxx_e[a], myy = syy[a] + h_dt * ds_yy - syy_e[a];
     const double mzz = szz[a] + h_dt * ds_zz - szz_e[a], mxy = sxy[a] + h_dt * ds_xy - sxy_e[a];
     const double lag_a = vol[a] * dt_avg * inv_2g * (mxx * ds_xx + myy * ds_yy + mzz * ds_zz + 2.0 * mxy * ds_xy);
-    const double dtemp = (kAvHeat ? qav[a] / cp : 0.0) + cond_factor * cond[a] / rho_e_a;
+    const double dtemp = (kAvHeat ? qav[a] / cp * av_share : 0.0) + cond_factor * cond[a] / rho_e_a;
     const double t_new = temp[a] + dt_avg * dtemp;
     const bool material = !hold & !tool;
     const Deviatoric trial{s_xx, s_yy, s_zz, s_xy};

@@ -43,6 +43,7 @@ struct UpdateParams {
   double conduction_factor = 0;  ///< 2 k / cp, times the pass's conduction sum over rho
   bool plastic = true;
   bool av_heating = true;
+  double av_heating_fraction = 1.0;  ///< SolverOptions::av_heating_fraction
   bool tool_fixed_density = true;  ///< tool particles keep their density (tool_stress_from_material)
   bool actual_rate_estimate = false;  ///< SolverOptions::stress_estimate_from_actual_rate
   bool rate_hardening = true, thermal_softening = true;

@@ -65,6 +65,9 @@ struct SolverOptions {
   double av_alpha = 1.0;               ///< Monaghan artificial viscosity, linear term, >= 0
   double av_beta = 1.0;                ///< Monaghan artificial viscosity, quadratic term, >= 0
   bool av_heating = true;              ///< artificial-viscosity dissipation heats the particles
+  double av_heating_fraction = 1.0;    ///< with av_heating: the share of that dissipation that heats,
+                                       ///< [0, 1]. Not a user option: an orthogonal run with thermally
+                                       ///< consistent velocity scaling K sets 1/K (orthogonal_spec.hpp)
   double artificial_stress_eps = 0.3;  ///< Gray-Monaghan artificial stress factor, >= 0 (0 = off)
   int artificial_stress_n = 4;         ///< exponent of (W/W(dx)) in the artificial stress, in [1, 8]
   ArtificialStressForm artificial_stress_form = ArtificialStressForm::kGrayMonaghan;  ///< see the enum

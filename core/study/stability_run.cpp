@@ -70,6 +70,7 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
   sph::SolverOptions opts = spec.solver;
   if (spec.threads > 0) opts.threads = spec.threads;
   opts.heat_conduction = sph::conduction_enabled(spec);
+  opts.av_heating_fraction = sph::simulated_av_heating_fraction(spec);
   std::unique_ptr<sph::Solver> solver;
   try {
     solver = std::make_unique<sph::Solver>(std::move(ps), mat, opts, scene.dx_m);

@@ -93,6 +93,7 @@ std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const
                   {"workpiece_length_mm", s.workpiece_length_m * 1e3},
                   {"workpiece_height_mm", s.workpiece_height_m * 1e3},
                   {"end_time_us", end_time_s * 1e6},
+                  {"av_heating_fraction", solver.options().av_heating_fraction},
                   {"threads", spec.threads},
                   {"force_convention", "force on the tool; tool moves along -x; Fc = +x, Ft = +y; per mm width"}};
   return j.dump();
@@ -146,6 +147,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   SolverOptions opts = spec.solver;
   if (spec.threads > 0) opts.threads = spec.threads;
   opts.heat_conduction = conduction_enabled(spec);
+  opts.av_heating_fraction = simulated_av_heating_fraction(spec);
   Solver solver(std::move(particles), mat, opts, scene.dx_m);
   if (t_restart > 0) solver.restore_time(t_restart, steps_restart);
   solver.set_tool_velocity(-v_sim, 0);

@@ -96,6 +96,10 @@ double simulated_conductivity_w_per_m_k(const OrthogonalSpec& s) {
   return s.velocity_scale_thermal == "consistent" ? k * s.velocity_scale : k;
 }
 
+double simulated_av_heating_fraction(const OrthogonalSpec& s) {
+  return s.velocity_scale_thermal == "consistent" ? 1.0 / s.velocity_scale : 1.0;
+}
+
 double real_peclet_number(const OrthogonalSpec& s) {
   const Material m = resolve_material(s);
   if (!(m.conductivity_w_per_m_k > 0)) return std::numeric_limits<double>::infinity();

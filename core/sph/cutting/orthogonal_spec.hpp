@@ -47,8 +47,10 @@ struct OrthogonalSpec {
                                            ///< kConductionPecletThreshold, or solver.heat_conduction) | "on" | "off"
   /// What velocity scaling does to heat. "consistent": the conductivity is multiplied by
   /// velocity_scale, so the K-times faster (K-times shorter) run diffuses heat as far per unit of
-  /// cut as the real one (same Péclet number, same temperature field). "none": the material's own
-  /// conductivity, so a scaled run is a K-times more adiabatic experiment. "consistent" shrinks
+  /// cut as the real one (same Péclet number, same temperature field), and only 1/K of the
+  /// artificial viscosity's dissipation heats the material (its heat per unit of cut grows with the
+  /// simulated speed; the plastic work's does not). "none": the material's own conductivity and the
+  /// full AV heat, so a scaled run is a K-times more adiabatic, AV-hotter experiment. "consistent" shrinks
   /// the explicit conduction step limit (0.1 h^2 / alpha) by K: binding only for very conductive
   /// metals at large K (copper x100 at 8 um spacing is about the acoustic step).
   std::string velocity_scale_thermal = "consistent";
@@ -61,6 +63,12 @@ inline constexpr double kConductionPecletThreshold = 100;
 /// Conductivity the solver uses (W/m K): the material's, times velocity_scale when
 /// velocity_scale_thermal is "consistent".
 double simulated_conductivity_w_per_m_k(const OrthogonalSpec& spec);
+
+/// Share of the artificial-viscosity dissipation that heats the material: 1 / velocity_scale when
+/// velocity_scale_thermal is "consistent", else 1. The AV's heat per unit mass of cut material grows
+/// with the simulated speed (its stress goes as rho c0 h |grad v|), the plastic work's does not: at
+/// x10 the full AV heat melts the tool-contact layer (core/sph/cutting/README.md, session 13).
+double simulated_av_heating_fraction(const OrthogonalSpec& spec);
 
 /// Thermal Péclet number of the real cut, v h rho cp / k (unscaled speed, density, conductivity):
 /// whether the real process conducts heat out of the shear zone while it cuts.

@@ -187,3 +187,31 @@ TEST(OrthogonalRun, ReportsTheHottestParticleAndTheMoltenShare) {
   EXPECT_EQ(r.max_temperature_k, law.jc.tr_k);
   EXPECT_EQ(r.molten_fraction, 0.0);
 }
+
+// Thermally consistent velocity scaling heats with 1/K of the artificial viscosity's dissipation.
+// With plastic heating, conduction and thermal softening off, the AV heat is the only source and
+// does not act back on the mechanics, so the x10 run's temperature rise is exactly a tenth of the
+// one with the scaling's heat correction off ("none").
+TEST(OrthogonalRun, ConsistentVelocityScalingHeatsWithOneKthOfTheArtificialViscosity) {
+  auto s = coarse_spec();
+  s.feed_um = 100;
+  s.particles_per_feed = 3;
+  s.cut_length_mm = 0.3;
+  s.velocity_scale = 10;
+  Material law = find_material("AA7075-T6");
+  law.taylor_quinney = 0;
+  s.material_name.clear();
+  s.custom_material = law;
+  s.solver.thermal_softening = false;
+  s.conduction = "off";
+  const auto consistent = run_orthogonal(s);
+  s.velocity_scale_thermal = "none";
+  const auto full = run_orthogonal(s);
+  EXPECT_DOUBLE_EQ(consistent.fc_n_per_mm, full.fc_n_per_mm);  // the heat does not reach the forces
+  const double rise_full = full.max_temperature_k - law.jc.tr_k;
+  EXPECT_GT(rise_full, 1.0);  // the AV does heat
+  EXPECT_NEAR((consistent.max_temperature_k - law.jc.tr_k) / rise_full, 0.1, 1e-9);
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(consistent.settings_json)["derived"]["av_heating_fraction"].get<double>(),
+                   0.1);
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(full.settings_json)["derived"]["av_heating_fraction"].get<double>(), 1.0);
+}
