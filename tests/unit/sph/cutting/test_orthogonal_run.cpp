@@ -28,6 +28,14 @@ OrthogonalSpec coarse_spec() {
   s.conduction = "off";  // the mechanics of chip formation; at Pe 41 "auto" would add conduction
   return s;
 }
+// A shorter, coarser cut (100 um at 3 particles per feed, 0.3 mm) for the output and heat tests.
+OrthogonalSpec tiny_spec() {
+  auto s = coarse_spec();
+  s.feed_um = 100;
+  s.particles_per_feed = 3;
+  s.cut_length_mm = 0.3;
+  return s;
+}
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("sphcut_test_" + std::to_string(::getpid()) + "_" + name)).string();
 }
@@ -130,10 +138,7 @@ TEST(OrthogonalRun, CancelThenRestartFinishesTheRunFromTheLastSnapshot) {
 }
 
 TEST(OrthogonalRun, ChipPictureColoursByTheChosenFieldAndRefusesAnUnknownOne) {
-  auto s = coarse_spec();
-  s.feed_um = 100;
-  s.particles_per_feed = 3;
-  s.cut_length_mm = 0.3;
+  auto s = tiny_spec();
   s.conduction = "auto";
   std::vector<sphcut::io::PngImage> pictures;
   for (const std::string field : {"eps_p", "temperature"}) {
@@ -169,10 +174,7 @@ TEST(OrthogonalRun, ChipPictureColoursByTheChosenFieldAndRefusesAnUnknownOne) {
 // The run reports its heat: plastic work warms the workpiece; with no heat source (Taylor-Quinney
 // 0, no artificial-viscosity heating) every particle keeps the reference temperature exactly.
 TEST(OrthogonalRun, ReportsTheHottestParticleAndTheMoltenShare) {
-  auto s = coarse_spec();
-  s.feed_um = 100;
-  s.particles_per_feed = 3;
-  s.cut_length_mm = 0.3;
+  auto s = tiny_spec();
   const auto heated = run_orthogonal(s);
   const auto& law = find_material("AA7075-T6");
   EXPECT_GT(heated.max_temperature_k, law.jc.tr_k + 20);
@@ -193,10 +195,7 @@ TEST(OrthogonalRun, ReportsTheHottestParticleAndTheMoltenShare) {
 // does not act back on the mechanics, so the x10 run's temperature rise is exactly a tenth of the
 // one with the scaling's heat correction off ("none").
 TEST(OrthogonalRun, ConsistentVelocityScalingHeatsWithOneKthOfTheArtificialViscosity) {
-  auto s = coarse_spec();
-  s.feed_um = 100;
-  s.particles_per_feed = 3;
-  s.cut_length_mm = 0.3;
+  auto s = tiny_spec();
   s.velocity_scale = 10;
   Material law = find_material("AA7075-T6");
   law.taylor_quinney = 0;
