@@ -60,7 +60,8 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--friction", f.friction, "Coulomb friction, penalty contact only");
   cmd->add_option("--kernel", f.kernel, "cubic | wendland");
   cmd->add_option("--velocity-scale-thermal", f.velocity_scale_thermal,
-                  "consistent (conductivity x velocity scale: the real Peclet number; default) | none");
+                  "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale; "
+                  "default) | none");
   cmd->add_option("--conduction", f.conduction, "auto (by the real Peclet number; default) | on | off");
   cmd->add_option("--steady-stop-tol", f.steady_stop_tol,
                   "stop once Fc, Ft are steady to this relative tolerance (0 = full cut length)");

@@ -282,7 +282,8 @@ void setup_orthogonal(CLI::App& app) {
                   "of the tool (0 = all)")->capture_default_str();
   run->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
   run->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
-                  "consistent (conductivity x velocity scale, so the scaled run keeps the real Peclet number) | none")
+                  "consistent (conductivity x velocity scale, so the scaled run keeps the real Peclet number, and "
+                  "AV heat / velocity scale, since it grows with the simulated speed) | none")
       ->capture_default_str();
   run->add_option("--out", o->out, "HDF5 run file (+ .xmf sidecar for ParaView)");
   run->add_option("--png", o->png, "PNG of the chip");

@@ -48,7 +48,7 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
   cmd->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   cmd->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
-                  "consistent (conductivity x velocity scale: the real Peclet number) | none")
+                  "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
       ->capture_default_str();
   cmd->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
   cmd->add_option("--av-heating", s.solver.av_heating, "artificial-viscosity dissipation heats the material (0/1)")
