@@ -26,6 +26,7 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_mass_scale(f.mass_scale);
   s->set_contact(f.contact);
   s->set_friction(f.friction);
+  s->set_tool_backstop_dx(f.tool_backstop_dx);
   s->set_kernel(f.kernel);
   s->set_velocity_scale_thermal(f.velocity_scale_thermal);
   s->set_conduction(f.conduction);
@@ -58,6 +59,8 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--mass-scale", f.mass_scale, "mass scaling (0 = 1)");
   cmd->add_option("--contact", f.contact, "particles | penalty");
   cmd->add_option("--friction", f.friction, "Coulomb friction, penalty contact only");
+  cmd->add_option("--tool-backstop-dx", f.tool_backstop_dx,
+                  "particle contact: push out particles deeper than this many dx inside the tool (0 = off)");
   cmd->add_option("--kernel", f.kernel, "cubic | wendland");
   cmd->add_option("--velocity-scale-thermal", f.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale; "

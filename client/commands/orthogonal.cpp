@@ -273,6 +273,10 @@ void setup_orthogonal(CLI::App& app) {
       ->capture_default_str();
   run->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   run->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
+  run->add_option("--tool-backstop-dx", s.tool_backstop_dx,
+                  "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
+                  "[0, 1] (0 = off)")
+      ->capture_default_str();
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
   run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "
                   "initial lattice (0 = unperturbed)")->capture_default_str();

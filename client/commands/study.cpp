@@ -47,6 +47,10 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
       ->capture_default_str();
   cmd->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
   cmd->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
+  cmd->add_option("--tool-backstop-dx", s.tool_backstop_dx,
+                  "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
+                  "[0, 1] (0 = off)")
+      ->capture_default_str();
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
       ->capture_default_str();
@@ -93,7 +97,7 @@ void run_convergence_command(const ConvergenceOptions& o) {
 // ---- stability ----
 struct StabilityOptions {
   int cases = 200, max_steps = 800;
-  double travel_feeds = 3;
+  double travel_feeds = 3, tool_backstop_dx = 0;
   unsigned long long seed = 1;
   std::string out, format = "table", solver;
   bool defaults_only = false;
@@ -119,9 +123,11 @@ void run_stability_command(const StabilityOptions& o) {
   study::StabilityRunOptions ro;
   ro.max_steps = o.max_steps;
   ro.travel_feeds = o.travel_feeds;
-  const auto specs = with_solver_flag(
+  auto specs = with_solver_flag(
       o.defaults_only ? study::default_settings_cases(o.cases) : study::stability_matrix(o.cases, o.seed), o.solver,
       !o.defaults_only);
+  for (auto& s : specs)
+    if (s.contact == "particles") s.tool_backstop_dx = o.tool_backstop_dx;
   const auto outcomes = study::run_stability_matrix(specs, ro, [&](int i, const study::StabilityOutcome& c) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%d/%zu %s %s v=%.3g feed=%.0f ppf=%.0f cfl=%.2f %s: %s, %ld steps, %.2f dx, imb %.3f",
@@ -221,6 +227,10 @@ void setup_study(CLI::App& app) {
   stab->add_option("--cases", s->cases, "number of cases")->capture_default_str();
   stab->add_option("--seed", s->seed, "matrix seed")->capture_default_str();
   stab->add_option("--max-steps", s->max_steps, "step cap per case")->capture_default_str();
+  stab->add_option("--tool-backstop-dx", s->tool_backstop_dx,
+                   "on every particle-contact case: push out particles deeper than this many dx inside the tool "
+                   "(0 = off)")
+      ->capture_default_str();
   stab->add_option("--travel-feeds", s->travel_feeds,
                    "tool travel per case, in feeds (0, 100] (the step cap still applies)")
       ->capture_default_str();

@@ -80,10 +80,7 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
     return finish(nullptr);
   }
   solver->set_tool_velocity(-v, 0);
-  if (!tool_particles) {
-    sph::PenaltyOptions po;
-    po.friction = spec.friction;
-    auto contact = std::make_shared<sph::PenaltyContact>(tool, scene, v, mat.youngs_pa, po);
+  if (auto contact = sph::analytic_contact(spec, tool, scene, v, mat.youngs_pa)) {
     solver->set_external_force([contact](const sph::ParticleSet& p, std::vector<double>& ax,
                                          std::vector<double>& ay, double t) { return (*contact)(p, ax, ay, t); });
   }

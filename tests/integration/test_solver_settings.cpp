@@ -52,6 +52,7 @@ v1::SolverSettings all_options_changed() {
   s.set_realisation_seed(3);
   s.set_workpiece_margin_um(400);
   s.set_workpiece_depth_um(250);
+  s.set_tool_backstop_dx(0.25);
   return s;
 }
 
@@ -109,6 +110,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(got["active_zone_feeds"], p.active_zone_feeds());
   EXPECT_EQ(got["workpiece_margin_um"], p.workpiece_margin_um());
   EXPECT_EQ(got["workpiece_depth_um"], p.workpiece_depth_um());
+  EXPECT_EQ(got["tool_backstop_dx"], p.tool_backstop_dx());
   const nlohmann::json& solver = got["solver"];
   EXPECT_EQ(solver["kernel"], p.kernel());
   EXPECT_EQ(solver["artificial_stress_form"], p.artificial_stress_form());
@@ -165,6 +167,12 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.realisation_seed", [](auto& s) { s.set_realisation_seed(-1); }},
       {"solver.workpiece_margin_um", [](auto& s) { s.set_workpiece_margin_um(-1); }},
       {"solver.workpiece_depth_um", [](auto& s) { s.set_workpiece_depth_um(60000); }},
+      {"solver.tool_backstop_dx", [](auto& s) { s.set_tool_backstop_dx(2); }},
+      {"solver.tool_backstop_dx",
+       [](auto& s) {
+         s.set_contact("penalty");
+         s.set_tool_backstop_dx(0.25);
+       }},
   };
   for (const auto& [field, mutate] : cases) {
     v1::OrthogonalSpec spec = orthogonal_spec(100);
@@ -285,6 +293,7 @@ TEST(SolverSettingsConvert, EveryCoreSettingHasAnApiField) {
   sph::OrthogonalSpec with_workpiece = core_of_orthogonal_spec(80);  // keys present only when set
   with_workpiece.workpiece_margin_um = 300;
   with_workpiece.workpiece_depth_um = 200;
+  with_workpiece.tool_backstop_dx = 0.25;
   const auto core = nlohmann::json::parse(sph::canonical_json(with_workpiece));
   EXPECT_TRUE(core.contains("workpiece_margin_um") && core.contains("workpiece_depth_um"));
   const google::protobuf::Descriptor* d = v1::SolverSettings::descriptor();

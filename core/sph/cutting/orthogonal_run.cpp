@@ -151,10 +151,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   Solver solver(std::move(particles), mat, opts, scene.dx_m);
   if (t_restart > 0) solver.restore_time(t_restart, steps_restart);
   solver.set_tool_velocity(-v_sim, 0);
-  if (!tool_particles) {
-    PenaltyOptions po;
-    po.friction = spec.friction;
-    auto contact = std::make_shared<PenaltyContact>(tool, scene, v_sim, mat.youngs_pa, po);
+  if (auto contact = analytic_contact(spec, tool, scene, v_sim, mat.youngs_pa)) {
     solver.set_external_force([contact](const ParticleSet& ps, std::vector<double>& ax, std::vector<double>& ay,
                                         double t) { return (*contact)(ps, ax, ay, t); });
   }

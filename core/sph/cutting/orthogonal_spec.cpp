@@ -65,6 +65,10 @@ void validate(const OrthogonalSpec& s) {
   if (s.contact != "particles" && s.contact != "penalty")
     throw InvalidArgument("contact", "must be 'particles' or 'penalty', got '" + s.contact + "'");
   require_in_range("friction", s.friction, 0, 2);
+  require_in_range("tool_backstop_dx", s.tool_backstop_dx, 0, 1);
+  if (s.tool_backstop_dx > 0 && s.contact != "particles")
+    throw InvalidArgument("tool_backstop_dx", "applies only to --contact particles (the penalty contact is the "
+                                              "analytic tool already)");
   if (s.friction > 0 && s.contact != "penalty")
     throw InvalidArgument("friction", "a Coulomb coefficient applies only to --contact penalty (with tool "
                                       "particles friction emerges from the particle interactions)");
@@ -161,6 +165,7 @@ std::string canonical_json(const OrthogonalSpec& s) {
   // Only when set: a spec on the automatic workpiece keeps the key (and cached results) it had.
   if (s.workpiece_margin_um > 0) j["workpiece_margin_um"] = s.workpiece_margin_um;
   if (s.workpiece_depth_um > 0) j["workpiece_depth_um"] = s.workpiece_depth_um;
+  if (s.tool_backstop_dx > 0) j["tool_backstop_dx"] = s.tool_backstop_dx;
   j["contact"] = s.contact;
   j["friction"] = s.friction;
   j["realisation_seed"] = s.realisation_seed;

@@ -32,6 +32,10 @@ struct OrthogonalSpec {
                                            ///< [0, 50000]; 0 = auto (max(2 feeds, 3 edge radii, 10 dx))
   std::string contact = "particles";       ///< "particles" (kTool particles, the seed's) | "penalty"
   double friction = 0;                     ///< Coulomb mu for "penalty", [0, 2]
+  double tool_backstop_dx = 0;             ///< "particles" only: a penalty spring (the "penalty" contact's)
+                                           ///< pushes out workpiece particles deeper than this many dx inside
+                                           ///< the analytic tool surface, [0, 1]; 0 = off. Particles do slip
+                                           ///< into the tool's particle wall at the edge (0.7-1.06 dx at x1)
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
   int realisation_seed = 0;                ///< ensemble member: seeded ~1e-6 dx jitter of the initial
                                            ///< lattice (realisation.hpp), [0, 2^31 - 1]; 0 = unperturbed

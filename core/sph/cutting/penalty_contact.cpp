@@ -12,7 +12,7 @@ PenaltyContact::PenaltyContact(ToolProfile tool, SceneLayout layout, double spee
   require_in_open_range("penalty.stiffness_factor", o.stiffness_factor, 0, 100.000001);
   require_in_range("penalty.damping_ratio", o.damping_ratio, 0, 1);
   require_in_range("friction", o.friction, 0, 2);
-  require_in_open_range("penalty.standoff_fraction", o.standoff_fraction, 0, 2.000001);
+  require_in_range("penalty.standoff_fraction", o.standoff_fraction, -1, 2);
   require_positive("youngs_gpa", youngs_pa);
   stiffness_ = o.stiffness_factor * youngs_pa;
   standoff_m_ = o.standoff_fraction * layout.dx_m;
@@ -57,6 +57,18 @@ Eigen::Vector2d PenaltyContact::operator()(const ParticleSet& ps, std::vector<do
     fy -= f.y();
   }
   return {fx, fy};
+}
+
+std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                 const SceneLayout& layout, double speed, double youngs_pa) {
+  PenaltyOptions po;
+  if (spec.contact == "particles") {
+    if (!(spec.tool_backstop_dx > 0)) return nullptr;
+    po.standoff_fraction = -spec.tool_backstop_dx;
+  } else {
+    po.friction = spec.friction;
+  }
+  return std::make_shared<PenaltyContact>(tool, layout, speed, youngs_pa, po);
 }
 
 }  // namespace sphcut::sph

@@ -6,8 +6,10 @@
 // relative velocity v_t = v - (v.n) n (a projection, not a component-wise product).
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
+#include "core/sph/cutting/orthogonal_spec.hpp"
 #include "core/sph/cutting/tool_profile.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/particles.hpp"
@@ -18,7 +20,8 @@ struct PenaltyOptions {
   double stiffness_factor = 1.0;   ///< penalty stiffness per unit width = factor * E (Pa); (0, 100]
   double damping_ratio = 0.2;      ///< fraction of critical damping of the contact spring, [0, 1]
   double friction = 0.0;           ///< Coulomb coefficient mu, [0, 2]
-  double standoff_fraction = 0.5;  ///< contact distance as a fraction of dx, (0, 2]
+  double standoff_fraction = 0.5;  ///< contact distance as a fraction of dx, [-1, 2]; negative: the
+                                   ///< spring acts only that deep inside the surface (a backstop)
   double stick_fraction = 0.01;    ///< friction regularisation speed as a fraction of the tool speed
 };
 
@@ -43,5 +46,12 @@ class PenaltyContact {
   double speed_, stiffness_, standoff_m_;
   PenaltyOptions options_;
 };
+
+/// The analytic contact a spec asks for, or null: the penalty contact of `contact = "penalty"`, or
+/// with tool particles the backstop of `tool_backstop_dx` (standoff -tool_backstop_dx). One place
+/// for `orthogonal run` and the stability cases.
+std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                 const SceneLayout& layout, double tool_speed_m_per_s,
+                                                 double youngs_pa);
 
 }  // namespace sphcut::sph

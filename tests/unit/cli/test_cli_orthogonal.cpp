@@ -81,6 +81,16 @@ TEST(CliOrthogonal, WorkpieceMarginAndDepthSizeTheScene) {
   EXPECT_NE(bad.err.find("--workpiece-margin-um: must be in [0, 50000]"), std::string::npos) << bad.err;
 }
 
+// The tool-wall backstop reaches the run's spec, and is refused by flag name with the analytic tool.
+TEST(CliOrthogonal, ToolBackstopReachesTheSpecAndNeedsParticleContact) {
+  const CliResult r = run_sphcut(kTinyCut + "--tool-backstop-dx 0.25 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["settings"]["spec"]["tool_backstop_dx"], 0.25);
+  const CliResult bad = run_sphcut(kTinyCut + "--contact penalty --tool-backstop-dx 0.25");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--tool-backstop-dx: applies only to --contact particles"), std::string::npos) << bad.err;
+}
+
 // The energy ledger in the JSON closes to the reported imbalance: the terms are the solver's own.
 TEST(CliOrthogonal, EnergyLedgerTermsCloseToTheReportedImbalance) {
   const CliResult r = run_sphcut(kTinyCut + "--format json");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/common/error.hpp"
 #include "core/sph/cutting/penalty_contact.hpp"
 
 using namespace sphcut::sph;
@@ -68,4 +69,32 @@ TEST(PenaltyContact, ToolForceIsMinusTheSumOfParticleForces) {
   EXPECT_GT(f_tool.x(), 0);  // material pushes the tool back against its motion (-x)
   EXPECT_NEAR(f_tool.x(), -sx, 1e-9 * std::abs(sx));
   EXPECT_NEAR(f_tool.y(), -sy, 1e-9 * std::abs(sx));
+}
+
+// A negative standoff makes the spring a backstop for the particle contact: nothing at the surface
+// or just inside it, the normal law beyond the given depth, through the quick cull of the sweep too.
+TEST(PenaltyContact, NegativeStandoffActsOnlyDeeperInsideTheTool) {
+  ToolProfile tool({0, 7, 0, 0, 0});  // sharp: the rake line passes through the tool-frame origin
+  const auto s = layout_for(tool);
+  const double e = 70e9;
+  PenaltyContact c(tool, s, 10, e, {1.0, 0.0, 0.0, -0.25, 0.01});
+  const Vector2d on_rake = 100e-6 * tool.rake_direction();
+  EXPECT_EQ(c.particle_force(on_rake + 0.1 * s.dx_m * tool.rake_normal(), {0, 0}, 1e-6).norm(), 0);   // outside
+  EXPECT_EQ(c.particle_force(on_rake - 0.2 * s.dx_m * tool.rake_normal(), {0, 0}, 1e-6).norm(), 0);   // 0.2 dx in
+  const Vector2d f = c.particle_force(on_rake - 0.75 * s.dx_m * tool.rake_normal(), {0, 0}, 1e-6);  // 0.75 dx in
+  EXPECT_NEAR(f.norm(), e * 0.5 * s.dx_m, 1e-6 * f.norm());
+  EXPECT_NEAR(f.normalized().dot(tool.rake_normal()), 1, 1e-12);  // pushed out
+  // the same particle through the sweep (world frame, tool at its t = 0 position)
+  ParticleSet ps;
+  const Vector2d w = tool_position_m(s, 10, 0) + on_rake - 0.75 * s.dx_m * tool.rake_normal();
+  ps.x_m.push_back(w.x());
+  ps.y_m.push_back(w.y());
+  ps.vx_m_per_s.push_back(-10);  // moving with the tool
+  ps.vy_m_per_s.push_back(0);
+  ps.mass_kg_per_m.push_back(1e-6);
+  ps.kind.push_back(std::uint8_t(ParticleKind::kWorkpiece));
+  std::vector<double> ax(1, 0), ay(1, 0);
+  const Vector2d f_tool = c(ps, ax, ay, 0);
+  EXPECT_NEAR(f_tool.norm(), f.norm(), 1e-9 * f.norm());
+  EXPECT_THROW(PenaltyContact(tool, s, 10, e, {1.0, 0.0, 0.0, -1.5, 0.01}), sphcut::InvalidArgument);
 }
