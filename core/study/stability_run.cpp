@@ -33,10 +33,8 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
   out.spec = spec;
   // The scene exactly as run_orthogonal builds it (public scene API), so the verdict is about
   // the same numerical set-up.
-  sph::Material mat = sph::resolve_material(spec);
-  mat.density_kg_m3 *= spec.mass_scale;
-  mat.conductivity_w_per_m_k = sph::simulated_conductivity_w_per_m_k(spec);
-  const sph::ToolProfile tool(sph::tool_geometry(spec), std::max(1e-3, 40 * spec.feed_um * 1e-6));
+  const sph::Material mat = sph::simulated_material(spec);
+  const sph::ToolProfile tool = sph::tool_profile(spec);
   const sph::SceneLayout scene = sph::plan_scene(sph::scene_options(spec), tool);
   const bool tool_particles = spec.contact == "particles";
   const double v = spec.speed_m_per_s * spec.velocity_scale;
@@ -67,10 +65,7 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
   sph::ParticleSet ps = sph::build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, tool_particles);
   sph::jitter_initial_lattice(ps, spec.realisation_seed, scene.dx_m);
   out.particles = long(ps.size());
-  sph::SolverOptions opts = spec.solver;
-  if (spec.threads > 0) opts.threads = spec.threads;
-  opts.heat_conduction = sph::conduction_enabled(spec);
-  opts.av_heating_fraction = sph::simulated_av_heating_fraction(spec);
+  const sph::SolverOptions opts = sph::simulated_solver_options(spec);
   std::unique_ptr<sph::Solver> solver;
   try {
     solver = std::make_unique<sph::Solver>(std::move(ps), mat, opts, scene.dx_m);

@@ -106,10 +106,8 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   if (control.png_field != "von_mises" && control.png_field != "eps_p" && control.png_field != "temperature")
     throw InvalidArgument("png_field", "must be von_mises, eps_p or temperature");
   const auto wall0 = std::chrono::steady_clock::now();
-  Material mat = resolve_material(spec);
-  mat.density_kg_m3 *= spec.mass_scale;  // mass scaling: heavier particles, larger stable dt
-  mat.conductivity_w_per_m_k = simulated_conductivity_w_per_m_k(spec);  // thermally consistent velocity scaling
-  const ToolProfile tool(tool_geometry(spec), std::max(1e-3, 40 * spec.feed_um * 1e-6));
+  const Material mat = simulated_material(spec);
+  const ToolProfile tool = tool_profile(spec);
   const SceneLayout scene = plan_scene(scene_options(spec), tool);
   const bool tool_particles = spec.contact == "particles";
   const double v_sim = spec.speed_m_per_s * spec.velocity_scale;
@@ -144,10 +142,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     particles = build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, tool_particles);
     jitter_initial_lattice(particles, spec.realisation_seed, scene.dx_m);
   }
-  SolverOptions opts = spec.solver;
-  if (spec.threads > 0) opts.threads = spec.threads;
-  opts.heat_conduction = conduction_enabled(spec);
-  opts.av_heating_fraction = simulated_av_heating_fraction(spec);
+  const SolverOptions opts = simulated_solver_options(spec);
   Solver solver(std::move(particles), mat, opts, scene.dx_m);
   if (t_restart > 0) solver.restore_time(t_restart, steps_restart);
   solver.set_tool_velocity(-v_sim, 0);

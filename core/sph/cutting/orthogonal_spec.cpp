@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -130,6 +131,25 @@ Material resolve_material(const OrthogonalSpec& s) {
 
 ToolGeometry tool_geometry(const OrthogonalSpec& s) {
   return {s.rake_deg, s.clearance_deg, s.edge_radius_um * 1e-6, s.wear_land_um * 1e-6, s.wear_angle_deg};
+}
+
+ToolProfile tool_profile(const OrthogonalSpec& s) {
+  return ToolProfile(tool_geometry(s), std::max(1e-3, 40 * s.feed_um * 1e-6));
+}
+
+Material simulated_material(const OrthogonalSpec& s) {
+  Material m = resolve_material(s);
+  m.density_kg_m3 *= s.mass_scale;  // mass scaling: heavier particles, larger stable dt
+  m.conductivity_w_per_m_k = simulated_conductivity_w_per_m_k(s);  // thermally consistent velocity scaling
+  return m;
+}
+
+SolverOptions simulated_solver_options(const OrthogonalSpec& s) {
+  SolverOptions o = s.solver;
+  if (s.threads > 0) o.threads = s.threads;
+  o.heat_conduction = conduction_enabled(s);
+  o.av_heating_fraction = simulated_av_heating_fraction(s);
+  return o;
 }
 
 SceneOptions scene_options(const OrthogonalSpec& s) {

@@ -95,6 +95,17 @@ Material resolve_material(const OrthogonalSpec& spec);
 /// Tool geometry of the spec in SI units.
 ToolGeometry tool_geometry(const OrthogonalSpec& spec);
 
+/// The tool of the spec, its profile built out to max(1 mm, 40 feeds).
+ToolProfile tool_profile(const OrthogonalSpec& spec);
+
+/// The material law the solver runs with: the resolved law, its density times mass_scale and its
+/// conductivity the simulated one (simulated_conductivity_w_per_m_k).
+Material simulated_material(const OrthogonalSpec& spec);
+
+/// The solver options the run uses: spec.solver with the spec's threads (when set), the conduction
+/// switch (conduction_enabled) and the AV heat share (simulated_av_heating_fraction).
+SolverOptions simulated_solver_options(const OrthogonalSpec& spec);
+
 /// Workpiece sizing of the spec in SI units (zeros stay "auto" for plan_scene): the one scene of a
 /// run and of a stability case.
 SceneOptions scene_options(const OrthogonalSpec& spec);
