@@ -59,6 +59,7 @@ void apply_numerics(const v1::SolverSettings& p, sph::SolverOptions& o) {
   if (p.has_renormalise_momentum()) o.renormalise_momentum = p.renormalise_momentum();
   if (p.has_fused_renormalisation()) o.fused_renormalisation = p.fused_renormalisation();
   if (p.has_neighbour_skin()) o.neighbour_skin = p.neighbour_skin();
+  if (p.has_tension_cutoff_mpa()) o.tension_cutoff_pa = p.tension_cutoff_mpa() * 1e6;
   if (p.has_heat_conduction()) o.heat_conduction = p.heat_conduction();
   if (p.has_thermal_softening()) o.thermal_softening = p.thermal_softening();
   if (p.has_rate_hardening()) o.rate_hardening = p.rate_hardening();
@@ -187,6 +188,7 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
   if (o.renormalise_momentum != od.renormalise_momentum) p.set_renormalise_momentum(o.renormalise_momentum);
   if (o.fused_renormalisation != od.fused_renormalisation) p.set_fused_renormalisation(o.fused_renormalisation);
   if (o.neighbour_skin != od.neighbour_skin) p.set_neighbour_skin(o.neighbour_skin);
+  if (o.tension_cutoff_pa != od.tension_cutoff_pa) p.set_tension_cutoff_mpa(o.tension_cutoff_pa * 1e-6);
   if (o.heat_conduction != od.heat_conduction) p.set_heat_conduction(o.heat_conduction);
   if (o.thermal_softening != od.thermal_softening) p.set_thermal_softening(o.thermal_softening);
   if (o.rate_hardening != od.rate_hardening) p.set_rate_hardening(o.rate_hardening);

@@ -77,7 +77,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
         "kernel_wendland,h_over_dx,renormalise,renormalise_momentum,renormalise_min_det,av_alpha,av_beta,av_heating,artificial_stress_eps,"
         "artificial_stress_n,artificial_stress_closing,second_order_gradient,xsph_eps,cfl,heat_conduction,thermal_softening,"
         "rate_hardening,tool_stress_from_material,tool_shear_from_material,stress_estimate_from_actual_rate,float_pairs,"
-        "fused_renormalisation,neighbour_skin";
+        "fused_renormalisation,neighbour_skin,tension_cutoff_mpa";
     const auto kv = parse_key_values("--solver", o.solver, keys);
     auto flag = [](double v) { return v != 0; };
     for (const auto& [k, v] : kv) {
@@ -105,6 +105,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       else if (k == "stress_estimate_from_actual_rate") s.solver.stress_estimate_from_actual_rate = flag(v);
       else if (k == "fused_renormalisation") s.solver.fused_renormalisation = flag(v);
       else if (k == "neighbour_skin") s.solver.neighbour_skin = v;
+      else if (k == "tension_cutoff_mpa") s.solver.tension_cutoff_pa = v * 1e6;
       else if (k == "float_pairs")
         s.solver.pair_precision = flag(v) ? sph::PairPrecision::kFloat : sph::PairPrecision::kDouble;
     }
@@ -313,7 +314,8 @@ std::string solver_flag_help() {
          "artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
          "stress_estimate_from_actual_rate (no first-order dt force bias), float_pairs (float pair sums), "
          "fused_renormalisation (B inside the force pass, lagged in the momentum term) (0/1), "
-         "neighbour_skin (cell sort only when a particle moved half this fraction of 2h, in [0, 0.5])";
+         "neighbour_skin (cell sort only when a particle moved half this fraction of 2h, in [0, 0.5]), "
+         "tension_cutoff_mpa (spall: EOS pressure held >= -this, MPa; 0 = no limit)";
 }
 
 sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::string& solver_text) {

@@ -1,6 +1,7 @@
 #pragma once
 // Pressure from density (and temperature for Mie-Grueneisen), and the matching volumetric
 // strain energy for the energy ledger.
+#include <algorithm>
 #include <cmath>
 
 #include "core/sph/material.hpp"
@@ -16,8 +17,10 @@ struct EquationOfState {
   double gamma0 = 0;       ///< Grueneisen coefficient
   double cp_j_per_kg_k = 1;
   double tr_k = 293;
+  double tension_cutoff_pa = HUGE_VAL;  ///< p >= -tension_cutoff_pa (SolverOptions::tension_cutoff_pa)
 
-  static EquationOfState from(const Material& m) {
+  /// `tension_cutoff_pa` 0 = no limit.
+  static EquationOfState from(const Material& m, double tension_cutoff_pa = 0) {
     EquationOfState e;
     e.kind = m.eos;
     e.rho0_kg_m3 = m.density_kg_m3;
@@ -26,6 +29,7 @@ struct EquationOfState {
     e.gamma0 = m.mg_gamma0;
     e.cp_j_per_kg_k = m.cp_j_per_kg_k;
     e.tr_k = m.jc.tr_k;
+    if (tension_cutoff_pa > 0) e.tension_cutoff_pa = tension_cutoff_pa;
     return e;
   }
 
@@ -35,20 +39,26 @@ struct EquationOfState {
   /// invariant in the loop, is what GCC 12 cannot vectorise).
   inline double pressure_pa(double rho, double t_k) const {
     const double mu = rho / rho0_kg_m3 - 1.0;
-    if (kind == EosKind::kLinear) return k_pa * mu;
+    if (kind == EosKind::kLinear) return std::max(k_pa * mu, -tension_cutoff_pa);
     // Mie-Grueneisen with the Hugoniot as reference; thermal part from the heat above Tr.
     const double e_thermal = cp_j_per_kg_k * (t_k - tr_k);
     const double expanded = k_pa * mu + gamma0 * rho0_kg_m3 * e_thermal;
     const double denom = 1.0 - (s - 1.0) * mu;
     const double hugoniot = k_pa * mu * (1.0 + (1.0 - 0.5 * gamma0) * mu) / (denom * denom);
     const double compressed = hugoniot + gamma0 * rho0_kg_m3 * e_thermal;
-    return mu <= 0 ? expanded : compressed;
+    return mu <= 0 ? std::max(expanded, -tension_cutoff_pa) : compressed;
   }
 
   /// Volumetric strain energy per unit mass (J/kg) of the linear EOS, int p/rho^2 drho from rho0
-  /// (used by the ledger for both kinds: exact for linear, second order for Mie-Grueneisen).
+  /// (used by the ledger for both kinds: exact for linear, second order for Mie-Grueneisen); below
+  /// the cutoff density the pressure is constant, so the energy grows by p_c (1/rho - 1/rho_c).
   inline double volumetric_energy_j_per_kg(double rho) const {
-    return k_pa * (std::log(rho / rho0_kg_m3) / rho0_kg_m3 + 1.0 / rho - 1.0 / rho0_kg_m3);
+    const auto linear = [this](double r) {
+      return k_pa * (std::log(r / rho0_kg_m3) / rho0_kg_m3 + 1.0 / r - 1.0 / rho0_kg_m3);
+    };
+    const double rho_c = rho0_kg_m3 * (1.0 - tension_cutoff_pa / k_pa);  // p(rho_c) = -cutoff
+    if (rho < rho_c) return linear(rho_c) + tension_cutoff_pa * (1.0 / rho - 1.0 / rho_c);
+    return linear(rho);
   }
 };
 

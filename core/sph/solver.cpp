@@ -55,7 +55,7 @@ Solver::Solver(ParticleSet particles, Material material, SolverOptions options, 
   s.p = std::move(particles);
   s.mat = std::move(material);
   s.opt = options;
-  s.eos = EquationOfState::from(s.mat);
+  s.eos = EquationOfState::from(s.mat, s.opt.tension_cutoff_pa);
   s.dx = dx_m;
   s.h = options.h_over_dx * dx_m;
   s.c0 = s.mat.sound_speed_m_per_s();

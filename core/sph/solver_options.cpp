@@ -17,6 +17,7 @@ void validate(const SolverOptions& o) {
       o.artificial_stress_form != ArtificialStressForm::kClosingPairs)
     throw InvalidArgument("solver.artificial_stress_form", "must be kGrayMonaghan or kClosingPairs");
   require_in_range("solver.xsph_eps", o.xsph_eps, 0.0, 1.0);
+  require_in_range("solver.tension_cutoff_mpa", o.tension_cutoff_pa * 1e-6, 0.0, 1e5);
   require_in_range("solver.av_heating_fraction", o.av_heating_fraction, 0.0, 1.0);
   require_in_range("solver.cfl", o.cfl, 1e-6, 1.0);
   require_in_range("solver.neighbour_skin", o.neighbour_skin, 0.0, 0.5);

@@ -71,6 +71,11 @@ struct SolverOptions {
   double artificial_stress_eps = 0.3;  ///< Gray-Monaghan artificial stress factor, >= 0 (0 = off)
   int artificial_stress_n = 4;         ///< exponent of (W/W(dx)) in the artificial stress, in [1, 8]
   ArtificialStressForm artificial_stress_form = ArtificialStressForm::kGrayMonaghan;  ///< see the enum
+  double tension_cutoff_pa = 0;        ///< spall: the EOS pressure is held at >= -this (hydrostatic tension
+                                       ///< a metal cannot carry; LS-DYNA's pressure cutoff), >= 0; 0 = no
+                                       ///< limit. Torn-off particles of a continuity density otherwise pull at
+                                       ///< K (rho/rho0 - 1), tens of GPa, and oscillate at km/s (the energy
+                                       ///< made in fine x10 cuts, core/sph/cutting/README.md "Session 14")
   double xsph_eps = 0.5;               ///< XSPH velocity smoothing of the position update, in [0, 1]
   double cfl = 0.3;                    ///< dt = cfl h / (c0 + |v|max), in (0, 1]
   double max_dt_s = std::numeric_limits<double>::infinity();  ///< optional upper bound on dt

@@ -41,6 +41,7 @@ v1::SolverSettings all_options_changed() {
   s.set_renormalise_momentum(false);
   s.set_fused_renormalisation(false);
   s.set_neighbour_skin(0.05);
+  s.set_tension_cutoff_mpa(1500);
   s.set_heat_conduction(true);
   s.set_thermal_softening(false);
   s.set_rate_hardening(false);
@@ -127,6 +128,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(solver["renormalise_momentum"], p.renormalise_momentum());
   EXPECT_EQ(solver["fused_renormalisation"], p.fused_renormalisation());
   EXPECT_EQ(solver["neighbour_skin"], p.neighbour_skin());
+  EXPECT_DOUBLE_EQ(solver["tension_cutoff_mpa"].get<double>(), p.tension_cutoff_mpa());
   EXPECT_EQ(solver["heat_conduction"], p.heat_conduction());
   EXPECT_EQ(solver["thermal_softening"], p.thermal_softening());
   EXPECT_EQ(solver["rate_hardening"], p.rate_hardening());
@@ -150,6 +152,7 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.artificial_stress_n", [](auto& s) { s.set_artificial_stress_n(9); }},
       {"solver.xsph_eps", [](auto& s) { s.set_xsph_eps(1.5); }},
       {"solver.neighbour_skin", [](auto& s) { s.set_neighbour_skin(0.7); }},
+      {"solver.tension_cutoff_mpa", [](auto& s) { s.set_tension_cutoff_mpa(-1); }},
       {"solver.renormalise_min_det", [](auto& s) { s.set_renormalise_min_det(2); }},
       {"solver.kernel", [](auto& s) { s.set_kernel("gauss"); }},
       {"solver.artificial_stress_form", [](auto& s) { s.set_artificial_stress_form("closing"); }},

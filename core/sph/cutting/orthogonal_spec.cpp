@@ -45,6 +45,7 @@ nlohmann::json solver_json(const SolverOptions& s) {
   // had before the skin existed, which is right, since its results are the same bits; a default
   // spec (0.02 since session 8) gets a new key.
   if (s.neighbour_skin != 0) j["neighbour_skin"] = s.neighbour_skin;
+  if (s.tension_cutoff_pa > 0) j["tension_cutoff_mpa"] = s.tension_cutoff_pa * 1e-6;  // only when set, as above
   return j;
 }
 }  // namespace

@@ -62,6 +62,36 @@ TEST(EquationOfState, LinearAndMieGruneisen) {
               1.0);
 }
 
+// Spall cutoff: the pressure holds at -p_c below rho_c = rho0 (1 - p_c / K), compression is
+// untouched, and the ledger's volumetric energy stays the integral of p / rho^2 across rho_c
+// (dE/drho = p / rho^2 on both sides, continuous at rho_c), so the cutoff makes no energy.
+TEST(EquationOfState, TensionCutoffHoldsThePressureAndKeepsTheEnergyIntegral) {
+  Material m = find_material("AA7075-T6");
+  const double k = m.bulk_modulus_pa(), rho0 = m.density_kg_m3, pc = 1.5e9;
+  const EquationOfState none = EquationOfState::from(m), cut = EquationOfState::from(m, pc);
+  const double rho_c = rho0 * (1 - pc / k);
+  for (double r : {1.05, 1.0, 0.999, 0.99}) {  // above rho_c (0.979 rho0): the same bits
+    EXPECT_EQ(cut.pressure_pa(r * rho0, 293), none.pressure_pa(r * rho0, 293));
+    EXPECT_EQ(cut.volumetric_energy_j_per_kg(r * rho0), none.volumetric_energy_j_per_kg(r * rho0));
+  }
+  for (double r : {0.97, 0.9, 0.5, 0.4}) {
+    EXPECT_DOUBLE_EQ(cut.pressure_pa(r * rho0, 293), -pc);
+    EXPECT_LT(none.pressure_pa(r * rho0, 293), -pc);  // the uncut law pulls harder (-0.6 K at 0.4)
+  }
+  EXPECT_NEAR(cut.volumetric_energy_j_per_kg(rho_c * (1 - 1e-12)), cut.volumetric_energy_j_per_kg(rho_c * (1 + 1e-12)),
+              1e-9 * cut.volumetric_energy_j_per_kg(rho_c));
+  for (double r : {0.995, 0.98, 0.97, 0.8, 0.45}) {
+    const double rho = r * rho0, d = 1e-7 * rho;
+    const double de = (cut.volumetric_energy_j_per_kg(rho + d) - cut.volumetric_energy_j_per_kg(rho - d)) / (2 * d);
+    const double p = cut.pressure_pa(rho, 293);
+    EXPECT_NEAR(de, p / (rho * rho), 1e-5 * std::abs(p) / (rho * rho)) << "rho/rho0 " << r;
+  }
+  m.eos = EosKind::kMieGruneisen;  // the expanded branch is held the same way, compression is not
+  const EquationOfState mg = EquationOfState::from(m, pc);
+  EXPECT_DOUBLE_EQ(mg.pressure_pa(0.5 * rho0, m.jc.tr_k), -pc);
+  EXPECT_EQ(mg.pressure_pa(1.1 * rho0, m.jc.tr_k), EquationOfState::from(m).pressure_pa(1.1 * rho0, m.jc.tr_k));
+}
+
 TEST(ArtificialStress, OnlyTensilePrincipalStressesRotatedBack) {
   double rxx, ryy, rxy;
   artificial_stress(100.0, 0.0, 0.0, 2.0, 0.3, rxx, ryy, rxy);  // uniaxial tension along x
