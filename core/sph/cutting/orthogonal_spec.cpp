@@ -8,6 +8,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
+#include "core/sph/cutting/penalty_contact.hpp"
 #include "core/sph/cutting/realisation.hpp"
 
 namespace sphcut::sph {
@@ -161,6 +162,19 @@ SceneOptions scene_options(const OrthogonalSpec& s) {
   o.margin_m = s.workpiece_margin_um * 1e-6;
   o.depth_below_cut_m = s.workpiece_depth_um * 1e-6;
   return o;
+}
+
+std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                 const SceneLayout& layout, double tool_speed_m_per_s,
+                                                 double youngs_pa) {
+  PenaltyOptions po;
+  if (spec.contact == "particles") {
+    if (!(spec.tool_backstop_dx > 0)) return nullptr;
+    po.standoff_fraction = -spec.tool_backstop_dx;
+  } else {
+    po.friction = spec.friction;
+  }
+  return std::make_shared<PenaltyContact>(tool, layout, tool_speed_m_per_s, youngs_pa, po);
 }
 
 std::string canonical_json(const OrthogonalSpec& s) {

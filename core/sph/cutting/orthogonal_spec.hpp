@@ -2,6 +2,7 @@
 // What defines one orthogonal cutting run: material, tool geometry, cutting conditions, scene
 // resolution, contact model and solver options. Plain data; validate() checks every field and
 // canonical_json() gives the stable text the coefficient cache hashes.
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -109,6 +110,15 @@ SolverOptions simulated_solver_options(const OrthogonalSpec& spec);
 /// Workpiece sizing of the spec in SI units (zeros stay "auto" for plan_scene): the one scene of a
 /// run and of a stability case.
 SceneOptions scene_options(const OrthogonalSpec& spec);
+
+class PenaltyContact;  // penalty_contact.hpp
+
+/// The analytic contact the spec asks for, or null: the penalty contact of `contact = "penalty"`, or
+/// with tool particles the backstop of `tool_backstop_dx` (standoff -tool_backstop_dx). One place
+/// for `orthogonal run` and the stability cases.
+std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                 const SceneLayout& layout, double tool_speed_m_per_s,
+                                                 double youngs_pa);
 
 /// Stable JSON of every field that determines the answer (sorted keys, resolved material law,
 /// all solver options, solver version): the cache-key input. `threads` is left out (it does not

@@ -59,16 +59,4 @@ Eigen::Vector2d PenaltyContact::operator()(const ParticleSet& ps, std::vector<do
   return {fx, fy};
 }
 
-std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, const ToolProfile& tool,
-                                                 const SceneLayout& layout, double speed, double youngs_pa) {
-  PenaltyOptions po;
-  if (spec.contact == "particles") {
-    if (!(spec.tool_backstop_dx > 0)) return nullptr;
-    po.standoff_fraction = -spec.tool_backstop_dx;
-  } else {
-    po.friction = spec.friction;
-  }
-  return std::make_shared<PenaltyContact>(tool, layout, speed, youngs_pa, po);
-}
-
 }  // namespace sphcut::sph

@@ -6,10 +6,8 @@
 // relative velocity v_t = v - (v.n) n (a projection, not a component-wise product).
 #include <Eigen/Core>
 
-#include <memory>
 #include <vector>
 
-#include "core/sph/cutting/orthogonal_spec.hpp"
 #include "core/sph/cutting/tool_profile.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/particles.hpp"
@@ -46,12 +44,5 @@ class PenaltyContact {
   double speed_, stiffness_, standoff_m_;
   PenaltyOptions options_;
 };
-
-/// The analytic contact a spec asks for, or null: the penalty contact of `contact = "penalty"`, or
-/// with tool particles the backstop of `tool_backstop_dx` (standoff -tool_backstop_dx). One place
-/// for `orthogonal run` and the stability cases.
-std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, const ToolProfile& tool,
-                                                 const SceneLayout& layout, double tool_speed_m_per_s,
-                                                 double youngs_pa);
 
 }  // namespace sphcut::sph

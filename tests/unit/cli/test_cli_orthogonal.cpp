@@ -25,6 +25,13 @@ nlohmann::json solver_settings(const std::string& extra) {
   return r.exit_code == 0 ? nlohmann::json::parse(r.out)["settings"]["spec"]["solver"] : nlohmann::json{};
 }
 
+// kTinyCut with `flags` fails, and its error names the flag: `message` is in stderr.
+void expect_refused_by_name(const std::string& flags, const std::string& message) {
+  const CliResult bad = run_sphcut(kTinyCut + flags);
+  EXPECT_NE(bad.exit_code, 0) << flags;
+  EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
+}
+
 TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreReported) {
   // setting key -> (value with the --solver keys on, default value)
   const std::vector<std::tuple<std::string, nlohmann::json, nlohmann::json>> expected = {
@@ -49,9 +56,7 @@ TEST(CliOrthogonal, RealisationSeedReachesTheSettingsAndIsValidated) {
   const CliResult r = run_sphcut(kTinyCut + "--realisation-seed 5 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["settings"]["spec"]["realisation_seed"], 5);
-  const CliResult bad = run_sphcut(kTinyCut + "--realisation-seed -1");
-  EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.err.find("--realisation-seed: must be in [0, 2147483647]"), std::string::npos) << bad.err;
+  expect_refused_by_name("--realisation-seed -1", "--realisation-seed: must be in [0, 2147483647]");
 }
 
 // The workpiece's margin and depth override the automatic sizing (whole lattice cells), leave the
@@ -76,9 +81,7 @@ TEST(CliOrthogonal, WorkpieceMarginAndDepthSizeTheScene) {
   EXPECT_FALSE(p["spec"].contains("workpiece_margin_um"));
   EXPECT_LT(p["derived"]["workpiece_length_mm"].get<double>(), length_mm);
   EXPECT_LT(p["derived"]["workpiece_height_mm"].get<double>(), height_mm);
-  const CliResult bad = run_sphcut(kTinyCut + "--workpiece-margin-um -5");
-  EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.err.find("--workpiece-margin-um: must be in [0, 50000]"), std::string::npos) << bad.err;
+  expect_refused_by_name("--workpiece-margin-um -5", "--workpiece-margin-um: must be in [0, 50000]");
 }
 
 // The tool-wall backstop reaches the run's spec, and is refused by flag name with the analytic tool.
@@ -86,9 +89,16 @@ TEST(CliOrthogonal, ToolBackstopReachesTheSpecAndNeedsParticleContact) {
   const CliResult r = run_sphcut(kTinyCut + "--tool-backstop-dx 0.25 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["settings"]["spec"]["tool_backstop_dx"], 0.25);
-  const CliResult bad = run_sphcut(kTinyCut + "--contact penalty --tool-backstop-dx 0.25");
-  EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.err.find("--tool-backstop-dx: applies only to --contact particles"), std::string::npos) << bad.err;
+  expect_refused_by_name("--contact penalty --tool-backstop-dx 0.25",
+                         "--tool-backstop-dx: applies only to --contact particles");
+}
+
+// The spall limit reaches the run's solver settings in MPa (absent when off: the cache key stays),
+// and a negative one is refused by its key.
+TEST(CliOrthogonal, TensionCutoffReachesTheSettingsAndIsValidated) {
+  EXPECT_EQ(solver_settings("--solver tension_cutoff_mpa=1500")["tension_cutoff_mpa"], 1500.0);
+  EXPECT_FALSE(solver_settings("").contains("tension_cutoff_mpa"));
+  expect_refused_by_name("--solver tension_cutoff_mpa=-5", "--solver tension_cutoff_mpa: must be in [0, 100000]");
 }
 
 // The energy ledger in the JSON closes to the reported imbalance: the terms are the solver's own.
