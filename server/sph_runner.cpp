@@ -55,6 +55,12 @@ class SphRunner final : public OrthogonalRunner {
     out.set_shear_band_strain_contrast(r.shear_band_strain_contrast);
     out.set_max_temperature_k(r.max_temperature_k);
     out.set_molten_fraction(r.molten_fraction);
+    for (const auto& f : r.tool_faces) {
+      auto* face = out.add_tool_faces();
+      face->set_face(f.face);
+      face->set_fc_n_per_mm(f.fc_n_per_mm);
+      face->set_ft_n_per_mm(f.ft_n_per_mm);
+    }
     return out;
   }
 };

@@ -125,11 +125,19 @@ nlohmann::json energy_ledger_json(const sph::EnergyLedger& e) {
           {"contact_dissipation", e.contact_j_per_m}};
 }
 
+// The steady forces by tool face: {"rake_face": {"fc_n_per_mm": .., "ft_n_per_mm": ..}, ..}.
+nlohmann::json tool_faces_json(const std::vector<sph::ToolFaceForce>& faces) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& f : faces) j[f.face] = {{"fc_n_per_mm", f.fc_n_per_mm}, {"ft_n_per_mm", f.ft_n_per_mm}};
+  return j;
+}
+
 nlohmann::json result_json(const sph::OrthogonalResult& r) {
   return {{"fc_n_per_mm", r.fc_n_per_mm},
           {"fc_stderr_n_per_mm", r.fc_stderr_n_per_mm},
           {"ft_n_per_mm", r.ft_n_per_mm},
           {"ft_stderr_n_per_mm", r.ft_stderr_n_per_mm},
+          {"tool_faces", tool_faces_json(r.tool_faces)},
           {"chip_thickness_um", r.chip_thickness_um},
           {"chip_thickness_final_um", r.chip_thickness_final_um},
           {"chip_thickness_samples", r.chip_thickness_samples},
@@ -215,14 +223,24 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   if (format == OutputFormat::kCsv) {
     std::cout << "key,value\n";
     for (auto it = j.begin(); it != j.end(); ++it)
-      if (it.key() != "settings" && it.key() != "chip_profile")
+      if (it.key() == "tool_faces") {  // one row per face and component
+        for (const auto& f : r.tool_faces)
+          std::cout << "tool_faces." << f.face << ".fc_n_per_mm," << nlohmann::json(f.fc_n_per_mm).dump() << "\n"
+                    << "tool_faces." << f.face << ".ft_n_per_mm," << nlohmann::json(f.ft_n_per_mm).dump() << "\n";
+      } else if (it.key() != "settings" && it.key() != "chip_profile") {
         std::cout << it.key() << "," << it.value().dump() << "\n";
+      }
     return;
   }
   std::printf("Fc  %9.2f +- %.2f N/mm   (cutting: force on the tool against its motion)\n", r.fc_n_per_mm,
               r.fc_stderr_n_per_mm);
   std::printf("Ft  %9.2f +- %.2f N/mm   (thrust: normal to the machined surface)\n", r.ft_n_per_mm,
               r.ft_stderr_n_per_mm);
+  if (!r.tool_faces.empty()) {
+    std::printf("by tool face (Fc / Ft N/mm):");
+    for (const auto& f : r.tool_faces) std::printf("  %s %.1f / %.1f", f.face.c_str(), f.fc_n_per_mm, f.ft_n_per_mm);
+    std::printf("\n");
+  }
   std::printf("chip %s, thickness %.1f um (peak %.1f, valley %.1f), ratio h/hc %.3f, pitch %.1f um\n",
               r.chip_type.c_str(), r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio,
               r.segment_pitch_um);

@@ -86,6 +86,14 @@ void Solver::set_tool_velocity(double vx, double vy) { state_->v_tool = Eigen::V
 Eigen::Vector2d Solver::tool_velocity_m_per_s() const { return state_->v_tool; }
 Eigen::Vector2d Solver::tool_force_n_per_m() const { return state_->f_tool; }
 void Solver::set_external_force(ExternalForce f) { state_->external = std::move(f); }
+void Solver::set_tool_force_groups(std::vector<std::uint8_t> group_of_id, int groups) {
+  require_in_range("tool_force_groups", groups, 1, 16);
+  for (const std::uint8_t g : group_of_id)
+    if (g >= groups) throw InvalidArgument("tool_force_groups", "each label must be in [0, groups)");
+  state_->tool_group_of_id = std::move(group_of_id);
+  state_->f_tool_groups.assign(std::size_t(groups), Eigen::Vector2d::Zero());
+}
+const std::vector<Eigen::Vector2d>& Solver::tool_force_by_group_n_per_m() const { return state_->f_tool_groups; }
 void Solver::set_freeze_rule(FreezeRule f) { state_->freeze = std::move(f); }
 double Solver::frozen_particle_steps() const { return state_->frozen_particle_steps; }
 

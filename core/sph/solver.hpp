@@ -54,6 +54,15 @@ class Solver {
   /// forces on the kTool particles plus what the external-force hook returned.
   Eigen::Vector2d tool_force_n_per_m() const;
 
+  /// Tool-force groups (a split of the tool force by where on the tool it acts): group_of_id[id]
+  /// in [0, groups) names the group of the kTool particle with that id; ids the vector does not
+  /// reach fall in group 0. From the next step on, tool_force_by_group_n_per_m()[g] is the SPH
+  /// force on group g's particles during the last step; the groups sum to tool_force_n_per_m()
+  /// less the hook's force. Throws InvalidArgument ("tool_force_groups") for groups outside
+  /// [1, 16] or a label >= groups.
+  void set_tool_force_groups(std::vector<std::uint8_t> group_of_id, int groups);
+  const std::vector<Eigen::Vector2d>& tool_force_by_group_n_per_m() const;
+
   /// External-force hook (penalty contact): adds accelerations (m/s^2) to ax, ay (sized like the
   /// particle set, current order) and returns the force ON the tool (N/m). Called once per
   /// derivative evaluation after the internal forces, with the time of the evaluation.

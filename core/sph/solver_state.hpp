@@ -36,6 +36,8 @@ class SolverState {
   double time = 0, dt_prev = 0, last_dt = 0;
   long steps = 0;
   Eigen::Vector2d v_tool{0, 0}, f_tool{0, 0};
+  std::vector<std::uint8_t> tool_group_of_id;  // Solver::set_tool_force_groups (empty: no split)
+  std::vector<Eigen::Vector2d> f_tool_groups;
   Solver::ExternalForce external;
   // active zone: held particles of this step (empty = none) and the running count of held ones
   Solver::FreezeRule freeze;

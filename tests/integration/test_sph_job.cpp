@@ -48,6 +48,14 @@ TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
     EXPECT_EQ(r.chip_type() == "segmented",
               r.thickness_segmented() && r.shear_band_strain_contrast() > sph::kShearBandStrainContrast);
   }
+  // The force split by tool face reaches the client and adds up to the force.
+  ASSERT_EQ(r.tool_faces_size(), 3);
+  EXPECT_EQ(r.tool_faces(0).face(), "rake_face");
+  EXPECT_EQ(r.tool_faces(2).face(), "clearance_face");
+  double fc_faces = 0, ft_faces = 0;
+  for (const auto& f : r.tool_faces()) fc_faces += f.fc_n_per_mm(), ft_faces += f.ft_n_per_mm();
+  EXPECT_NEAR(fc_faces, r.fc_n_per_mm(), 1e-9 * std::abs(r.fc_n_per_mm()));
+  EXPECT_NEAR(ft_faces, r.ft_n_per_mm(), 1e-9 * std::abs(r.ft_n_per_mm()));
   EXPECT_GT(r.particles(), 100);
   EXPECT_GT(r.steps(), 100);
   ASSERT_FALSE(r.result_file().empty());

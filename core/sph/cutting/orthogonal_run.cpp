@@ -15,6 +15,7 @@
 #include "core/sph/cutting/realisation.hpp"
 #include "core/sph/cutting/steady_state.hpp"
 #include "core/sph/cutting/stray_particles.hpp"
+#include "core/sph/cutting/tool_face_forces.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/solver.hpp"
 
@@ -146,9 +147,23 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   Solver solver(std::move(particles), mat, opts, scene.dx_m);
   if (t_restart > 0) solver.restore_time(t_restart, steps_restart);
   solver.set_tool_velocity(-v_sim, 0);
-  if (auto contact = analytic_contact(spec, tool, scene, v_sim, mat.youngs_pa)) {
+  const auto contact = analytic_contact(spec, tool, scene, v_sim, mat.youngs_pa);
+  if (contact) {
     solver.set_external_force([contact](const ParticleSet& ps, std::vector<double>& ax, std::vector<double>& ay,
                                         double t) { return (*contact)(ps, ax, ay, t); });
+  }
+  ToolFaceForces faces(solver, tool, tool_position_m(scene, v_sim, solver.time_s()), contact.get());
+  if (!control.restart_h5_path.empty()) {
+    try {
+      const auto series = io::read_time_series(control.restart_h5_path, "forces");
+      for (ToolFace f : faces.faces()) {
+        const auto c = series.columns.find(ToolFaceForces::fc_column(f)), t = series.columns.find(ToolFaceForces::ft_column(f));
+        if (c == series.columns.end() || t == series.columns.end()) continue;
+        faces.restore(f, {c->second.begin(), c->second.begin() + std::min(c->second.size(), fc.size())},
+                      {t->second.begin(), t->second.begin() + std::min(t->second.size(), fc.size())});
+      }
+    } catch (const NotFound&) {
+    }
   }
 
   if (spec.active_zone_feeds > 0) solver.set_freeze_rule(active_zone_rule(spec, scene, v_sim));
@@ -172,7 +187,14 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     auto j = nlohmann::json::parse(r.settings_json);
     j["steps_at_last_snapshot"] = solver.steps();
     file->write_settings_json(j.dump());
-    file->write_time_series("forces", {"time_us", "fc_n_per_mm", "ft_n_per_mm"}, {t_us, fc, ft});
+    std::vector<std::string> names{"time_us", "fc_n_per_mm", "ft_n_per_mm"};
+    std::vector<std::vector<double>> columns{t_us, fc, ft};
+    for (ToolFace f : faces.faces())
+      if (faces.fc_series(f).size() == fc.size()) {
+        names.push_back(ToolFaceForces::fc_column(f)), columns.push_back(faces.fc_series(f));
+        names.push_back(ToolFaceForces::ft_column(f)), columns.push_back(faces.ft_series(f));
+      }
+    file->write_time_series("forces", names, columns);
     file->flush();
   };
   if (t_restart == 0) write_snapshot();
@@ -203,11 +225,13 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     strays.retire(solver.particles());
     const Eigen::Vector2d f = solver.tool_force_n_per_m();
     impulse_x += f.x() * dt, impulse_y += f.y() * dt;
+    faces.add_step(solver, dt);
     const double t = solver.time_s();
     if (t - bin_t0 >= bin_s || t >= end_time_s) {
       t_us.push_back(0.5 * (t + bin_t0) * 1e6);
       fc.push_back(impulse_x / (t - bin_t0) * 1e-3);  // N/m -> N/mm
       ft.push_back(impulse_y / (t - bin_t0) * 1e-3);
+      faces.close_bin(t - bin_t0);
       bin_t0 = t, impulse_x = impulse_y = 0;
       const ChipFlow cf = measure_chip_flow(solver.particles(), tool, scene, tool_position_m(scene, v_sim, t), v_sim,
                                             mat.density_kg_m3);
@@ -264,6 +288,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.steady_found = w.found;
   r.fc_n_per_mm = w.mean, r.fc_stderr_n_per_mm = w.stderr_;
   r.ft_n_per_mm = fts.mean, r.ft_stderr_n_per_mm = fts.stderr_;
+  r.tool_faces = faces.window_means(w, fc.size());
   if (!t_us.empty()) {
     r.steady_window_start_us = t_us[std::min(w.begin, t_us.size() - 1)];
     r.steady_window_end_us = t_us.back();

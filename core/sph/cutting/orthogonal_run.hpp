@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/sph/cutting/orthogonal_spec.hpp"
+#include "core/sph/cutting/tool_face_forces.hpp"
 #include "core/sph/solver_options.hpp"
 
 namespace sphcut::sph {
@@ -58,6 +59,10 @@ struct OrthogonalResult {
   /// and the chip thickness across the same band, both averaged over the steady force window.
   double chip_flow_ratio = 0, chip_band_thickness_um = 0;
   std::vector<double> time_us, fc_series_n_per_mm, ft_series_n_per_mm;  ///< force histories
+  /// The steady Fc and Ft split by tool face (rake face, cutting edge, wear land when worn,
+  /// clearance face), over the same window; they sum to fc/ft_n_per_mm. Empty after a restart
+  /// from a file written without the split.
+  std::vector<ToolFaceForce> tool_faces;
   // Scene economy, as applied (also in settings_json "economy"):
   double chip_thickness_final_um = 0;  ///< hc of the last state alone
   std::size_t chip_thickness_samples = 0;  ///< chip states averaged into chip_thickness_um

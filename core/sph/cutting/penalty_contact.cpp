@@ -40,6 +40,7 @@ Eigen::Vector2d PenaltyContact::operator()(const ParticleSet& ps, std::vector<do
   const Eigen::Vector2d origin = tool_position_m(layout_, speed_, t_s);
   const Eigen::Vector2d v_tool(-speed_, 0);
   double fx = 0, fy = 0;
+  for (auto& f : face_force_) f.setZero();
   const long n = long(ps.size());
   // Serial: cheap next to the SPH pass, and a parallel region here would not follow the
   // solver's thread setting.
@@ -55,6 +56,7 @@ Eigen::Vector2d PenaltyContact::operator()(const ParticleSet& ps, std::vector<do
     ay[i] += f.y() / ps.mass_kg_per_m[i];
     fx -= f.x();
     fy -= f.y();
+    face_force_[static_cast<std::size_t>(tool_.face_of(p))] -= f;
   }
   return {fx, fy};
 }

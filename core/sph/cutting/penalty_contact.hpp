@@ -6,6 +6,7 @@
 // relative velocity v_t = v - (v.n) n (a projection, not a component-wise product).
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
 #include "core/sph/cutting/tool_profile.hpp"
@@ -33,6 +34,9 @@ class PenaltyContact {
   Eigen::Vector2d operator()(const ParticleSet& ps, std::vector<double>& ax, std::vector<double>& ay,
                              double t_s) const;
 
+  /// The last call's force on the tool split by the face (ToolFace) nearest each contact.
+  const std::array<Eigen::Vector2d, kToolFaces>& face_forces_n_per_m() const { return face_force_; }
+
   /// Force on one particle (N/m) given its tool-frame position and velocity relative to the
   /// tool; zero when not in contact. Exposed for tests.
   Eigen::Vector2d particle_force(const Eigen::Vector2d& p_tool_m, const Eigen::Vector2d& v_rel_m_per_s,
@@ -43,6 +47,7 @@ class PenaltyContact {
   SceneLayout layout_;
   double speed_, stiffness_, standoff_m_;
   PenaltyOptions options_;
+  mutable std::array<Eigen::Vector2d, kToolFaces> face_force_{};  // of the last call
 };
 
 }  // namespace sphcut::sph

@@ -113,6 +113,32 @@ ToolDistance ToolProfile::query(const Eigen::Vector2d& p) const {
   return {d - r, n, q + r * n};
 }
 
+const char* tool_face_name(ToolFace face) {
+  switch (face) {
+    case ToolFace::kRakeFace: return "rake_face";
+    case ToolFace::kCuttingEdge: return "cutting_edge";
+    case ToolFace::kWearLand: return "wear_land";
+    case ToolFace::kClearanceFace: return "clearance_face";
+    case ToolFace::kBack: return "back";
+  }
+  return "unknown";
+}
+
+ToolFace ToolProfile::face_of(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d n = query(p).normal;
+  constexpr double kSame = 1 - 1e-9;  // a face's own normal, to round-off
+  const double c = geometry_.clearance_deg * kDeg, w = geometry_.wear_angle_deg * kDeg;
+  const Eigen::Vector2d n_flank(std::sin(c), -std::cos(c)), n_land(std::sin(w), -std::cos(w));
+  if (n.dot(rake_normal_) >= kSame) return ToolFace::kRakeFace;
+  if (n.dot(n_flank) >= kSame) return ToolFace::kClearanceFace;
+  const bool land = geometry_.wear_land_m > 0;
+  if (land && n.dot(n_land) >= kSame) return ToolFace::kWearLand;
+  if (n.y() >= kSame || n.x() >= kSame) return ToolFace::kBack;  // the closing faces, far from the cut
+  // A corner arc: the normals between the land's and the flank's belong to the land's rear corner.
+  if (land && cross(n_land, n) > 0 && cross(n, n_flank) > 0) return ToolFace::kWearLand;
+  return ToolFace::kCuttingEdge;
+}
+
 std::vector<Eigen::Vector2d> ToolProfile::sample_offset_curve(double depth_m, double spacing_m,
                                                               double radius_m) const {
   require_non_negative("depth_m", depth_m);

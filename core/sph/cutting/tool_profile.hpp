@@ -9,6 +9,7 @@
 // flat wear land the lowest point nearest the rake face.
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <vector>
 
 namespace sphcut::sph {
@@ -34,6 +35,15 @@ struct ToolDistance {
   Eigen::Vector2d closest_m;
 };
 
+/// Where on the tool a surface point (or a tool particle) lies, by the outward normal of its
+/// nearest surface point: the flat rake face, the rounded cutting edge (the arc between the rake
+/// face and the land or clearance face; for a sharp tool the points nearest its apex), the flank
+/// wear land with the rounded corner behind it, the clearance face, and the tool's far faces.
+enum class ToolFace : std::uint8_t { kRakeFace = 0, kCuttingEdge = 1, kWearLand = 2, kClearanceFace = 3, kBack = 4 };
+inline constexpr int kToolFaces = 5;
+/// "rake_face", "cutting_edge", "wear_land", "clearance_face", "back".
+const char* tool_face_name(ToolFace face);
+
 class ToolProfile {
  public:
   /// Builds the profile; `extent_m` is how far the rake and clearance faces reach from the edge
@@ -43,6 +53,9 @@ class ToolProfile {
   /// Exact signed distance to the tool surface with outward normal and closest surface point.
   ToolDistance query(const Eigen::Vector2d& p_m) const;
   double signed_distance_m(const Eigen::Vector2d& p_m) const { return query(p_m).distance_m; }
+
+  /// The face whose surface is nearest to p (tool frame; inside or outside the tool).
+  ToolFace face_of(const Eigen::Vector2d& p_m) const;
 
   /// Points on the curve at depth `depth_m` >= 0 inside the surface (0 = the surface itself),
   /// spaced `spacing_m` along the curve, kept only within `radius_m` of the origin.

@@ -117,6 +117,28 @@ TEST(CliOrthogonal, EnergyLedgerTermsCloseToTheReportedImbalance) {
   EXPECT_NEAR(std::abs(work - change) / work, j["energy_imbalance"].get<double>(), 1e-9);
 }
 
+// The force split by tool face is in the JSON (one object per face, summing to Fc and Ft) and in
+// the CSV (one row per face and component).
+TEST(CliOrthogonal, ToolFaceForcesAreReportedInJsonAndCsv) {
+  const CliResult r = run_sphcut(kTinyCut + "--format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& faces = j["tool_faces"];
+  ASSERT_EQ(faces.size(), 3u);
+  double fc = 0, ft = 0;
+  for (const char* face : {"rake_face", "cutting_edge", "clearance_face"}) {
+    ASSERT_TRUE(faces.contains(face)) << face;
+    fc += faces[face]["fc_n_per_mm"].get<double>();
+    ft += faces[face]["ft_n_per_mm"].get<double>();
+  }
+  EXPECT_NEAR(fc, j["fc_n_per_mm"].get<double>(), 1e-9 * std::abs(j["fc_n_per_mm"].get<double>()));
+  EXPECT_NEAR(ft, j["ft_n_per_mm"].get<double>(), 1e-9 * std::abs(j["ft_n_per_mm"].get<double>()));
+  const CliResult csv = run_sphcut(kTinyCut + "--format csv");
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_NE(csv.out.find("\ntool_faces.clearance_face.fc_n_per_mm,"), std::string::npos) << csv.out;
+  EXPECT_EQ(csv.out.find("\ntool_faces,"), std::string::npos);
+}
+
 // The characterisation refuses a bad ensemble size by name before any run starts.
 TEST(CliStudy, CharacterisationRefusesZeroRealisationsByName) {
   const CliResult r = run_sphcut("study characterisation --realisations 0");

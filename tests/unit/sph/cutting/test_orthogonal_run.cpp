@@ -67,6 +67,35 @@ TEST(OrthogonalRun, CoarseCutFormsAChipWithSteadyPlausibleForces) {
   EXPECT_NEAR(settings["derived"]["dx_um"].get<double>(), 50.0, 1e-9);
 }
 
+// The split by tool face is a partition of the measured force: over the same steady window the
+// faces add up to Fc and Ft, and the chip's pressure sits on the rake face (Fc there from the
+// rake face's normal, since the rake angle is 0).
+TEST(OrthogonalRun, ToolFaceForcesAddUpToTheToolForce) {
+  auto s = tiny_spec();
+  s.wear_land_um = 60;  // a worn tool: the land is reported too
+  const auto r = run_orthogonal(s);
+  ASSERT_EQ(r.tool_faces.size(), 4u);
+  double fc = 0, ft = 0;
+  for (const auto& f : r.tool_faces) fc += f.fc_n_per_mm, ft += f.ft_n_per_mm;
+  EXPECT_NEAR(fc, r.fc_n_per_mm, 1e-9 * std::abs(r.fc_n_per_mm));
+  EXPECT_NEAR(ft, r.ft_n_per_mm, 1e-9 * std::abs(r.ft_n_per_mm));
+  EXPECT_EQ(r.tool_faces[0].face, "rake_face");
+  EXPECT_EQ(r.tool_faces[2].face, "wear_land");
+  EXPECT_GT(r.tool_faces[0].fc_n_per_mm, 0.3 * r.fc_n_per_mm);
+  // the land, parallel to the cut, is pushed up by the machined surface it rides on
+  EXPECT_GT(r.tool_faces[2].ft_n_per_mm, 0);
+  // the penalty contact splits its force the same way (by the face nearest each contact)
+  s.contact = "penalty";
+  s.friction = 0.3;
+  const auto p = run_orthogonal(s);
+  ASSERT_EQ(p.tool_faces.size(), 4u);
+  fc = ft = 0;
+  for (const auto& f : p.tool_faces) fc += f.fc_n_per_mm, ft += f.ft_n_per_mm;
+  EXPECT_NEAR(fc, p.fc_n_per_mm, 1e-9 * std::abs(p.fc_n_per_mm));
+  EXPECT_NEAR(ft, p.ft_n_per_mm, 1e-9 * std::abs(p.ft_n_per_mm));
+  EXPECT_GT(p.tool_faces[2].ft_n_per_mm, 0);
+}
+
 TEST(OrthogonalRun, InvalidSpecNamesTheField) {
   auto s = coarse_spec();
   s.feed_um = -5;
@@ -125,8 +154,12 @@ TEST(OrthogonalRun, CancelThenRestartFinishesTheRunFromTheLastSnapshot) {
   EXPECT_TRUE(std::filesystem::exists(sphcut::io::xdmf_path_for(h5)));
   const auto snap = sphcut::io::read_snapshot(h5, sphcut::io::snapshot_count(h5) - 1);
   EXPECT_EQ(long(snap.x_m.size()), res.particles);
-  // the force history spans the whole run, before and after the restart
+  // the force history spans the whole run, before and after the restart, and so does its split
   ASSERT_FALSE(res.time_us.empty());
+  ASSERT_EQ(res.tool_faces.size(), 3u);
+  double fc_faces = 0;
+  for (const auto& f : res.tool_faces) fc_faces += f.fc_n_per_mm;
+  EXPECT_NEAR(fc_faces, res.fc_n_per_mm, 1e-9 * std::abs(res.fc_n_per_mm));
   EXPECT_LT(res.time_us.front(), 1.0);
   EXPECT_GT(res.fc_n_per_mm, 0);
   // a restart with another spec is refused

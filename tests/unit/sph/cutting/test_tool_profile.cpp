@@ -75,6 +75,38 @@ TEST(ToolProfile, WornFlankLandHasLengthVbAndIsTheLowestFace) {
   EXPECT_NEAR(tool.query(p).distance_m, n_flank.dot(p - Vector2d(vb, 0)), kTol);
 }
 
+TEST(ToolProfile, FaceOfAPointIsTheFaceOfItsNearestSurfacePoint) {
+  const double r = 20e-6;
+  ToolProfile tool({0, 7, r, 0, 0});
+  const Vector2d centre(0, r);
+  // outside: ahead of the rake face, under the arc, under the clearance face
+  EXPECT_EQ(tool.face_of({-r - 5e-6, 200e-6}), ToolFace::kRakeFace);
+  EXPECT_EQ(tool.face_of({0, -5e-6}), ToolFace::kCuttingEdge);
+  EXPECT_EQ(tool.face_of(centre + 30e-6 * Vector2d(std::cos(200 * kDeg), std::sin(200 * kDeg))),
+            ToolFace::kCuttingEdge);
+  EXPECT_EQ(tool.face_of({300e-6, 300e-6 * std::tan(7 * kDeg) - 5e-6}), ToolFace::kClearanceFace);
+  // inside, as the tool particles are: a layer under the arc is the edge, deeper ones near a face that face
+  EXPECT_EQ(tool.face_of(centre + 10e-6 * Vector2d(std::cos(250 * kDeg), std::sin(250 * kDeg))),
+            ToolFace::kCuttingEdge);
+  EXPECT_EQ(tool.face_of({-r + 5e-6, 150e-6}), ToolFace::kRakeFace);
+  EXPECT_EQ(tool.face_of({200e-6, 200e-6 * std::tan(7 * kDeg) + 5e-6}), ToolFace::kClearanceFace);
+  // a worn tool (VB 100 um, land parallel to the cut): the land, its rear corner, the front edge
+  const double vb = 100e-6;
+  ToolProfile worn({0, 7, r, vb, 0});
+  EXPECT_EQ(worn.face_of({50e-6, -5e-6}), ToolFace::kWearLand);
+  EXPECT_EQ(worn.face_of({-5e-6, -5e-6}), ToolFace::kCuttingEdge);
+  // the flat land runs to x ~ 79 um (the tool frame starts past the front arc); its rear corner arc there
+  const auto rear = worn.query({80e-6, -5e-6});
+  EXPECT_GT(rear.normal.x(), 0);
+  EXPECT_LT(rear.normal.x(), std::sin(7 * kDeg));  // the corner arc, not a flat face
+  EXPECT_EQ(worn.face_of({80e-6, -5e-6}), ToolFace::kWearLand);
+  EXPECT_EQ(worn.face_of({84e-6, -5e-6}), ToolFace::kClearanceFace);
+  EXPECT_EQ(worn.face_of({vb + 300e-6, 300e-6 * std::tan(7 * kDeg) - 5e-6}), ToolFace::kClearanceFace);
+  // without a land nothing is the land
+  EXPECT_NE(tool.face_of({50e-6, -5e-6}), ToolFace::kWearLand);
+  EXPECT_STREQ(tool_face_name(ToolFace::kClearanceFace), "clearance_face");
+}
+
 TEST(ToolProfile, OffsetCurveLiesAtTheRequestedDepthWithEvenSpacing) {
   ToolProfile tool({5, 7, 25e-6, 0, 0});
   for (double depth : {0.0, 10e-6, 40e-6}) {
