@@ -83,16 +83,27 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
   return t;
 }
 
+namespace {
+// The clearance face's part of a run's forces (zero when the run has no split).
+sph::ToolFaceForce clearance_face_force(const sph::OrthogonalResult& r) {
+  for (const auto& f : r.tool_faces)
+    if (f.face == sph::tool_face_name(sph::ToolFace::kClearanceFace)) return f;
+  return {};
+}
+}  // namespace
+
 std::string characterisation_text(const CharacterisationTiming& t) {
   std::string out;
   char buf[320];
-  std::snprintf(buf, sizeof buf, "%8s %4s %9s %8s %8s %8s %9s %9s %9s\n", "feed_um", "real", "particles", "steps",
-                "wall_s", "cpu_s", "Fc_N/mm", "Ft_N/mm", "hc_um");
+  // The clearance face's share of the forces (flank rubbing): where the resolution error sits.
+  std::snprintf(buf, sizeof buf, "%8s %4s %9s %8s %8s %8s %9s %9s %9s %10s %10s\n", "feed_um", "real", "particles",
+                "steps", "wall_s", "cpu_s", "Fc_N/mm", "Ft_N/mm", "hc_um", "Fc_flank", "Ft_flank");
   out += buf;
   for (const auto& r : t.runs) {
-    std::snprintf(buf, sizeof buf, "%8.1f %4d %9ld %8ld %8.1f %8.1f %9.2f %9.2f %9.2f\n", r.feed_um, r.realisation,
-                  r.result.particles, r.result.steps, r.result.wall_s, r.cpu_s, r.result.fc_n_per_mm,
-                  r.result.ft_n_per_mm, r.result.chip_thickness_um);
+    const sph::ToolFaceForce flank = clearance_face_force(r.result);
+    std::snprintf(buf, sizeof buf, "%8.1f %4d %9ld %8ld %8.1f %8.1f %9.2f %9.2f %9.2f %10.2f %10.2f\n", r.feed_um,
+                  r.realisation, r.result.particles, r.result.steps, r.result.wall_s, r.cpu_s, r.result.fc_n_per_mm,
+                  r.result.ft_n_per_mm, r.result.chip_thickness_um, flank.fc_n_per_mm, flank.ft_n_per_mm);
     out += buf;
   }
   if (t.realisations >= 2) {
@@ -151,7 +162,9 @@ std::string characterisation_json(const CharacterisationTiming& t) {
                     {"cpu_s", r.cpu_s},
                     {"fc_n_per_mm", r.result.fc_n_per_mm},
                     {"ft_n_per_mm", r.result.ft_n_per_mm},
-                    {"chip_thickness_um", r.result.chip_thickness_um}});
+                    {"chip_thickness_um", r.result.chip_thickness_um},
+                    {"clearance_face_fc_n_per_mm", clearance_face_force(r.result).fc_n_per_mm},
+                    {"clearance_face_ft_n_per_mm", clearance_face_force(r.result).ft_n_per_mm}});
   for (const auto& f : t.feeds)
     feeds.push_back({{"feed_um", f.feed_um},
                      {"fc_n_per_mm", stat_json(f.fc_n_per_mm)},

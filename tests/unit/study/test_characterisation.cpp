@@ -166,6 +166,14 @@ TEST(Characterisation, EnsembleReportsMeanAndStandardErrorPerFeedAndFitsTheMeans
   const auto j = nlohmann::json::parse(characterisation_json(t));
   EXPECT_EQ(j["feeds"][1]["ft_n_per_mm"]["n"], 3);
   EXPECT_NEAR(j["error"]["kre_n_per_mm"]["stderr"].get<double>(), 10 / std::sqrt(3.0), 1e-9);
+  // Each run's clearance-face share is listed (zero for a run without the split).
+  auto split = t;
+  split.runs[0].result.tool_faces = {{"rake_face", 1, 2}, {"clearance_face", 3.5, 4.5}};
+  const auto js = nlohmann::json::parse(characterisation_json(split));
+  EXPECT_EQ(js["runs"][0]["clearance_face_fc_n_per_mm"], 3.5);
+  EXPECT_EQ(js["runs"][0]["clearance_face_ft_n_per_mm"], 4.5);
+  EXPECT_EQ(js["runs"][1]["clearance_face_fc_n_per_mm"], 0.0);
+  EXPECT_NE(characterisation_text(split).find("Fc_flank"), std::string::npos);
 }
 
 TEST(Characterisation, ConcurrentRunsGiveTheSequentialNumbers) {
