@@ -120,6 +120,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   long steps_restart = 0;
   std::vector<double> t_us, fc, ft;
   std::vector<double> flow_ratio, band_um;  // chip flow per force bin (fresh runs only)
+  io::TimeSeries restart_forces;  // the force history of the restart file (empty for a fresh run)
   if (!control.restart_h5_path.empty()) {
     const auto old = nlohmann::json::parse(io::read_settings_json(control.restart_h5_path));
     if (old.at("spec") != nlohmann::json::parse(canonical_json(spec)))
@@ -130,7 +131,8 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     t_restart = io::read_snapshot(control.restart_h5_path, n - 1).time_s;
     steps_restart = old.value("steps_at_last_snapshot", 0L);
     try {
-      const auto series = io::read_time_series(control.restart_h5_path, "forces");
+      restart_forces = io::read_time_series(control.restart_h5_path, "forces");
+      const io::TimeSeries& series = restart_forces;
       for (std::size_t i = 0; i < series.columns.at("time_us").size(); ++i) {
         if (series.columns.at("time_us")[i] > t_restart * 1e6) break;
         t_us.push_back(series.columns.at("time_us")[i]);
@@ -153,17 +155,12 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
                                         double t) { return (*contact)(ps, ax, ay, t); });
   }
   ToolFaceForces faces(solver, tool, tool_position_m(scene, v_sim, solver.time_s()), contact.get());
-  if (!control.restart_h5_path.empty()) {
-    try {
-      const auto series = io::read_time_series(control.restart_h5_path, "forces");
-      for (ToolFace f : faces.faces()) {
-        const auto c = series.columns.find(ToolFaceForces::fc_column(f)), t = series.columns.find(ToolFaceForces::ft_column(f));
-        if (c == series.columns.end() || t == series.columns.end()) continue;
-        faces.restore(f, {c->second.begin(), c->second.begin() + std::min(c->second.size(), fc.size())},
-                      {t->second.begin(), t->second.begin() + std::min(t->second.size(), fc.size())});
-      }
-    } catch (const NotFound&) {
-    }
+  for (ToolFace f : faces.faces()) {  // a restart: the split's bins so far, as many as the force history's
+    const auto& cols = restart_forces.columns;
+    const auto c = cols.find(ToolFaceForces::fc_column(f)), t = cols.find(ToolFaceForces::ft_column(f));
+    if (c == cols.end() || t == cols.end()) continue;
+    faces.restore(f, {c->second.begin(), c->second.begin() + std::min(c->second.size(), fc.size())},
+                  {t->second.begin(), t->second.begin() + std::min(t->second.size(), fc.size())});
   }
 
   if (spec.active_zone_feeds > 0) solver.set_freeze_rule(active_zone_rule(spec, scene, v_sim));
