@@ -86,9 +86,7 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
 namespace {
 // The clearance face's part of a run's forces (zero when the run has no split).
 sph::ToolFaceForce clearance_face_force(const sph::OrthogonalResult& r) {
-  for (const auto& f : r.tool_faces)
-    if (f.face == sph::tool_face_name(sph::ToolFace::kClearanceFace)) return f;
-  return {};
+  return sph::face_force(r.tool_faces, sph::ToolFace::kClearanceFace);
 }
 }  // namespace
 

@@ -34,9 +34,9 @@ std::string convergence_table_text(const ConvergenceTable& t) {
   char buf[640];
   bool ensemble = false;
   for (const auto& r : t.rows) ensemble = ensemble || r.realisations > 1;
-  std::snprintf(buf, sizeof buf, "%5s %7s %8s %8s %8s %9s %9s %9s | %7s %7s %7s | %7s %7s %7s\n", "ppf", "dx_um",
-                "particles", "steps", ensemble ? "cost_s" : "wall_s", "Fc_N/mm", "Ft_N/mm", "hc_um", "eFc_fin",
-                "eFt_fin", "ehc_fin", "eFc_est", "eFt_est", "ehc_est");
+  std::snprintf(buf, sizeof buf, "%5s %7s %8s %8s %8s %9s %9s %9s %9s | %7s %7s %7s | %7s %7s %7s\n", "ppf",
+                "dx_um", "particles", "steps", ensemble ? "cost_s" : "wall_s", "Fc_N/mm", "Ft_N/mm", "hc_um",
+                "Fc_flank", "eFc_fin", "eFt_fin", "ehc_fin", "eFc_est", "eFt_est", "ehc_est");
   out += buf;
   for (const auto& r : t.rows) {
     if (!r.ok) {
@@ -45,9 +45,10 @@ std::string convergence_table_text(const ConvergenceTable& t) {
       continue;
     }
     std::snprintf(buf, sizeof buf,
-                  "%5.1f %7.2f %8ld %8ld %8.1f %9.2f %9.2f %9.2f | %6.1f%% %6.1f%% %6.1f%% | %6.1f%% %6.1f%% %6.1f%%%s\n",
+                  "%5.1f %7.2f %8ld %8ld %8.1f %9.2f %9.2f %9.2f %9.2f | %6.1f%% %6.1f%% %6.1f%% | %6.1f%% %6.1f%% "
+                  "%6.1f%%%s\n",
                   r.particles_per_feed, r.dx_um, r.particles, r.steps, r.wall_s, r.fc_n_per_mm, r.ft_n_per_mm,
-                  r.chip_thickness_um, 100 * r.fc_err_finest, 100 * r.ft_err_finest, 100 * r.hc_err_finest,
+                  r.chip_thickness_um, r.fc_clearance_face_n_per_mm, 100 * r.fc_err_finest, 100 * r.ft_err_finest, 100 * r.hc_err_finest,
                   100 * r.fc_err_est, 100 * r.ft_err_est, 100 * r.hc_err_est, r.steady_found ? "" : "  (not steady)");
     out += buf;
     if (r.realisations > 1) {
@@ -95,6 +96,7 @@ std::string convergence_table_json(const ConvergenceTable& t) {
                     {"ft_n_per_mm", r.ft_n_per_mm},
                     {"chip_thickness_um", r.chip_thickness_um},
                     {"energy_imbalance", r.energy_imbalance},
+                    {"fc_clearance_face_n_per_mm", r.fc_clearance_face_n_per_mm},
                     {"steady_found", r.steady_found},
                     {"error_vs_finest", {{"fc", r.fc_err_finest}, {"ft", r.ft_err_finest}, {"hc", r.hc_err_finest}}},
                     {"error_estimated", {{"fc", r.fc_err_est}, {"ft", r.ft_err_est}, {"hc", r.hc_err_est}}},

@@ -97,6 +97,7 @@ void fill_from_run(ConvergenceRow& row, const sph::OrthogonalResult& r) {
   row.particles = r.particles, row.steps = r.steps, row.wall_s = r.wall_s;
   row.fc_n_per_mm = r.fc_n_per_mm, row.ft_n_per_mm = r.ft_n_per_mm;
   row.chip_thickness_um = r.chip_thickness_um, row.energy_imbalance = r.energy_imbalance;
+  row.fc_clearance_face_n_per_mm = sph::face_force(r.tool_faces, sph::ToolFace::kClearanceFace).fc_n_per_mm;
   row.steady_found = r.steady_found;
 }
 
@@ -110,12 +111,13 @@ ConvergenceRow ensemble_row(ConvergenceRow row, const std::vector<const sph::Ort
       row.error = e;
       return row;
     }
-  std::vector<double> fc, ft, hc, imbalance;
+  std::vector<double> fc, ft, hc, imbalance, fc_clearance;
   double steps = 0;
   row.steady_found = true;
   for (const auto* r : runs) {
     fc.push_back(r->fc_n_per_mm), ft.push_back(r->ft_n_per_mm), hc.push_back(r->chip_thickness_um);
     imbalance.push_back(r->energy_imbalance);
+    fc_clearance.push_back(sph::face_force(r->tool_faces, sph::ToolFace::kClearanceFace).fc_n_per_mm);
     steps += double(r->steps), row.wall_s += r->wall_s;
     row.particles = r->particles;
     row.steady_found = row.steady_found && r->steady_found;
@@ -126,6 +128,7 @@ ConvergenceRow ensemble_row(ConvergenceRow row, const std::vector<const sph::Ort
   row.steps = long(std::lround(steps / double(runs.size())));
   row.fc_n_per_mm = sfc.mean, row.ft_n_per_mm = sft.mean, row.chip_thickness_um = shc.mean;
   row.energy_imbalance = ensemble_stat(imbalance).mean;
+  row.fc_clearance_face_n_per_mm = ensemble_stat(fc_clearance).mean;
   row.fc_se_n_per_mm = sfc.stderr_, row.ft_se_n_per_mm = sft.stderr_, row.hc_se_um = shc.stderr_;
   return row;
 }

@@ -28,6 +28,9 @@ struct ConvergenceRow {
   int realisations = 1;
   /// Means over the realisations (one run: its values).
   double fc_n_per_mm = 0, ft_n_per_mm = 0, chip_thickness_um = 0, energy_imbalance = 0;
+  /// The clearance face's share of Fc (mean over the realisations): where the particle contact's
+  /// resolution error sits (core/sph/cutting/README.md, sessions 14-15).
+  double fc_clearance_face_n_per_mm = 0;
   /// Standard errors of those means across realisations; 0 with one realisation (no estimate).
   double fc_se_n_per_mm = 0, ft_se_n_per_mm = 0, hc_se_um = 0;
   bool steady_found = false;         ///< every realisation found a steady window

@@ -2,6 +2,12 @@
 
 namespace sphcut::sph {
 
+ToolFaceForce face_force(const std::vector<ToolFaceForce>& faces, ToolFace face) {
+  for (const auto& f : faces)
+    if (f.face == tool_face_name(face)) return f;
+  return {tool_face_name(face), 0, 0};
+}
+
 ToolFaceForces::ToolFaceForces(Solver& solver, const ToolProfile& tool, const Eigen::Vector2d& tool_origin_m,
                                const PenaltyContact* contact)
     : contact_(contact), has_land_(tool.geometry().wear_land_m > 0) {

@@ -23,6 +23,9 @@ struct ToolFaceForce {
   double fc_n_per_mm = 0, ft_n_per_mm = 0;
 };
 
+/// The named face's entry of a split (zero forces when the split lacks it).
+ToolFaceForce face_force(const std::vector<ToolFaceForce>& faces, ToolFace face);
+
 class ToolFaceForces {
  public:
   /// Labels the solver's kTool particles by the face nearest each (tool frame: their position

@@ -28,6 +28,7 @@ sph::OrthogonalResult fake(const sph::OrthogonalSpec& s) {
   r.chip_thickness_um = 150 * (1 + 0.001 * dx * dx);
   r.particles = long(100 * p * p), r.steps = long(1000 * p), r.wall_s = p * p * p * 1e-3;
   r.steady_found = true;
+  r.tool_faces = {{"rake_face", r.fc_n_per_mm - 0.5 * dx, r.ft_n_per_mm}, {"clearance_face", 0.5 * dx, 0}};
   return r;
 }
 }  // namespace
@@ -75,6 +76,10 @@ TEST(ConvergenceStudy, ReportsTextJsonAndPng) {
   const auto t = run_convergence(base_spec(), {4, 8, 12, 16}, 0.05, fake);
   const std::string text = convergence_table_text(t);
   EXPECT_NE(text.find("observed order 2.00"), std::string::npos) << text;
+  // each level's clearance-face share of Fc (the fake's 0.5 dx N/mm) is listed
+  EXPECT_NE(text.find("Fc_flank"), std::string::npos) << text;
+  EXPECT_DOUBLE_EQ(t.rows[0].fc_clearance_face_n_per_mm, 0.5 * 100 / 4);
+  EXPECT_NE(convergence_table_json(t).find("\"fc_clearance_face_n_per_mm\": 12.5"), std::string::npos);
   EXPECT_NE(convergence_table_json(t).find("\"recommended_particles_per_feed\": null"), std::string::npos);
   const std::string png = testing::TempDir() + "/convergence.png";
   write_convergence_png(png, t);
