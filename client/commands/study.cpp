@@ -179,7 +179,7 @@ struct SkipsOptions {
 
 struct CharacterisationOptions {
   sph::OrthogonalSpec spec = study::seed_characterisation_spec();
-  std::string feeds = "50,200,250", solver, format = "table";
+  std::string feeds = "50,200,250", solver, format = "table", fit_forces = "total";
   int realisations = 1, threads = 0;
 };
 
@@ -188,6 +188,7 @@ void run_characterisation_command(const CharacterisationOptions& o) {
   study::CharacterisationOptions co;
   co.realisations = o.realisations;
   co.threads = o.threads;
+  co.fit_forces = o.fit_forces;
   // One line per finished run: concurrent runs report only when done, so lines never interleave.
   co.on_run = [](const study::CharacterisationRun& r, std::size_t done, std::size_t total) {
     char buf[200];
@@ -274,6 +275,10 @@ void setup_study(CLI::App& app) {
   ch->add_option("--threads", h->threads, "runs at once, one OpenMP thread each (0 = the core count)")
       ->capture_default_str();
   ch->add_option("--solver", h->solver, "as in `sphcut orthogonal run`: " + solver_flag_help());
+  ch->add_option("--fit-forces", h->fit_forces,
+                 "total | chip: fit the tool's forces, or the chip's (rake face + cutting edge, the flank's "
+                 "rubbing left out)")
+      ->capture_default_str();
   ch->add_option("--format", h->format, "table | json")->capture_default_str();
   ch->callback([h]() { run_characterisation_command(*h); });
 }

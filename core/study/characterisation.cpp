@@ -42,6 +42,8 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
     throw InvalidArgument("feeds_um", "needs at least two distinct feeds");
   require_in_range("realisations", o.realisations, 1, 1000);
   require_in_range("threads", o.threads, 0, 256);
+  if (o.fit_forces != "total" && o.fit_forces != "chip")
+    throw InvalidArgument("fit_forces", "must be total or chip, got " + o.fit_forces);
   sph::require_ensemble_seeds("realisation_seed", base.realisation_seed, o.realisations);
   const auto t0 = std::chrono::steady_clock::now();
   const int n = o.realisations;
@@ -70,9 +72,25 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
     t.particle_steps += double(done[i].result.particles) * double(done[i].result.steps);
   }
 
+  t.fit_forces = o.fit_forces;
+  const bool chip = o.fit_forces == "chip";
   std::vector<RunForces> forces;
-  for (const auto& r : t.runs)
-    forces.push_back({r.feed_um, r.result.fc_n_per_mm, r.result.ft_n_per_mm, r.result.chip_thickness_um});
+  for (std::size_t i = 0; i < t.runs.size(); ++i) {
+    const auto& r = t.runs[i];
+    double flank_fc = 0, flank_ft = 0;
+    if (chip) {
+      if (r.result.tool_faces.empty())
+        throw InvalidArgument("fit_forces", "chip needs the runs' force split by tool face (a run has none)");
+      for (sph::ToolFace face : {sph::ToolFace::kClearanceFace, sph::ToolFace::kWearLand}) {
+        const sph::ToolFaceForce f = sph::face_force(r.result.tool_faces, face);
+        flank_fc += f.fc_n_per_mm, flank_ft += f.ft_n_per_mm;
+      }
+      if (r.realisation == 0) t.flank_fc_n_per_mm.push_back(0), t.flank_ft_n_per_mm.push_back(0);
+      t.flank_fc_n_per_mm.back() += flank_fc / n, t.flank_ft_n_per_mm.back() += flank_ft / n;
+    }
+    forces.push_back({r.feed_um, r.result.fc_n_per_mm - flank_fc, r.result.ft_n_per_mm - flank_ft,
+                      r.result.chip_thickness_um});
+  }
   EnsembleFit e = fit_ensemble(forces, n, base.rake_deg);
   t.feeds = std::move(e.feeds);
   t.fit = e.fit;
@@ -116,6 +134,15 @@ std::string characterisation_text(const CharacterisationTiming& t) {
   }
   const auto& f = t.fit;
   if (!t.fit_note.empty()) out += "note: " + t.fit_note + "\n";
+  if (t.fit_forces == "chip") {
+    out += "fitted to the chip's forces (rake face + cutting edge); left out, the flank's mean Fc / Ft (N/mm):";
+    for (std::size_t k = 0; k < t.flank_fc_n_per_mm.size() && k < t.feeds.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "  %.0f um %.2f / %.2f", t.feeds[k].feed_um, t.flank_fc_n_per_mm[k],
+                    t.flank_ft_n_per_mm[k]);
+      out += buf;
+    }
+    out += "\n";
+  }
   std::snprintf(buf, sizeof buf,
                 "fit%s: Kte %.2f N/mm, Kre %.2f N/mm, Ktc %.1f N/mm2, Kfc %.1f N/mm2; phi_c %.2f deg, tau_s %.1f MPa, "
                 "beta_a %.2f deg\n",
@@ -182,6 +209,9 @@ std::string characterisation_json(const CharacterisationTiming& t) {
                    {"feeds", feeds},
                    {"fit_on_mean_forces", fit_json(f)},
                    {"fit_note", t.fit_note},
+                   {"fit_forces", t.fit_forces},
+                   {"flank_fc_n_per_mm", t.flank_fc_n_per_mm},
+                   {"flank_ft_n_per_mm", t.flank_ft_n_per_mm},
                    {"realisation_fits", fits},
                    {"error_method", "standard error of the mean over the per-realisation fits"},
                    {"error",

@@ -25,6 +25,10 @@ struct CharacterisationRun {
 
 struct CharacterisationTiming {
   int realisations = 1, threads = 1;     ///< ensemble size per feed; runs at once
+  std::string fit_forces = "total";      ///< CharacterisationOptions::fit_forces
+  /// With fit_forces "chip": the flank's (clearance face + wear land) Fc and Ft left out, mean
+  /// over each feed's runs, in feed order (N/mm).
+  std::vector<double> flank_fc_n_per_mm, flank_ft_n_per_mm;
   std::vector<CharacterisationRun> runs;  ///< feed-major: feed 0 realisations 0..N-1, feed 1, ...
   std::vector<CharacterisationFeed> feeds;
   coeff::OrthogonalFit fit{};             ///< on the mean Fc, Ft, hc of each feed
@@ -41,6 +45,13 @@ struct CharacterisationOptions {
   int threads = 0;       ///< runs at once, each with one OpenMP thread, [0, 256]; 0 = the core count
   /// Called once per finished run (serialised, in finishing order); may be empty.
   std::function<void(const CharacterisationRun&, std::size_t done, std::size_t total)> on_run;
+  /// Which forces the lines are fitted to: "total" (the tool's, the default) or "chip" (rake
+  /// face and cutting edge only: the clearance face and wear land, the flank's rubbing, left
+  /// out; the run's tool_faces split). Why: with particle contact the flank's share carries the
+  /// resolution error and, at a fixed ppf, grows with the feed (core/sph/cutting/README.md,
+  /// session 15); the chip's own forces converge. InvalidArgument "fit_forces" otherwise, or
+  /// when a run has no split.
+  std::string fit_forces = "total";
 };
 
 /// The seed's Table 3 case: AA7075-T6, rake 0, clearance 7, edge radius 20 um, 10 m/s.

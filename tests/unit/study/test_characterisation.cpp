@@ -29,6 +29,51 @@ sph::OrthogonalResult seed_lines(const sph::OrthogonalSpec& s) {
 }
 }  // namespace
 
+// With the fit on the chip's forces, a flank force that grows with the feed (as the particle
+// contact's does at a fixed ppf: 0.4 Fc-like share, here 600 h + 10 N/mm) is left out and the seed's
+// lines come back exactly; fitted to the total it raises the slopes.
+TEST(Characterisation, ChipForceFitLeavesTheFlankOut) {
+  auto with_flank = [](const sph::OrthogonalSpec& s) {
+    sph::OrthogonalResult r = seed_lines(s);
+    const double h = s.feed_um * 1e-3, flank_fc = 10 + 600 * h, flank_ft = 5 + 300 * h;
+    r.tool_faces = {{"rake_face", r.fc_n_per_mm - 1, r.ft_n_per_mm - 2},
+                    {"cutting_edge", 1, 2},
+                    {"clearance_face", flank_fc, flank_ft}};
+    r.fc_n_per_mm += flank_fc, r.ft_n_per_mm += flank_ft;
+    return r;
+  };
+  CharacterisationOptions chip;
+  chip.fit_forces = "chip";
+  const auto c = time_characterisation(seed_characterisation_spec(), {50, 200, 250}, with_flank, chip);
+  EXPECT_NEAR(c.fit.ktc_n_per_mm2, 1744.4, 1e-6);
+  EXPECT_NEAR(c.fit.kfc_n_per_mm2, 1397.6, 1e-6);
+  EXPECT_NEAR(c.fit.kte_n_per_mm, 15, 1e-6);
+  EXPECT_NEAR(c.fit.shear_angle_deg, 33.7, 1e-6);
+  ASSERT_EQ(c.flank_fc_n_per_mm.size(), 3u);
+  EXPECT_NEAR(c.flank_fc_n_per_mm[1], 10 + 600 * 0.2, 1e-9);
+  EXPECT_NEAR(c.flank_ft_n_per_mm[2], 5 + 300 * 0.25, 1e-9);
+  EXPECT_NE(characterisation_text(c).find("fitted to the chip's forces"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(characterisation_json(c))["fit_forces"], "chip");
+  const auto total = time_characterisation(seed_characterisation_spec(), {50, 200, 250}, with_flank);
+  EXPECT_NEAR(total.fit.ktc_n_per_mm2, 1744.4 + 600, 1e-6);
+  EXPECT_TRUE(total.flank_fc_n_per_mm.empty());
+  // an unknown choice, and a chip fit over runs without the split, are refused by name
+  CharacterisationOptions bad;
+  bad.fit_forces = "rake";
+  try {
+    time_characterisation(seed_characterisation_spec(), {50, 200}, with_flank, bad);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "fit_forces");
+  }
+  try {
+    time_characterisation(seed_characterisation_spec(), {50, 200}, seed_lines, chip);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "fit_forces");
+  }
+}
+
 TEST(Characterisation, FitsTheSeedCoefficientsFromExactLines) {
   const auto t = time_characterisation(seed_characterisation_spec(), {50, 200, 250}, seed_lines);
   ASSERT_EQ(t.runs.size(), 3u);
