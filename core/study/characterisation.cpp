@@ -75,8 +75,7 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
   t.fit_forces = o.fit_forces;
   const bool chip = o.fit_forces == "chip";
   std::vector<RunForces> forces;
-  for (std::size_t i = 0; i < t.runs.size(); ++i) {
-    const auto& r = t.runs[i];
+  for (const auto& r : t.runs) {  // feed-major, so a feed's realisations follow each other
     double flank_fc = 0, flank_ft = 0;
     if (chip) {
       if (r.result.tool_faces.empty())
