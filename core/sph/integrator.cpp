@@ -343,21 +343,20 @@ double SolverState::step() {
                           ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(), quadratic, threads);
 
   // Tool force from the SPH sums, taken before the hook adds its accelerations.
+  // With groups (Solver::set_tool_force_groups) the same sums by group, in the same loop.
   double fx = 0, fy = 0;
+  for (auto& f : f_tool_groups) f.setZero();
+  const bool grouped = !f_tool_groups.empty();
   for (std::size_t a = 0; a < n; ++a)
     if (rigid_mask[a]) {
       fx += p.mass_kg_per_m[a] * ax[a];
       fy += p.mass_kg_per_m[a] * ay[a];
-    }
-  if (!f_tool_groups.empty()) {  // the same sums by group (a separate loop keeps the one above as it was)
-    for (auto& f : f_tool_groups) f.setZero();
-    for (std::size_t a = 0; a < n; ++a)
-      if (rigid_mask[a]) {
+      if (grouped) {
         const auto id = std::size_t(p.id[a]);
         const std::size_t g = id < tool_group_of_id.size() ? tool_group_of_id[id] : 0;
         f_tool_groups[g] += p.mass_kg_per_m[a] * Eigen::Vector2d(ax[a], ay[a]);
       }
-  }
+    }
   Eigen::Vector2d f_hook(0, 0);
   // The hook only adds to ax, ay: its power on the material is the change of sum m a.v (the sum
   // after it is taken in the loop below, which saves a parallel region).

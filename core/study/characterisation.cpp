@@ -100,13 +100,6 @@ CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, co
   return t;
 }
 
-namespace {
-// The clearance face's part of a run's forces (zero when the run has no split).
-sph::ToolFaceForce clearance_face_force(const sph::OrthogonalResult& r) {
-  return sph::face_force(r.tool_faces, sph::ToolFace::kClearanceFace);
-}
-}  // namespace
-
 std::string characterisation_text(const CharacterisationTiming& t) {
   std::string out;
   char buf[320];
@@ -115,7 +108,7 @@ std::string characterisation_text(const CharacterisationTiming& t) {
                 "steps", "wall_s", "cpu_s", "Fc_N/mm", "Ft_N/mm", "hc_um", "Fc_flank", "Ft_flank");
   out += buf;
   for (const auto& r : t.runs) {
-    const sph::ToolFaceForce flank = clearance_face_force(r.result);
+    const sph::ToolFaceForce flank = sph::face_force(r.result.tool_faces, sph::ToolFace::kClearanceFace);
     std::snprintf(buf, sizeof buf, "%8.1f %4d %9ld %8ld %8.1f %8.1f %9.2f %9.2f %9.2f %10.2f %10.2f\n", r.feed_um,
                   r.realisation, r.result.particles, r.result.steps, r.result.wall_s, r.cpu_s, r.result.fc_n_per_mm,
                   r.result.ft_n_per_mm, r.result.chip_thickness_um, flank.fc_n_per_mm, flank.ft_n_per_mm);
@@ -177,7 +170,8 @@ std::string characterisation_json(const CharacterisationTiming& t) {
                           {"friction_angle_deg", f.friction_angle_deg}};
   };
   nlohmann::json runs = nlohmann::json::array(), feeds = nlohmann::json::array(), fits = nlohmann::json::array();
-  for (const auto& r : t.runs)
+  for (const auto& r : t.runs) {
+    const sph::ToolFaceForce flank = sph::face_force(r.result.tool_faces, sph::ToolFace::kClearanceFace);
     runs.push_back({{"feed_um", r.feed_um},
                     {"realisation", r.realisation},
                     {"particles", r.result.particles},
@@ -187,8 +181,9 @@ std::string characterisation_json(const CharacterisationTiming& t) {
                     {"fc_n_per_mm", r.result.fc_n_per_mm},
                     {"ft_n_per_mm", r.result.ft_n_per_mm},
                     {"chip_thickness_um", r.result.chip_thickness_um},
-                    {"clearance_face_fc_n_per_mm", clearance_face_force(r.result).fc_n_per_mm},
-                    {"clearance_face_ft_n_per_mm", clearance_face_force(r.result).ft_n_per_mm}});
+                    {"clearance_face_fc_n_per_mm", flank.fc_n_per_mm},
+                    {"clearance_face_ft_n_per_mm", flank.ft_n_per_mm}});
+  }
   for (const auto& f : t.feeds)
     feeds.push_back({{"feed_um", f.feed_um},
                      {"fc_n_per_mm", stat_json(f.fc_n_per_mm)},

@@ -20,7 +20,11 @@ PenaltyContact::PenaltyContact(ToolProfile tool, SceneLayout layout, double spee
 
 Eigen::Vector2d PenaltyContact::particle_force(const Eigen::Vector2d& p, const Eigen::Vector2d& v_rel,
                                                double mass) const {
-  const ToolDistance q = tool_.query(p);
+  return contact_force(tool_.query(p), v_rel, mass);
+}
+
+Eigen::Vector2d PenaltyContact::contact_force(const ToolDistance& q, const Eigen::Vector2d& v_rel,
+                                              double mass) const {
   const double gap = standoff_m_ - q.distance_m;
   if (gap <= 0) return Eigen::Vector2d::Zero();
   const double vn = v_rel.dot(q.normal);
@@ -50,13 +54,14 @@ Eigen::Vector2d PenaltyContact::operator()(const ParticleSet& ps, std::vector<do
     // Quick cull: the tool lies above its lowest point (y = 0) and behind its rake plane.
     if (p.y() < -standoff_m_ || tool_.rake_plane_distance_m(p) > standoff_m_) continue;
     const Eigen::Vector2d v(ps.vx_m_per_s[i] - v_tool.x(), ps.vy_m_per_s[i] - v_tool.y());
-    const Eigen::Vector2d f = particle_force(p, v, ps.mass_kg_per_m[i]);
+    const ToolDistance q = tool_.query(p);
+    const Eigen::Vector2d f = contact_force(q, v, ps.mass_kg_per_m[i]);
     if (f.x() == 0 && f.y() == 0) continue;
     ax[i] += f.x() / ps.mass_kg_per_m[i];
     ay[i] += f.y() / ps.mass_kg_per_m[i];
     fx -= f.x();
     fy -= f.y();
-    face_force_[static_cast<std::size_t>(tool_.face_of(p))] -= f;
+    face_force_[static_cast<std::size_t>(tool_.face_of_normal(q.normal))] -= f;
   }
   return {fx, fy};
 }

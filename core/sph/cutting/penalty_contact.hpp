@@ -43,6 +43,10 @@ class PenaltyContact {
                                  double mass_kg_per_m) const;
 
  private:
+  // The force for a particle at query result q (shared by particle_force and the contact loop,
+  // which also needs q's face).
+  Eigen::Vector2d contact_force(const ToolDistance& q, const Eigen::Vector2d& v_rel, double mass) const;
+
   ToolProfile tool_;
   SceneLayout layout_;
   double speed_, stiffness_, standoff_m_;

@@ -85,6 +85,8 @@ ToolProfile::ToolProfile(const ToolGeometry& g, double extent_m) : geometry_(g),
   for (auto& v : inner_) v -= ref;
   for (auto& h : planes_) h.offset -= h.n.dot(ref);
   rake_normal_ = n_rake;
+  flank_normal_ = n_flank;
+  land_normal_ = Eigen::Vector2d(std::sin(w), -std::cos(w));
   rake_offset_m_ = planes_[0].offset;
 }
 
@@ -124,18 +126,15 @@ const char* tool_face_name(ToolFace face) {
   return "unknown";
 }
 
-ToolFace ToolProfile::face_of(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d n = query(p).normal;
+ToolFace ToolProfile::face_of_normal(const Eigen::Vector2d& n) const {
   constexpr double kSame = 1 - 1e-9;  // a face's own normal, to round-off
-  const double c = geometry_.clearance_deg * kDeg, w = geometry_.wear_angle_deg * kDeg;
-  const Eigen::Vector2d n_flank(std::sin(c), -std::cos(c)), n_land(std::sin(w), -std::cos(w));
   if (n.dot(rake_normal_) >= kSame) return ToolFace::kRakeFace;
-  if (n.dot(n_flank) >= kSame) return ToolFace::kClearanceFace;
+  if (n.dot(flank_normal_) >= kSame) return ToolFace::kClearanceFace;
   const bool land = geometry_.wear_land_m > 0;
-  if (land && n.dot(n_land) >= kSame) return ToolFace::kWearLand;
+  if (land && n.dot(land_normal_) >= kSame) return ToolFace::kWearLand;
   if (n.y() >= kSame || n.x() >= kSame) return ToolFace::kBack;  // the closing faces, far from the cut
   // A corner arc: the normals between the land's and the flank's belong to the land's rear corner.
-  if (land && cross(n_land, n) > 0 && cross(n, n_flank) > 0) return ToolFace::kWearLand;
+  if (land && cross(land_normal_, n) > 0 && cross(n, flank_normal_) > 0) return ToolFace::kWearLand;
   return ToolFace::kCuttingEdge;
 }
 

@@ -55,7 +55,10 @@ class ToolProfile {
   double signed_distance_m(const Eigen::Vector2d& p_m) const { return query(p_m).distance_m; }
 
   /// The face whose surface is nearest to p (tool frame; inside or outside the tool).
-  ToolFace face_of(const Eigen::Vector2d& p_m) const;
+  ToolFace face_of(const Eigen::Vector2d& p_m) const { return face_of_normal(query(p_m).normal); }
+  /// The face with this outward unit normal at the nearest surface point (from query(), for a
+  /// caller that has queried already).
+  ToolFace face_of_normal(const Eigen::Vector2d& normal) const;
 
   /// Points on the curve at depth `depth_m` >= 0 inside the surface (0 = the surface itself),
   /// spaced `spacing_m` along the curve, kept only within `radius_m` of the origin.
@@ -78,7 +81,7 @@ class ToolProfile {
   ToolGeometry geometry_;
   std::vector<HalfPlane> planes_;       // the sharp (or worn) tool, tool frame
   std::vector<Eigen::Vector2d> inner_;  // planes shifted inwards by the edge radius, clipped
-  Eigen::Vector2d rake_normal_;
+  Eigen::Vector2d rake_normal_, flank_normal_, land_normal_;
   double rake_offset_m_ = 0;
   double box_m_ = 0;
 };
