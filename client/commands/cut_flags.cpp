@@ -27,6 +27,8 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_contact(f.contact);
   s->set_friction(f.friction);
   s->set_tool_backstop_dx(f.tool_backstop_dx);
+  if (f.wall_friction) s->set_wall_friction(*f.wall_friction);
+  s->set_wall_friction_faces(f.wall_friction_faces);
   s->set_kernel(f.kernel);
   s->set_velocity_scale_thermal(f.velocity_scale_thermal);
   s->set_conduction(f.conduction);
@@ -61,6 +63,11 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--friction", f.friction, "Coulomb friction, penalty contact only");
   cmd->add_option("--tool-backstop-dx", f.tool_backstop_dx,
                   "particle contact: push out particles deeper than this many dx inside the tool (0 = off)");
+  cmd->add_option_function<double>(
+      "--wall-friction", [&f](const double& mu) { f.wall_friction = mu; },
+      "particle contact: Coulomb bound mu on the tool wall's traction, [0, 2] (default: off, the sticking wall)");
+  cmd->add_option("--wall-friction-faces", f.wall_friction_faces,
+                  "where --wall-friction acts: flank (wear land + clearance face; default) | all");
   cmd->add_option("--kernel", f.kernel, "cubic | wendland");
   cmd->add_option("--velocity-scale-thermal", f.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale; "

@@ -4,6 +4,7 @@
 // their translation into proto specs. Same flag names and meanings as `sphcut orthogonal run`.
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct CutFlags {
   double workpiece_margin_um = 0, workpiece_depth_um = 0, tool_backstop_dx = 0;
   std::string contact, kernel;
   double friction = 0;
+  std::optional<double> wall_friction;             // unset = off (the sticking wall)
+  std::string wall_friction_faces;                 // "" = flank
   std::string velocity_scale_thermal, conduction;  // "" = the server's default (consistent, auto)
   double steady_stop_tol = 0, active_zone_feeds = 0;
   int threads = 0;                                 // 0 = the service's per-job budget
@@ -27,7 +30,7 @@ struct CutFlags {
 
 /// Adds --material, --rake-deg, --clearance-deg, --edge-radius-um, --wear-land-um,
 /// --wear-angle-deg, --speed-m-per-s, --particles-per-feed, --cut-length-mm,
-/// --velocity-scale, --mass-scale, --contact, --friction, --kernel, --velocity-scale-thermal,
+/// --velocity-scale, --mass-scale, --contact, --friction, --wall-friction, --wall-friction-faces, --kernel, --velocity-scale-thermal,
 /// --conduction, --steady-stop-tol, --active-zone-feeds, --threads, --solver.
 void add_cut_flags(CLI::App* cmd, CutFlags& flags);
 

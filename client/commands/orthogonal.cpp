@@ -132,8 +132,16 @@ nlohmann::json tool_faces_json(const std::vector<sph::ToolFaceForce>& faces) {
   return j;
 }
 
+// The wall-friction counts, only for a run that had it (its settings say so).
+void add_wall_friction(nlohmann::json& j, const sph::OrthogonalResult& r) {
+  if (r.wall_bounded_particles == 0) return;
+  j["wall_friction"] = {{"bounded_particles", r.wall_bounded_particles},
+                        {"slipping_per_step", r.wall_slipping_per_step},
+                        {"released_per_step", r.wall_released_per_step}};
+}
+
 nlohmann::json result_json(const sph::OrthogonalResult& r) {
-  return {{"fc_n_per_mm", r.fc_n_per_mm},
+  nlohmann::json j = {{"fc_n_per_mm", r.fc_n_per_mm},
           {"fc_stderr_n_per_mm", r.fc_stderr_n_per_mm},
           {"ft_n_per_mm", r.ft_n_per_mm},
           {"ft_stderr_n_per_mm", r.ft_stderr_n_per_mm},
@@ -174,7 +182,10 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"real_peclet_number", r.real_peclet_number},
           {"conductivity_w_per_m_k", r.conductivity_w_per_m_k},
           {"settings", nlohmann::json::parse(r.settings_json)}};
+  add_wall_friction(j, r);
+  return j;
 }
+
 
 // The run file, its picture and restarts live where the run does.
 void run_remote(const OrthogonalOptions& o, const sph::OrthogonalSpec& spec) {
@@ -251,6 +262,9 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
               r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
   std::printf("%ld particles (%zu runaway retired), %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles,
               r.retired_particles, r.steps, r.wall_s, r.particle_steps_per_s);
+  if (r.wall_bounded_particles > 0)
+    std::printf("wall friction: %zu tool particles bounded, per step %.1f slipping (%.1f let go)\n",
+                r.wall_bounded_particles, r.wall_slipping_per_step, r.wall_released_per_step);
   std::printf("temperature: max %.0f K, %.2f %% of the workpiece at or above melting%s\n", r.max_temperature_k,
               100 * r.molten_fraction, r.molten_fraction > 0 ? " (zero strength there: check the contact layer)" : "");
   std::printf("economy: cut %.3f mm%s, %.1f %% of particle-steps held (active zone), conduction %s "
@@ -295,6 +309,12 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--tool-backstop-dx", s.tool_backstop_dx,
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
                   "[0, 1] (0 = off)")
+      ->capture_default_str();
+  run->add_option_function<double>(
+      "--wall-friction", [&s](const double& mu) { s.wall_friction = mu; },
+      "particle contact: Coulomb bound mu on the tool wall's traction (|tau| <= mu p; the wall lets go where it "
+          "would pull), [0, 2] (default: off, the sticking wall)");
+  run->add_option("--wall-friction-faces", s.wall_friction_faces, "where --wall-friction acts: flank (wear land + clearance face) | all")
       ->capture_default_str();
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
   run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "

@@ -342,6 +342,18 @@ double SolverState::step() {
                            txy.data(), tyy.data(), rigid_mask.data()},
                           ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(), quadratic, threads);
 
+  // The wall's Coulomb bound corrects the pair sums before anything reads them (tool force, ledger, update).
+  if (!wall_friction.normal_of_id.empty()) {
+    const WallFrictionInputs wi{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(),
+                                vol.data(),   p.kind.data(), p.id.data(), cxx.data(), cxy.data(), cyx.data(),
+                                cyy.data(),   bxx.data(),    bxy.data(),  byy.data()};
+    const WallFrictionOutputs wo{ax.data(),       ay.data(),       lxx.data(),      lxy.data(),      lyx.data(),
+                                 lyy.data(),      tool_gxx.data(), tool_gxy.data(), tool_gyx.data(), tool_gyy.data()};
+    const WallFrictionStats ws = bound_tool_wall_traction(grid, n, wi, wo, wall_friction, opt.kernel, h);
+    wall_slip_particle_steps += ws.slipping_particles;
+    wall_release_particle_steps += ws.released_particles;
+  }
+
   // Tool force from the SPH sums, taken before the hook adds its accelerations.
   // With groups (Solver::set_tool_force_groups) the same sums by group, in the same loop.
   double fx = 0, fy = 0;

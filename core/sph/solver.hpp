@@ -63,6 +63,18 @@ class Solver {
   void set_tool_force_groups(std::vector<std::uint8_t> group_of_id, int groups);
   const std::vector<Eigen::Vector2d>& tool_force_by_group_n_per_m() const;
 
+  /// Coulomb bound on the tool particles' wall (tool_wall_friction.hpp): normal_of_id[id] is the
+  /// outward unit normal of the kTool particle with that id, zero (or an id the vector does not
+  /// reach) for a particle left sticking; friction_coefficient >= 0. From the next step on.
+  /// Throws InvalidArgument ("wall_friction") for a negative or non-finite coefficient, a normal
+  /// that is neither zero nor unit, or options without tool stress from the material (no
+  /// borrowed stress to bound) or with the second-order gradient (its forces are not pair terms).
+  void set_tool_wall_friction(std::vector<Eigen::Vector2d> normal_of_id, double friction_coefficient);
+  /// Tool particles whose traction the bound scaled (slipped or let go), summed over the steps
+  /// so far, and of those the ones that let go (the wall would have pulled).
+  long wall_slip_particle_steps() const;
+  long wall_release_particle_steps() const;
+
   /// External-force hook (penalty contact): adds accelerations (m/s^2) to ax, ay (sized like the
   /// particle set, current order) and returns the force ON the tool (N/m). Called once per
   /// derivative evaluation after the internal forces, with the time of the evaluation.

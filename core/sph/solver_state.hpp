@@ -12,6 +12,7 @@
 #include "core/sph/neighbour_grid.hpp"
 #include "core/sph/quadratic_gradient.hpp"
 #include "core/sph/tool_boundary.hpp"
+#include "core/sph/tool_wall_friction.hpp"
 #include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
@@ -38,6 +39,8 @@ class SolverState {
   Eigen::Vector2d v_tool{0, 0}, f_tool{0, 0};
   std::vector<std::uint8_t> tool_group_of_id;  // Solver::set_tool_force_groups (empty: no split)
   std::vector<Eigen::Vector2d> f_tool_groups;
+  WallFriction wall_friction;  // Solver::set_tool_wall_friction (no normals: no bound)
+  long wall_slip_particle_steps = 0, wall_release_particle_steps = 0;
   Solver::ExternalForce external;
   // active zone: held particles of this step (empty = none) and the running count of held ones
   Solver::FreezeRule freeze;

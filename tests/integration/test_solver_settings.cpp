@@ -100,6 +100,18 @@ class SolverSettingsTest : public ::testing::Test {
   std::unique_ptr<ServerProcess> server_;
 };
 
+// Wall friction (a presence field: 0 = frictionless is a value) reaches the run's settings, and an
+// unset one stays out of them (the cache key of runs without it is unchanged).
+TEST_F(SolverSettingsTest, WallFrictionRoundTripsIntoTheRunsSettings) {
+  v1::OrthogonalSpec spec = orthogonal_spec(100);
+  spec.mutable_solver()->set_wall_friction(0);
+  spec.mutable_solver()->set_wall_friction_faces("all");
+  const nlohmann::json got = run_settings(spec)["spec"];
+  EXPECT_EQ(got["wall_friction"], 0.0);
+  EXPECT_EQ(got["wall_friction_faces"], "all");
+  EXPECT_FALSE(run_settings(orthogonal_spec(100))["spec"].contains("wall_friction"));
+}
+
 TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   v1::OrthogonalSpec spec = orthogonal_spec(100);
   *spec.mutable_solver() = all_options_changed();
@@ -171,6 +183,17 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.workpiece_margin_um", [](auto& s) { s.set_workpiece_margin_um(-1); }},
       {"solver.workpiece_depth_um", [](auto& s) { s.set_workpiece_depth_um(60000); }},
       {"solver.tool_backstop_dx", [](auto& s) { s.set_tool_backstop_dx(2); }},
+      {"solver.wall_friction", [](auto& s) { s.set_wall_friction(3); }},
+      {"solver.wall_friction",
+       [](auto& s) {
+         s.set_contact("penalty");
+         s.set_wall_friction(0.5);
+       }},
+      {"solver.wall_friction_faces",
+       [](auto& s) {
+         s.set_wall_friction(0.5);
+         s.set_wall_friction_faces("rake");
+       }},
       {"solver.tool_backstop_dx",
        [](auto& s) {
          s.set_contact("penalty");

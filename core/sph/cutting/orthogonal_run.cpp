@@ -163,6 +163,12 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
                   {t->second.begin(), t->second.begin() + std::min(t->second.size(), fc.size())});
   }
 
+  std::size_t wall_bounded = 0;
+  if (spec.wall_friction) {
+    auto normals = wall_friction_normals(spec, tool, solver.particles(), tool_position_m(scene, v_sim, solver.time_s()));
+    for (const auto& nrm : normals) wall_bounded += nrm.squaredNorm() > 0;
+    solver.set_tool_wall_friction(std::move(normals), *spec.wall_friction);
+  }
   if (spec.active_zone_feeds > 0) solver.set_freeze_rule(active_zone_rule(spec, scene, v_sim));
 
   OrthogonalResult r;
@@ -318,6 +324,12 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.energy = solver.energy();
   r.energy_imbalance = r.energy.imbalance;
   r.retired_particles = strays.retired();
+  if (spec.wall_friction) {
+    const double steps_run = double(std::max(1L, solver.steps() - steps0));
+    r.wall_bounded_particles = wall_bounded;
+    r.wall_slipping_per_step = double(solver.wall_slip_particle_steps()) / steps_run;
+    r.wall_released_per_step = double(solver.wall_release_particle_steps()) / steps_run;
+  }
   {
     const ParticleSet& ps = solver.particles();
     std::size_t work = 0, molten = 0;

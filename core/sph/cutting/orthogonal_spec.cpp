@@ -75,6 +75,21 @@ void validate(const OrthogonalSpec& s) {
   if (s.friction > 0 && s.contact != "penalty")
     throw InvalidArgument("friction", "a Coulomb coefficient applies only to --contact penalty (with tool "
                                       "particles friction emerges from the particle interactions)");
+  if (s.wall_friction) {
+    require_in_range("wall_friction", *s.wall_friction, 0, 2);
+    if (s.contact != "particles")
+      throw InvalidArgument("wall_friction", "bounds the tool particles' wall: only with --contact particles (the "
+                                             "penalty contact has --friction)");
+    if (!s.solver.tool_stress_from_material)
+      throw InvalidArgument("wall_friction", "needs solver.tool_stress_from_material = true (the wall's borrowed "
+                                             "stress is what it bounds)");
+    if (s.solver.second_order_gradient)
+      throw InvalidArgument("wall_friction", "not with solver.second_order_gradient (its forces are not pair terms)");
+  }
+  if (s.wall_friction_faces != "flank" && s.wall_friction_faces != "all")
+    throw InvalidArgument("wall_friction_faces", "must be 'flank' or 'all', got '" + s.wall_friction_faces + "'");
+  if (!s.wall_friction && s.wall_friction_faces != "flank")
+    throw InvalidArgument("wall_friction_faces", "needs wall_friction (the coefficient) too");
   require_in_range("threads", s.threads, 0, 256);
   if (s.realisation_seed < 0)  // the integer bound in full: require_in_range prints 2.14748e+09
     throw InvalidArgument("realisation_seed", "must be in [0, " + std::to_string(kMaxRealisationSeed) + "], got " +
@@ -177,6 +192,22 @@ std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, con
   return std::make_shared<PenaltyContact>(tool, layout, tool_speed_m_per_s, youngs_pa, po);
 }
 
+std::vector<Eigen::Vector2d> wall_friction_normals(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                   const ParticleSet& ps, const Eigen::Vector2d& origin) {
+  std::vector<Eigen::Vector2d> normals;
+  if (!spec.wall_friction) return normals;
+  const bool all = spec.wall_friction_faces == "all";
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kTool)) continue;
+    const auto id = std::size_t(ps.id[i]);
+    if (normals.size() <= id) normals.resize(id + 1, Eigen::Vector2d::Zero());
+    const ToolDistance d = tool.query(Eigen::Vector2d(ps.x_m[i] - origin.x(), ps.y_m[i] - origin.y()));
+    const ToolFace face = tool.face_of_normal(d.normal);
+    if (all || face == ToolFace::kWearLand || face == ToolFace::kClearanceFace) normals[id] = d.normal;
+  }
+  return normals;
+}
+
 std::string canonical_json(const OrthogonalSpec& s) {
   nlohmann::json j;
   j["material_name"] = s.material_name;
@@ -201,6 +232,10 @@ std::string canonical_json(const OrthogonalSpec& s) {
   if (s.workpiece_margin_um > 0) j["workpiece_margin_um"] = s.workpiece_margin_um;
   if (s.workpiece_depth_um > 0) j["workpiece_depth_um"] = s.workpiece_depth_um;
   if (s.tool_backstop_dx > 0) j["tool_backstop_dx"] = s.tool_backstop_dx;
+  if (s.wall_friction) {
+    j["wall_friction"] = *s.wall_friction;
+    j["wall_friction_faces"] = s.wall_friction_faces;
+  }
   j["contact"] = s.contact;
   j["friction"] = s.friction;
   j["realisation_seed"] = s.realisation_seed;

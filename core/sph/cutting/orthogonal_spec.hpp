@@ -5,10 +5,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "core/sph/cutting/tool_profile.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/material.hpp"
+#include "core/sph/particles.hpp"
 #include "core/sph/solver_options.hpp"
 
 namespace sphcut::sph {
@@ -37,6 +41,11 @@ struct OrthogonalSpec {
                                            ///< pushes out workpiece particles deeper than this many dx inside
                                            ///< the analytic tool surface, [0, 1]; 0 = off. Particles do slip
                                            ///< into the tool's particle wall at the edge (0.7-1.06 dx at x1)
+  /// "particles" only: a Coulomb bound mu on the tool particles' wall traction (|tau| <= mu p, and
+  /// the wall lets go where it would pull; tool_wall_friction.hpp), [0, 2]; unset = the sticking
+  /// wall. Needs solver.tool_stress_from_material (the default).
+  std::optional<double> wall_friction;
+  std::string wall_friction_faces = "flank";  ///< where it acts: "flank" (wear land + clearance face) | "all"
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
   int realisation_seed = 0;                ///< ensemble member: seeded ~1e-6 dx jitter of the initial
                                            ///< lattice (realisation.hpp), [0, 2^31 - 1]; 0 = unperturbed
@@ -119,6 +128,12 @@ class PenaltyContact;  // penalty_contact.hpp
 std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, const ToolProfile& tool,
                                                  const SceneLayout& layout, double tool_speed_m_per_s,
                                                  double youngs_pa);
+
+/// The outward normal of each tool particle by id where the spec's wall friction acts (zero
+/// elsewhere): the normal of its nearest surface point on the faces `wall_friction_faces` names.
+/// Empty without wall friction. tool_origin_m: where the tool frame's origin sits in the scene.
+std::vector<Eigen::Vector2d> wall_friction_normals(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                   const ParticleSet& particles, const Eigen::Vector2d& tool_origin_m);
 
 /// Stable JSON of every field that determines the answer (sorted keys, resolved material law,
 /// all solver options, solver version): the cache-key input. `threads` is left out (it does not

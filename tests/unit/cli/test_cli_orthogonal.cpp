@@ -93,6 +93,25 @@ TEST(CliOrthogonal, ToolBackstopReachesTheSpecAndNeedsParticleContact) {
                          "--tool-backstop-dx: applies only to --contact particles");
 }
 
+// Wall friction reaches the run's spec, reports what it bounded, and is refused by flag name.
+TEST(CliOrthogonal, WallFrictionReachesTheSpecAndReportsItsWall) {
+  const CliResult r = run_sphcut(kTinyCut + "--wall-friction 0.4 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["settings"]["spec"]["wall_friction"], 0.4);
+  EXPECT_EQ(j["settings"]["spec"]["wall_friction_faces"], "flank");
+  ASSERT_TRUE(j.contains("wall_friction"));
+  EXPECT_GT(j["wall_friction"]["bounded_particles"].get<double>(), 0);
+  EXPECT_GE(j["wall_friction"]["slipping_per_step"].get<double>(), j["wall_friction"]["released_per_step"].get<double>());
+  const CliResult plain = run_sphcut(kTinyCut + "--format json");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("wall_friction"));
+  expect_refused_by_name("--wall-friction 3", "--wall-friction: must be in [0, 2]");
+  expect_refused_by_name("--contact penalty --wall-friction 0.4", "--wall-friction: bounds the tool particles' wall");
+  expect_refused_by_name("--wall-friction 0.4 --wall-friction-faces rake",
+                         "--wall-friction-faces: must be 'flank' or 'all'");
+}
+
 // The spall limit reaches the run's solver settings in MPa (absent when off: the cache key stays),
 // and a negative one is refused by its key.
 TEST(CliOrthogonal, TensionCutoffReachesTheSettingsAndIsValidated) {

@@ -127,6 +127,49 @@ TEST(OrthogonalRun, CanonicalJsonIsStableAndSensitive) {
   EXPECT_EQ(canonical_json(a), canonical_json(b));
   b.edge_radius_um = 21;
   EXPECT_NE(canonical_json(a), canonical_json(b));
+  // wall friction: absent from the key when off (cached runs keep theirs), part of it when on
+  EXPECT_EQ(canonical_json(a).find("wall_friction"), std::string::npos);
+  auto c = coarse_spec(), d = coarse_spec();
+  c.wall_friction = 0.5;
+  d.wall_friction = 0.5;
+  d.wall_friction_faces = "all";
+  EXPECT_NE(canonical_json(a), canonical_json(c));
+  EXPECT_NE(canonical_json(c), canonical_json(d));
+}
+
+// Each wall-friction refusal names its field and says why.
+TEST(OrthogonalRun, WallFrictionIsValidatedByName) {
+  auto refused = [](const OrthogonalSpec& s, const std::string& field, const std::string& why) {
+    try {
+      validate(s);
+      ADD_FAILURE() << "accepted: " << field;
+    } catch (const sphcut::InvalidArgument& e) {
+      EXPECT_EQ(e.field(), field);
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  auto s = coarse_spec();
+  s.wall_friction = 0.0;  // frictionless is a valid bound
+  EXPECT_NO_THROW(validate(s));
+  s.wall_friction = 2.5;
+  refused(s, "wall_friction", "[0, 2]");
+  s.wall_friction = -0.1;
+  refused(s, "wall_friction", "[0, 2]");
+  s = coarse_spec();
+  s.wall_friction = 0.5;
+  s.contact = "penalty";
+  refused(s, "wall_friction", "--contact particles");
+  s = coarse_spec();
+  s.wall_friction = 0.5;
+  s.solver.tool_stress_from_material = false;
+  refused(s, "wall_friction", "tool_stress_from_material");
+  s = coarse_spec();
+  s.wall_friction = 0.5;
+  s.wall_friction_faces = "rake";
+  refused(s, "wall_friction_faces", "'flank' or 'all'");
+  s = coarse_spec();
+  s.wall_friction_faces = "all";  // the faces without a coefficient
+  refused(s, "wall_friction_faces", "needs wall_friction");
 }
 
 TEST(OrthogonalRun, CancelThenRestartFinishesTheRunFromTheLastSnapshot) {

@@ -66,7 +66,9 @@ TEST(ToolWallShear, PressureOnlyToolBoxLetsAShearedBlockSlip) {
 // perfectly plastic layer (JC B = C = 0, no softening: flow stress A) resting on fixed rows, over
 // the last half of a nominal shear of 1. Tool and base rows overhang the layer by 4 spacings at
 // each end so the contact length stays the layer's length.
-double sheared_layer_traction_pa(bool with_shear, double& k_pa) {
+// wall_mu >= 0: the tool rows' Coulomb bound (tool_wall_friction.hpp, normals facing the layer);
+// imbalance (if given): the energy ledger's at the end.
+double sheared_layer_traction_pa(bool with_shear, double& k_pa, double wall_mu = -1, double* imbalance = nullptr) {
   Material mat = find_material("AA7075-T6");
   mat.jc.b_pa = 0;
   mat.jc.c = 0;
@@ -81,7 +83,15 @@ double sheared_layer_traction_pa(bool with_shear, double& k_pa) {
   opt.threads = 1;
   opt.thermal_softening = false;
   opt.tool_shear_from_material = with_shear;
+  std::vector<Eigen::Vector2d> normals;
+  if (wall_mu >= 0)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == static_cast<std::uint8_t>(ParticleKind::kTool)) {
+        if (normals.size() <= std::size_t(p.id[i])) normals.resize(std::size_t(p.id[i]) + 1, Eigen::Vector2d::Zero());
+        normals[std::size_t(p.id[i])] = Eigen::Vector2d(0, -1);
+      }
   Solver s(std::move(p), mat, opt, dx);
+  if (wall_mu >= 0) s.set_tool_wall_friction(normals, wall_mu);
   const double v = 20.0, gap = (ny + 1) * dx, travel = 1.0 * gap;
   s.set_tool_velocity(v, 0.0);
   double sum = 0;
@@ -93,6 +103,7 @@ double sheared_layer_traction_pa(bool with_shear, double& k_pa) {
       ++count;
     }
   }
+  if (imbalance) *imbalance = s.energy().imbalance;
   return sum / count / (nx * dx);
 }
 
@@ -112,6 +123,23 @@ TEST(ToolWallShear, PressureOnlyToolSlipsOverAPlasticLayerAtAboutHalfItsShearFlo
   std::printf("traction %.1f MPa, k = %.1f MPa, ratio %.3f\n", traction / 1e6, k / 1e6, traction / k);
   EXPECT_GT(traction / k, 0.4);  // measured 0.550: a slipping wall, like a friction factor m ~ 0.55
   EXPECT_LT(traction / k, 0.7);
+}
+
+// The Coulomb bound on the same layer, which the rows only graze (no normal load): frictionless
+// and mu 0.5 both let the layer slip, so the tool drags it with what the bound leaves alone (the
+// artificial viscosity and stress of the pairs) only. The slip's power is booked: the ledger
+// closes as tightly as the sticking wall's.
+TEST(ToolWallShear, WallFrictionLetsAnUnpressedLayerSlipAndKeepsTheLedgerClosed) {
+  double k = 0, imbalance_stick = 0;
+  const double stick = sheared_layer_traction_pa(true, k, -1, &imbalance_stick);
+  for (const double mu : {0.0, 0.5}) {
+    double imbalance = 0;
+    const double traction = sheared_layer_traction_pa(true, k, mu, &imbalance);
+    std::printf("mu %.1f: traction %.1f MPa (sticking %.1f), k %.1f MPa, ratio %.3f; imbalance %.4f (sticking %.4f)\n",
+                mu, traction / 1e6, stick / 1e6, k / 1e6, traction / k, imbalance, imbalance_stick);
+    EXPECT_LT(traction / k, 0.25);  // measured 0.076 (mu 0) and 0.144 (mu 0.5), sticking 0.895
+    EXPECT_LT(imbalance, 0.01);  // measured 0.0000 / 0.0003, sticking 0.0003
+  }
 }
 
 }  // namespace
