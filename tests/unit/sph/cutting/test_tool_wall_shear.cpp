@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/error.hpp"
 #include "core/sph/material.hpp"
 #include "core/sph/solver.hpp"
 #include "tests/unit/sph/sph_test_blocks.hpp"
@@ -140,6 +141,40 @@ TEST(ToolWallShear, WallFrictionLetsAnUnpressedLayerSlipAndKeepsTheLedgerClosed)
     EXPECT_LT(traction / k, 0.25);  // measured 0.076 (mu 0) and 0.144 (mu 0.5), sticking 0.895
     EXPECT_LT(imbalance, 0.01);  // measured 0.0000 / 0.0003, sticking 0.0003
   }
+}
+
+// The solver refuses a bound it cannot apply, by the field's name.
+TEST(ToolWallShear, WallFrictionRefusesWhatItCannotBound) {
+  const Material mat = testing::elastic_material(70e9, 0.33, 2700);
+  auto solver_with = [&](SolverOptions opt) {
+    ParticleSet p;
+    testing::add_block(p, 4, 4, 1e-5, 0.0, 0.0, 2700, ParticleKind::kWorkpiece);
+    testing::add_block(p, 4, 2, 1e-5, 0.0, -2e-5, 2700, ParticleKind::kTool);
+    opt.threads = 1;
+    return Solver(std::move(p), mat, opt, 1e-5);
+  };
+  auto refused = [](Solver& s, std::vector<Eigen::Vector2d> normals, double mu) {
+    try {
+      s.set_tool_wall_friction(std::move(normals), mu);
+      ADD_FAILURE() << "accepted mu " << mu;
+    } catch (const InvalidArgument& e) {
+      EXPECT_EQ(e.field(), "wall_friction");
+    }
+  };
+  Solver s = solver_with({});
+  const std::vector<Eigen::Vector2d> up(24, Eigen::Vector2d(0, 1));
+  refused(s, up, -0.1);
+  refused(s, up, std::nan(""));
+  refused(s, {Eigen::Vector2d(0, 2)}, 0.5);  // not a unit normal
+  EXPECT_NO_THROW(s.set_tool_wall_friction(up, 0.5));
+  SolverOptions no_tool_stress;
+  no_tool_stress.tool_stress_from_material = false;
+  Solver t = solver_with(no_tool_stress);
+  refused(t, up, 0.5);
+  SolverOptions quadratic;
+  quadratic.second_order_gradient = true;
+  Solver q = solver_with(quadratic);
+  refused(q, up, 0.5);
 }
 
 }  // namespace
