@@ -96,6 +96,33 @@ TEST(OrthogonalRun, ToolFaceForcesAddUpToTheToolForce) {
   EXPECT_GT(p.tool_faces[2].ft_n_per_mm, 0);
 }
 
+// The sticking wall drags the flank through the layer that rides on it (a force that falls with
+// the spacing; core/sph/cutting/README.md, sessions 14-16). The Coulomb bound on the flank takes
+// that drag off: the clearance face keeps its pressure, and its cutting-direction force drops to
+// what the friction cone (plus the unbounded artificial viscosity) allows; the ledger stays closed.
+TEST(OrthogonalRun, WallFrictionTakesTheDragOffTheFlankAndKeepsTheLedgerClosed) {
+  auto s = coarse_spec();
+  const auto stick = run_orthogonal(s);
+  s.wall_friction = 0.5;
+  const auto slip = run_orthogonal(s);
+  const ToolFaceForce f0 = face_force(stick.tool_faces, ToolFace::kClearanceFace);
+  const ToolFaceForce f1 = face_force(slip.tool_faces, ToolFace::kClearanceFace);
+  std::printf("clearance face Fc / Ft: sticking %.1f / %.1f, mu 0.5 %.1f / %.1f N/mm; total Fc %.1f / %.1f; "
+              "imbalance %.4f / %.4f; bounded %zu, slipping %.1f, let go %.1f per step\n",
+              f0.fc_n_per_mm, f0.ft_n_per_mm, f1.fc_n_per_mm, f1.ft_n_per_mm, stick.fc_n_per_mm, slip.fc_n_per_mm,
+              stick.energy_imbalance, slip.energy_imbalance, slip.wall_bounded_particles, slip.wall_slipping_per_step,
+              slip.wall_released_per_step);
+  EXPECT_EQ(stick.wall_bounded_particles, 0u);
+  EXPECT_GT(slip.wall_bounded_particles, 10u);
+  EXPECT_GT(slip.wall_slipping_per_step, 0.0);
+  // measured: clearance face Fc / Ft 105.3 / -9.9 N/mm sticking (a drag with the face pulled
+  // down), 30.5 / 49.8 bounded (pressed); total Fc 301.7 / 235.1; imbalance 0.86 % / 1.03 %
+  EXPECT_LT(f1.fc_n_per_mm, 0.5 * f0.fc_n_per_mm);
+  EXPECT_GT(f1.ft_n_per_mm, 0.0);
+  EXPECT_LT(slip.fc_n_per_mm, stick.fc_n_per_mm);
+  EXPECT_LT(slip.energy_imbalance, 0.02);
+}
+
 TEST(OrthogonalRun, InvalidSpecNamesTheField) {
   auto s = coarse_spec();
   s.feed_um = -5;
