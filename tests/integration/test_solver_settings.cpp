@@ -54,6 +54,18 @@ v1::SolverSettings all_options_changed() {
   s.set_workpiece_margin_um(400);
   s.set_workpiece_depth_um(250);
   s.set_tool_backstop_dx(0.25);
+  // needs the tool's borrowed stress, which tool_stress_from_material above turns off: a run of
+  // these settings clears them (without_wall_friction)
+  s.set_wall_friction(0.3);
+  s.set_wall_friction_faces("all");
+  return s;
+}
+
+// The settings above that one run can take: the wall friction is validated against
+// tool_stress_from_material = false (WallFrictionRoundTripsIntoTheRunsSettings runs it).
+v1::SolverSettings without_wall_friction(v1::SolverSettings s) {
+  s.clear_wall_friction();
+  s.clear_wall_friction_faces();
   return s;
 }
 
@@ -114,7 +126,7 @@ TEST_F(SolverSettingsTest, WallFrictionRoundTripsIntoTheRunsSettings) {
 
 TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   v1::OrthogonalSpec spec = orthogonal_spec(100);
-  *spec.mutable_solver() = all_options_changed();
+  *spec.mutable_solver() = without_wall_friction(all_options_changed());
   const nlohmann::json got = run_settings(spec)["spec"];
   const v1::SolverSettings& p = spec.solver();
   EXPECT_EQ(got["velocity_scale_thermal"], p.velocity_scale_thermal());
@@ -287,8 +299,10 @@ TEST(SolverSettingsKey, EachOptionChangesTheCharacterizationHash) {
       if (!r->HasField(all, f)) continue;
       v1::CharacterizeSpec spec = seed_characterization();
       spec.mutable_solver()->CopyFrom(all);
-      for (int j = 0; j < d->field_count(); ++j)  // keep only field f
-        if (j != i) r->ClearField(spec.mutable_solver(), d->field(j));
+      // keep only field f (the faces with the coefficient they qualify: alone they are refused)
+      const bool faces = f->name() == "wall_friction_faces";
+      for (int j = 0; j < d->field_count(); ++j)
+        if (j != i && !(faces && d->field(j)->name() == "wall_friction")) r->ClearField(spec.mutable_solver(), d->field(j));
       const std::string key = server::characterization_hash(spec, *runner);
       if (f->name() == "threads")
         EXPECT_EQ(key, base) << runner->name();  // a resource, not physics
@@ -320,6 +334,7 @@ TEST(SolverSettingsConvert, EveryCoreSettingHasAnApiField) {
   with_workpiece.workpiece_margin_um = 300;
   with_workpiece.workpiece_depth_um = 200;
   with_workpiece.tool_backstop_dx = 0.25;
+  with_workpiece.wall_friction = 0.5;
   const auto core = nlohmann::json::parse(sph::canonical_json(with_workpiece));
   EXPECT_TRUE(core.contains("workpiece_margin_um") && core.contains("workpiece_depth_um"));
   const google::protobuf::Descriptor* d = v1::SolverSettings::descriptor();
