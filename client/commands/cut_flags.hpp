@@ -30,8 +30,9 @@ struct CutFlags {
 
 /// Adds --material, --rake-deg, --clearance-deg, --edge-radius-um, --wear-land-um,
 /// --wear-angle-deg, --speed-m-per-s, --particles-per-feed, --cut-length-mm,
-/// --velocity-scale, --mass-scale, --contact, --friction, --wall-friction, --wall-friction-faces, --kernel, --velocity-scale-thermal,
-/// --conduction, --steady-stop-tol, --active-zone-feeds, --threads, --solver.
+/// --velocity-scale, --mass-scale, --contact, --friction, --wall-friction, --wall-friction-faces,
+/// --kernel, --velocity-scale-thermal, --conduction, --steady-stop-tol, --active-zone-feeds,
+/// --threads, --solver.
 void add_cut_flags(CLI::App* cmd, CutFlags& flags);
 
 /// The orthogonal run at `feed_um` these flags describe. Throws InvalidArgument("--solver") for

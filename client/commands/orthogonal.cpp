@@ -186,7 +186,6 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
   return j;
 }
 
-
 // The run file, its picture and restarts live where the run does.
 void run_remote(const OrthogonalOptions& o, const sph::OrthogonalSpec& spec) {
 #ifdef SPHCUT_HAVE_REMOTE
@@ -313,8 +312,9 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option_function<double>(
       "--wall-friction", [&s](const double& mu) { s.wall_friction = mu; },
       "particle contact: Coulomb bound mu on the tool wall's traction (|tau| <= mu p; the wall lets go where it "
-          "would pull), [0, 2] (default: off, the sticking wall)");
-  run->add_option("--wall-friction-faces", s.wall_friction_faces, "where --wall-friction acts: flank (wear land + clearance face) | all")
+      "would pull), [0, 2] (default: off, the sticking wall)");
+  run->add_option("--wall-friction-faces", s.wall_friction_faces,
+                  "where --wall-friction acts: flank (wear land + clearance face) | all")
       ->capture_default_str();
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
   run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "
