@@ -309,13 +309,7 @@ void setup_orthogonal(CLI::App& app) {
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
                   "[0, 1] (0 = off)")
       ->capture_default_str();
-  run->add_option_function<double>(
-      "--wall-friction", [&s](const double& mu) { s.wall_friction = mu; },
-      "particle contact: Coulomb bound mu on the tool wall's traction (|tau| <= mu p; the wall lets go where it "
-      "would pull), [0, 2] (default: off, the sticking wall)");
-  run->add_option("--wall-friction-faces", s.wall_friction_faces,
-                  "where --wall-friction acts: flank (wear land + clearance face) | all")
-      ->capture_default_str();
+  add_wall_friction_flags(run, s);
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
   run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "
                   "initial lattice (0 = unperturbed)")->capture_default_str();
@@ -362,5 +356,15 @@ sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::strin
   o.spec = std::move(spec);
   o.solver = solver_text;
   return build_spec(o);
+}
+
+void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& s) {
+  cmd->add_option_function<double>(
+      "--wall-friction", [&s](const double& mu) { s.wall_friction = mu; },
+      "particle contact: Coulomb bound mu on the tool wall's traction (|tau| <= mu p; the wall lets go where it "
+      "would pull), [0, 2] (default: off, the sticking wall)");
+  cmd->add_option("--wall-friction-faces", s.wall_friction_faces,
+                  "where --wall-friction acts: flank (wear land + clearance face) | all")
+      ->capture_default_str();
 }
 }  // namespace sphcut::cli

@@ -6,6 +6,10 @@
 
 #include "core/sph/cutting/orthogonal_spec.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace sphcut::cli {
 
 /// `spec` with the keys of `solver_text` applied ("" leaves it unchanged). Throws
@@ -15,5 +19,10 @@ sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::strin
 
 /// The --solver help text: its keys and what they do (the one list every command shows).
 std::string solver_flag_help();
+
+/// Adds --wall-friction MU (sets spec.wall_friction; unset: the sticking wall) and
+/// --wall-friction-faces to a command that runs in process (orthogonal run, the studies).
+/// Defined in orthogonal.cpp.
+void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& spec);
 
 }  // namespace sphcut::cli

@@ -51,13 +51,7 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
                   "[0, 1] (0 = off)")
       ->capture_default_str();
-  cmd->add_option_function<double>(
-      "--wall-friction", [&s](const double& mu) { s.wall_friction = mu; },
-      "particle contact: Coulomb bound mu on the tool wall's traction (|tau| <= mu p; the wall lets go where it "
-      "would pull), [0, 2] (default: off, the sticking wall)");
-  cmd->add_option("--wall-friction-faces", s.wall_friction_faces,
-                  "where --wall-friction acts: flank (wear land + clearance face) | all")
-      ->capture_default_str();
+  add_wall_friction_flags(cmd, s);
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
       ->capture_default_str();
