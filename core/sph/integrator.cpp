@@ -24,6 +24,7 @@
 #include "core/sph/solver_state.hpp"
 #include "core/sph/thread_blocks.hpp"
 #include "core/sph/tool_boundary.hpp"
+#include "core/sph/tool_internal_forces.hpp"
 
 namespace sphcut::sph {
 
@@ -369,6 +370,21 @@ double SolverState::step() {
         f_tool_groups[g] += p.mass_kg_per_m[a] * Eigen::Vector2d(ax[a], ay[a]);
       }
     }
+  if (grouped) {  // a group's force is what the material exerts on it: the tool's own pairs out
+    ToolPairTerms terms{p.x_m.data(), p.y_m.data(), p.mass_kg_per_m.data(), p.kind.data(), p.id.data(),
+                        cxx.data(),   cxy.data(),   cyx.data(),             cyy.data()};
+    if (opt.artificial_stress_eps > 0) {
+      terms.rxx = rxx.data();
+      terms.rxy = rxy.data();
+      terms.ryy = ryy.data();
+      terms.artificial_stress_n = opt.artificial_stress_n;
+      terms.artificial_stress_closing = opt.artificial_stress_form == ArtificialStressForm::kClosingPairs;
+      terms.inv_w_dx = prm.inv_w_dx;
+    }
+    f_tool_internal.resize(f_tool_groups.size());
+    cross_group_tool_forces(grid, n, terms, tool_group_of_id, opt.kernel, h, f_tool_internal);
+    for (std::size_t g = 0; g < f_tool_groups.size(); ++g) f_tool_groups[g] -= f_tool_internal[g];
+  }
   Eigen::Vector2d f_hook(0, 0);
   // The hook only adds to ax, ay: its power on the material is the change of sum m a.v (the sum
   // after it is taken in the loop below, which saves a parallel region).

@@ -57,8 +57,9 @@ class Solver {
   /// Tool-force groups (a split of the tool force by where on the tool it acts): group_of_id[id]
   /// in [0, groups) names the group of the kTool particle with that id; ids the vector does not
   /// reach fall in group 0. From the next step on, tool_force_by_group_n_per_m()[g] is the SPH
-  /// force on group g's particles during the last step; the groups sum to tool_force_n_per_m()
-  /// less the hook's force. Throws InvalidArgument ("tool_force_groups") for groups outside
+  /// force the material exerts on group g's particles during the last step (the pushes of the
+  /// other groups' tool particles taken out: tool_internal_forces.hpp); the groups sum to
+  /// tool_force_n_per_m() less the hook's force. Throws InvalidArgument ("tool_force_groups") for groups outside
   /// [1, 16] or a label >= groups.
   void set_tool_force_groups(std::vector<std::uint8_t> group_of_id, int groups);
   const std::vector<Eigen::Vector2d>& tool_force_by_group_n_per_m() const;

@@ -39,6 +39,7 @@ class SolverState {
   Eigen::Vector2d v_tool{0, 0}, f_tool{0, 0};
   std::vector<std::uint8_t> tool_group_of_id;  // Solver::set_tool_force_groups (empty: no split)
   std::vector<Eigen::Vector2d> f_tool_groups;
+  std::vector<Eigen::Vector2d> f_tool_internal;  // scratch: the groups' pushes on each other (tool_internal_forces.hpp)
   WallFriction wall_friction;  // Solver::set_tool_wall_friction (no normals: no bound)
   long wall_slip_particle_steps = 0, wall_release_particle_steps = 0;
   Solver::ExternalForce external;

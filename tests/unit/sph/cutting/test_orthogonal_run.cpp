@@ -97,9 +97,9 @@ TEST(OrthogonalRun, ToolFaceForcesAddUpToTheToolForce) {
 }
 
 // The sticking wall drags the flank through the layer that rides on it (a force that falls with
-// the spacing; core/sph/cutting/README.md, sessions 14-16). The Coulomb bound on the flank takes
-// that drag off: the clearance face keeps its pressure, and its cutting-direction force drops to
-// what the friction cone (plus the unbounded artificial viscosity) allows; the ledger stays closed.
+// the spacing; core/sph/cutting/README.md, sessions 14-17). The Coulomb bound on the flank takes
+// that drag off: the clearance face keeps its pressure, and its cutting-direction force drops
+// inside the friction cone; the ledger stays closed.
 TEST(OrthogonalRun, WallFrictionTakesTheDragOffTheFlankAndKeepsTheLedgerClosed) {
   auto s = coarse_spec();
   const auto stick = run_orthogonal(s);
@@ -115,10 +115,13 @@ TEST(OrthogonalRun, WallFrictionTakesTheDragOffTheFlankAndKeepsTheLedgerClosed) 
   EXPECT_EQ(stick.wall_bounded_particles, 0u);
   EXPECT_GT(slip.wall_bounded_particles, 10u);
   EXPECT_GT(slip.wall_slipping_per_step, 0.0);
-  // measured: clearance face Fc / Ft 105.3 / -9.9 N/mm sticking (a drag with the face pulled
-  // down), 30.5 / 49.8 bounded (pressed); total Fc 301.7 / 235.1; imbalance 0.86 % / 1.03 %
+  // measured: clearance face Fc / Ft 89.4 / -4.3 N/mm sticking (a drag with the face pulled
+  // down), 14.3 / 44.1 bounded (pressed); total Fc 301.7 / 235.1; imbalance 0.86 % / 1.03 %.
+  // (Before session 17 the split also held the tool's own pairs: 105.3 / -9.9 and 30.5 / 49.8,
+  // outside the cone.)
   EXPECT_LT(f1.fc_n_per_mm, 0.5 * f0.fc_n_per_mm);
   EXPECT_GT(f1.ft_n_per_mm, 0.0);
+  EXPECT_LT(f1.fc_n_per_mm, 0.5 * f1.ft_n_per_mm);  // |T| <= mu N, the face's whole force too
   EXPECT_LT(slip.fc_n_per_mm, stick.fc_n_per_mm);
   EXPECT_LT(slip.energy_imbalance, 0.02);
 }
