@@ -2,9 +2,8 @@
 // A Coulomb bound on the traction of the tool particles' wall (SolverOptions::tool_stress_from_
 // material). The sticking wall carries whatever shear the material next to it has, pressed or
 // not: a layer of workpiece particles rides on the clearance face and drags the tool with a
-// force that falls with the particle spacing (38-40 % of Fc at 6 particles per feed, AA7075;
-// core/sph/cutting/README.md, sessions 14-15), and a worn Ti6Al4V tool's land dragged
-// 278-559 N/mm with no normal load.
+// force that falls with the particle spacing (31-32 % of Fc at 6 particles per feed, AA7075;
+// core/sph/cutting/README.md, sessions 14-17).
 //
 // Per tool particle a with outward face normal n: the stress part of its pair forces on its
 // material neighbours b, F = sum_b m_a m_b (C_a + C_b) grad_b W_ba, splits into N = F.n and
