@@ -1,5 +1,6 @@
 // The real orthogonal runner: proto spec -> core OrthogonalSpec -> sph::run_orthogonal.
 #include <algorithm>
+#include <cstdint>
 
 #include "core/common/error.hpp"
 #include "server/orthogonal_runner.hpp"
@@ -60,6 +61,12 @@ class SphRunner final : public OrthogonalRunner {
       face->set_face(f.face);
       face->set_fc_n_per_mm(f.fc_n_per_mm);
       face->set_ft_n_per_mm(f.ft_n_per_mm);
+    }
+    if (core.wall_friction) {
+      auto* wall = out.mutable_wall_friction();
+      wall->set_bounded_particles(static_cast<std::int64_t>(r.wall_bounded_particles));
+      wall->set_slipping_per_step(r.wall_slipping_per_step);
+      wall->set_released_per_step(r.wall_released_per_step);
     }
     return out;
   }

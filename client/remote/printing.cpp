@@ -57,6 +57,10 @@ void print_job(const v1::Job& job, bool json) {
       for (const auto& f : r.tool_faces()) std::printf("  %s %.1f / %.1f", f.face().c_str(), f.fc_n_per_mm(), f.ft_n_per_mm());
       std::printf("\n");
     }
+    if (r.has_wall_friction())
+      std::printf("  wall friction: %lld bounded tool particles, %.1f slipping and %.1f let go per step\n",
+                  static_cast<long long>(r.wall_friction().bounded_particles()), r.wall_friction().slipping_per_step(),
+                  r.wall_friction().released_per_step());
   }
   if (job.has_coefficient_set()) print_coefficient_set(job.coefficient_set(), false);
 }

@@ -64,7 +64,8 @@ TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
 }
 
 // The API's options reach the real solver: what it reports using is what was asked for, and
-// "none" thermal scaling runs with the material's own conductivity (not x velocity_scale).
+// "none" thermal scaling runs with the material's own conductivity (not x velocity_scale); the
+// wall's bound reports what it did.
 TEST(SphJob, SolverOptionsReachTheSolverAsAsked) {
   ServerProcess server(fresh_data_dir("sph-options"), {"--runner", "sph", "--threads-per-job", "2"});
   v1::OrthogonalSpec spec = orthogonal_spec(100);
@@ -77,9 +78,18 @@ TEST(SphJob, SolverOptionsReachTheSolverAsAsked) {
   s.set_cfl(0.25);
   s.set_xsph_eps(0);
   s.set_threads(1);  // below the server's budget of 2: honoured
+  s.set_wall_friction(0.5);
   v1::Job done;
   ASSERT_NO_FATAL_FAILURE(run_to_success(server, spec, done));
   const auto settings = nlohmann::json::parse(done.orthogonal_result().settings_json());
+  EXPECT_EQ(settings["spec"]["wall_friction"], 0.5);
+  // what the bound did comes back with the result
+  ASSERT_TRUE(done.orthogonal_result().has_wall_friction());
+  const v1::WallFrictionReport& wall = done.orthogonal_result().wall_friction();
+  EXPECT_GT(wall.bounded_particles(), 0);
+  EXPECT_GE(wall.slipping_per_step(), wall.released_per_step());
+  EXPECT_GE(wall.released_per_step(), 0.0);
+  EXPECT_LE(wall.slipping_per_step(), double(wall.bounded_particles()));
   EXPECT_EQ(settings["spec"]["solver"]["cfl"], 0.25);
   EXPECT_EQ(settings["spec"]["solver"]["xsph_eps"], 0.0);
   EXPECT_EQ(settings["derived"]["threads"], 1);
