@@ -19,7 +19,11 @@ TEST(CuttingValidation, Ti6Al4VSegmentedChipAndWornFlankRaisesFeedForceMost) {
   s.edge_radius_um = 10;
   s.speed_m_per_s = 1.0;
   s.velocity_scale = 10;
-  s.particles_per_feed = validation::validation_particles_per_feed();
+  // 10 per feed (dx 30 um, three edge radii): at 5 (dx 60 um) no tool particle lies under the
+  // edge arc, the new tool's edge ploughs like a worn one, and the wear effect reads Fc -6 %,
+  // Ft -15 % (3 seeds); at 10, Fc +6 %, Ft +38 % (4 realisations, 625 s on 2 cores;
+  // core/sph/cutting/README.md, session 17).
+  s.particles_per_feed = validation::validation_particles_per_feed(10);
   s.solver = validation::validation_solver_options();
   // Ensembles of seeded realisations, new and worn: the wear effect is a ratio of two chaotic
   // means (one run's Ft moves by 20 % with any perturbation).
