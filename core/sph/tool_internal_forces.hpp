@@ -33,8 +33,11 @@ struct ToolPairTerms {
 
 /// Sets by_group[g] (N/m) to the force that the tool particles of group g (group_of_id by id;
 /// ids beyond it are group 0) take from the tool particles of the other groups, in the fused
-/// pass's pair form. Pairs within one group cancel in it and are skipped. Each cross pair is
-/// evaluated once and booked with opposite signs, so the groups' entries sum to zero.
+/// pass's pair form. Pairs within one group cancel in it and are skipped, and so are pairs of two
+/// stress-free particles (out of the material's reach). Each cross pair is evaluated once and
+/// booked with opposite signs, so the groups' entries sum to zero. With
+/// SolverOptions::second_order_gradient the stress terms come from the quadratic pass instead
+/// (c is zero here): its tool pairs stay in the groups' forces.
 void cross_group_tool_forces(const NeighbourGrid& grid, std::size_t n, const ToolPairTerms& in,
                              const std::vector<std::uint8_t>& group_of_id, KernelKind kernel, double h_m,
                              std::vector<Eigen::Vector2d>& by_group);
