@@ -170,6 +170,7 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"retired_particles", r.retired_particles},
           {"max_temperature_k", r.max_temperature_k},
           {"molten_fraction", r.molten_fraction},
+          {"effective_edge_radius_um", r.effective_edge_radius_um},
           {"particles", r.particles},
           {"steps", r.steps},
           {"wall_s", r.wall_s},
@@ -251,6 +252,10 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     for (const auto& f : r.tool_faces) std::printf("  %s %.1f / %.1f", f.face.c_str(), f.fc_n_per_mm, f.ft_n_per_mm);
     std::printf("\n");
   }
+  if (r.edge_blunted)
+    std::printf("note: the edge radius is %.2f particle spacings, so the particle tool's edge meets the material "
+                "as a %.1f um radius (half a spacing); raise --particles-per-feed to resolve it\n",
+                r.edge_radius_over_dx, r.effective_edge_radius_um);
   std::printf("chip %s, thickness %.1f um (peak %.1f, valley %.1f), ratio h/hc %.3f, pitch %.1f um\n",
               r.chip_type.c_str(), r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio,
               r.segment_pitch_um);

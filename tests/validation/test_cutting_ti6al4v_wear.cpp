@@ -19,10 +19,10 @@ TEST(CuttingValidation, Ti6Al4VSegmentedChipAndWornFlankRaisesFeedForceMost) {
   s.edge_radius_um = 10;
   s.speed_m_per_s = 1.0;
   s.velocity_scale = 10;
-  // 10 per feed (dx 30 um, three edge radii): at 5 (dx 60 um) no tool particle lies under the
-  // edge arc, the new tool's edge ploughs like a worn one, and the wear effect reads Fc -6 %,
-  // Ft -15 % (3 seeds); at 10, Fc +6 %, Ft +38 % (4 realisations, 625 s on 2 cores;
-  // core/sph/cutting/README.md, session 17).
+  // 10 per feed (dx 30 um): a particle tool's edge meets the material as a radius of at least
+  // dx/2, 30 um at 5 per feed for this 10 um edge. There the new tool ploughs like a worn one and
+  // the wear effect reads Fc -6 %, Ft -15 % (3 seeds); at 10 (15 um), Fc +6 %, Ft +38 %
+  // (4 realisations, 625 s on 2 cores; core/sph/cutting/README.md, session 17).
   s.particles_per_feed = validation::validation_particles_per_feed(10);
   s.solver = validation::validation_solver_options();
   // Ensembles of seeded realisations, new and worn: the wear effect is a ratio of two chaotic

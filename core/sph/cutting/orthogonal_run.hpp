@@ -78,6 +78,14 @@ struct OrthogonalResult {
   double peclet_number = 0;          ///< simulated thermal Péclet number v_sim h / alpha_sim
   double real_peclet_number = 0;     ///< thermal Péclet number of the real (unscaled) cut
   double conductivity_w_per_m_k = 0; ///< conductivity the solver used (scaled when "consistent")
+  /// Edge radius over the particle spacing, and the edge radius the material meets. Tool
+  /// particles sit half a spacing and more inside the surface, and the material keeps half a
+  /// spacing from them, so a particle tool's edge is rounded to at least dx/2: max(r, dx/2) with
+  /// particle contact, r with the penalty tool. Where it exceeds r the new tool ploughs like a
+  /// blunter one (Ti6Al4V §3.2: no wear effect at dx = 6 r, Ft +38 % at 3 r;
+  /// core/sph/cutting/README.md, session 17).
+  double edge_radius_over_dx = 0, effective_edge_radius_um = 0;
+  bool edge_blunted = false;  ///< effective_edge_radius_um > the edge radius (r < dx/2, particle contact)
 };
 
 /// Runs one test. Throws InvalidArgument (bad spec), NotFound (material), Cancelled,

@@ -158,6 +158,31 @@ TEST(CliOrthogonal, ToolFaceForcesAreReportedInJsonAndCsv) {
   EXPECT_EQ(csv.out.find("\ntool_faces,"), std::string::npos);
 }
 
+// A particle tool's edge meets the material as a radius of at least half a spacing (its particles
+// sit half a spacing inside the surface, the material's half a spacing outside). kTinyCut's 10 um
+// edge at dx 33.3 um is one: the run says so. The penalty tool keeps its radius.
+TEST(CliOrthogonal, AnEdgeUnderHalfASpacingIsReportedAsBlunted) {
+  const CliResult j = run_sphcut(kTinyCut + "--format json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const auto js = nlohmann::json::parse(j.out);
+  EXPECT_NEAR(js["effective_edge_radius_um"].get<double>(), 50.0 / 3, 1e-9);
+  EXPECT_NEAR(js["settings"]["derived"]["edge_radius_over_dx"].get<double>(), 0.3, 1e-12);
+  const CliResult table = run_sphcut(kTinyCut);
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("note: the edge radius is 0.30 particle spacings, so the particle tool's edge meets the "
+                           "material as a 16.7 um radius"),
+            std::string::npos)
+      << table.out;
+  const CliResult penalty = run_sphcut(kTinyCut + "--contact penalty --friction 0.3");
+  ASSERT_EQ(penalty.exit_code, 0) << penalty.err;
+  EXPECT_EQ(penalty.out.find("note: the edge radius"), std::string::npos) << penalty.out;
+  std::string fine_cut = kTinyCut;
+  fine_cut.replace(fine_cut.find("--particles-per-feed 3"), 22, "--particles-per-feed 6");  // dx 16.7 um
+  const CliResult fine = run_sphcut(fine_cut + "--format json");
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(fine.out)["effective_edge_radius_um"].get<double>(), 10.0);
+}
+
 // The characterisation refuses a bad ensemble size by name before any run starts.
 TEST(CliStudy, CharacterisationRefusesZeroRealisationsByName) {
   const CliResult r = run_sphcut("study characterisation --realisations 0");
