@@ -79,6 +79,10 @@ Solver::FreezeRule active_zone_rule(const OrthogonalSpec& spec, const SceneLayou
   };
 }
 
+double edge_radius_over_dx(const OrthogonalSpec& spec, const SceneLayout& s) {
+  return spec.edge_radius_um * 1e-6 / s.dx_m;
+}
+
 // The edge radius the material meets: a particle tool's edge is rounded to at least dx/2.
 double effective_edge_radius_um(const OrthogonalSpec& spec, const SceneLayout& s) {
   return spec.contact == "particles" ? std::max(spec.edge_radius_um, 0.5 * s.dx_m * 1e6) : spec.edge_radius_um;
@@ -89,7 +93,7 @@ std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const
   nlohmann::json j;
   j["spec"] = nlohmann::json::parse(canonical_json(spec));
   j["derived"] = {{"dx_um", s.dx_m * 1e6},
-                  {"edge_radius_over_dx", spec.edge_radius_um * 1e-6 / s.dx_m},
+                  {"edge_radius_over_dx", edge_radius_over_dx(spec, s)},
                   {"effective_edge_radius_um", effective_edge_radius_um(spec, s)},
                   {"h_um", solver.h_m() * 1e6},
                   {"simulated_speed_m_per_s", v_sim},
@@ -183,7 +187,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.peclet_number = simulated_peclet_number(spec);
   r.real_peclet_number = real_peclet_number(spec);
   r.conductivity_w_per_m_k = mat.conductivity_w_per_m_k;
-  r.edge_radius_over_dx = spec.edge_radius_um * 1e-6 / scene.dx_m;
+  r.edge_radius_over_dx = edge_radius_over_dx(spec, scene);
   r.effective_edge_radius_um = effective_edge_radius_um(spec, scene);
   r.edge_blunted = r.effective_edge_radius_um > spec.edge_radius_um;
   r.settings_json = settings_json(spec, mat, scene, v_sim, solver, end_time_s);

@@ -53,7 +53,7 @@ struct OrthogonalResult {
   std::size_t retired_particles = 0;               ///< runaway particles parked (StrayParticleGuard)
   /// With OrthogonalSpec::wall_friction: the tool particles it bounds; per step on average how
   /// many of them it scaled (slipping: traction cut to mu p, or let go), and how many of those let
-  /// go (the wall would have pulled). Not in the API's result (the spec's settings are).
+  /// go (the wall would have pulled). API: OrthogonalResult.wall_friction.
   std::size_t wall_bounded_particles = 0;
   double wall_slipping_per_step = 0, wall_released_per_step = 0;
   double max_temperature_k = 0;                    ///< hottest workpiece particle at the end of the run
