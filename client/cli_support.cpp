@@ -40,7 +40,7 @@ std::map<std::string, double> parse_key_values(const std::string& flag, const st
     const std::string key = trim(item.substr(0, eq));
     if (allowed_list.find("," + key + ",") == std::string::npos)
       throw InvalidArgument(flag, "unknown key '" + key + "' (keys: " + allowed + ")");
-    out[key] = parse_number(flag + "." + key, trim(item.substr(eq + 1)));
+    out[key] = parse_number(flag + " " + key, trim(item.substr(eq + 1)));
   }
   return out;
 }
@@ -48,7 +48,7 @@ std::map<std::string, double> parse_key_values(const std::string& flag, const st
 double require_key(const std::map<std::string, double>& values, const std::string& flag,
                    const std::string& key) {
   const auto it = values.find(key);
-  if (it == values.end()) throw InvalidArgument(flag + "." + key, "is required");
+  if (it == values.end()) throw InvalidArgument(flag + " " + key, "is required");
   return it->second;
 }
 

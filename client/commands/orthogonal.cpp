@@ -70,7 +70,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     if (tanh_keys > 0) {
       for (const char* k : {"tanh_a", "tanh_b", "tanh_c", "tanh_d"})
         if (!kv.count(k))
-          throw InvalidArgument(std::string("--jc.") + k, "is required: the TANH softening takes tanh_a, tanh_b, "
+          throw InvalidArgument(std::string("--jc ") + k, "is required: the TANH softening takes tanh_a, tanh_b, "
                                                           "tanh_c and tanh_d together");
       m.jc.tanh = sph::TanhSoftening{true, kv.at("tanh_a"), kv.at("tanh_b"), kv.at("tanh_c"), kv.at("tanh_d")};
     }

@@ -209,7 +209,7 @@ TEST(CliOrthogonal, TanhSofteningConstantsReachTheLawAndAreValidatedByKey) {
   EXPECT_FALSE(nlohmann::json::parse(plain.out)["settings"]["spec"]["material"]["jc"].contains("tanh"));
   const CliResult partial = run_sphcut(jc + ",tanh_a=1.1,tanh_b=0.4,tanh_d=1" + rest);
   EXPECT_NE(partial.exit_code, 0);
-  EXPECT_NE(partial.err.find("--jc.tanh_c: is required"), std::string::npos) << partial.err;
+  EXPECT_NE(partial.err.find("--jc tanh_c: is required"), std::string::npos) << partial.err;
   const CliResult zero = run_sphcut(jc + ",tanh_a=1.1,tanh_b=0.4,tanh_c=0,tanh_d=1" + rest);
   EXPECT_NE(zero.exit_code, 0);
   EXPECT_NE(zero.err.find("--jc tanh_c: must be in [1e-06, 50]"), std::string::npos) << zero.err;
