@@ -54,6 +54,7 @@ class SphRunner final : public OrthogonalRunner {
     out.set_segmentation_degree(r.segmentation_degree);
     out.set_thickness_segmented(r.thickness_segmented);
     out.set_bands_periodic(r.bands_periodic);
+    out.set_penetration_stops(r.penetration_stops);
     out.set_shear_band_strain_contrast(r.shear_band_strain_contrast);
     out.set_max_temperature_k(r.max_temperature_k);
     out.set_molten_fraction(r.molten_fraction);

@@ -27,6 +27,7 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_contact(f.contact);
   s->set_friction(f.friction);
   s->set_tool_backstop_dx(f.tool_backstop_dx);
+  s->set_penetration_stop_dx(f.penetration_stop_dx);
   if (f.wall_friction) s->set_wall_friction(*f.wall_friction);
   s->set_wall_friction_faces(f.wall_friction_faces);
   s->set_kernel(f.kernel);
@@ -63,6 +64,9 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--friction", f.friction, "Coulomb friction, penalty contact only");
   cmd->add_option("--tool-backstop-dx", f.tool_backstop_dx,
                   "particle contact: push out particles deeper than this many dx inside the tool (0 = off)");
+  cmd->add_option("--penetration-stop-dx", f.penetration_stop_dx,
+                  "particle contact: particles deeper than this many dx inside the tool cannot move further in "
+                  "(0 = off)");
   cmd->add_option_function<double>(
       "--wall-friction", [&f](const double& mu) { f.wall_friction = mu; },
       "particle contact: Coulomb bound mu on the tool wall's traction, [0, 2] (default: off, the sticking wall)");

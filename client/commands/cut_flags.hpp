@@ -17,7 +17,7 @@ struct CutFlags {
   double rake_deg = 0, clearance_deg = 7, edge_radius_um = 20, wear_land_um = 0, wear_angle_deg = 0;
   double speed_m_per_s = 10;
   double particles_per_feed = 0, cut_length_mm = 0, velocity_scale = 0, mass_scale = 0;
-  double workpiece_margin_um = 0, workpiece_depth_um = 0, tool_backstop_dx = 0;
+  double workpiece_margin_um = 0, workpiece_depth_um = 0, tool_backstop_dx = 0, penetration_stop_dx = 0;
   std::string contact, kernel;
   double friction = 0;
   std::optional<double> wall_friction;             // unset = off (the sticking wall)

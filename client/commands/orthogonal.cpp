@@ -137,7 +137,8 @@ nlohmann::json energy_ledger_json(const sph::EnergyLedger& e) {
           {"return_mapping", e.return_mapping_j_per_m},
           {"trial_estimate", e.estimate_j_per_m},
           {"artificial_dissipation", e.artificial_j_per_m},
-          {"contact_dissipation", e.contact_j_per_m}};
+          {"contact_dissipation", e.contact_j_per_m},
+          {"void_opening", e.void_opening_j_per_m}};
 }
 
 // The steady forces by tool face: {"rake_face": {"fc_n_per_mm": .., "ft_n_per_mm": ..}, ..}.
@@ -184,6 +185,7 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"energy_imbalance", r.energy_imbalance},
           {"energy_ledger_mj_per_mm", energy_ledger_json(r.energy)},
           {"retired_particles", r.retired_particles},
+          {"penetration_stops", r.penetration_stops},
           {"max_temperature_k", r.max_temperature_k},
           {"molten_fraction", r.molten_fraction},
           {"effective_edge_radius_um", r.effective_edge_radius_um},
@@ -282,6 +284,8 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
               r.steady_window_end_us, r.steady_found ? "" : " (NOT steady)", r.energy_imbalance);
   std::printf("%ld particles (%zu runaway retired), %ld steps, %.1f s wall, %.3g particle-steps/s\n", r.particles,
               r.retired_particles, r.steps, r.wall_s, r.particle_steps_per_s);
+  if (r.penetration_stops > 0)
+    std::printf("penetration floor: %ld particle-steps stopped moving into the tool\n", r.penetration_stops);
   if (r.wall_bounded_particles > 0)
     std::printf("wall friction: %zu tool particles bounded, per step %.1f slipping (%.1f let go)\n",
                 r.wall_bounded_particles, r.wall_slipping_per_step, r.wall_released_per_step);
@@ -330,6 +334,10 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--tool-backstop-dx", s.tool_backstop_dx,
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
                   "[0, 1] (0 = off)")
+      ->capture_default_str();
+run->add_option("--penetration-stop-dx", s.penetration_stop_dx,
+                  "particle contact: a particle deeper than this many dx inside the tool cannot move further in (its "
+                  "inward velocity is removed, an inelastic impact), [0, 1] (0 = off)")
       ->capture_default_str();
   add_wall_friction_flags(run, s);
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();

@@ -52,6 +52,10 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
                   "[0, 1] (0 = off)")
       ->capture_default_str();
+cmd->add_option("--penetration-stop-dx", s.penetration_stop_dx,
+                  "particle contact: a particle deeper than this many dx inside the tool cannot move further in (its "
+                  "inward velocity is removed, an inelastic impact), [0, 1] (0 = off)")
+      ->capture_default_str();
   add_wall_friction_flags(cmd, s);
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
@@ -99,7 +103,7 @@ void run_convergence_command(const ConvergenceOptions& o) {
 // ---- stability ----
 struct StabilityOptions {
   int cases = 200, max_steps = 800;
-  double travel_feeds = 3, tool_backstop_dx = 0;
+  double travel_feeds = 3, tool_backstop_dx = 0, penetration_stop_dx = 0;
   unsigned long long seed = 1;
   std::string out, format = "table", solver, material;
   bool defaults_only = false;
@@ -139,7 +143,7 @@ void run_stability_command(const StabilityOptions& o) {
     for (auto& s : specs) s.material_name = o.material;
   }
   for (auto& s : specs)
-    if (s.contact == "particles") s.tool_backstop_dx = o.tool_backstop_dx;
+    if (s.contact == "particles") s.tool_backstop_dx = o.tool_backstop_dx, s.penetration_stop_dx = o.penetration_stop_dx;
   const auto outcomes = study::run_stability_matrix(specs, ro, [&](int i, const study::StabilityOutcome& c) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%d/%zu %s %s v=%.3g feed=%.0f ppf=%.0f cfl=%.2f %s: %s, %ld steps, %.2f dx, imb %.3f",
@@ -243,6 +247,10 @@ void setup_study(CLI::App& app) {
   stab->add_option("--tool-backstop-dx", s->tool_backstop_dx,
                    "on every particle-contact case: push out particles deeper than this many dx inside the tool "
                    "(0 = off)")
+      ->capture_default_str();
+  stab->add_option("--penetration-stop-dx", s->penetration_stop_dx,
+                   "on every particle-contact case: particles deeper than this many dx inside the tool cannot move "
+                   "further in (0 = off)")
       ->capture_default_str();
   stab->add_option("--travel-feeds", s->travel_feeds,
                    "tool travel per case, in feeds (0, 100] (the step cap still applies)")

@@ -53,6 +53,8 @@ void print_job(const v1::Job& job, bool json) {
                 r.steady_found() ? "steady" : "NOT steady (last 20 % of the run)");
     std::printf("  temperature max %.0f K, %.2f %% of the workpiece at or above melting\n", r.max_temperature_k(),
                 100 * r.molten_fraction());
+    if (r.penetration_stops() > 0)
+      std::printf("  penetration floor: %lld particle-steps put back\n", static_cast<long long>(r.penetration_stops()));
     if (r.tool_faces_size() > 0) {
       std::printf("  by tool face (Fc / Ft N/mm):");
       for (const auto& f : r.tool_faces()) std::printf("  %s %.1f / %.1f", f.face().c_str(), f.fc_n_per_mm(), f.ft_n_per_mm());

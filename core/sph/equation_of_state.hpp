@@ -49,6 +49,15 @@ struct EquationOfState {
     return mu <= 0 ? std::max(expanded, -tension_cutoff_pa) : compressed;
   }
 
+  /// The least density a particle keeps under a tension cutoff (0 without one): where the linear
+  /// pressure reaches -cutoff. Past the cutoff the material has spalled: further dilation opens
+  /// voids between particles rather than thinning a particle, whose continuity density would
+  /// otherwise fall without bound (a torn-off particle at 0.04-0.5 rho0 in the long stability
+  /// cases, core/study/README.md "Session 19").
+  inline double void_floor_kg_m3() const {
+    return std::isfinite(tension_cutoff_pa) ? rho0_kg_m3 * std::max(0.0, 1.0 - tension_cutoff_pa / k_pa) : 0.0;
+  }
+
   /// Volumetric strain energy per unit mass (J/kg) of the linear EOS, int p/rho^2 drho from rho0
   /// (used by the ledger for both kinds: exact for linear, second order for Mie-Grueneisen); below
   /// the cutoff density the pressure is constant, so the energy grows by p_c (1/rho - 1/rho_c).

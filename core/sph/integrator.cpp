@@ -488,18 +488,22 @@ double SolverState::step() {
                             ax.data(),    ay.data(),    lxx.data(),   lxy.data(),   lyx.data(),   lyy.data(),
                             qav.data(),   cond.data(),  xsx.data(),   xsy.data()};
   update_lag.resize(n);
+  update_void_work.resize(n);
   update_needs_return.resize(n);
   if (held) update_held_wide.resize(n);
-  const UpdateScratch scratch{update_lag.data(), update_needs_return.data(), update_held_wide.data()};
+  const UpdateScratch scratch{update_lag.data(), update_void_work.data(), update_needs_return.data(),
+                              update_held_wide.data()};
   // Balanced by time: the plastic particles (radial return, pow) gather in the shear zone, in one
-  // thread's half of the sorted order. Sums: plastic work, return dissipation, estimate lag (ledger).
-  const auto w = chunked_sums<3>(
+  // thread's half of the sorted order. Sums: plastic work, return dissipation, estimate lag, void
+  // opening (ledger).
+  const auto w = chunked_sums<4>(
       n, threads, chunk_sums,
       [&](std::size_t a0, std::size_t a1, double* sum) { update(a0, a1, state, rates, inputs, scratch, sum); },
       &update_split);
   w_p += w[0];
   w_return += w[1];
   w_estimate += w[2];
+  w_void += w[3];
   time += dt;
   dt_prev = dt;
   last_dt = dt;

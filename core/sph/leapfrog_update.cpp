@@ -24,6 +24,7 @@ template <bool kHeld, bool kAvHeat>
                                                     const ElasticScreen& screen) {
   const std::int64_t* __restrict kind = st.kind;
   const std::uint8_t* __restrict held = st.held;
+  const double* __restrict mass = st.mass;
   double* __restrict x = st.x;
   double* __restrict y = st.y;
   double* __restrict vx = st.vx;
@@ -61,6 +62,7 @@ template <bool kHeld, bool kAvHeat>
   const double* __restrict xsx = in.xsph_vx;
   const double* __restrict xsy = in.xsph_vy;
   double* __restrict lag = sc.estimate_lag;
+  double* __restrict void_work = sc.void_work;
   std::int64_t* __restrict needs_return = sc.needs_return;
   std::int64_t* __restrict held_wide = sc.held_wide;
   const double dt = p.dt_s, dt_avg = p.dt_avg_s, tool_vx = p.tool_vx, tool_vy = p.tool_vy;
@@ -71,6 +73,7 @@ template <bool kHeld, bool kAvHeat>
   const bool tool_fixed_density = p.tool_fixed_density;
   const bool may_return = p.plastic && dt_avg > 0;
   const EquationOfState eos = p.eos;
+  const double rho_floor = eos.void_floor_kg_m3(), cutoff_pa = std::isfinite(eos.tension_cutoff_pa) ? eos.tension_cutoff_pa : 0.0;
   const ElasticScreen scr = screen;
   // The held bytes widened in a loop of their own: byte lanes in the main loop made GCC run 64
   // particles per AVX-512 iteration and spill most of their values to the stack.
@@ -86,7 +89,12 @@ template <bool kHeld, bool kAvHeat>
     // pressure comes from the material, tool_boundary.hpp).
     const double div = lxx[a] + lyy[a];
     const double drho = (tool & tool_fixed_density) ? 0.0 : -rho_e_a * div;
-    const double rho_new = hold ? rho[a] : rho[a] + dt_avg * drho;
+    const double rho_free = hold ? rho[a] : rho[a] + dt_avg * drho;
+    // Past the void floor (0 without a cutoff: never) a material particle keeps the floor's
+    // density, and the cutoff tension's work on the rest, m p_c (1/rho_free - 1/rho_floor), opens voids.
+    const bool opens = !hold & !tool & (rho_free < rho_floor);
+    const double rho_new = opens ? rho_floor : rho_free;
+    void_work[a] = opens ? mass[a] * cutoff_pa * (rho_floor - rho_free) / (rho_free * rho_floor) : 0.0;
     // Jaumann rate of the deviatoric stress, evaluated with the estimated stress at this time.
     const double tr3 = div / 3.0;
     const double spin = 0.5 * (lxy[a] - lyx[a]);
@@ -193,9 +201,10 @@ void LeapfrogUpdate::operator()(std::size_t a0, std::size_t a1, const UpdateStat
   fn(a0, a1, s, r, in, sc, prm_, screen_);
   const double dt_avg = prm_.dt_avg_s, cp = prm_.cp_j_per_kg_k;
   const double inv_4g = 1.0 / (4.0 * prm_.shear_modulus_pa);
-  double wp = 0, wr = 0, we = 0;
+  double wp = 0, wr = 0, we = 0, wv = 0;
   for (std::size_t a = a0; a < a1; ++a) {
     we += sc.estimate_lag[a];  // zero where no term was booked: the sum's bits are the per-particle order's
+    wv += sc.void_work[a];
     if (!sc.needs_return[a]) continue;
     // the trial again from the stored rates (the same operations as the elementwise loop)
     Deviatoric st{s.sxx[a] + dt_avg * r.dsxx[a], s.syy[a] + dt_avg * r.dsyy[a], s.szz[a] + dt_avg * r.dszz[a],
@@ -235,6 +244,7 @@ void LeapfrogUpdate::operator()(std::size_t a0, std::size_t a1, const UpdateStat
   sums[0] += wp;
   sums[1] += wr;
   sums[2] += we;
+  sums[3] += wv;
 }
 
 }  // namespace sphcut::sph

@@ -6,6 +6,9 @@
 // estimates (no FMA contraction, so every path gives the bits of the scalar one), does all but
 // the return and marks the particles that need one (those the elastic screen does not clear); the
 // second, scalar, returns those in order and adds the ledger's sums in particle order.
+// Under a tension cutoff a particle's density stops at the EOS's void floor: what the cutoff's
+// tension does on the dilation past it is booked as the work of opening voids (a fracture
+// dissipation), the volumetric energy the particle would have stored beyond the floor.
 #include <cstddef>
 #include <cstdint>
 
@@ -55,12 +58,14 @@ struct UpdateParams {
 /// Scratch of the update, one entry per particle (sized by the caller).
 struct UpdateScratch {
   double* estimate_lag;        ///< the ledger's estimate-lag term of each particle
+  double* void_work;           ///< work of the spall cutoff's tension on voids the particle opened (J/m)
   std::int64_t* needs_return;  ///< trial stress not cleared by the elastic screen
   std::int64_t* held_wide;     ///< held[] widened to the doubles' lanes (written only with an active zone)
 };
 
 /// The update of particles [a0, a1): sums[0] += plastic work, sums[1] += the return's own
-/// dissipation, sums[2] += the estimate lag (J/m, energy ledger), each in particle order.
+/// dissipation, sums[2] += the estimate lag, sums[3] += the work of opening voids (J/m, energy
+/// ledger), each in particle order.
 class LeapfrogUpdate {
  public:
   explicit LeapfrogUpdate(const UpdateParams& p);

@@ -110,6 +110,11 @@ long Solver::wall_release_particle_steps() const { return state_->wall_release_p
 void Solver::set_freeze_rule(FreezeRule f) { state_->freeze = std::move(f); }
 double Solver::frozen_particle_steps() const { return state_->frozen_particle_steps; }
 
+void Solver::book_contact_impulse(double tool_work_j_per_m, double dissipated_j_per_m) {
+  state_->w_ext += tool_work_j_per_m;
+  state_->w_contact += dissipated_j_per_m;
+}
+
 EnergyLedger Solver::energy() const {
   const SolverState& s = *state_;
   // Kinetic and elastic energy are functions of the state: computed when asked, not every step.
@@ -121,12 +126,14 @@ EnergyLedger Solver::energy() const {
   e.plastic_j_per_m = s.w_p;
   e.return_mapping_j_per_m = s.w_return;
   e.estimate_j_per_m = s.w_estimate;
+  e.void_opening_j_per_m = s.w_void;
   e.artificial_j_per_m = s.w_art;
   e.contact_j_per_m = s.w_contact;
   e.external_work_j_per_m = s.w_ext;
   e.initial_kinetic_j_per_m = s.ke0;
   e.initial_elastic_j_per_m = s.eel0;
-  const double change = (ke - s.ke0) + (eel - s.eel0) + s.w_p + s.w_return - s.w_estimate + s.w_art + s.w_contact;
+  const double change = (ke - s.ke0) + (eel - s.eel0) + s.w_p + s.w_return - s.w_estimate + s.w_void + s.w_art +
+                        s.w_contact;
   const double scale = std::max({std::abs(s.w_ext), s.ke0 + s.eel0, 1e-300});
   e.imbalance = std::abs(s.w_ext - change) / scale;
   return e;
@@ -140,7 +147,7 @@ void Solver::restore_time(double time_s, long steps) {
   for (auto* v : {&s.ax_p, &s.ay_p, &s.drho_p, &s.dsxx_p, &s.dsyy_p, &s.dsxy_p, &s.dszz_p, &s.dt_p})
     std::fill(v->begin(), v->end(), 0.0);
   s.ledger_started = false;
-  s.w_ext = s.w_p = s.w_return = s.w_estimate = s.w_art = s.w_contact = 0;
+  s.w_ext = s.w_p = s.w_return = s.w_estimate = s.w_void = s.w_art = s.w_contact = 0;
 }
 
 }  // namespace sphcut::sph

@@ -94,6 +94,11 @@ class Solver {
   /// Particle-steps skipped by the freeze rule since construction (the active zone's saving).
   double frozen_particle_steps() const;
 
+  /// Books in the ledger an impulse applied to the particles between steps by a contact
+  /// constraint (penetration_stop.hpp): the tool's work on the material and the kinetic energy
+  /// the impulse took out, both J per metre of width (the velocities were changed by the caller).
+  void book_contact_impulse(double tool_work_j_per_m, double dissipated_j_per_m);
+
   /// Energy ledger since construction (or restore_time).
   EnergyLedger energy() const;
 

@@ -133,6 +133,9 @@ struct EnergyLedger {
                                           ///< s_mid the trial midpoint, s_e the force pass's estimate (from the
                                           ///< actual rates). In plastic zones the tool never pays for the trial's
                                           ///< overshoot, so this matches return_mapping_j_per_m to first order
+  double void_opening_j_per_m = 0;        ///< accumulated work of the tension cutoff's traction on the voids
+                                          ///< that particles past the void floor open (a fracture dissipation;
+                                          ///< zero without a cutoff; leapfrog_update.hpp)
   double artificial_j_per_m = 0;          ///< accumulated artificial-viscosity dissipation plus work
                                           ///< absorbed by the artificial stress
   double contact_j_per_m = 0;             ///< accumulated work absorbed at the tool contact: the tool
@@ -142,7 +145,7 @@ struct EnergyLedger {
   double external_work_j_per_m = 0;       ///< accumulated work done on the material by tool and boundaries
   double initial_kinetic_j_per_m = 0;     ///< kinetic energy at the start
   double initial_elastic_j_per_m = 0;     ///< elastic energy at the start
-  /// |W_ext - (dKE + dEel + Wp + Wreturn - Westimate + Wart + Wcontact)| / max(|W_ext|, KE0 + Eel0, tiny): relative
+  /// |W_ext - (dKE + dEel + Wp + Wreturn - Westimate + Wvoid + Wart + Wcontact)| / max(|W_ext|, KE0 + Eel0, tiny): relative
   /// imbalance, what the time integration and the SPH sums create or lose.
   double imbalance = 0;
 };

@@ -76,6 +76,7 @@ class SolverState {
   BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
+  std::vector<double> update_void_work;  // and the work of opening voids under a tension cutoff
   std::vector<double> update_lag;  // the update's per-particle ledger terms (leapfrog_update.hpp)
   std::vector<std::int64_t> update_needs_return, update_held_wide;
   std::vector<std::int64_t> kind_wide;  // kind in the doubles' lane width (estimates, then update)
@@ -87,7 +88,7 @@ class SolverState {
   std::vector<std::int32_t> scratch_i32;
   // ledger (EnergyLedger): energies of the stored state, work summed step by step
   bool ledger_started = false;
-  double ke0 = 0, eel0 = 0, w_ext = 0, w_p = 0, w_return = 0, w_estimate = 0, w_art = 0,
+  double ke0 = 0, eel0 = 0, w_ext = 0, w_p = 0, w_return = 0, w_estimate = 0, w_void = 0, w_art = 0,
          w_contact = 0;
 
   void sort_by_cell();

@@ -10,6 +10,7 @@
 
 #include "core/common/error.hpp"
 #include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/penetration_stop.hpp"
 #include "core/sph/cutting/realisation.hpp"
 #include "core/sph/cutting/workpiece_scene.hpp"
 #include "core/sph/solver.hpp"
@@ -79,6 +80,13 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
     solver->set_external_force([contact](const sph::ParticleSet& p, std::vector<double>& ax,
                                          std::vector<double>& ay, double t) { return (*contact)(p, ax, ay, t); });
   }
+  const auto floor = sph::penetration_stop(spec, tool, scene, v);
+  auto step = [&]() {
+    solver->step();
+    if (!floor) return;
+    const auto r = floor->apply(solver->particles(), sph::tool_position_m(scene, v, solver->time_s()));
+    if (r.stopped) solver->book_contact_impulse(r.tool_work_j_per_m, r.dissipated_j_per_m);
+  };
   auto tool_distance = [&](double x, double y) {
     const Eigen::Vector2d origin = sph::tool_position_m(scene, v, solver->time_s());
     return tool.signed_distance_m(Eigen::Vector2d(x, y) - origin);
@@ -86,7 +94,7 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
   auto classify = [&]() { return classify_state(solver->particles(), limits, tool_distance); };
   try {
     while (solver->steps() < options.max_steps && v * solver->time_s() < end_travel) {
-      solver->step();
+      step();
       if (solver->steps() % options.check_every_steps == 0) {
         const auto r = classify();
         record(r);

@@ -54,6 +54,7 @@ v1::SolverSettings all_options_changed() {
   s.set_workpiece_margin_um(400);
   s.set_workpiece_depth_um(250);
   s.set_tool_backstop_dx(0.25);
+  s.set_penetration_stop_dx(0.3);
   // needs the tool's borrowed stress, which tool_stress_from_material above turns off: a run of
   // these settings clears them (without_wall_friction)
   s.set_wall_friction(0.3);
@@ -136,6 +137,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(got["workpiece_margin_um"], p.workpiece_margin_um());
   EXPECT_EQ(got["workpiece_depth_um"], p.workpiece_depth_um());
   EXPECT_EQ(got["tool_backstop_dx"], p.tool_backstop_dx());
+  EXPECT_EQ(got["penetration_stop_dx"], p.penetration_stop_dx());
   const nlohmann::json& solver = got["solver"];
   EXPECT_EQ(solver["kernel"], p.kernel());
   EXPECT_EQ(solver["artificial_stress_form"], p.artificial_stress_form());
@@ -195,6 +197,12 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.workpiece_margin_um", [](auto& s) { s.set_workpiece_margin_um(-1); }},
       {"solver.workpiece_depth_um", [](auto& s) { s.set_workpiece_depth_um(60000); }},
       {"solver.tool_backstop_dx", [](auto& s) { s.set_tool_backstop_dx(2); }},
+      {"solver.penetration_stop_dx", [](auto& s) { s.set_penetration_stop_dx(-0.1); }},
+      {"solver.penetration_stop_dx",
+       [](auto& s) {
+         s.set_contact("penalty");
+         s.set_penetration_stop_dx(0.25);
+       }},
       {"solver.wall_friction", [](auto& s) { s.set_wall_friction(3); }},
       {"solver.wall_friction",
        [](auto& s) {
@@ -356,6 +364,7 @@ TEST(SolverSettingsConvert, EveryCoreSettingHasAnApiField) {
   with_workpiece.workpiece_margin_um = 300;
   with_workpiece.workpiece_depth_um = 200;
   with_workpiece.tool_backstop_dx = 0.25;
+  with_workpiece.penetration_stop_dx = 0.25;
   with_workpiece.wall_friction = 0.5;
   const auto core = nlohmann::json::parse(sph::canonical_json(with_workpiece));
   EXPECT_TRUE(core.contains("workpiece_margin_um") && core.contains("workpiece_depth_um"));

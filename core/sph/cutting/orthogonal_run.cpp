@@ -13,6 +13,7 @@
 #include "core/sph/cutting/chip_measurement.hpp"
 #include "core/sph/cutting/particle_snapshot.hpp"
 #include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/penetration_stop.hpp"
 #include "core/sph/cutting/realisation.hpp"
 #include "core/sph/cutting/steady_state.hpp"
 #include "core/sph/cutting/stray_particles.hpp"
@@ -237,6 +238,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   // a slow cut's chip (1 m/s Ti6Al4V: 30 x V = 30 m/s against ~160 m/s) from being retired.
   const double wave_floor = elastic_wave_particle_speed_m_per_s(mat.jc.a_pa + mat.jc.b_pa, mat.density_kg_m3,
                                                                 mat.sound_speed_m_per_s());
+  const auto floor = penetration_stop(spec, tool, scene, v_sim);
   StrayParticleGuard strays(scene, v_sim, 30.0, 2 * solver.h_m(), wave_floor);
   // Steady-stop: tested every 1 % of the run on a window of at least kSteadyStopWindowFeeds of
   // tool travel (several chip segments of a segmented chip).
@@ -255,6 +257,15 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     const Eigen::Vector2d f = solver.tool_force_n_per_m();
     impulse_x += f.x() * dt, impulse_y += f.y() * dt;
     faces.add_step(solver, dt);
+    if (floor) {
+      const auto stop = floor->apply(solver.particles(), tool_position_m(scene, v_sim, solver.time_s()));
+      if (stop.moved) {
+        solver.book_contact_impulse(stop.tool_work_j_per_m, stop.dissipated_j_per_m);
+        impulse_x += stop.impulse_on_tool_n_s_per_m.x(), impulse_y += stop.impulse_on_tool_n_s_per_m.y();
+        faces.add_impulse(stop.impulse_by_face);
+        r.penetration_stops += long(stop.moved);
+      }
+    }
     const double t = solver.time_s();
     if (t - bin_t0 >= bin_s || t >= end_time_s) {
       t_us.push_back(0.5 * (t + bin_t0) * 1e6);

@@ -53,6 +53,7 @@ struct OrthogonalResult {
   std::vector<double> chip_profile_s_um, chip_profile_thickness_um, chip_profile_eps_p;
   std::size_t chip_particles = 0;
   std::size_t retired_particles = 0;               ///< runaway particles parked (StrayParticleGuard)
+  long penetration_stops = 0;                      ///< particle-steps the penetration floor put back on itself
   /// With OrthogonalSpec::wall_friction: the tool particles it bounds; per step on average how
   /// many of them it scaled (slipping: traction cut to mu p, or let go), and how many of those let
   /// go (the wall would have pulled). API: OrthogonalResult.wall_friction.

@@ -9,6 +9,7 @@
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
 #include "core/sph/cutting/penalty_contact.hpp"
+#include "core/sph/cutting/penetration_stop.hpp"
 #include "core/sph/cutting/realisation.hpp"
 
 namespace sphcut::sph {
@@ -76,6 +77,10 @@ void validate(const OrthogonalSpec& s) {
   if (s.tool_backstop_dx > 0 && s.contact != "particles")
     throw InvalidArgument("tool_backstop_dx", "applies only to --contact particles (the penalty contact is the "
                                               "analytic tool already)");
+  require_in_range("penetration_stop_dx", s.penetration_stop_dx, 0, 1);
+  if (s.penetration_stop_dx > 0 && s.contact != "particles")
+    throw InvalidArgument("penetration_stop_dx", "applies only to --contact particles (the penalty contact is the "
+                                                 "analytic tool already)");
   if (s.friction > 0 && s.contact != "penalty")
     throw InvalidArgument("friction", "a Coulomb coefficient applies only to --contact penalty (with tool "
                                       "particles friction emerges from the particle interactions)");
@@ -196,6 +201,13 @@ std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, con
   return std::make_shared<PenaltyContact>(tool, layout, tool_speed_m_per_s, youngs_pa, po);
 }
 
+std::shared_ptr<PenetrationStop> penetration_stop(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                  const SceneLayout& layout, double tool_speed_m_per_s) {
+  if (spec.contact != "particles" || !(spec.penetration_stop_dx > 0)) return nullptr;
+  return std::make_shared<PenetrationStop>(tool, spec.penetration_stop_dx * layout.dx_m,
+                                           Eigen::Vector2d(-tool_speed_m_per_s, 0));
+}
+
 std::vector<Eigen::Vector2d> wall_friction_normals(const OrthogonalSpec& spec, const ToolProfile& tool,
                                                    const ParticleSet& ps, const Eigen::Vector2d& origin) {
   std::vector<Eigen::Vector2d> normals;
@@ -236,6 +248,7 @@ std::string canonical_json(const OrthogonalSpec& s) {
   if (s.workpiece_margin_um > 0) j["workpiece_margin_um"] = s.workpiece_margin_um;
   if (s.workpiece_depth_um > 0) j["workpiece_depth_um"] = s.workpiece_depth_um;
   if (s.tool_backstop_dx > 0) j["tool_backstop_dx"] = s.tool_backstop_dx;
+  if (s.penetration_stop_dx > 0) j["penetration_stop_dx"] = s.penetration_stop_dx;
   if (s.wall_friction) {
     j["wall_friction"] = *s.wall_friction;
     j["wall_friction_faces"] = s.wall_friction_faces;

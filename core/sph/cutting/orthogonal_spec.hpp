@@ -41,6 +41,10 @@ struct OrthogonalSpec {
                                            ///< pushes out workpiece particles deeper than this many dx inside
                                            ///< the analytic tool surface, [0, 1]; 0 = off. Particles do slip
                                            ///< into the tool's particle wall at the edge (0.7-1.06 dx at x1)
+  double penetration_stop_dx = 0;          ///< "particles" only: a workpiece particle deeper than this many dx
+                                           ///< inside the analytic tool surface cannot move further in (its
+                                           ///< inward velocity relative to the tool is removed, an inelastic
+                                           ///< impact booked in the ledger; penetration_stop.hpp), [0, 1]; 0 = off
   /// "particles" only: a Coulomb bound mu on the tool particles' wall traction (|tau| <= mu p, and
   /// the wall lets go where it would pull; tool_wall_friction.hpp), [0, 2]; unset = the sticking
   /// wall. Needs solver.tool_stress_from_material (the default).
@@ -119,6 +123,12 @@ SolverOptions simulated_solver_options(const OrthogonalSpec& spec);
 /// Workpiece sizing of the spec in SI units (zeros stay "auto" for plan_scene): the one scene of a
 /// run and of a stability case.
 SceneOptions scene_options(const OrthogonalSpec& spec);
+
+class PenetrationStop;  // penetration_stop.hpp
+
+/// The kinematic floor of `penetration_stop_dx` for tool particles, or null (off, or the penalty contact).
+std::shared_ptr<PenetrationStop> penetration_stop(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                                  const SceneLayout& layout, double tool_speed_m_per_s);
 
 class PenaltyContact;  // penalty_contact.hpp
 

@@ -51,7 +51,7 @@ class PenaltyContact {
   SceneLayout layout_;
   double speed_, stiffness_, standoff_m_;
   PenaltyOptions options_;
-  mutable std::array<Eigen::Vector2d, kToolFaces> face_force_{};  // of the last call
+  mutable std::array<Eigen::Vector2d, kToolFaces> face_force_;  // of the last call (zero before it)
 };
 
 }  // namespace sphcut::sph

@@ -11,6 +11,7 @@ ToolFaceForce face_force(const std::vector<ToolFaceForce>& faces, ToolFace face)
 ToolFaceForces::ToolFaceForces(Solver& solver, const ToolProfile& tool, const Eigen::Vector2d& tool_origin_m,
                                const PenaltyContact* contact)
     : contact_(contact), has_land_(tool.geometry().wear_land_m > 0) {
+  for (auto& i : impulse_) i.setZero();  // Eigen's default constructor (and so impulse_{}) leaves them undefined
   const ParticleSet& ps = solver.particles();
   std::int32_t max_id = -1;
   for (std::size_t i = 0; i < ps.size(); ++i)
@@ -30,6 +31,10 @@ void ToolFaceForces::add_step(const Solver& solver, double dt_s) {
   for (std::size_t g = 0; g < groups.size(); ++g) impulse_[g] += groups[g] * dt_s;
   if (contact_)
     for (std::size_t g = 0; g < impulse_.size(); ++g) impulse_[g] += contact_->face_forces_n_per_m()[g] * dt_s;
+}
+
+void ToolFaceForces::add_impulse(const std::array<Eigen::Vector2d, kToolFaces>& impulse_by_face) {
+  for (std::size_t g = 0; g < impulse_.size(); ++g) impulse_[g] += impulse_by_face[g];
 }
 
 void ToolFaceForces::close_bin(double bin_s) {

@@ -37,6 +37,8 @@ class ToolFaceForces {
 
   /// After each step of length dt: adds each face's impulse of the step.
   void add_step(const Solver& solver, double dt_s);
+  /// Adds impulses (N s/m) applied between steps (penetration_stop.hpp), by face.
+  void add_impulse(const std::array<Eigen::Vector2d, kToolFaces>& impulse_by_face);
   /// Closes a force bin of length bin_s: appends each face's mean force (N/mm) to its series.
   void close_bin(double bin_s);
 
@@ -58,7 +60,7 @@ class ToolFaceForces {
   static std::size_t index(ToolFace f) { return static_cast<std::size_t>(f); }
   const PenaltyContact* contact_;
   bool has_land_ = false;
-  std::array<Eigen::Vector2d, kToolFaces> impulse_{};
+  std::array<Eigen::Vector2d, kToolFaces> impulse_;  // zeroed by the constructor
   std::array<std::vector<double>, kToolFaces> fc_, ft_;
 };
 

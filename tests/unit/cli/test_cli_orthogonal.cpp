@@ -93,6 +93,19 @@ TEST(CliOrthogonal, ToolBackstopReachesTheSpecAndNeedsParticleContact) {
                          "--tool-backstop-dx: applies only to --contact particles");
 }
 
+// The penetration floor reaches the run's spec and reports its count, and is refused by flag name
+// out of range or with the analytic tool.
+TEST(CliOrthogonal, PenetrationStopReachesTheSpecAndNeedsParticleContact) {
+  const CliResult r = run_sphcut(kTinyCut + "--penetration-stop-dx 0.25 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["settings"]["spec"]["penetration_stop_dx"], 0.25);
+  EXPECT_GE(j["penetration_stops"].get<long>(), 0);
+  expect_refused_by_name("--penetration-stop-dx 1.5", "--penetration-stop-dx: must be in [0, 1]");
+  expect_refused_by_name("--contact penalty --penetration-stop-dx 0.25",
+                         "--penetration-stop-dx: applies only to --contact particles");
+}
+
 // Wall friction reaches the run's spec, reports what it bounded, and is refused by flag name.
 TEST(CliOrthogonal, WallFrictionReachesTheSpecAndReportsItsWall) {
   const CliResult r = run_sphcut(kTinyCut + "--wall-friction 0.4 --format json");
@@ -132,7 +145,7 @@ TEST(CliOrthogonal, EnergyLedgerTermsCloseToTheReportedImbalance) {
   const double change = e["kinetic_change"].get<double>() + e["elastic_change"].get<double>() +
                         e["plastic_dissipation"].get<double>() + e["return_mapping"].get<double>() -
                         e["trial_estimate"].get<double>() + e["artificial_dissipation"].get<double>() +
-                        e["contact_dissipation"].get<double>();
+                        e["contact_dissipation"].get<double>() + e["void_opening"].get<double>();
   EXPECT_NEAR(std::abs(work - change) / work, j["energy_imbalance"].get<double>(), 1e-9);
 }
 

@@ -145,10 +145,11 @@ EstimateResult run_estimates(const Scene& s, const Material& mat, StressTermForm
 
 struct UpdateResult {
   Scene s;
-  double sums[3] = {0, 0, 0};
+  double sums[4] = {0, 0, 0, 0};
 };
 
-UpdateResult run_update(const Scene& start, const Material& mat, bool with_held, bool av_heating) {
+UpdateResult run_update(const Scene& start, const Material& mat, bool with_held, bool av_heating,
+                        double tension_cutoff_pa = 0) {
   UpdateResult r{start};
   Scene& s = r.s;
   const std::size_t n = s.n;
@@ -168,7 +169,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
     xsy[a] = 0.1 * u(rng);
     vol[a] = s.mass[a] / e.rho[a];
   }
-  std::vector<double> lag(n, -1.0);
+  std::vector<double> lag(n, -1.0), void_work(n, -1.0);
   std::vector<std::int64_t> needs(n, 2), held_wide(n, -1), kind_wide(s.kind.begin(), s.kind.end());
   UpdateParams p;
   p.dt_s = 1.1e-9;
@@ -181,7 +182,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
   p.av_heating = av_heating;
   p.taylor_quinney = mat.taylor_quinney;
   p.jc = mat.jc;
-  p.eos = EquationOfState::from(mat);
+  p.eos = EquationOfState::from(mat, tension_cutoff_pa);
   const LeapfrogUpdate update(p);
   const UpdateState st{kind_wide.data(),  with_held ? s.held.data() : nullptr,
                        s.mass.data(),     s.x.data(),
@@ -196,7 +197,7 @@ UpdateResult run_update(const Scene& start, const Material& mat, bool with_held,
   const UpdateInputs in{e.rho.data(), e.sxx.data(), e.syy.data(), e.sxy.data(), e.szz.data(), vol.data(),
                         e.ax.data(),  e.ay.data(),  lxx.data(),   lxy.data(),   lyx.data(),   lyy.data(),
                         qav.data(),   cond.data(),  xsx.data(),   xsy.data()};
-  const UpdateScratch sc{lag.data(), needs.data(), held_wide.data()};
+  const UpdateScratch sc{lag.data(), void_work.data(), needs.data(), held_wide.data()};
   for (std::size_t a0 = 0; a0 < n; a0 += 128) update(a0, std::min(n, a0 + 128), st, rt, in, sc, r.sums);
   return r;
 }
@@ -271,18 +272,46 @@ TEST(LeapfrogLoops, UpdateGivesTheSameBitsOnEveryInstructionSet) {
   const Scene s(1003, 3);
   const Material mat = find_material("AA7075-T6");
   for (bool held : {false, true})
-    for (bool av : {false, true}) {
-      use_simd_level(SimdLevel::kGeneric);
-      UpdateResult ref = run_update(s, mat, held, av);
-      for (SimdLevel level : available_levels()) {
-        use_simd_level(level);
-        UpdateResult r = run_update(s, mat, held, av);
-        const auto f = state_fields(r.s), fref = state_fields(ref.s);
-        for (std::size_t k = 0; k < f.size(); ++k)
-          EXPECT_TRUE(same_bits(*f[k], *fref[k])) << "field " << k << ", " << simd_level_name(level);
-        for (int k = 0; k < 3; ++k) EXPECT_EQ(r.sums[k], ref.sums[k]) << "sum " << k;
+    for (bool av : {false, true})
+      for (double cutoff : {0.0, 1.5e9}) {  // with a tension cutoff, some particles reach the void floor
+        use_simd_level(SimdLevel::kGeneric);
+        UpdateResult ref = run_update(s, mat, held, av, cutoff);
+        for (SimdLevel level : available_levels()) {
+          use_simd_level(level);
+          UpdateResult r = run_update(s, mat, held, av, cutoff);
+          const auto f = state_fields(r.s), fref = state_fields(ref.s);
+          for (std::size_t k = 0; k < f.size(); ++k)
+            EXPECT_TRUE(same_bits(*f[k], *fref[k])) << "field " << k << ", " << simd_level_name(level);
+          for (int k = 0; k < 4; ++k) EXPECT_EQ(r.sums[k], ref.sums[k]) << "sum " << k;
+        }
       }
+}
+
+// Under a tension cutoff a dilating particle stops at the void floor (where the linear pressure is
+// -cutoff), and the cutoff's work on the rest of its dilation is booked: m p_c (1/rho - 1/rho_floor)
+// with rho the density the continuity equation gave. Without a cutoff nothing is floored or booked.
+TEST(LeapfrogLoops, UpdateStopsDilationAtTheVoidFloorAndBooksTheOpeningWork) {
+  const Scene s(1003, 6);
+  const Material mat = find_material("AA7075-T6");
+  const double cutoff = 0.8e9;  // floor 0.989 rho0: inside the scene's density spread
+  const double floor = mat.density_kg_m3 * (1 - cutoff / mat.bulk_modulus_pa());
+  const UpdateResult free = run_update(s, mat, false, false), cut = run_update(s, mat, false, false, cutoff);
+  EXPECT_EQ(free.sums[3], 0.0);
+  double opening = 0;
+  int floored = 0;
+  for (std::size_t a = 0; a < s.n; ++a) {
+    const double rho_free = free.s.rho[a];  // the same rates: the density without the floor
+    if (rho_free < floor && s.kind[a] != kToolK) {  // the rigid tool keeps its density
+      ++floored;
+      EXPECT_DOUBLE_EQ(cut.s.rho[a], floor);
+      opening += s.mass[a] * cutoff * (1 / rho_free - 1 / floor);
+    } else {
+      EXPECT_EQ(cut.s.rho[a], rho_free);
     }
+  }
+  EXPECT_GT(floored, 20);
+  EXPECT_NEAR(cut.sums[3], opening, 1e-9 * opening);
+  EXPECT_GT(cut.sums[3], 0.0);
 }
 
 TEST(LeapfrogLoops, UpdateKeepsHeldParticlesMovesTheToolAndReturnsPlasticTrials) {

@@ -86,6 +86,10 @@ TEST(EquationOfState, TensionCutoffHoldsThePressureAndKeepsTheEnergyIntegral) {
     const double p = cut.pressure_pa(rho, 293);
     EXPECT_NEAR(de, p / (rho * rho), 1e-5 * std::abs(p) / (rho * rho)) << "rho/rho0 " << r;
   }
+  // the void floor, where particles stop dilating (leapfrog_update.hpp), is rho_c; none without a cutoff
+  EXPECT_DOUBLE_EQ(cut.void_floor_kg_m3(), rho_c);
+  EXPECT_NEAR(cut.pressure_pa(cut.void_floor_kg_m3(), 293), -pc, 1e-9 * pc);
+  EXPECT_EQ(none.void_floor_kg_m3(), 0.0);
   m.eos = EosKind::kMieGruneisen;  // the expanded branch is held the same way, compression is not
   const EquationOfState mg = EquationOfState::from(m, pc);
   EXPECT_DOUBLE_EQ(mg.pressure_pa(0.5 * rho0, m.jc.tr_k), -pc);

@@ -7,6 +7,9 @@
 #include "core/study/stability_matrix.hpp"
 #include "core/study/stability_run.hpp"
 
+#include <string>
+#include <vector>
+
 using namespace sphcut;
 using namespace sphcut::study;
 
@@ -44,6 +47,36 @@ TEST(StabilitySubset, NoFailuresAtDefaultSettingsOnTheTanhLaw) {
         << "case " << i << " v=" << c.spec.speed_m_per_s << ": " << (c.reasons.empty() ? "" : c.reasons.front());
     EXPECT_GT(c.travel_dx, 0);
     EXPECT_LE(c.energy_imbalance, 0.02) << "case " << i << " " << c.spec.contact;
+  }
+  std::printf("%s", stability_summary_text(outcomes).c_str());
+}
+
+// Three whole default cuts (12 feeds) with the particle contact at 30-60 m/s that fail at the
+// defaults: one particle passes half a spacing into the tool, or a torn-off particle thins below
+// 0.5 rho0 (core/study/README.md, "Session 13" and "Session 19"). With the spall model (a tension
+// cutoff, whose void floor keeps a particle's density at rho_c) and the penetration floor they
+// finish, the floor holds, and the ledger, with the voids' opening work and the floor's impacts
+// booked, stays closed to 2 %.
+TEST(StabilitySubset, LongFastCutsFinishWithTheSpallCutoffAndThePenetrationFloor) {
+  StabilityRunOptions o;
+  o.travel_feeds = 12;
+  o.max_steps = 40000;
+  const auto all = default_settings_cases(34);
+  std::vector<sph::OrthogonalSpec> cases = {all[11], all[21], all[33]};
+  for (auto& c : cases) {
+    ASSERT_EQ(c.contact, "particles");
+    c.solver.tension_cutoff_pa = 1.5e9;
+    c.penetration_stop_dx = 0.25;
+  }
+  const auto outcomes = run_stability_matrix(cases, o);
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const auto& c = outcomes[i];
+    const std::string what = c.spec.material_name + " v=" + std::to_string(c.spec.speed_m_per_s);
+    EXPECT_EQ(c.verdict, Verdict::kFinished) << what << ": " << (c.reasons.empty() ? "" : c.reasons.front());
+    EXPECT_GT(c.travel_dx, 10) << what;
+    EXPECT_LE(c.max_penetration_dx, 0.25 + 1e-9) << what;
+    EXPECT_GT(c.min_density_ratio, 0.95) << what;  // the void floor: 1 - 1.5 GPa / K >= 0.979 for these laws
+    EXPECT_LE(c.energy_imbalance, 0.02) << what;
   }
   std::printf("%s", stability_summary_text(outcomes).c_str());
 }
