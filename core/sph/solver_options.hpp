@@ -75,7 +75,9 @@ struct SolverOptions {
                                        ///< a metal cannot carry; LS-DYNA's pressure cutoff), >= 0; 0 = no
                                        ///< limit. Torn-off particles of a continuity density otherwise pull at
                                        ///< K (rho/rho0 - 1), tens of GPa, and oscillate at km/s (the energy
-                                       ///< made in fine x10 cuts, core/sph/cutting/README.md "Session 14")
+                                       ///< made in fine x10 cuts, core/sph/cutting/README.md "Session 14").
+                                       ///< Past it a particle's density stays at the void floor rho0 (1 - this/K)
+                                       ///< and the rest of its dilation opens voids (EnergyLedger::void_opening)
   double xsph_eps = 0.5;               ///< XSPH velocity smoothing of the position update, in [0, 1]
   double cfl = 0.3;                    ///< dt = cfl h / (c0 + |v|max), in (0, 1]
   double max_dt_s = std::numeric_limits<double>::infinity();  ///< optional upper bound on dt
