@@ -78,6 +78,7 @@ void apply_settings(const v1::SolverSettings& p, sph::OrthogonalSpec& s) {
   s.velocity_scale = or_default(p.velocity_scale(), s.velocity_scale);
   s.mass_scale = or_default(p.mass_scale(), s.mass_scale);
   if (!p.contact().empty()) s.contact = p.contact();
+  s.eos = p.eos();
   s.friction = p.friction();
   s.tool_backstop_dx = p.tool_backstop_dx();
   s.penetration_stop_dx = p.penetration_stop_dx();
@@ -103,7 +104,7 @@ const std::map<std::string, std::string>& field_paths() {
     for (const char* f : {"rake_deg", "clearance_deg", "edge_radius_um", "wear_land_um", "wear_angle_deg"})
       m[f] = std::string("edge.") + f;
     for (const char* f :
-         {"particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale", "mass_scale", "contact", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction", "wall_friction_faces",
+         {"particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale", "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction", "wall_friction_faces",
           "threads", "realisation_seed", "steady_stop_tol", "active_zone_feeds", "conduction",
           "velocity_scale_thermal"})
       m[f] = std::string("solver.") + f;
@@ -169,6 +170,7 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
   p.set_workpiece_margin_um(s.workpiece_margin_um);
   p.set_workpiece_depth_um(s.workpiece_depth_um);
   p.set_friction(s.friction);
+  p.set_eos(s.eos);
   p.set_tool_backstop_dx(s.tool_backstop_dx);
   p.set_penetration_stop_dx(s.penetration_stop_dx);
   if (s.wall_friction) p.set_wall_friction(*s.wall_friction);

@@ -18,7 +18,7 @@ struct CutFlags {
   double speed_m_per_s = 10;
   double particles_per_feed = 0, cut_length_mm = 0, velocity_scale = 0, mass_scale = 0;
   double workpiece_margin_um = 0, workpiece_depth_um = 0, tool_backstop_dx = 0, penetration_stop_dx = 0;
-  std::string contact, kernel;
+  std::string contact, kernel, eos;
   double friction = 0;
   std::optional<double> wall_friction;             // unset = off (the sticking wall)
   std::string wall_friction_faces;                 // "" = flank
@@ -30,7 +30,7 @@ struct CutFlags {
 
 /// Adds --material, --rake-deg, --clearance-deg, --edge-radius-um, --wear-land-um,
 /// --wear-angle-deg, --speed-m-per-s, --particles-per-feed, --cut-length-mm,
-/// --velocity-scale, --mass-scale, --contact, --friction, --wall-friction, --wall-friction-faces,
+/// --velocity-scale, --mass-scale, --contact, --eos, --friction, --wall-friction, --wall-friction-faces,
 /// --kernel, --velocity-scale-thermal, --conduction, --steady-stop-tol, --active-zone-feeds,
 /// --threads, --solver.
 void add_cut_flags(CLI::App* cmd, CutFlags& flags);

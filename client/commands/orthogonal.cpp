@@ -330,6 +330,7 @@ void setup_orthogonal(CLI::App& app) {
                   "material under the machined surface (um), 0 = auto (2 feeds, >= 3 edge radii, >= 10 dx)")
       ->capture_default_str();
   run->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
+  run->add_option("--eos", s.eos, "equation of state: linear | mie_gruneisen (the library entry's Hugoniot constants); default: the material's own (linear)");
   run->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   run->add_option("--tool-backstop-dx", s.tool_backstop_dx,
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "

@@ -55,6 +55,7 @@ v1::SolverSettings all_options_changed() {
   s.set_workpiece_depth_um(250);
   s.set_tool_backstop_dx(0.25);
   s.set_penetration_stop_dx(0.3);
+  s.set_eos("mie_gruneisen");
   // needs the tool's borrowed stress, which tool_stress_from_material above turns off: a run of
   // these settings clears them (without_wall_friction)
   s.set_wall_friction(0.3);
@@ -138,6 +139,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(got["workpiece_depth_um"], p.workpiece_depth_um());
   EXPECT_EQ(got["tool_backstop_dx"], p.tool_backstop_dx());
   EXPECT_EQ(got["penetration_stop_dx"], p.penetration_stop_dx());
+  EXPECT_EQ(got["material"]["eos"], p.eos());  // the resolved law carries the chosen EOS
   const nlohmann::json& solver = got["solver"];
   EXPECT_EQ(solver["kernel"], p.kernel());
   EXPECT_EQ(solver["artificial_stress_form"], p.artificial_stress_form());
@@ -198,6 +200,7 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.workpiece_depth_um", [](auto& s) { s.set_workpiece_depth_um(60000); }},
       {"solver.tool_backstop_dx", [](auto& s) { s.set_tool_backstop_dx(2); }},
       {"solver.penetration_stop_dx", [](auto& s) { s.set_penetration_stop_dx(-0.1); }},
+      {"solver.eos", [](auto& s) { s.set_eos("ideal_gas"); }},
       {"solver.penetration_stop_dx",
        [](auto& s) {
          s.set_contact("penalty");

@@ -62,6 +62,11 @@ void validate(const OrthogonalSpec& s) {
   if (!s.custom_material && s.material_name.empty())
     throw InvalidArgument("material", "a library name (--material) or a custom law (--jc) is required");
   if (s.custom_material) validate(*s.custom_material);
+  if (!s.eos.empty() && s.eos != "linear" && s.eos != "mie_gruneisen")
+    throw InvalidArgument("eos", "must be 'linear' or 'mie_gruneisen' (empty: the material's own), got '" + s.eos + "'");
+  if (s.eos == "mie_gruneisen" && s.custom_material)
+    throw InvalidArgument("eos", "mie_gruneisen needs a library material's Hugoniot constants (s, gamma0); a custom "
+                                 "law (--jc) carries none");
   require_in_range("feed_um", s.feed_um, 1, 5000);
   require_in_open_range("speed_m_per_s", s.speed_m_per_s, 0, 1000.000001);
   require_in_range("velocity_scale", s.velocity_scale, 1, 100);
@@ -152,7 +157,10 @@ bool conduction_enabled(const OrthogonalSpec& s) {
 }
 
 Material resolve_material(const OrthogonalSpec& s) {
-  return s.custom_material ? *s.custom_material : find_material(s.material_name);
+  Material m = s.custom_material ? *s.custom_material : find_material(s.material_name);
+  if (s.eos == "linear") m.eos = EosKind::kLinear;
+  if (s.eos == "mie_gruneisen") m.eos = EosKind::kMieGruneisen;
+  return m;
 }
 
 ToolGeometry tool_geometry(const OrthogonalSpec& s) {

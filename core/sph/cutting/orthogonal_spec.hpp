@@ -20,6 +20,9 @@ namespace sphcut::sph {
 struct OrthogonalSpec {
   std::string material_name;               ///< library name (material_library()), or empty with custom_material
   std::optional<Material> custom_material; ///< a user law; exactly one of name / custom
+  std::string eos;                         ///< "" = the material's own (the library's: linear) | "linear" |
+                                           ///< "mie_gruneisen" (the library entry's Hugoniot s and gamma0;
+                                           ///< refused for a custom law, which carries none)
   double feed_um = 0;                      ///< uncut chip thickness h, [1, 5000]
   double rake_deg = 0;                     ///< rake angle, (-45, 45)
   double clearance_deg = 7;                ///< clearance angle, (0, 45)

@@ -93,6 +93,16 @@ TEST(CliOrthogonal, ToolBackstopReachesTheSpecAndNeedsParticleContact) {
                          "--tool-backstop-dx: applies only to --contact particles");
 }
 
+// The Mie-Grueneisen EOS runs a cut and is the run's law; a bad name is refused by flag.
+TEST(CliOrthogonal, EosChoiceReachesTheRunsLaw) {
+  const CliResult r = run_sphcut(kTinyCut + "--eos mie_gruneisen --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["settings"]["spec"]["material"]["eos"], "mie_gruneisen");
+  EXPECT_GT(j["fc_n_per_mm"].get<double>(), 0);
+  expect_refused_by_name("--eos ideal_gas", "--eos: must be 'linear' or 'mie_gruneisen'");
+}
+
 // The penetration floor reaches the run's spec and reports its count, and is refused by flag name
 // out of range or with the analytic tool.
 TEST(CliOrthogonal, PenetrationStopReachesTheSpecAndNeedsParticleContact) {

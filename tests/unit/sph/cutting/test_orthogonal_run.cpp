@@ -320,3 +320,37 @@ TEST(OrthogonalRun, ConsistentVelocityScalingHeatsWithOneKthOfTheArtificialVisco
                    0.1);
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(full.settings_json)["derived"]["av_heating_fraction"].get<double>(), 1.0);
 }
+
+// The equation of state is the material's own unless the spec picks one: the Mie-Grueneisen EOS
+// takes the library entry's Hugoniot constants, changes the resolved law and so the cache key
+// (linear, the library's own, keeps it), and is refused by name for a custom law or a bad value.
+TEST(OrthogonalRun, EosChoiceReachesTheLawAndIsValidatedByName) {
+  auto s = coarse_spec();
+  const std::string key = canonical_json(s);
+  EXPECT_EQ(resolve_material(s).eos, EosKind::kLinear);
+  s.eos = "linear";
+  EXPECT_EQ(canonical_json(s), key);
+  s.eos = "mie_gruneisen";
+  EXPECT_NO_THROW(validate(s));
+  const Material mg = resolve_material(s);
+  EXPECT_EQ(mg.eos, EosKind::kMieGruneisen);
+  EXPECT_EQ(mg.mg_s, find_material(s.material_name).mg_s);
+  EXPECT_NE(canonical_json(s), key);
+  EXPECT_NE(canonical_json(s).find("\"eos\":\"mie_gruneisen\""), std::string::npos);
+  auto refused = [](const OrthogonalSpec& spec, const std::string& why) {
+    try {
+      validate(spec);
+      ADD_FAILURE() << "accepted eos '" << spec.eos << "'";
+    } catch (const sphcut::InvalidArgument& e) {
+      EXPECT_EQ(e.field(), "eos");
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  s.eos = "ideal_gas";
+  refused(s, "'linear' or 'mie_gruneisen'");
+  s.eos = "mie_gruneisen";
+  s.custom_material = find_material(s.material_name);
+  s.custom_material->name = "custom";
+  s.material_name.clear();
+  refused(s, "custom law");
+}
