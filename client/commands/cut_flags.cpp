@@ -62,7 +62,9 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--velocity-scale", f.velocity_scale, "velocity scaling of the seed (0 = 1)");
   cmd->add_option("--mass-scale", f.mass_scale, "mass scaling (0 = 1)");
   cmd->add_option("--contact", f.contact, "particles | penalty");
-  cmd->add_option("--eos", f.eos, "equation of state: linear | mie_gruneisen (the library entry's Hugoniot constants); default: the material's own (linear)");
+  cmd->add_option("--eos", f.eos,
+                  "equation of state: linear | mie_gruneisen (the library entry's Hugoniot constants); default: "
+                  "the material's own (linear)");
   cmd->add_option("--friction", f.friction, "Coulomb friction, penalty contact only");
   cmd->add_option("--tool-backstop-dx", f.tool_backstop_dx,
                   "particle contact: push out particles deeper than this many dx inside the tool (0 = off)");

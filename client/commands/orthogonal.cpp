@@ -330,17 +330,13 @@ void setup_orthogonal(CLI::App& app) {
                   "material under the machined surface (um), 0 = auto (2 feeds, >= 3 edge radii, >= 10 dx)")
       ->capture_default_str();
   run->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
-  run->add_option("--eos", s.eos, "equation of state: linear | mie_gruneisen (the library entry's Hugoniot constants); default: the material's own (linear)");
   run->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   run->add_option("--tool-backstop-dx", s.tool_backstop_dx,
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
                   "[0, 1] (0 = off)")
       ->capture_default_str();
-run->add_option("--penetration-stop-dx", s.penetration_stop_dx,
-                  "particle contact: a particle deeper than this many dx inside the tool cannot move further in (its "
-                  "inward velocity is removed, an inelastic impact), [0, 1] (0 = off)")
-      ->capture_default_str();
   add_wall_friction_flags(run, s);
+  add_eos_and_penetration_flags(run, s);
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
   run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "
                   "initial lattice (0 = unperturbed)")->capture_default_str();
@@ -387,6 +383,16 @@ sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::strin
   o.spec = std::move(spec);
   o.solver = solver_text;
   return build_spec(o);
+}
+
+void add_eos_and_penetration_flags(CLI::App* cmd, sph::OrthogonalSpec& s) {
+  cmd->add_option("--eos", s.eos,
+                  "equation of state: linear | mie_gruneisen (the library entry's Hugoniot constants); default: "
+                  "the material's own (linear)");
+  cmd->add_option("--penetration-stop-dx", s.penetration_stop_dx,
+                  "particle contact: a particle deeper than this many dx inside the tool cannot move further in (its "
+                  "inward velocity is removed, an inelastic impact), [0, 1] (0 = off)")
+      ->capture_default_str();
 }
 
 void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& s) {

@@ -25,4 +25,8 @@ std::string solver_flag_help();
 /// Defined in orthogonal.cpp.
 void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& spec);
 
+/// Adds --eos (spec.eos) and --penetration-stop-dx (spec.penetration_stop_dx) to the same commands.
+/// Defined in orthogonal.cpp.
+void add_eos_and_penetration_flags(CLI::App* cmd, sph::OrthogonalSpec& spec);
+
 }  // namespace sphcut::cli

@@ -47,17 +47,13 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
                   "material under the machined surface (um), 0 = auto (2 feeds, >= 3 edge radii, >= 10 dx)")
       ->capture_default_str();
   cmd->add_option("--contact", s.contact, "particles | penalty")->capture_default_str();
-  cmd->add_option("--eos", s.eos, "equation of state: linear | mie_gruneisen (the library entry's Hugoniot constants); default: the material's own (linear)");
   cmd->add_option("--friction", s.friction, "Coulomb mu (penalty contact only)")->capture_default_str();
   cmd->add_option("--tool-backstop-dx", s.tool_backstop_dx,
                   "particle contact: a penalty spring pushes out particles deeper than this many dx inside the tool, "
                   "[0, 1] (0 = off)")
       ->capture_default_str();
-cmd->add_option("--penetration-stop-dx", s.penetration_stop_dx,
-                  "particle contact: a particle deeper than this many dx inside the tool cannot move further in (its "
-                  "inward velocity is removed, an inelastic impact), [0, 1] (0 = off)")
-      ->capture_default_str();
   add_wall_friction_flags(cmd, s);
+  add_eos_and_penetration_flags(cmd, s);
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
       ->capture_default_str();

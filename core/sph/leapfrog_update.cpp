@@ -73,7 +73,8 @@ template <bool kHeld, bool kAvHeat>
   const bool tool_fixed_density = p.tool_fixed_density;
   const bool may_return = p.plastic && dt_avg > 0;
   const EquationOfState eos = p.eos;
-  const double rho_floor = eos.void_floor_kg_m3(), cutoff_pa = std::isfinite(eos.tension_cutoff_pa) ? eos.tension_cutoff_pa : 0.0;
+  const double rho_floor = eos.void_floor_kg_m3();  // 0 without a cutoff: nothing opens
+  const double cutoff_pa = rho_floor > 0 ? eos.tension_cutoff_pa : 0.0;
   const ElasticScreen scr = screen;
   // The held bytes widened in a loop of their own: byte lanes in the main loop made GCC run 64
   // particles per AVX-512 iteration and spill most of their values to the stack.

@@ -83,9 +83,7 @@ StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const Stabi
   const auto floor = sph::penetration_stop(spec, tool, scene, v);
   auto step = [&]() {
     solver->step();
-    if (!floor) return;
-    const auto r = floor->apply(solver->particles(), sph::tool_position_m(scene, v, solver->time_s()));
-    if (r.stopped) solver->book_contact_impulse(r.tool_work_j_per_m, r.dissipated_j_per_m);
+    if (floor) floor->apply(*solver, sph::tool_position_m(scene, v, solver->time_s()));
   };
   auto tool_distance = [&](double x, double y) {
     const Eigen::Vector2d origin = sph::tool_position_m(scene, v, solver->time_s());

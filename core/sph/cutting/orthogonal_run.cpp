@@ -258,9 +258,8 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     impulse_x += f.x() * dt, impulse_y += f.y() * dt;
     faces.add_step(solver, dt);
     if (floor) {
-      const auto stop = floor->apply(solver.particles(), tool_position_m(scene, v_sim, solver.time_s()));
+      const auto stop = floor->apply(solver, tool_position_m(scene, v_sim, solver.time_s()));
       if (stop.moved) {
-        solver.book_contact_impulse(stop.tool_work_j_per_m, stop.dissipated_j_per_m);
         impulse_x += stop.impulse_on_tool_n_s_per_m.x(), impulse_y += stop.impulse_on_tool_n_s_per_m.y();
         faces.add_impulse(stop.impulse_by_face);
         r.penetration_stops += long(stop.moved);

@@ -53,4 +53,10 @@ PenetrationStopStep PenetrationStop::apply(ParticleSet& ps, const Eigen::Vector2
   return out;
 }
 
+PenetrationStopStep PenetrationStop::apply(Solver& solver, const Eigen::Vector2d& origin) const {
+  const PenetrationStopStep out = apply(solver.particles(), origin);
+  if (out.stopped) solver.book_contact_impulse(out.tool_work_j_per_m, out.dissipated_j_per_m);
+  return out;
+}
+
 }  // namespace sphcut::sph

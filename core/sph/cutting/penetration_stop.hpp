@@ -15,6 +15,7 @@
 
 #include "core/sph/cutting/tool_profile.hpp"
 #include "core/sph/particles.hpp"
+#include "core/sph/solver.hpp"
 
 namespace sphcut::sph {
 
@@ -36,6 +37,9 @@ class PenetrationStop {
   /// Applies the floor to the kWorkpiece particles of `ps`, the tool's origin being at
   /// `tool_origin_m` (positions and velocities as the solver stores them between steps).
   PenetrationStopStep apply(ParticleSet& ps, const Eigen::Vector2d& tool_origin_m) const;
+  /// The same on the solver's particles, with the impacts booked in its energy ledger (what a run
+  /// does after each step; the impulse on the tool is left to the caller's force series).
+  PenetrationStopStep apply(Solver& solver, const Eigen::Vector2d& tool_origin_m) const;
 
   /// The velocity change of one particle at tool-frame distance query q with world velocity v:
   /// zero unless deeper than the floor and moving inward relative to the tool. For tests.
