@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const sphcut::NumericalFailure& e) {
     std::cerr << "error: numerical failure: " << e.what() << "\n";
     return 5;
+  } catch (const sphcut::BudgetExhausted& e) {
+    std::cerr << "error: budget exhausted: " << e.what() << "\n";
+    return 6;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

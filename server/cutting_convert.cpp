@@ -89,6 +89,7 @@ void apply_settings(const v1::SolverSettings& p, sph::OrthogonalSpec& s) {
   s.steady_stop_tol = p.steady_stop_tol();
   s.active_zone_feeds = p.active_zone_feeds();
   s.threads = p.threads();
+  if (p.max_steps() != 0) s.max_steps = long(p.max_steps());
   s.realisation_seed = p.realisation_seed();
   apply_numerics(p, s.solver);
 }
@@ -105,7 +106,7 @@ const std::map<std::string, std::string>& field_paths() {
       m[f] = std::string("edge.") + f;
     for (const char* f :
          {"particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale", "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction", "wall_friction_faces",
-          "threads", "realisation_seed", "steady_stop_tol", "active_zone_feeds", "conduction",
+          "threads", "max_steps", "realisation_seed", "steady_stop_tol", "active_zone_feeds", "conduction",
           "velocity_scale_thermal"})
       m[f] = std::string("solver.") + f;
     for (const char* f : {"youngs_pa", "poisson", "density_kg_m3", "cp_j_per_kg_k", "conductivity_w_per_m_k",
@@ -178,6 +179,7 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
   p.set_steady_stop_tol(s.steady_stop_tol);
   p.set_active_zone_feeds(s.active_zone_feeds);
   p.set_threads(s.threads);
+  if (s.max_steps != d.max_steps) p.set_max_steps(s.max_steps);
   p.set_realisation_seed(s.realisation_seed);
   if (o.kernel != od.kernel) p.set_kernel(kernel_name(o.kernel));
   if (o.artificial_stress_form != od.artificial_stress_form)

@@ -17,6 +17,8 @@ grpc::Status to_status(std::exception_ptr e) {
     return {grpc::StatusCode::FAILED_PRECONDITION, x.what()};
   } catch (const Cancelled& x) {
     return {grpc::StatusCode::CANCELLED, x.what()};
+  } catch (const BudgetExhausted& x) {
+    return {grpc::StatusCode::RESOURCE_EXHAUSTED, x.what()};
   } catch (const QueueFull& x) {
     return {grpc::StatusCode::RESOURCE_EXHAUSTED, x.what()};
   } catch (const NumericalFailure& x) {

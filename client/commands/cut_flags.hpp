@@ -25,6 +25,7 @@ struct CutFlags {
   std::string velocity_scale_thermal, conduction;  // "" = the server's default (consistent, auto)
   double steady_stop_tol = 0, active_zone_feeds = 0;
   int threads = 0;                                 // 0 = the service's per-job budget
+  long max_steps = 0;                              // 0 = the core default (kDefaultMaxSteps)
   std::string solver;                              // --solver key=value,... (orthogonal run's keys)
 };
 
@@ -32,7 +33,7 @@ struct CutFlags {
 /// --wear-angle-deg, --speed-m-per-s, --particles-per-feed, --cut-length-mm,
 /// --velocity-scale, --mass-scale, --contact, --eos, --friction, --wall-friction, --wall-friction-faces,
 /// --kernel, --velocity-scale-thermal, --conduction, --steady-stop-tol, --active-zone-feeds,
-/// --threads, --solver.
+/// --threads, --max-steps, --solver.
 void add_cut_flags(CLI::App* cmd, CutFlags& flags);
 
 /// The orthogonal run at `feed_um` these flags describe. Throws InvalidArgument("--solver") for

@@ -11,6 +11,7 @@
 
 #include "client/command_registry.hpp"
 #include "client/commands/milling_io.hpp"
+#include "core/io/output_path.hpp"
 #ifdef SPHCUT_HAVE_REMOTE
 #include "client/remote/milling_remote.hpp"
 #endif
@@ -30,6 +31,7 @@ struct CachedCoefficientFlags {
 void run_milling_predict(const MillingOptions& options, const std::shared_ptr<void>& cached_flags) {
   MillingOptions o = options;
   const OutputFormat format = parse_format(o.format);
+  io::require_writable_output("--plot", o.plot);
   milling::MillingPrediction prediction;
   milling::MillingRequest request;
 #ifdef SPHCUT_HAVE_REMOTE

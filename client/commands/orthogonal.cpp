@@ -15,6 +15,7 @@
 #include "client/commands/orthogonal_remote.hpp"
 #include "client/commands/solver_flag.hpp"
 #include "core/common/error.hpp"
+#include "core/io/output_path.hpp"
 #include "core/io/progress.hpp"
 #include "core/sph/cutting/orthogonal_run.hpp"
 
@@ -228,6 +229,8 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     const sph::OrthogonalSpec spec = build_spec(o);
     sph::validate(spec);
     (void)sph::resolve_material(spec);  // NotFound before any progress is drawn
+    io::require_writable_output("--out", o.out);  // so are outputs that cannot be written
+    io::require_writable_output("--png", o.png);
     if (!o.remote.server.empty()) return run_remote(o, spec);
     sph::RunControl control;
     control.out_h5_path = o.out;
@@ -237,7 +240,12 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     control.snapshots = o.snapshots;
     auto bar = std::make_shared<io::ProgressBar>("orthogonal");
     control.on_progress = [bar](double f, const std::string& note) { bar->update(f, note); };
-    r = sph::run_orthogonal(spec, control);
+    try {
+      r = sph::run_orthogonal(spec, control);
+    } catch (...) {
+      bar->abandon("stopped");  // a run that failed must not read "100% done"
+      throw;
+    }
     bar->finish();
   } catch (const InvalidArgument& e) {
     const std::string what = e.what();
@@ -338,6 +346,7 @@ void setup_orthogonal(CLI::App& app) {
   add_wall_friction_flags(run, s);
   add_eos_and_penetration_flags(run, s);
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
+  run->add_option("--max-steps", s.max_steps, max_steps_help())->capture_default_str();
   run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "
                   "initial lattice (0 = unperturbed)")->capture_default_str();
   run->add_option("--steady-stop-tol", s.steady_stop_tol, "stop once Fc, Ft are steady to this relative "
@@ -364,6 +373,11 @@ void setup_orthogonal(CLI::App& app) {
 CommandRegistrar reg{"orthogonal", setup_orthogonal};
 
 }  // namespace
+
+std::string max_steps_help() {
+  return "step budget of a run, [1, 1e12]: a cut estimated to need more is refused before it starts, one that "
+         "runs out of it stops with an error (with --out its last state is kept, for --restart)";
+}
 
 std::string solver_flag_help() {
   return "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, av_heating (0/1), renormalise_min_det, "

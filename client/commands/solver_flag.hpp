@@ -20,6 +20,9 @@ sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::strin
 /// The --solver help text: its keys and what they do (the one list every command shows).
 std::string solver_flag_help();
 
+/// The --max-steps help text (OrthogonalSpec::max_steps), one for every command that has it.
+std::string max_steps_help();
+
 /// Adds --wall-friction MU (sets spec.wall_friction; unset: the sticking wall) and
 /// --wall-friction-faces to a command that runs in process (orthogonal run, the studies).
 /// Defined in orthogonal.cpp.

@@ -16,6 +16,7 @@
 #include "client/command_registry.hpp"
 #include "client/commands/solver_flag.hpp"
 #include "core/common/error.hpp"
+#include "core/io/output_path.hpp"
 #include "core/sph/material.hpp"
 #include "core/study/characterisation.hpp"
 #include "core/study/convergence_study.hpp"
@@ -54,6 +55,7 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
       ->capture_default_str();
   add_wall_friction_flags(cmd, s);
   add_eos_and_penetration_flags(cmd, s);
+  cmd->add_option("--max-steps", s.max_steps, max_steps_help())->capture_default_str();
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
       ->capture_default_str();
@@ -76,6 +78,7 @@ struct ConvergenceOptions {
 
 void run_convergence_command(const ConvergenceOptions& o) {
   const auto format = parse_format(o.format);
+  io::require_writable_output("--png", o.png);  // before the sweep, not after it
   const auto levels = parse_number_list("--particles-per-feed", o.levels);
   // With realisations, --threads is the number of runs at once (one OpenMP thread each), as in
   // `study characterisation`; one realisation keeps it as the run's OpenMP threads.
@@ -123,6 +126,7 @@ std::vector<sph::OrthogonalSpec> with_solver_flag(std::vector<sph::OrthogonalSpe
 
 void run_stability_command(const StabilityOptions& o) {
   const auto format = parse_format(o.format);
+  io::require_writable_output("--out", o.out);
   study::StabilityRunOptions ro;
   ro.max_steps = o.max_steps;
   ro.travel_feeds = o.travel_feeds;
@@ -174,6 +178,7 @@ struct MillingConvergenceOptions {
 
 void run_milling_convergence_command(const MillingConvergenceOptions& o) {
   const auto format = parse_format(o.format);
+  io::require_writable_output("--png", o.png);
   auto base = study::reference_milling_request();
   base.slope_deg = o.slope_deg;
   const auto cells = parse_number_list("--cells-mm", o.cells);

@@ -36,6 +36,12 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// A run used up a budget it was given (OrthogonalSpec::max_steps) before it finished.
+class BudgetExhausted : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The run was cancelled by its owner (cooperative cancellation).
 class Cancelled : public std::runtime_error {
 public:

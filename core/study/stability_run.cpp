@@ -27,7 +27,11 @@ void validate(const StabilityRunOptions& o) {
 }  // namespace
 
 StabilityOutcome run_stability_case(const sph::OrthogonalSpec& spec, const StabilityRunOptions& options) {
-  sph::validate(spec);
+  {
+    sph::OrthogonalSpec whole_cut_unbounded = spec;  // a case stops at options.max_steps, not at the cut's end
+    whole_cut_unbounded.max_steps = 1'000'000'000'000L;
+    sph::validate(whole_cut_unbounded);
+  }
   validate(options);
   const auto wall0 = std::chrono::steady_clock::now();
   StabilityOutcome out;

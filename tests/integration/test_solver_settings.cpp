@@ -26,6 +26,7 @@ v1::SolverSettings all_options_changed() {
   s.set_steady_stop_tol(0.1);
   s.set_active_zone_feeds(5);
   s.set_threads(1);
+  s.set_max_steps(5000000);
   s.set_kernel("cubic");
   s.set_h_over_dx(1.5);
   s.set_cfl(0.2);
@@ -196,6 +197,8 @@ TEST_F(SolverSettingsTest, BadValuesAreInvalidArgumentNamingTheField) {
       {"solver.active_zone_feeds", [](auto& s) { s.set_active_zone_feeds(-1); }},
       {"solver.threads", [](auto& s) { s.set_threads(1000); }},
       {"solver.realisation_seed", [](auto& s) { s.set_realisation_seed(-1); }},
+      {"solver.max_steps", [](auto& s) { s.set_max_steps(-5); }},
+      {"solver.max_steps", [](auto& s) { s.set_max_steps(100); }},  // a budget the cut cannot finish in
       {"solver.workpiece_margin_um", [](auto& s) { s.set_workpiece_margin_um(-1); }},
       {"solver.workpiece_depth_um", [](auto& s) { s.set_workpiece_depth_um(60000); }},
       {"solver.tool_backstop_dx", [](auto& s) { s.set_tool_backstop_dx(2); }},
@@ -315,8 +318,8 @@ TEST(SolverSettingsKey, EachOptionChangesTheCharacterizationHash) {
       for (int j = 0; j < d->field_count(); ++j)
         if (j != i && !(faces && d->field(j)->name() == "wall_friction")) r->ClearField(spec.mutable_solver(), d->field(j));
       const std::string key = server::characterization_hash(spec, *runner);
-      if (f->name() == "threads")
-        EXPECT_EQ(key, base) << runner->name();  // a resource, not physics
+      if (f->name() == "threads" || f->name() == "max_steps")
+        EXPECT_EQ(key, base) << runner->name() << " " << f->name();  // resources, not physics
       else
         EXPECT_TRUE(keys.insert(key).second) << runner->name() << " " << f->name();
     }
@@ -333,6 +336,7 @@ TEST(SolverSettingsConvert, CoreSpecRoundTripsThroughTheApi) {
   const sph::OrthogonalSpec back = server::to_core_spec(server::to_proto_spec(core));
   EXPECT_EQ(sph::canonical_json(back), sph::canonical_json(core));
   EXPECT_EQ(back.threads, 1);
+  EXPECT_EQ(back.max_steps, 5000000);
   EXPECT_EQ(core.solver.cfl, 0.2);
   // A default core spec sends no settings at all, so the server's defaults apply.
   EXPECT_EQ(server::to_proto_solver_settings(core_of_orthogonal_spec(80)).ByteSizeLong(), 0u);

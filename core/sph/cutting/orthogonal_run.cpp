@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/common/error.hpp"
+#include "core/io/output_path.hpp"
 #include "core/io/plot.hpp"
 #include "core/io/result_file.hpp"
 #include "core/sph/cutting/chip_measurement.hpp"
@@ -120,6 +121,8 @@ std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const
                   {"end_time_us", end_time_s * 1e6},
                   {"av_heating_fraction", solver.options().av_heating_fraction},
                   {"threads", spec.threads},
+                  {"max_steps", spec.max_steps},
+                  {"minimum_steps", minimum_steps(spec)},
                   {"force_convention", "force on the tool; tool moves along -x; Fc = +x, Ft = +y; per mm width"}};
   return j.dump();
 }
@@ -130,6 +133,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   if (control.snapshots < 1 || control.snapshots > 1000) throw InvalidArgument("snapshots", "must be in [1, 1000]");
   if (control.png_field != "von_mises" && control.png_field != "eps_p" && control.png_field != "temperature")
     throw InvalidArgument("png_field", "must be von_mises, eps_p or temperature");
+  io::require_writable_output("png", control.png_path);  // before the run, not after it
   const auto wall0 = std::chrono::steady_clock::now();
   const Material mat = simulated_material(spec);
   const ToolProfile tool = tool_profile(spec);
@@ -288,6 +292,17 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     if (t >= next_snap && t < end_time_s) {
       write_snapshot();
       next_snap += snap_s;
+    }
+    if (solver.steps() >= spec.max_steps && t < end_time_s && !r.stopped_early) {
+      write_snapshot();  // the state so far, for --restart with a larger budget
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "max_steps: the run used its budget of %ld steps at t = %.4g of %.4g us (the time step fell "
+                    "below the estimate of %.3g steps)%s",
+                    spec.max_steps, t * 1e6, end_time_s * 1e6, minimum_steps(spec),
+                    file ? "; the run file holds its last state: restart from it with a larger max_steps"
+                         : "");
+      throw BudgetExhausted(msg);
     }
     if ((solver.steps() - steps0) % 16 == 0) {
       if (control.cancel && control.cancel->load())

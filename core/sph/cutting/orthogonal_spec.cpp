@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/common/error.hpp"
@@ -14,6 +15,23 @@
 
 namespace sphcut::sph {
 namespace {
+
+/// The solver's time step at t = 0 (integrator.cpp): CFL on the wave speed plus the tool speed,
+/// halved for the second-order gradient, the conduction limit when conduction is on, max_dt.
+/// 0 when the material does not resolve (validate leaves that to the run's NotFound).
+double initial_dt_s(const OrthogonalSpec& s) {
+  Material m;
+  try {
+    m = simulated_material(s);
+  } catch (const NotFound&) {
+    return 0;
+  }
+  const double dx = s.feed_um * 1e-6 / s.particles_per_feed, h = s.solver.h_over_dx * dx;
+  double dt = s.solver.cfl * h / (m.sound_speed_m_per_s() + s.speed_m_per_s * s.velocity_scale);
+  if (s.solver.second_order_gradient) dt *= 0.5;
+  if (conduction_enabled(s)) dt = std::min(dt, 0.1 * m.density_kg_m3 * m.cp_j_per_kg_k * h * h / m.conductivity_w_per_m_k);
+  return std::min(dt, s.solver.max_dt_s);
+}
 const char* kernel_name(KernelKind k) { return k == KernelKind::kCubicSpline ? "cubic" : "wendland"; }
 
 nlohmann::json material_json(const Material& m) {
@@ -105,6 +123,7 @@ void validate(const OrthogonalSpec& s) {
   if (!s.wall_friction && s.wall_friction_faces != "flank")
     throw InvalidArgument("wall_friction_faces", "needs wall_friction (the coefficient) too");
   require_in_range("threads", s.threads, 0, 256);
+  require_in_range("max_steps", double(s.max_steps), 1, 1e12);
   if (s.realisation_seed < 0)  // the integer bound in full: require_in_range prints 2.14748e+09
     throw InvalidArgument("realisation_seed", "must be in [0, " + std::to_string(kMaxRealisationSeed) + "], got " +
                                                   std::to_string(s.realisation_seed));
@@ -125,6 +144,23 @@ void validate(const OrthogonalSpec& s) {
   if (len_m * 4 * s.feed_um * 1e-6 / (dx_m * dx_m) > 5e6)
     throw InvalidArgument("particles_per_feed", "scene would exceed 5 million particles; lower the resolution "
                                                 "or the cut length");
+  // A cut that cannot finish in its step budget is refused now, not after hours of silence.
+  if (const double need = minimum_steps(s); need > double(s.max_steps)) {
+    char msg[400];
+    std::snprintf(msg, sizeof msg,
+                  "the cut needs at least %.3g steps (%.3g mm of tool travel at %.3g m/s simulated, dt <= %.3g ns), "
+                  "over the budget of %ld: raise velocity_scale or mass_scale, shorten cut_length_mm, or raise "
+                  "max_steps (up to 1e12)",
+                  need, plan_scene(scene_options(s), tool_profile(s)).tool_travel_m * 1e3,
+                  s.speed_m_per_s * s.velocity_scale, initial_dt_s(s) * 1e9, s.max_steps);
+    throw InvalidArgument("max_steps", msg);
+  }
+}
+
+double minimum_steps(const OrthogonalSpec& s) {
+  const double dt = initial_dt_s(s);
+  if (!(dt > 0)) return 0;
+  return std::ceil(plan_scene(scene_options(s), tool_profile(s)).tool_travel_m / (s.speed_m_per_s * s.velocity_scale) / dt);
 }
 
 double simulated_conductivity_w_per_m_k(const OrthogonalSpec& s) {

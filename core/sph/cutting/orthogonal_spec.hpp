@@ -17,6 +17,10 @@
 
 namespace sphcut::sph {
 
+/// Default OrthogonalSpec::max_steps: about 20x the longest run measured (Ti6Al4V at a real 1 m/s,
+/// 8.2e5 steps), some hours of a few thousand particles on one core.
+inline constexpr long kDefaultMaxSteps = 20'000'000;
+
 struct OrthogonalSpec {
   std::string material_name;               ///< library name (material_library()), or empty with custom_material
   std::optional<Material> custom_material; ///< a user law; exactly one of name / custom
@@ -54,6 +58,11 @@ struct OrthogonalSpec {
   std::optional<double> wall_friction;
   std::string wall_friction_faces = "flank";  ///< where it acts: "flank" (wear land + clearance face) | "all"
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
+  /// Step budget, [1, 1e12]: validate() refuses a cut whose minimum_steps() exceed it (a slow speed
+  /// or a long cut at fine spacing can need days of steps), and the run stops with an error past it
+  /// (the time step can shrink below the estimate), its last state saved for --restart. A budget,
+  /// not physics: not in canonical_json (as threads), so a restart may raise it.
+  long max_steps = kDefaultMaxSteps;
   int realisation_seed = 0;                ///< ensemble member: seeded ~1e-6 dx jitter of the initial
                                            ///< lattice (realisation.hpp), [0, 2^31 - 1]; 0 = unperturbed
   SolverOptions solver;                    ///< numerical options
@@ -102,6 +111,12 @@ double simulated_peclet_number(const OrthogonalSpec& spec);
 /// Whether the run computes heat conduction ("auto" resolved by the real Péclet number: a real
 /// cut that conducts needs conduction modelled, whatever the scaling).
 bool conduction_enabled(const OrthogonalSpec& spec);
+
+/// Fewest steps the cut can take: the tool travel over the simulated speed, at the largest time
+/// step the solver would allow at t = 0 (CFL on the wave speed plus the tool speed, the conduction
+/// limit when conduction is on, max_dt). The step only shrinks as the chip speeds up, so a run
+/// takes at least this many (typically 1.0-1.3x). 0 when the material does not resolve.
+double minimum_steps(const OrthogonalSpec& spec);
 
 /// Throws InvalidArgument naming the field with CLI-like names ("feed_um", "contact", ...).
 void validate(const OrthogonalSpec& spec);

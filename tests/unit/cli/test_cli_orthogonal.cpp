@@ -103,6 +103,40 @@ TEST(CliOrthogonal, EosChoiceReachesTheRunsLaw) {
   expect_refused_by_name("--eos ideal_gas", "--eos: must be 'linear' or 'mie_gruneisen'");
 }
 
+// The step budget reaches the run (reported beside the estimate, not in the spec's identity); a
+// cut that cannot finish in it, or a budget out of range, is refused by flag before any step.
+TEST(CliOrthogonal, MaxStepsReachesTheRunAndRefusesACutThatCannotFinish) {
+  const CliResult r = run_sphcut(kTinyCut + "--max-steps 100000 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["settings"]["derived"]["max_steps"], 100000);
+  EXPECT_FALSE(j["settings"]["spec"].contains("max_steps"));
+  EXPECT_GE(j["steps"].get<double>(), j["settings"]["derived"]["minimum_steps"].get<double>());
+  expect_refused_by_name("--max-steps 10", "--max-steps: the cut needs at least");
+  expect_refused_by_name("--max-steps 0", "--max-steps: must be in [1, 1e+12]");
+  const CliResult slow = run_sphcut(
+      "orthogonal run --material AA7075-T6 --feed-um 50 --rake-deg 0 --clearance-deg 7 --edge-radius-um 20 "
+      "--speed-m-per-s 0.001");
+  EXPECT_EQ(slow.exit_code, 2) << slow.err;
+  EXPECT_NE(slow.err.find("--max-steps: the cut needs at least 9.5"), std::string::npos) << slow.err;
+  EXPECT_EQ(slow.err.find("orthogonal:"), std::string::npos) << slow.err;  // no progress bar: refused first
+}
+
+// Outputs that cannot be written are refused by flag before the work, not after it.
+TEST(CliOrthogonal, UnwritableOutputsAreRefusedBeforeTheWork) {
+  const CliResult png = run_sphcut(kTinyCut + "--png /nonexistent-sphcut-dir/chip.png");
+  EXPECT_EQ(png.exit_code, 2) << png.err;
+  EXPECT_NE(png.err.find("--png: cannot write '/nonexistent-sphcut-dir/chip.png'"), std::string::npos) << png.err;
+  EXPECT_EQ(png.err.find("orthogonal:"), std::string::npos) << png.err;  // no step was run
+  const CliResult study = run_sphcut("study milling-convergence --cells-mm 0.16 --angle-steps-deg 4 --elements-mm 0.1 "
+                                     "--png /nonexistent-sphcut-dir/z.png");
+  EXPECT_EQ(study.exit_code, 2) << study.err;
+  EXPECT_NE(study.err.find("--png: cannot write"), std::string::npos) << study.err;
+  const CliResult stab = run_sphcut("study stability --cases 1 --out /nonexistent-sphcut-dir/f.json");
+  EXPECT_EQ(stab.exit_code, 2) << stab.err;
+  EXPECT_NE(stab.err.find("--out: cannot write"), std::string::npos) << stab.err;
+}
+
 // The penetration floor reaches the run's spec and reports its count, and is refused by flag name
 // out of range or with the analytic tool.
 TEST(CliOrthogonal, PenetrationStopReachesTheSpecAndNeedsParticleContact) {

@@ -354,3 +354,75 @@ TEST(OrthogonalRun, EosChoiceReachesTheLawAndIsValidatedByName) {
   s.material_name.clear();
   refused(s, "custom law");
 }
+
+// The step budget: minimum_steps() bounds a run's steps from below (the time step only shrinks),
+// validate() refuses a cut that cannot finish within max_steps, and a run that outgrows its
+// budget stops with its state saved, so a restart with a larger budget finishes it.
+TEST(OrthogonalRun, StepBudgetRefusesACutItCannotFinishAndStopsARunThatOutgrowsIt) {
+  auto s = tiny_spec();
+  s.speed_m_per_s = 100;  // ~1.5e3 steps
+  s.contact = "penalty";
+  const double need = minimum_steps(s);
+  ASSERT_GT(need, 1000);
+  const auto full = run_orthogonal(s);
+  EXPECT_GE(double(full.steps), need);
+  EXPECT_LT(double(full.steps), 1.1 * need);  // the t = 0 step is close to the run's at 100 m/s
+  EXPECT_EQ(nlohmann::json::parse(full.settings_json)["derived"]["minimum_steps"].get<double>(), need);
+
+  auto small = s;
+  small.max_steps = long(need) - 1;
+  try {
+    validate(small);
+    ADD_FAILURE() << "a budget under the cut's minimum was accepted";
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "max_steps");
+    EXPECT_NE(std::string(e.what()).find("velocity_scale"), std::string::npos) << e.what();
+  }
+  small.max_steps = 0;
+  EXPECT_THROW(validate(small), sphcut::InvalidArgument);
+  // A slow speed is refused at once (it would need ~1e9 steps), not run for days.
+  auto slow = s;
+  slow.speed_m_per_s = 1e-4;
+  EXPECT_THROW(validate(slow), sphcut::InvalidArgument);
+  slow.speed_m_per_s = 1e-300;
+  EXPECT_THROW(validate(slow), sphcut::InvalidArgument);
+
+  // A budget the estimate passes but the run outgrows: stopped, state saved, restartable.
+  ASSERT_GT(double(full.steps), need + 2);
+  auto tight = s;
+  tight.max_steps = long(need) + 2;
+  const std::string h5 = temp_path("budget.h5");
+  RunControl c;
+  c.out_h5_path = h5;
+  c.snapshots = 4;
+  EXPECT_THROW(run_orthogonal(tight, c), sphcut::BudgetExhausted);
+  const std::size_t saved = sphcut::io::snapshot_count(h5);
+  ASSERT_GE(saved, 2u);
+  const auto last = sphcut::io::read_snapshot(h5, saved - 1);
+  const double end_us = nlohmann::json::parse(full.settings_json)["derived"]["end_time_us"].get<double>();
+  EXPECT_LT(last.time_s * 1e6, end_us);  // stopped inside the cut, near its end
+  EXPECT_GT(last.time_s * 1e6, 0.9 * end_us);
+  RunControl r = c;
+  r.restart_h5_path = h5;
+  const auto res = run_orthogonal(s, r);  // the default budget: max_steps is not part of the spec's identity
+  EXPECT_GE(res.steps, tight.max_steps);
+  EXPECT_GT(res.fc_n_per_mm, 0);
+  std::filesystem::remove(h5);
+  std::filesystem::remove(sphcut::io::xdmf_path_for(h5));
+}
+
+// An output that cannot be written fails before the run, not after it.
+TEST(OrthogonalRun, UnwritablePictureFailsBeforeTheRunStarts) {
+  const std::string h5 = temp_path("never.h5");
+  RunControl c;
+  c.out_h5_path = h5;
+  c.png_path = "/nonexistent-sphcut-dir/chip.png";
+  try {
+    run_orthogonal(tiny_spec(), c);
+    ADD_FAILURE() << "an unwritable PNG path was accepted";
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "png");
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-sphcut-dir/chip.png"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(h5));  // refused before the run file was opened
+}
