@@ -2,7 +2,8 @@
 // The one place where errors become grpc::Status (and back into job errors). Core errors keep
 // their meaning: InvalidArgument -> INVALID_ARGUMENT (message starts with the field name),
 // NotFound, FailedPrecondition, Cancelled, NumericalFailure -> INTERNAL; QueueFull (server)
-// -> RESOURCE_EXHAUSTED. No exception crosses the RPC boundary.
+// and BudgetExhausted (a run's max_steps; its message starts "max_steps: ") -> RESOURCE_EXHAUSTED.
+// No exception crosses the RPC boundary.
 #include <grpcpp/grpcpp.h>
 
 #include <exception>

@@ -37,7 +37,8 @@ void run_characterize(const CharacterizeOptions& o) {
   req.mutable_spec()->set_realisations(o.realisations);
   req.set_request_id(o.request_id);
   v1::Job job;
-  check(session.coefficients().Characterize(make_context().get(), req, &job));
+  with_cut_flag_names([&] { check(session.coefficients().Characterize(make_context().get(), req, &job)); },
+                      /*feeds_list=*/true);
   if (!o.detach && job.state() != v1::JOB_STATE_SUCCEEDED) job = watch_job(session, job.name());
   print_job(job, json);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -17,6 +17,12 @@ void fill_edge(const CutFlags& f, v1::CuttingEdge* e) {
   e->set_wear_angle_deg(f.wear_angle_deg);
 }
 
+// The API reads a speed of 0 as its default (10 m/s); typed on the command line it is an error.
+double typed_speed_m_per_s(const CutFlags& f) {
+  require_in_open_range("--speed-m-per-s", f.speed_m_per_s, 0, 1000.000001);
+  return f.speed_m_per_s;
+}
+
 void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_particles_per_feed(f.particles_per_feed);
   s->set_cut_length_mm(f.cut_length_mm);
@@ -92,12 +98,36 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--solver", f.solver, "as in `sphcut orthogonal run`: " + solver_flag_help());
 }
 
+std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
+  auto dashed = [](std::string name) {
+    for (auto& c : name) if (c == '_') c = '-';
+    return "--" + name;
+  };
+  // The SolverSettings fields that are flags of their own; the rest are --solver keys.
+  static const char* const kFlagFields[] = {
+      "particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale",
+      "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction",
+      "wall_friction_faces", "kernel", "velocity_scale_thermal", "conduction", "steady_stop_tol",
+      "active_zone_feeds", "threads", "max_steps"};
+  if (field == "material_name") return "--material";
+  if (field.rfind("edge.", 0) == 0) return dashed(field.substr(5));
+  if (field.rfind("solver.", 0) == 0) {
+    const std::string key = field.substr(7);
+    for (const char* f : kFlagFields)
+      if (key == f) return dashed(key);
+    return "--solver " + key;
+  }
+  if (feeds_list && (field == "feed_um" || field == "feeds_um")) return "--feeds-um";
+  if (field == "feed_um" || field == "feeds_um" || field == "speed_m_per_s") return dashed(field);
+  return field;
+}
+
 v1::OrthogonalSpec to_orthogonal_spec(const CutFlags& f, double feed_um) {
   v1::OrthogonalSpec spec;
   spec.set_material_name(f.material);
   fill_edge(f, spec.mutable_edge());
   spec.set_feed_um(feed_um);
-  spec.set_speed_m_per_s(f.speed_m_per_s);
+  spec.set_speed_m_per_s(typed_speed_m_per_s(f));
   fill_solver(f, spec.mutable_solver());
   return spec;
 }
@@ -107,7 +137,7 @@ v1::CharacterizeSpec to_characterize_spec(const CutFlags& f, const std::vector<d
   spec.set_material_name(f.material);
   fill_edge(f, spec.mutable_edge());
   for (double feed : feeds_um) spec.add_feeds_um(feed);
-  spec.set_speed_m_per_s(f.speed_m_per_s);
+  spec.set_speed_m_per_s(typed_speed_m_per_s(f));
   fill_solver(f, spec.mutable_solver());
   return spec;
 }

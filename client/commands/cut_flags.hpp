@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.hpp"
 #include "sphcut/v1/jobs.pb.h"
 
 namespace sphcut::cli {
@@ -35,6 +36,25 @@ struct CutFlags {
 /// --kernel, --velocity-scale-thermal, --conduction, --steady-stop-tol, --active-zone-feeds,
 /// --threads, --max-steps, --solver.
 void add_cut_flags(CLI::App* cmd, CutFlags& flags);
+
+/// The flag a service's field name stands for among these flags ("solver.max_steps" ->
+/// "--max-steps", "edge.rake_deg" -> "--rake-deg", "solver.cfl" -> "--solver cfl",
+/// "material_name" -> "--material"); other names unchanged. With `feeds_list` (characterize) a
+/// feed's field is the --feeds-um list.
+std::string cut_flag_for_api_field(const std::string& field, bool feeds_list = false);
+
+/// Runs `call` (a service request built from these flags) and rethrows its InvalidArgument with
+/// the field named as the flag the user typed.
+template <class Call>
+void with_cut_flag_names(Call&& call, bool feeds_list = false) {
+  try {
+    call();
+  } catch (const InvalidArgument& e) {
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    throw InvalidArgument(cut_flag_for_api_field(e.field(), feeds_list), colon == std::string::npos ? what : what.substr(colon + 2));
+  }
+}
 
 /// The orthogonal run at `feed_um` these flags describe. Throws InvalidArgument("--solver") for
 /// an unknown --solver key; ranges are checked by the service.

@@ -35,7 +35,7 @@ void run_submit(JobsOptions o) {
   *req.mutable_job()->mutable_orthogonal() = to_orthogonal_spec(o.cut, o.feed_um);
   req.set_request_id(o.request_id);
   v1::Job job;
-  check(session.jobs().CreateJob(make_context().get(), req, &job));
+  with_cut_flag_names([&] { check(session.jobs().CreateJob(make_context().get(), req, &job)); });
   if (!o.detach) job = watch_job(session, job.name());
   print_job(job, json_of(o));
 }

@@ -66,7 +66,9 @@ void check(const grpc::Status& s) {
     case grpc::StatusCode::NOT_FOUND: throw NotFound(msg);
     case grpc::StatusCode::FAILED_PRECONDITION: throw FailedPrecondition(msg);
     case grpc::StatusCode::CANCELLED: throw Cancelled(msg);
-    case grpc::StatusCode::RESOURCE_EXHAUSTED: throw std::runtime_error("server busy: " + msg);
+    case grpc::StatusCode::RESOURCE_EXHAUSTED:  // a run's step budget, or the queue is full
+      if (msg.rfind("max_steps: ", 0) == 0) throw BudgetExhausted(msg);
+      throw std::runtime_error("server busy: " + msg);
     case grpc::StatusCode::UNAVAILABLE: throw std::runtime_error("server unavailable: " + msg);
     default: throw std::runtime_error("server error (" + std::to_string(s.error_code()) + "): " + msg);
   }

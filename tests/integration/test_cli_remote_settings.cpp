@@ -69,11 +69,22 @@ TEST_F(CliRemoteSettingsTest, BadOptionsNameTheFlag) {
                  server_->address());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
-  // The service's message names the API field.
-  r = run_sphcut("characterize " + kCut + " --feeds-um 50,200 --conduction sometimes --server " +
-                 server_->address());
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("solver.conduction"), std::string::npos) << r.err;
+  // The service's message names the API field; the CLI names the flag it came from.
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"characterize " + kCut + " --feeds-um 50,200 --conduction sometimes", "--conduction: must be"},
+      {"characterize " + kCut + " --feeds-um 50,200 --particles-per-feed 1", "--particles-per-feed: must be in [2, 40]"},
+      {"characterize " + kCut + " --feeds-um 50,200 --solver cfl=2", "--solver cfl: must be in"},
+      {"characterize " + kCut + " --feeds-um 50,0", "--feeds-um: must be in [1, 5000]"},
+      {"characterize --material AA7075-T6 --rake-deg 60 --feeds-um 50,200", "--rake-deg: must be in"},
+      {"jobs submit " + kCut + " --feed-um 100 --max-steps 10", "--max-steps: the cut needs at least"},
+      // the API's 0 means its default speed; typed, it is refused
+      {"jobs submit --material AA7075-T6 --feed-um 100 --speed-m-per-s 0", "--speed-m-per-s: must be in (0, "},
+      {"characterize --material AA7075-T6 --feeds-um 50,200 --speed-m-per-s 0", "--speed-m-per-s: must be in (0, "}};
+  for (const auto& [args, message] : refused) {
+    r = run_sphcut(args + " --server " + server_->address());
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  }
   r = run_sphcut("jobs submit " + kCut + " --solver cfl_typo=1 --server " + server_->address());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("cfl_typo"), std::string::npos) << r.err;
