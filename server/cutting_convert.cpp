@@ -116,6 +116,8 @@ const std::map<std::string, std::string>& field_paths() {
       m[std::string("jc.") + f] = std::string("custom_material.jc_") + f;
     for (const char* f : {"a", "b", "c", "d"})
       m[std::string("jc.tanh_") + f] = std::string("custom_material.tanh_softening.") + f;
+    m["mg_s"] = "custom_material.mie_gruneisen.hugoniot_s";
+    m["mg_gamma0"] = "custom_material.mie_gruneisen.gruneisen_gamma0";
     return m;
   }();
   return paths;

@@ -23,6 +23,11 @@ sph::Material to_core_material(const v1::MaterialLaw& law) {
     const auto& t = law.tanh_softening();
     m.jc.tanh = sph::TanhSoftening{true, t.a(), t.b(), t.c(), t.d()};
   }
+  if (law.has_mie_gruneisen()) {
+    m.mg_s = law.mie_gruneisen().hugoniot_s();
+    m.mg_gamma0 = law.mie_gruneisen().gruneisen_gamma0();
+    m.hugoniot_given = true;
+  }
   return m;
 }
 
@@ -49,6 +54,10 @@ v1::MaterialLaw to_proto_material(const sph::Material& m) {
     t->set_b(m.jc.tanh.b);
     t->set_c(m.jc.tanh.c);
     t->set_d(m.jc.tanh.d);
+  }
+  if (m.hugoniot_given) {
+    law.mutable_mie_gruneisen()->set_hugoniot_s(m.mg_s);
+    law.mutable_mie_gruneisen()->set_gruneisen_gamma0(m.mg_gamma0);
   }
   return law;
 }

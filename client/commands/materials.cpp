@@ -42,6 +42,8 @@ nlohmann::json to_json(const sph::Material& m) {
           {"source", m.source}};
   if (m.jc.tanh.enabled)
     j["jc"]["tanh"] = {{"a", m.jc.tanh.a}, {"b", m.jc.tanh.b}, {"c", m.jc.tanh.c}, {"d", m.jc.tanh.d}};
+  if (m.hugoniot_given)  // what --eos mie_gruneisen runs with
+    j["mie_gruneisen"] = {{"hugoniot_s", m.mg_s}, {"gruneisen_gamma0", m.mg_gamma0}};
   return j;
 }
 

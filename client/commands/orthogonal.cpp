@@ -9,6 +9,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
@@ -25,6 +26,7 @@ namespace {
 struct OrthogonalOptions {
   std::string material, jc;
   double youngs_gpa = 0, poisson = 0, density_kg_m3 = 0, cp = 500, conductivity = 50;
+  std::optional<double> hugoniot_s, gruneisen_gamma0;  // a --jc law's Mie-Grueneisen constants
   sph::OrthogonalSpec spec;
   std::string out, png, png_field = "von_mises", restart, format = "table", solver;
   int snapshots = 20;
@@ -45,6 +47,8 @@ std::string flag_for(const std::string& field) {
   if (field == "cp_j_per_kg_k") return "--cp";
   if (field == "conductivity_w_per_m_k") return "--conductivity";
   if (field == "material") return "--material";
+  if (field == "mg_s") return "--hugoniot-s";
+  if (field == "mg_gamma0") return "--gruneisen-gamma0";
   if (field.rfind("--", 0) == 0) return field;
   std::string f = "--" + field;
   for (auto& c : f) if (c == '_') c = '-';
@@ -83,9 +87,21 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     m.density_kg_m3 = o.density_kg_m3;
     m.cp_j_per_kg_k = o.cp;
     m.conductivity_w_per_m_k = o.conductivity;
+    if (o.hugoniot_s.has_value() != o.gruneisen_gamma0.has_value())
+      throw InvalidArgument(o.hugoniot_s ? "--gruneisen-gamma0" : "--hugoniot-s",
+                            "is required: a law's Mie-Grueneisen constants are --hugoniot-s and --gruneisen-gamma0 "
+                            "together");
+    if (o.hugoniot_s) {
+      m.mg_s = *o.hugoniot_s;
+      m.mg_gamma0 = *o.gruneisen_gamma0;
+      m.hugoniot_given = true;
+    }
     s.custom_material = m;
     s.material_name.clear();
   } else {
+    if (o.hugoniot_s || o.gruneisen_gamma0)
+      throw InvalidArgument(o.hugoniot_s ? "--hugoniot-s" : "--gruneisen-gamma0",
+                            "applies to a --jc law (a library material carries its own Hugoniot constants)");
     s.material_name = o.material;
   }
   if (!o.solver.empty()) {
@@ -320,6 +336,11 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--density-kg-m3", o->density_kg_m3, "density with --jc (kg/m3)");
   run->add_option("--cp", o->cp, "specific heat with --jc (J/kg K)")->capture_default_str();
   run->add_option("--conductivity", o->conductivity, "thermal conductivity with --jc (W/m K)")->capture_default_str();
+  run->add_option("--hugoniot-s", o->hugoniot_s,
+                  "with --jc: Hugoniot slope s of the Mie-Grueneisen EOS (Us = c0 + s up), [0, 5]; with "
+                  "--gruneisen-gamma0, what --eos mie_gruneisen needs");
+  run->add_option("--gruneisen-gamma0", o->gruneisen_gamma0,
+                  "with --jc: Grueneisen coefficient gamma0 of the Mie-Grueneisen EOS, [0, 5]");
   run->add_option("--feed-um", s.feed_um, "uncut chip thickness h (um)")->required();
   run->add_option("--rake-deg", s.rake_deg, "rake angle (deg)")->required();
   run->add_option("--clearance-deg", s.clearance_deg, "clearance angle (deg)")->required();

@@ -28,6 +28,7 @@ Material make(const std::string& name, double a_mpa, double b_mpa, double n, dou
   mat.conductivity_w_per_m_k = k;
   mat.mg_s = mg_s;  // Hugoniot constants: typical handbook values (Steinberg / LASL), only for EosKind::kMieGruneisen
   mat.mg_gamma0 = mg_gamma0;
+  mat.hugoniot_given = true;
   mat.source = source;
   return mat;
 }

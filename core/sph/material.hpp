@@ -55,6 +55,9 @@ struct Material {
   EosKind eos = EosKind::kLinear;      ///< which EOS gives the pressure
   double mg_s = 1.4;                   ///< Mie-Grueneisen Hugoniot slope s (Us = c0 + s up), >= 0
   double mg_gamma0 = 2.0;              ///< Mie-Grueneisen coefficient gamma0, >= 0
+  /// mg_s and mg_gamma0 are the law's own (every library entry; a custom law that gives them),
+  /// not the placeholders above: what a cut needs before it runs the Mie-Grueneisen EOS.
+  bool hugoniot_given = false;
   bool plastic = true;                 ///< false = purely elastic (verification cases)
   std::string source;                  ///< where the numbers come from (library entries)
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.hpp"
 #include "core/sph/cutting/orthogonal_spec.hpp"
 #include "server/characterization.hpp"
 #include "server/cutting_convert.hpp"
@@ -350,6 +351,7 @@ TEST(SolverSettingsConvert, ATanhLawRoundTripsThroughTheApi) {
   law.name = "custom";
   law.mg_s = sph::Material{}.mg_s;  // a custom law has no Hugoniot constants of its own (CLI or API)
   law.mg_gamma0 = sph::Material{}.mg_gamma0;
+  law.hugoniot_given = false;
   core.custom_material = law;
   core.material_name.clear();
   const sph::OrthogonalSpec back = server::to_core_spec(server::to_proto_spec(core));
@@ -362,6 +364,45 @@ TEST(SolverSettingsConvert, ATanhLawRoundTripsThroughTheApi) {
   core.custom_material->jc.tanh.enabled = false;
   EXPECT_FALSE(nlohmann::json::parse(sph::canonical_json(core))["material"]["jc"].contains("tanh"));
   EXPECT_FALSE(server::to_proto_spec(core).custom_material().has_tanh_softening());
+  EXPECT_FALSE(server::to_proto_spec(core).custom_material().has_mie_gruneisen());
+}
+
+// A custom law's Mie-Grueneisen constants reach the core through the API (and only a law that
+// gives them may run that EOS: refused by its API name otherwise).
+TEST(SolverSettingsConvert, ACustomLawsHugoniotConstantsRoundTripThroughTheApi) {
+  sph::OrthogonalSpec core = core_of_orthogonal_spec(80);
+  sph::Material law = sph::find_material("OFHC-Cu");
+  law.name = "custom";
+  law.mg_s = 1.49;
+  law.mg_gamma0 = 1.96;
+  core.custom_material = law;
+  core.material_name.clear();
+  core.eos = "mie_gruneisen";
+  const v1::OrthogonalSpec p = server::to_proto_spec(core);
+  ASSERT_TRUE(p.custom_material().has_mie_gruneisen());
+  EXPECT_EQ(p.custom_material().mie_gruneisen().hugoniot_s(), 1.49);
+  const sph::OrthogonalSpec back = server::to_core_spec(p);
+  ASSERT_TRUE(back.custom_material.has_value());
+  EXPECT_TRUE(back.custom_material->hugoniot_given);
+  EXPECT_EQ(back.custom_material->mg_gamma0, 1.96);
+  EXPECT_EQ(sph::canonical_json(back), sph::canonical_json(core));
+  EXPECT_NO_THROW(server::validate_spec(p));
+  v1::OrthogonalSpec without = p;
+  without.mutable_custom_material()->clear_mie_gruneisen();
+  try {
+    server::validate_spec(without);
+    ADD_FAILURE() << "a custom law without Hugoniot constants ran the Mie-Grueneisen EOS";
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "solver.eos");
+  }
+  v1::OrthogonalSpec bad = p;
+  bad.mutable_custom_material()->mutable_mie_gruneisen()->set_hugoniot_s(9);
+  try {
+    server::validate_spec(bad);
+    ADD_FAILURE() << "a Hugoniot slope of 9 was accepted";
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "custom_material.mie_gruneisen.hugoniot_s");
+  }
 }
 
 // A setting the core adds to its canonical spec (the cache key and the run's settings) needs an

@@ -82,9 +82,11 @@ void validate(const OrthogonalSpec& s) {
   if (s.custom_material) validate(*s.custom_material);
   if (!s.eos.empty() && s.eos != "linear" && s.eos != "mie_gruneisen")
     throw InvalidArgument("eos", "must be 'linear' or 'mie_gruneisen' (empty: the material's own), got '" + s.eos + "'");
-  if (s.eos == "mie_gruneisen" && s.custom_material)
-    throw InvalidArgument("eos", "mie_gruneisen needs a library material's Hugoniot constants (s, gamma0); a custom "
-                                 "law (--jc) carries none");
+  if (s.custom_material && !s.custom_material->hugoniot_given &&
+      (s.eos == "mie_gruneisen" || (s.eos.empty() && s.custom_material->eos == EosKind::kMieGruneisen)))
+    throw InvalidArgument("eos", "mie_gruneisen needs the law's Hugoniot slope s and Grueneisen gamma0; a custom law "
+                                 "carries them only when it gives them (CLI --hugoniot-s and --gruneisen-gamma0, "
+                                 "API custom_material.mie_gruneisen)");
   require_in_range("feed_um", s.feed_um, 1, 5000);
   require_in_open_range("speed_m_per_s", s.speed_m_per_s, 0, 1000.000001);
   require_in_range("velocity_scale", s.velocity_scale, 1, 100);

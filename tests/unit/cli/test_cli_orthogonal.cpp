@@ -137,6 +137,35 @@ TEST(CliOrthogonal, UnwritableOutputsAreRefusedBeforeTheWork) {
   EXPECT_NE(stab.err.find("--out: cannot write"), std::string::npos) << stab.err;
 }
 
+// A --jc law runs the Mie-Grueneisen EOS with the Hugoniot constants it gives: AA7075-T6's law
+// typed out with the library entry's s and gamma0 is the same cut, to the bit, as the library
+// entry; without them, with one of the two, out of range or on a library material it is refused.
+TEST(CliOrthogonal, ACustomLawRunsMieGruneisenWithTheHugoniotConstantsItGives) {
+  const std::string typed =
+      "orthogonal run --jc a_mpa=496,b_mpa=310,n=0.3,c=0,m=1.2,tm_k=908,tr_k=293 --youngs-gpa 71.7 --poisson 0.33 "
+      "--density-kg-m3 2810 --cp 960 --conductivity 130 --feed-um 100 --rake-deg 0 --clearance-deg 7 "
+      "--edge-radius-um 10 --speed-m-per-s 10 --velocity-scale 10 --particles-per-feed 3 --cut-length-mm 0.06 "
+      "--threads 1 --eos mie_gruneisen ";
+  const CliResult custom = run_sphcut(typed + "--hugoniot-s 1.34 --gruneisen-gamma0 2 --format json");
+  const CliResult library = run_sphcut(kTinyCut + "--eos mie_gruneisen --format json");
+  ASSERT_EQ(custom.exit_code, 0) << custom.err;
+  ASSERT_EQ(library.exit_code, 0) << library.err;
+  const auto c = nlohmann::json::parse(custom.out), l = nlohmann::json::parse(library.out);
+  EXPECT_EQ(c["settings"]["spec"]["material"]["mg_s"], 1.34);
+  EXPECT_EQ(c["settings"]["spec"]["material"]["eos"], "mie_gruneisen");
+  EXPECT_EQ(c["fc_n_per_mm"].get<double>(), l["fc_n_per_mm"].get<double>());
+  EXPECT_EQ(c["ft_n_per_mm"].get<double>(), l["ft_n_per_mm"].get<double>());
+  auto refused = [](const std::string& args, const std::string& message) {
+    const CliResult bad = run_sphcut(args);
+    EXPECT_EQ(bad.exit_code, 2) << args;
+    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
+  };
+  refused(typed, "--eos: mie_gruneisen needs the law's Hugoniot slope s and Grueneisen gamma0");
+  refused(typed + "--hugoniot-s 1.34", "--gruneisen-gamma0: is required");
+  refused(typed + "--hugoniot-s 7 --gruneisen-gamma0 2", "--hugoniot-s: must be in [0, 5], got 7");
+  refused(kTinyCut + "--gruneisen-gamma0 2", "--gruneisen-gamma0: applies to a --jc law");
+}
+
 // The penetration floor reaches the run's spec and reports its count, and is refused by flag name
 // out of range or with the analytic tool.
 TEST(CliOrthogonal, PenetrationStopReachesTheSpecAndNeedsParticleContact) {

@@ -348,11 +348,22 @@ TEST(OrthogonalRun, EosChoiceReachesTheLawAndIsValidatedByName) {
   };
   s.eos = "ideal_gas";
   refused(s, "'linear' or 'mie_gruneisen'");
+  // A custom law runs it with the constants it gives (here the library entry's, so the same law)
+  // and is refused without them, whether the spec or the law itself asks for it.
   s.eos = "mie_gruneisen";
+  const std::string library_key = canonical_json(s);
   s.custom_material = find_material(s.material_name);
-  s.custom_material->name = "custom";
   s.material_name.clear();
-  refused(s, "custom law");
+  EXPECT_NO_THROW(validate(s));
+  EXPECT_EQ(resolve_material(s).mg_gamma0, find_material("AA7075-T6").mg_gamma0);
+  s.custom_material->hugoniot_given = false;
+  refused(s, "custom law carries them only when it gives them");
+  s.eos.clear();
+  s.custom_material->eos = EosKind::kMieGruneisen;
+  refused(s, "--hugoniot-s and --gruneisen-gamma0");
+  s.custom_material->eos = EosKind::kLinear;
+  EXPECT_NO_THROW(validate(s));  // linear needs no Hugoniot constants
+  EXPECT_NE(library_key, canonical_json(s));
 }
 
 // The step budget: minimum_steps() bounds a run's steps from below (the time step only shrinks),
