@@ -111,6 +111,16 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
     throw InvalidArgument("feeds_um", "needs at least 2 distinct feeds (um) to fit a line");
   if (spec.realisations() < 0 || spec.realisations() > 1000)
     throw InvalidArgument("realisations", "must be in [0, 1000] (0 = 1), got " + std::to_string(spec.realisations()));
+  // One request must not queue days of runs (or gigabytes of run keys) on a shared server.
+  if (spec.feeds_um_size() > kMaxCharacterizationFeeds)
+    throw InvalidArgument("feeds_um", "at most " + std::to_string(kMaxCharacterizationFeeds) + " feeds, got " +
+                                          std::to_string(spec.feeds_um_size()));
+  const long runs = long(spec.feeds_um_size()) * characterization_realisations(spec);
+  if (runs > kMaxCharacterizationRuns)
+    throw InvalidArgument("realisations", "feeds x realisations must be at most " +
+                                              std::to_string(kMaxCharacterizationRuns) + " runs, got " +
+                                              std::to_string(spec.feeds_um_size()) + " x " +
+                                              std::to_string(characterization_realisations(spec)));
   sph::require_ensemble_seeds("solver.realisation_seed", spec.solver().realisation_seed(),
                               characterization_realisations(spec));
   for (double feed : spec.feeds_um()) runner.validate(feed_run_spec(spec, feed));

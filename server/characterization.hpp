@@ -35,8 +35,12 @@ int characterization_realisations(const v1::CharacterizeSpec& spec);
 /// solver.realisation_seed + realisation).
 v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_um, int realisation = 0);
 
-/// Throws InvalidArgument naming the field: >= 2 distinct feeds, realisations in [0, 1000], each
-/// run spec valid.
+/// Size limits of one characterisation: the feeds of its fit, and its runs (feeds x realisations).
+inline constexpr int kMaxCharacterizationFeeds = 50;
+inline constexpr long kMaxCharacterizationRuns = 2000;
+
+/// Throws InvalidArgument naming the field: >= 2 distinct feeds, at most kMaxCharacterizationFeeds,
+/// realisations in [0, 1000], at most kMaxCharacterizationRuns runs, each run spec valid.
 void validate_characterization(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner);
 
 /// Fits Kte, Kre, Ktc, Kfc and phi_c, tau_s, beta_a (study::fit_ensemble) from `runs` at >= 2

@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
   app.add_option("--runner", options.runner, "orthogonal runner: sph | synthetic (test double)")->capture_default_str();
   app.add_option("--synthetic-run-ms", options.synthetic_run_ms, "wall time of one synthetic run")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (options.listen.empty()) {  // the daemon serves a port; only the CLI's embedded service has none
+    std::cerr << "sphcutd: --listen must be HOST:PORT, got ''\n";
+    return 2;
+  }
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("sphcutd"));  // stdout carries only the port line
   std::signal(SIGPIPE, SIG_IGN);

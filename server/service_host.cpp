@@ -25,6 +25,14 @@ void validate(const ServerOptions& o) {
   if (o.runner != "sph" && o.runner != "synthetic")
     throw InvalidArgument("runner", "must be 'sph' or 'synthetic', got '" + o.runner + "'");
   require_in_range("synthetic_run_ms", o.synthetic_run_ms, 0, 3.6e6);
+  if (!o.listen.empty()) {  // empty: in-process only (the CLI's embedded service)
+    const auto colon = o.listen.rfind(':');
+    const std::string port = colon == std::string::npos ? "" : o.listen.substr(colon + 1);
+    const bool digits = !port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
+    if (colon == 0 || !digits || std::stol(port) > 65535)
+      throw InvalidArgument("listen", "must be HOST:PORT with PORT in [0, 65535] (0 = any free port), got '" +
+                                          o.listen + "'");
+  }
 }
 
 // Members in construction order: the lock before anything touches the directory; the queue's
@@ -57,6 +65,9 @@ ServiceHost::ServiceHost(const ServerOptions& options) {
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
+  // gRPC sets SO_REUSEPORT by default: a second server on the same port would then share it, each
+  // answering from its own store. One port, one server.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   if (!options.listen.empty())
     builder.AddListeningPort(options.listen, grpc::InsecureServerCredentials(), &port_);
   builder.RegisterService(&parts_->jobs);
@@ -65,7 +76,7 @@ ServiceHost::ServiceHost(const ServerOptions& options) {
   builder.RegisterService(&parts_->materials);
   server_ = builder.BuildAndStart();
   if (!server_ || (!options.listen.empty() && port_ == 0))
-    throw std::runtime_error("cannot listen on " + options.listen);
+    throw std::runtime_error("cannot listen on " + options.listen + " (address in use, or not this host's)");
   if (options.run_jobs) parts_->queue.start();
   spdlog::info("sphcut service up: listen '{}' (port {}), data dir '{}', {} worker(s) x {} thread(s), "
                "max {} queued, runner '{}'", options.listen, port_, options.data_dir, options.workers,

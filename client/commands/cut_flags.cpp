@@ -110,6 +110,7 @@ std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
       "wall_friction_faces", "kernel", "velocity_scale_thermal", "conduction", "steady_stop_tol",
       "active_zone_feeds", "threads", "max_steps"};
   if (field == "material_name") return "--material";
+  if (field == "realisations") return "--realisations";
   if (field.rfind("edge.", 0) == 0) return dashed(field.substr(5));
   if (field.rfind("solver.", 0) == 0) {
     const std::string key = field.substr(7);

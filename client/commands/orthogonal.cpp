@@ -63,8 +63,13 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     const auto kv = parse_key_values("--jc", o.jc, "a_mpa,b_mpa,n,c,m,tm_k,tr_k,tanh_a,tanh_b,tanh_c,tanh_d");
     sph::Material m;
     m.name = "custom";
-    m.jc.a_pa = require_key(kv, "--jc", "a_mpa") * 1e6;
-    m.jc.b_pa = require_key(kv, "--jc", "b_mpa") * 1e6;
+    // Ranges in the units typed (the core checks Pa): the core's [0, 1e11] Pa is [0, 1e5] MPa.
+    const double a_mpa = require_key(kv, "--jc", "a_mpa"), b_mpa = require_key(kv, "--jc", "b_mpa");
+    require_positive("--jc a_mpa", a_mpa);
+    require_in_range("--jc a_mpa", a_mpa, 0, 1e5);
+    require_in_range("--jc b_mpa", b_mpa, 0, 1e5);
+    m.jc.a_pa = a_mpa * 1e6;
+    m.jc.b_pa = b_mpa * 1e6;
     m.jc.n = require_key(kv, "--jc", "n");
     m.jc.c = require_key(kv, "--jc", "c");
     m.jc.m = require_key(kv, "--jc", "m");
@@ -80,6 +85,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
       m.jc.tanh = sph::TanhSoftening{true, kv.at("tanh_a"), kv.at("tanh_b"), kv.at("tanh_c"), kv.at("tanh_d")};
     }
     if (o.youngs_gpa <= 0) throw InvalidArgument("--youngs-gpa", "is required with --jc and must be > 0");
+    require_in_range("--youngs-gpa", o.youngs_gpa, 0, 2000);
     if (o.poisson <= 0) throw InvalidArgument("--poisson", "is required with --jc, in (0, 0.5)");
     if (o.density_kg_m3 <= 0) throw InvalidArgument("--density-kg-m3", "is required with --jc and must be > 0");
     m.youngs_pa = o.youngs_gpa * 1e9;

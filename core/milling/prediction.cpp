@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/common/error.hpp"
@@ -42,6 +43,19 @@ void validate(const MillingRequest& r) {
       throw InvalidArgument("axial_depth_mm",
                             "with the zmap model ap + |tan(slope_deg)| R0 must be <= R0 = " +
                                 std::to_string(r.cutter.radius_mm()) + " mm");
+    // The grid spans the tool's reach over about a revolution's travel (zmap_forces): refuse what
+    // would not fit in memory before allocating it.
+    const double w = r.zmap_cell_mm > 0 ? r.zmap_cell_mm : default_zmap_cell_mm(r.cutter);
+    const double d_mm = 2 * r.cutter.radius_mm(), travel_mm = 2 * r.feed_per_tooth_mm * r.cutter.flutes;
+    const double cells = (d_mm + travel_mm + 4 * w) / w * ((d_mm + 4 * w) / w);
+    if (cells > kMaxZmapCells) {
+      char msg[240];
+      std::snprintf(msg, sizeof msg,
+                    "a Z-map of ~%.3g cells (a %.4g mm tool at %.4g mm cells) is over the limit of %.3g; use cells of "
+                    "at least %.3g mm",
+                    cells, d_mm, w, kMaxZmapCells, w * std::sqrt(cells / kMaxZmapCells) * 1.01);
+      throw InvalidArgument("zmap_cell_mm", msg);
+    }
   }
 }
 

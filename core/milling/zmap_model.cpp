@@ -202,7 +202,8 @@ bool never_cut(const PlanSetup& p, double a_lo, double a_hi, double sin_lo, doub
 
 }  // namespace
 
-double default_zmap_cell_mm(const Cutter& cutter) { return cutter.radius_mm() / 200.0; }
+// R0 / 200, inside the cell's allowed range [0.002, 1] mm (a 400+ mm ball would be past it).
+double default_zmap_cell_mm(const Cutter& cutter) { return std::clamp(cutter.radius_mm() / 200.0, 0.002, 1.0); }
 double default_zmap_element_mm(const Cutter& cutter) { return cutter.radius_mm() / 40.0; }
 
 ForceHistory zmap_forces(const CutGeometry& g, const Cutter& cutter, double cell_mm) {

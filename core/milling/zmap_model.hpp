@@ -52,6 +52,9 @@ namespace sphcut::milling {
 /// "cutter"). Only cells under the engaged edge elements are visited.
 ForceHistory zmap_forces(const CutGeometry& geometry, const Cutter& cutter, double cell_mm);
 
+/// Z-map cells one prediction may hold (a height and a last-cut tag each, ~12 bytes: ~240 MB).
+inline constexpr double kMaxZmapCells = 2e7;
+
 /// Default Z-map cell size (mm) and edge element length (mm) for a cutter.
 double default_zmap_cell_mm(const Cutter& cutter);
 double default_zmap_element_mm(const Cutter& cutter);

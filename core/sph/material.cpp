@@ -79,15 +79,21 @@ const Material& find_material(const std::string& name) {
 
 void validate(const Material& mat) {
   const JohnsonCook& jc = mat.jc;
+  // Upper bounds a factor ~100 past any engineering metal: beyond them a typo overflows the wave
+  // speed or the time step rather than describing a material.
   require_positive("jc.a_pa", jc.a_pa);
-  require_non_negative("jc.b_pa", jc.b_pa);
+  require_in_range("jc.a_pa", jc.a_pa, 0.0, 1e11);
+  require_in_range("jc.b_pa", jc.b_pa, 0.0, 1e11);
   require_in_range("jc.n", jc.n, 1e-6, 2.0);
   require_in_range("jc.c", jc.c, 0.0, 1.0);
   require_positive("jc.m", jc.m);
+  require_in_range("jc.m", jc.m, 0.0, 10.0);
   require_positive("jc.tr_k", jc.tr_k);
   require_positive("jc.tm_k", jc.tm_k);
+  require_in_range("jc.tm_k", jc.tm_k, 0.0, 1e4);
   if (!(jc.tm_k > jc.tr_k)) throw InvalidArgument("jc.tm_k", "must be > jc.tr_k (melting above room temperature)");
   require_positive("jc.eps_rate0_per_s", jc.eps_rate0_per_s);
+  require_in_range("jc.eps_rate0_per_s", jc.eps_rate0_per_s, 0.0, 1e12);
   if (jc.tanh.enabled) {
     require_in_range("jc.tanh_a", jc.tanh.a, 1e-6, 10.0);
     require_in_range("jc.tanh_b", jc.tanh.b, 1e-6, 10.0);
@@ -95,10 +101,12 @@ void validate(const Material& mat) {
     require_in_range("jc.tanh_d", jc.tanh.d, 1e-6, 10.0);
   }
   require_positive("youngs_pa", mat.youngs_pa);
+  require_in_range("youngs_pa", mat.youngs_pa, 0.0, 2e12);
   require_in_open_range("poisson", mat.poisson, 0.0, 0.5);
-  require_positive("density_kg_m3", mat.density_kg_m3);
+  require_in_range("density_kg_m3", mat.density_kg_m3, 1e-3, 1e5);  // 1 kg/m3 rubber rings of the verification cases
   require_positive("cp_j_per_kg_k", mat.cp_j_per_kg_k);
-  require_non_negative("conductivity_w_per_m_k", mat.conductivity_w_per_m_k);
+  require_in_range("cp_j_per_kg_k", mat.cp_j_per_kg_k, 0.0, 1e5);
+  require_in_range("conductivity_w_per_m_k", mat.conductivity_w_per_m_k, 0.0, 1e4);
   require_in_range("taylor_quinney", mat.taylor_quinney, 0.0, 1.0);
   require_in_range("mg_s", mat.mg_s, 0.0, 5.0);
   require_in_range("mg_gamma0", mat.mg_gamma0, 0.0, 5.0);

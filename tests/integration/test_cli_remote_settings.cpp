@@ -75,6 +75,14 @@ TEST_F(CliRemoteSettingsTest, BadOptionsNameTheFlag) {
       {"characterize " + kCut + " --feeds-um 50,200 --particles-per-feed 1", "--particles-per-feed: must be in [2, 40]"},
       {"characterize " + kCut + " --feeds-um 50,200 --solver cfl=2", "--solver cfl: must be in"},
       {"characterize " + kCut + " --feeds-um 50,0", "--feeds-um: must be in [1, 5000]"},
+      // one request cannot queue days of runs: at most 50 feeds and 2000 runs
+      {"characterize " + kCut + " --feeds-um " + [] {
+         std::string feeds = "10";
+         for (int f = 11; f <= 60; ++f) feeds += "," + std::to_string(f);
+         return feeds;
+       }(), "--feeds-um: at most 50 feeds, got 51"},
+      {"characterize " + kCut + " --feeds-um 50,100,150 --realisations 1000",
+       "--realisations: feeds x realisations must be at most 2000 runs, got 3 x 1000"},
       {"characterize --material AA7075-T6 --rake-deg 60 --feeds-um 50,200", "--rake-deg: must be in"},
       {"jobs submit " + kCut + " --feed-um 100 --max-steps 10", "--max-steps: the cut needs at least"},
       // the API's 0 means its default speed; typed, it is refused

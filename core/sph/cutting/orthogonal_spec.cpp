@@ -147,7 +147,7 @@ void validate(const OrthogonalSpec& s) {
     throw InvalidArgument("particles_per_feed", "scene would exceed 5 million particles; lower the resolution "
                                                 "or the cut length");
   // A cut that cannot finish in its step budget is refused now, not after hours of silence.
-  if (const double need = minimum_steps(s); need > double(s.max_steps)) {
+  if (const double need = minimum_steps(s); !(need <= double(s.max_steps))) {  // NaN too
     char msg[400];
     std::snprintf(msg, sizeof msg,
                   "the cut needs at least %.3g steps (%.3g mm of tool travel at %.3g m/s simulated, dt <= %.3g ns), "

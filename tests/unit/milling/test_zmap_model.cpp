@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/milling/zmap_model.hpp"
 #include "tests/unit/milling/milling_test_support.hpp"
 
 namespace sphcut::milling {
@@ -110,6 +111,32 @@ TEST(ZmapModel, RejectsCuttersAndDepthsItCannotRepresent) {
   r.model = MillingModel::kZmap;
   r.zmap_cell_mm = 5;
   EXPECT_THROW(predict_milling_forces(r), InvalidArgument);
+}
+
+// A grid that would not fit in memory is refused before it is allocated, naming the cell and the
+// coarsest one that fits; a huge ball's default cell stays inside the cell's allowed range.
+TEST(ZmapModel, RefusesAGridOverItsCellLimitAndKeepsTheDefaultCellInRange) {
+  MillingRequest r = table6_request();
+  r.model = MillingModel::kZmap;
+  r.cutter.diameter_mm = 50;
+  r.cutter.flute_length_mm = 50;
+  r.axial_depth_mm = 15;
+  r.zmap_cell_mm = 0.002;  // ~6e8 cells
+  try {
+    predict_milling_forces(r);
+    FAIL() << "a 6e8-cell Z-map was allocated";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "zmap_cell_mm");
+    EXPECT_NE(std::string(e.what()).find("use cells of at least 0.011"), std::string::npos) << e.what();
+  }
+  r.zmap_cell_mm = 0;  // default: R0 / 200 = 0.125 mm
+  EXPECT_GT(predict_milling_forces(r).fx.max - predict_milling_forces(r).fx.min, 0);
+  r.cutter.diameter_mm = 1000;
+  r.cutter.flute_length_mm = 1000;
+  EXPECT_EQ(default_zmap_cell_mm(r.cutter), 1.0);  // R0 / 200 = 2.5 mm, past the allowed 1 mm
+  const MillingPrediction big = predict_milling_forces(r);
+  EXPECT_EQ(big.zmap_cell_mm, 1.0);
+  EXPECT_GT(big.fx.max - big.fx.min, 0);
 }
 
 }  // namespace

@@ -1,0 +1,56 @@
+// sphcutd serves one port alone: a second server on a port in use, a port out of range or no
+// address at all is refused at start-up (gRPC's default SO_REUSEPORT had let two servers share a
+// port, each answering from its own store).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+#include "server_process.hpp"
+
+namespace sphcut::testing {
+namespace {
+
+struct Exit {
+  int code = -1;
+  std::string output;
+};
+
+// Runs sphcutd with `args` (killed after 10 s: a server that starts would otherwise wait forever).
+Exit run_sphcutd(const std::string& args) {
+  const std::string cmd = "timeout 10 " SPHCUT_BINARY_DIR "/bin/sphcutd " + args + " 2>&1";
+  Exit e;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return e;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) e.output += buf;
+  const int status = pclose(p);
+  e.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return e;
+}
+
+TEST(ServerListen, APortInUseOrOutOfRangeIsRefusedAtStartUp) {
+  ServerProcess first(fresh_data_dir("listen-first"), {"--runner", "synthetic"});
+  const Exit second = run_sphcutd("--listen " + first.address() + " --data-dir " + fresh_data_dir("listen-second") +
+                                  " --runner synthetic");
+  EXPECT_EQ(second.code, 1) << second.output;  // 124: it started and shared the port
+  EXPECT_NE(second.output.find("cannot listen on " + first.address()), std::string::npos) << second.output;
+
+  const Exit wrapped = run_sphcutd("--listen 127.0.0.1:99999 --data-dir " + fresh_data_dir("listen-range"));
+  EXPECT_EQ(wrapped.code, 1) << wrapped.output;
+  EXPECT_NE(wrapped.output.find("listen: must be HOST:PORT with PORT in [0, 65535]"), std::string::npos)
+      << wrapped.output;
+  const Exit empty = run_sphcutd("--listen '' --data-dir " + fresh_data_dir("listen-empty"));
+  EXPECT_EQ(empty.code, 2) << empty.output;
+  EXPECT_NE(empty.output.find("--listen must be HOST:PORT"), std::string::npos) << empty.output;
+
+  // The first server still answers.
+  grpc::ClientContext ctx;
+  v1::ListJobsRequest req;
+  v1::ListJobsResponse resp;
+  EXPECT_TRUE(first.jobs().ListJobs(&ctx, req, &resp).ok());
+}
+
+}  // namespace
+}  // namespace sphcut::testing
