@@ -79,27 +79,23 @@ const Material& find_material(const std::string& name) {
 
 void validate(const Material& mat) {
   const JohnsonCook& jc = mat.jc;
-  // Upper bounds a factor ~100 past any engineering metal: beyond them a typo overflows the wave
-  // speed or the time step rather than describing a material.
-  require_positive("jc.a_pa", jc.a_pa);
-  require_in_range("jc.a_pa", jc.a_pa, 0.0, 1e11);
-  require_in_range("jc.b_pa", jc.b_pa, 0.0, 1e11);
+  require_positive("jc.a_pa", jc.a_pa);  // unbounded above: elastic verification laws never yield (1e30)
+  require_non_negative("jc.b_pa", jc.b_pa);
   require_in_range("jc.n", jc.n, 1e-6, 2.0);
   require_in_range("jc.c", jc.c, 0.0, 1.0);
   require_positive("jc.m", jc.m);
-  require_in_range("jc.m", jc.m, 0.0, 10.0);
   require_positive("jc.tr_k", jc.tr_k);
   require_positive("jc.tm_k", jc.tm_k);
-  require_in_range("jc.tm_k", jc.tm_k, 0.0, 1e4);
   if (!(jc.tm_k > jc.tr_k)) throw InvalidArgument("jc.tm_k", "must be > jc.tr_k (melting above room temperature)");
   require_positive("jc.eps_rate0_per_s", jc.eps_rate0_per_s);
-  require_in_range("jc.eps_rate0_per_s", jc.eps_rate0_per_s, 0.0, 1e12);
   if (jc.tanh.enabled) {
     require_in_range("jc.tanh_a", jc.tanh.a, 1e-6, 10.0);
     require_in_range("jc.tanh_b", jc.tanh.b, 1e-6, 10.0);
     require_in_range("jc.tanh_c", jc.tanh.c, 1e-6, 50.0);
     require_in_range("jc.tanh_d", jc.tanh.d, 1e-6, 10.0);
   }
+  // Upper bounds a factor ~100 past any engineering metal: beyond them a typo overflows the wave
+  // speed or the time step rather than describing a material.
   require_positive("youngs_pa", mat.youngs_pa);
   require_in_range("youngs_pa", mat.youngs_pa, 0.0, 2e12);
   require_in_open_range("poisson", mat.poisson, 0.0, 0.5);
