@@ -161,8 +161,12 @@ void run_fit(const FitOptions& o) {
                 f.r2_cutting);
     std::printf("  Ft/b = %.3f + %.2f h   (N/mm, h in mm)  R^2 %.5f\n", f.kre_n_per_mm, f.kfc_n_per_mm2,
                 f.r2_thrust);
-    std::printf("  stderr: Kte %.3g  Ktc %.3g  Kre %.3g  Kfc %.3g\n", f.kte_stderr, f.ktc_stderr,
-                f.kre_stderr, f.kfc_stderr);
+    if (std::isfinite(f.ktc_stderr))
+      std::printf("  stderr: Kte %.3g  Ktc %.3g  Kre %.3g  Kfc %.3g\n", f.kte_stderr, f.ktc_stderr,
+                  f.kre_stderr, f.kfc_stderr);
+    else  // a line through two points leaves no degree of freedom for its scatter
+      std::printf("  stderr: n/a with %zu rows (a line through two feeds has no scatter left; give 3 or more)\n",
+                  f.rows.size());
     std::printf("  shear angle %.3f deg, shear stress %.2f MPa, friction angle %.3f deg (mean h/hc %.4f)\n",
                 f.shear_angle_deg, f.shear_stress_mpa, f.friction_angle_deg, f.mean_chip_ratio);
     std::printf("  %10s %10s %12s %12s %12s\n", "h_mm", "h/hc", "phi_c_deg", "tau_s_mpa", "beta_a_deg");

@@ -26,13 +26,16 @@ CoefficientModel CoefficientModel::from_orthogonal(const OrthogonalParameters& p
 
 void CoefficientModel::validate() const {
   if (constant_) {
+    // Bounds far past any material (Ktc of hardened steel ~5e3 N/mm2), short of overflowing the
+    // forces; the tangential coefficients push against the cut, so they are not negative. Krc, Kac
+    // and the radial and axial edge terms may take either sign (the seed's Kac is -725).
     const auto& k = constant_values_;
-    require_finite("coefficients.ktc", k.ktc_n_per_mm2);
-    require_finite("coefficients.krc", k.krc_n_per_mm2);
-    require_finite("coefficients.kac", k.kac_n_per_mm2);
-    require_finite("coefficients.kte", k.kte_n_per_mm);
-    require_finite("coefficients.kre", k.kre_n_per_mm);
-    require_finite("coefficients.kae", k.kae_n_per_mm);
+    require_in_range("coefficients.ktc", k.ktc_n_per_mm2, 0.0, 1e6);
+    require_in_range("coefficients.krc", k.krc_n_per_mm2, -1e6, 1e6);
+    require_in_range("coefficients.kac", k.kac_n_per_mm2, -1e6, 1e6);
+    require_in_range("coefficients.kte", k.kte_n_per_mm, 0.0, 1e5);
+    require_in_range("coefficients.kre", k.kre_n_per_mm, -1e5, 1e5);
+    require_in_range("coefficients.kae", k.kae_n_per_mm, -1e5, 1e5);
     return;
   }
   try {
@@ -40,9 +43,10 @@ void CoefficientModel::validate() const {
   } catch (const InvalidArgument& e) {
     throw InvalidArgument("orthogonal." + e.field(), e.what());
   }
-  require_finite("orthogonal.kte", edge_.kte_n_per_mm);
-  require_finite("orthogonal.kre", edge_.kre_n_per_mm);
-  require_finite("orthogonal.kae", edge_.kae_n_per_mm);
+  // Fitted edge forces may come out of either sign from scattered runs: bounded, not signed.
+  require_in_range("orthogonal.kte", edge_.kte_n_per_mm, -1e5, 1e5);
+  require_in_range("orthogonal.kre", edge_.kre_n_per_mm, -1e5, 1e5);
+  require_in_range("orthogonal.kae", edge_.kae_n_per_mm, -1e5, 1e5);
 }
 
 CuttingCoefficients CoefficientModel::at_helix_deg(double helix_deg) const {

@@ -12,9 +12,17 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 void validate(const OrthogonalParameters& p) {
   require_positive("shear_stress_mpa", p.shear_stress_mpa);
+  require_in_range("shear_stress_mpa", p.shear_stress_mpa, 0.0, 1e5);  // 100 GPa: past any metal, short of inf
   require_in_open_range("shear_angle_deg", p.shear_angle_deg, 0.0, 90.0);
   require_in_range("friction_angle_deg", p.friction_angle_deg, 0.0, 89.0);
   require_in_open_range("rake_deg", p.rake_deg, -45.0, 45.0);
+  // The shear-plane force resolves the chip's force through cos(phi + beta - alpha) (eq. 9): at
+  // 90 deg the cutting force is infinite, beyond it negative. No cut lies there.
+  const double sum = p.shear_angle_deg + p.friction_angle_deg - p.rake_deg;
+  if (!(sum < 90.0))
+    throw InvalidArgument("shear_angle_deg", "shear_angle_deg + friction_angle_deg - rake_deg must be < 90 deg "
+                                             "(the shear plane's force goes as 1 / cos of it), got " +
+                                                 std::to_string(sum));
 }
 
 ObliqueCoefficients oblique_coefficients(const OrthogonalParameters& p, double helix_deg) {

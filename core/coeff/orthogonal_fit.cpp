@@ -56,6 +56,7 @@ double shear_angle_from_chip_ratio_deg(double chip_ratio, double rake_deg) {
 
 OrthogonalFit fit_orthogonal(const std::vector<OrthogonalSample>& samples, double width_mm, double rake_deg) {
   require_positive("width_mm", width_mm);
+  require_in_range("width_mm", width_mm, 1e-3, 1e4);
   require_in_open_range("rake_deg", rake_deg, -45.0, 45.0);
   if (samples.size() < 2)
     throw InvalidArgument("data", "needs at least 2 rows, got " + std::to_string(samples.size()));
@@ -65,9 +66,12 @@ OrthogonalFit fit_orthogonal(const std::vector<OrthogonalSample>& samples, doubl
     const auto& s = samples[static_cast<size_t>(i)];
     const std::string row = "data[" + std::to_string(i) + "].";
     require_positive(row + "h_mm", s.h_mm);
-    require_finite(row + "fc_n", s.fc_n);
-    require_finite(row + "ft_n", s.ft_n);
+    require_in_range(row + "h_mm", s.h_mm, 0.0, 100.0);
+    require_positive(row + "fc_n", s.fc_n);  // the cutting force opposes the cut
+    require_in_range(row + "fc_n", s.fc_n, 0.0, 1e9);
+    require_in_range(row + "ft_n", s.ft_n, -1e9, 1e9);
     require_positive(row + "hc_mm", s.hc_mm);
+    require_in_range(row + "hc_mm", s.hc_mm, 0.0, 1000.0);
     h(i) = s.h_mm;
     fc(i) = s.fc_n / width_mm;
     ft(i) = s.ft_n / width_mm;
@@ -109,6 +113,14 @@ OrthogonalFit fit_orthogonal(const std::vector<OrthogonalSample>& samples, doubl
   // With h = 1 mm the slopes are the shearing forces per unit width of a 1 mm chip.
   shear_and_friction(out.ktc_n_per_mm2, out.kfc_n_per_mm2, 1.0, out.shear_angle_deg, rake_deg,
                      out.shear_stress_mpa, out.friction_angle_deg);
+  // Lines through the data that no cut gives: say so rather than print negative stresses.
+  if (!(out.ktc_n_per_mm2 > 0))
+    throw InvalidArgument("data", "Fc must grow with h: the fitted Ktc is " + std::to_string(out.ktc_n_per_mm2) +
+                                      " N/mm2");
+  if (!(out.shear_stress_mpa > 0))
+    throw InvalidArgument("data", "the fitted cutting forces give a mean shear stress of " +
+                                      std::to_string(out.shear_stress_mpa) +
+                                      " MPa: the feed force's slope is too large against Fc's for this chip ratio");
   return out;
 }
 

@@ -72,6 +72,29 @@ TEST(Oblique, RejectsOutOfRangeInputNamingTheField) {
   EXPECT_THROW(oblique_coefficients(bad, 10), InvalidArgument);
   EXPECT_THROW(oblique_coefficients(good, 90), InvalidArgument);
   EXPECT_THROW(oblique_coefficients(good, std::nan("")), InvalidArgument);
+  bad = good;
+  bad.shear_stress_mpa = 1e308;  // would print inf coefficients
+  EXPECT_THROW(oblique_coefficients(bad, 10), InvalidArgument);
+}
+
+// No cut has phi + beta - alpha at or past 90 deg: there cos() in eq. 9 vanishes (Ktc 6e18 at
+// exactly 90) and beyond it turns negative. Just under it the coefficients are large and finite.
+TEST(Oblique, RefusesAShearPlaneAngleSumAtOrPastNinetyDegrees) {
+  OrthogonalParameters p{375.0, 51.3, 38.7, 0.0};  // 90.0
+  try {
+    oblique_coefficients(p, 0);
+    FAIL() << "phi + beta - alpha = 90 accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "shear_angle_deg");
+    EXPECT_NE(std::string(e.what()).find("must be < 90"), std::string::npos) << e.what();
+  }
+  p.rake_deg = -5;  // 95
+  EXPECT_THROW(oblique_coefficients(p, 0), InvalidArgument);
+  p.rake_deg = 1;  // 89: allowed, Ktc = tau / sin(phi) cos(beta - alpha) / cos(89 deg)
+  const ObliqueCoefficients k = oblique_coefficients(p, 0);
+  EXPECT_NEAR(k.ktc_n_per_mm2, 375.0 / std::sin(51.3 * std::numbers::pi / 180) *
+                                   std::cos(37.7 * std::numbers::pi / 180) / std::cos(89.0 * std::numbers::pi / 180),
+              1e-6 * k.ktc_n_per_mm2);
 }
 
 }  // namespace

@@ -83,6 +83,39 @@ TEST(OrthogonalFit, RejectsBadInputNamingTheField) {
   EXPECT_THROW(fit_orthogonal(seed_rows(1.0), 0.0, 0.0), InvalidArgument);
   EXPECT_THROW(fit_orthogonal({seed_rows(1.0)[0]}, 1.0, 0.0), InvalidArgument);
   EXPECT_THROW(fit_orthogonal({seed_rows(1.0)[0], seed_rows(1.0)[0]}, 1.0, 0.0), InvalidArgument);
+  rows = seed_rows(1.0);
+  rows[0].fc_n = 1e308;  // would fit an infinite line
+  EXPECT_THROW(fit_orthogonal(rows, 1.0, 0.0), InvalidArgument);
+  EXPECT_THROW(fit_orthogonal(seed_rows(1.0), 1e-308, 0.0), InvalidArgument);
+}
+
+// Lines no cut gives are refused with the reason, not printed as negative stresses: negative
+// forces, Fc falling with h, and a feed force too steep for the chip ratio (tau_s < 0).
+TEST(OrthogonalFit, RefusesDataThatNoCutGives) {
+  auto negative = seed_rows(1.0);
+  for (auto& r : negative) r.fc_n = -r.fc_n;
+  try {
+    fit_orthogonal(negative, 1.0, 0.0);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "data[0].fc_n");
+  }
+  auto falling = seed_rows(1.0);
+  std::swap(falling[0].fc_n, falling[2].fc_n);
+  try {
+    fit_orthogonal(falling, 1.0, 0.0);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("Fc must grow with h"), std::string::npos) << e.what();
+  }
+  auto steep = seed_rows(1.0);
+  for (auto& r : steep) r.ft_n *= 4;  // Kfc 5592 against Ktc 1744: tau_s = (Ktc cos phi - Kfc sin phi) sin phi < 0
+  try {
+    fit_orthogonal(steep, 1.0, 0.0);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("mean shear stress of -"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CoefficientModel, ConstantAndDerivedAlongTheEdge) {
@@ -97,6 +130,16 @@ TEST(CoefficientModel, ConstantAndDerivedAlongTheEdge) {
   EXPECT_DOUBLE_EQ(d.at_helix_deg(12).kte_n_per_mm, 15.0);
   EXPECT_DOUBLE_EQ(d.at_helix_deg(12).kre_n_per_mm, 29.0);
   EXPECT_THROW(CoefficientModel::from_orthogonal({375, 0, 38.7, 0}, {}), InvalidArgument);
+  // Given coefficients: tangential ones not negative, all bounded (1e308 printed inf forces).
+  CuttingCoefficients bad = altintas;
+  bad.kte_n_per_mm = -15;
+  EXPECT_THROW(CoefficientModel::constant(bad), InvalidArgument);
+  bad = altintas;
+  bad.ktc_n_per_mm2 = 1e308;
+  EXPECT_THROW(CoefficientModel::constant(bad), InvalidArgument);
+  bad = altintas;
+  bad.krc_n_per_mm2 = -10;  // radial and axial may take either sign
+  EXPECT_NO_THROW(CoefficientModel::constant(bad));
 }
 
 }  // namespace
