@@ -40,6 +40,7 @@ std::map<std::string, double> parse_key_values(const std::string& flag, const st
     const std::string key = trim(item.substr(0, eq));
     if (allowed_list.find("," + key + ",") == std::string::npos)
       throw InvalidArgument(flag, "unknown key '" + key + "' (keys: " + allowed + ")");
+    if (out.count(key)) throw InvalidArgument(flag + " " + key, "is given twice");  // which would win is a guess
     out[key] = parse_number(flag + " " + key, trim(item.substr(eq + 1)));
   }
   return out;
@@ -58,7 +59,8 @@ std::vector<double> parse_number_list(const std::string& flag, const std::string
   std::string item;
   while (std::getline(items, item, ',')) {
     item = trim(item);
-    if (!item.empty()) out.push_back(parse_number(flag, item));
+    if (item.empty()) throw InvalidArgument(flag, "has an empty item in '" + text + "' (numbers separated by commas)");
+    out.push_back(parse_number(flag, item));
   }
   if (out.empty()) throw InvalidArgument(flag, "must list at least one number, e.g. 50,200,250");
   return out;

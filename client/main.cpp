@@ -14,6 +14,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sphcut ") + sphcut::kVersion);
   app.require_subcommand(1);
   sphcut::cli::setup_all_commands(app);
+  // CLI11 reads an empty value as 0 for a number ("--rake-deg ''" ran at 0 deg) and no value of
+  // this CLI means anything empty: refuse it, naming the flag.
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool empty_value = arg.empty() || (arg.rfind("--", 0) == 0 && arg.back() == '=');
+    if (!empty_value) continue;
+    const std::string flag = !arg.empty() ? arg.substr(0, arg.size() - 1) : i > 1 ? argv[i - 1] : "argument";
+    std::cerr << "error: invalid argument " << flag << ": empty value\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

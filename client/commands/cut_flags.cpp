@@ -11,6 +11,8 @@ namespace {
 
 void fill_edge(const CutFlags& f, v1::CuttingEdge* e) {
   e->set_rake_deg(f.rake_deg);
+  // The API reads a clearance of 0 as its default (7 deg); typed, it is out of range, as in-process.
+  require_in_open_range("--clearance-deg", f.clearance_deg, 0, 45);
   e->set_clearance_deg(f.clearance_deg);
   e->set_edge_radius_um(f.edge_radius_um);
   e->set_wear_land_um(f.wear_land_um);
@@ -43,7 +45,10 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_steady_stop_tol(f.steady_stop_tol);
   s->set_active_zone_feeds(f.active_zone_feeds);
   s->set_threads(f.threads);
-  s->set_max_steps(f.max_steps);
+  if (f.max_steps) {  // the API's 0 is its default budget; typed, the budget must be >= 1
+    require_in_range("--max-steps", double(*f.max_steps), 1, 1e12);
+    s->set_max_steps(*f.max_steps);
+  }
   // --solver keys as the in-process run reads them, sent only where they leave the defaults; they
   // override the flags above as in `orthogonal run` (heat_conduction=0/1 sets conduction off/on).
   if (!f.solver.empty())

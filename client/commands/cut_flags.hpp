@@ -26,7 +26,7 @@ struct CutFlags {
   std::string velocity_scale_thermal, conduction;  // "" = the server's default (consistent, auto)
   double steady_stop_tol = 0, active_zone_feeds = 0;
   int threads = 0;                                 // 0 = the service's per-job budget
-  long max_steps = 0;                              // 0 = the core default (kDefaultMaxSteps)
+  std::optional<long> max_steps;                   // unset = the core default (kDefaultMaxSteps)
   std::string solver;                              // --solver key=value,... (orthogonal run's keys)
 };
 

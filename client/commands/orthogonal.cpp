@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -25,7 +26,8 @@ namespace {
 
 struct OrthogonalOptions {
   std::string material, jc;
-  double youngs_gpa = 0, poisson = 0, density_kg_m3 = 0, cp = 500, conductivity = 50;
+  double youngs_gpa = 0, poisson = 0, density_kg_m3 = 0;
+  std::optional<double> cp, conductivity;  // --jc: 500 J/kg K and 50 W/m K unless given
   std::optional<double> hugoniot_s, gruneisen_gamma0;  // a --jc law's Mie-Grueneisen constants
   sph::OrthogonalSpec spec;
   std::string out, png, png_field = "von_mises", restart, format = "table", solver;
@@ -91,8 +93,8 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     m.youngs_pa = o.youngs_gpa * 1e9;
     m.poisson = o.poisson;
     m.density_kg_m3 = o.density_kg_m3;
-    m.cp_j_per_kg_k = o.cp;
-    m.conductivity_w_per_m_k = o.conductivity;
+    m.cp_j_per_kg_k = o.cp.value_or(500);
+    m.conductivity_w_per_m_k = o.conductivity.value_or(50);
     if (o.hugoniot_s.has_value() != o.gruneisen_gamma0.has_value())
       throw InvalidArgument(o.hugoniot_s ? "--gruneisen-gamma0" : "--hugoniot-s",
                             "is required: a law's Mie-Grueneisen constants are --hugoniot-s and --gruneisen-gamma0 "
@@ -108,6 +110,13 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     if (o.hugoniot_s || o.gruneisen_gamma0)
       throw InvalidArgument(o.hugoniot_s ? "--hugoniot-s" : "--gruneisen-gamma0",
                             "applies to a --jc law (a library material carries its own Hugoniot constants)");
+    const std::pair<const char*, bool> law_flags[] = {{"--youngs-gpa", o.youngs_gpa != 0},
+                                                      {"--poisson", o.poisson != 0},
+                                                      {"--density-kg-m3", o.density_kg_m3 != 0},
+                                                      {"--cp", o.cp.has_value()},
+                                                      {"--conductivity", o.conductivity.has_value()}};
+    for (const auto& [flag, given] : law_flags)
+      if (given) throw InvalidArgument(flag, "applies to a --jc law (a library material carries its own constants)");
     s.material_name = o.material;
   }
   if (!o.solver.empty()) {
@@ -117,35 +126,42 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
         "rate_hardening,tool_stress_from_material,tool_shear_from_material,stress_estimate_from_actual_rate,float_pairs,"
         "fused_renormalisation,neighbour_skin,tension_cutoff_mpa";
     const auto kv = parse_key_values("--solver", o.solver, keys);
-    auto flag = [](double v) { return v != 0; };
+    auto flag = [](const std::string& key, double v) {  // a switch is 0 or 1, not any number
+      if (v != 0 && v != 1) {
+        char got[32];
+        std::snprintf(got, sizeof got, "%g", v);
+        throw InvalidArgument("--solver " + key, std::string("must be 0 or 1, got ") + got);
+      }
+      return v == 1;
+    };
     for (const auto& [k, v] : kv) {
-      if (k == "kernel_wendland") s.solver.kernel = flag(v) ? sph::KernelKind::kWendlandC2 : sph::KernelKind::kCubicSpline;
+      if (k == "kernel_wendland") s.solver.kernel = flag(k, v) ? sph::KernelKind::kWendlandC2 : sph::KernelKind::kCubicSpline;
       else if (k == "h_over_dx") s.solver.h_over_dx = v;
-      else if (k == "renormalise") s.solver.renormalise = flag(v);
-      else if (k == "renormalise_momentum") s.solver.renormalise_momentum = flag(v);
+      else if (k == "renormalise") s.solver.renormalise = flag(k, v);
+      else if (k == "renormalise_momentum") s.solver.renormalise_momentum = flag(k, v);
       else if (k == "renormalise_min_det") s.solver.renormalise_min_det = v;
       else if (k == "av_alpha") s.solver.av_alpha = v;
       else if (k == "av_beta") s.solver.av_beta = v;
-      else if (k == "av_heating") s.solver.av_heating = flag(v);
+      else if (k == "av_heating") s.solver.av_heating = flag(k, v);
       else if (k == "artificial_stress_eps") s.solver.artificial_stress_eps = v;
       else if (k == "artificial_stress_n") s.solver.artificial_stress_n = int(v);
       else if (k == "artificial_stress_closing")
         s.solver.artificial_stress_form =
-            flag(v) ? sph::ArtificialStressForm::kClosingPairs : sph::ArtificialStressForm::kGrayMonaghan;
-      else if (k == "second_order_gradient") s.solver.second_order_gradient = flag(v);
+            flag(k, v) ? sph::ArtificialStressForm::kClosingPairs : sph::ArtificialStressForm::kGrayMonaghan;
+      else if (k == "second_order_gradient") s.solver.second_order_gradient = flag(k, v);
       else if (k == "xsph_eps") s.solver.xsph_eps = v;
       else if (k == "cfl") s.solver.cfl = v;
-      else if (k == "heat_conduction") s.conduction = flag(v) ? "on" : "off";  // same as --conduction
-      else if (k == "thermal_softening") s.solver.thermal_softening = flag(v);
-      else if (k == "rate_hardening") s.solver.rate_hardening = flag(v);
-      else if (k == "tool_stress_from_material") s.solver.tool_stress_from_material = flag(v);
-      else if (k == "tool_shear_from_material") s.solver.tool_shear_from_material = flag(v);
-      else if (k == "stress_estimate_from_actual_rate") s.solver.stress_estimate_from_actual_rate = flag(v);
-      else if (k == "fused_renormalisation") s.solver.fused_renormalisation = flag(v);
+      else if (k == "heat_conduction") s.conduction = flag(k, v) ? "on" : "off";  // same as --conduction
+      else if (k == "thermal_softening") s.solver.thermal_softening = flag(k, v);
+      else if (k == "rate_hardening") s.solver.rate_hardening = flag(k, v);
+      else if (k == "tool_stress_from_material") s.solver.tool_stress_from_material = flag(k, v);
+      else if (k == "tool_shear_from_material") s.solver.tool_shear_from_material = flag(k, v);
+      else if (k == "stress_estimate_from_actual_rate") s.solver.stress_estimate_from_actual_rate = flag(k, v);
+      else if (k == "fused_renormalisation") s.solver.fused_renormalisation = flag(k, v);
       else if (k == "neighbour_skin") s.solver.neighbour_skin = v;
       else if (k == "tension_cutoff_mpa") s.solver.tension_cutoff_pa = v * 1e6;
       else if (k == "float_pairs")
-        s.solver.pair_precision = flag(v) ? sph::PairPrecision::kFloat : sph::PairPrecision::kDouble;
+        s.solver.pair_precision = flag(k, v) ? sph::PairPrecision::kFloat : sph::PairPrecision::kDouble;
     }
   }
   return s;
@@ -340,8 +356,8 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--youngs-gpa", o->youngs_gpa, "Young's modulus with --jc (GPa)");
   run->add_option("--poisson", o->poisson, "Poisson ratio with --jc");
   run->add_option("--density-kg-m3", o->density_kg_m3, "density with --jc (kg/m3)");
-  run->add_option("--cp", o->cp, "specific heat with --jc (J/kg K)")->capture_default_str();
-  run->add_option("--conductivity", o->conductivity, "thermal conductivity with --jc (W/m K)")->capture_default_str();
+  run->add_option("--cp", o->cp, "specific heat with --jc (J/kg K; default 500)");
+  run->add_option("--conductivity", o->conductivity, "thermal conductivity with --jc (W/m K; default 50)");
   run->add_option("--hugoniot-s", o->hugoniot_s,
                   "with --jc: Hugoniot slope s of the Mie-Grueneisen EOS (Us = c0 + s up), [0, 5]; with "
                   "--gruneisen-gamma0, what --eos mie_gruneisen needs");

@@ -166,6 +166,30 @@ TEST(CliOrthogonal, ACustomLawRunsMieGruneisenWithTheHugoniotConstantsItGives) {
   refused(kTinyCut + "--gruneisen-gamma0 2", "--gruneisen-gamma0: applies to a --jc law");
 }
 
+// Input the CLI used to take silently: an empty value (read as 0), a key given twice (the last
+// won), a --solver switch that is not 0 or 1, law constants beside a library material (ignored),
+// an empty item in a number list (skipped), and API defaults typed as 0 (clearance 0 ran at 7 deg,
+// --max-steps 0 at the default budget). Each is refused by flag before any work.
+TEST(CliOrthogonal, InputOnceTakenSilentlyIsRefusedByFlag) {
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {kTinyCut + "--velocity-scale ''", "--velocity-scale: empty value"},
+      {kTinyCut + "--velocity-scale=", "--velocity-scale: empty value"},
+      {kTinyCut + "--solver cfl=0.2,cfl=0.3", "--solver cfl: is given twice"},
+      {kTinyCut + "--solver av_heating=2", "--solver av_heating: must be 0 or 1, got 2"},
+      {kTinyCut + "--poisson 0.6", "--poisson: applies to a --jc law"},
+      {kTinyCut + "--cp 900", "--cp: applies to a --jc law"},
+      {"study convergence --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s 10 "
+       "--particles-per-feed 4,,6",
+       "--particles-per-feed: has an empty item"},
+      {"jobs submit --material AA7075-T6 --feed-um 100 --clearance-deg 0", "--clearance-deg: must be in (0, 45)"},
+      {"jobs submit --material AA7075-T6 --feed-um 100 --max-steps 0", "--max-steps: must be in [1, 1e+12]"}};
+  for (const auto& [args, message] : refused) {
+    const CliResult r = run_sphcut(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  }
+}
+
 // The penetration floor reaches the run's spec and reports its count, and is refused by flag name
 // out of range or with the analytic tool.
 TEST(CliOrthogonal, PenetrationStopReachesTheSpecAndNeedsParticleContact) {
