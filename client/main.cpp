@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints help, version or the parser's message
+    return code == 0 ? 0 : 2;      // one exit code for bad input, as for the checks below
   } catch (const sphcut::InvalidArgument& e) {
     std::cerr << "error: invalid argument " << e.what() << "\n";
     return 2;

@@ -21,7 +21,7 @@ void fill_edge(const CutFlags& f, v1::CuttingEdge* e) {
 
 // The API reads a speed of 0 as its default (10 m/s); typed on the command line it is an error.
 double typed_speed_m_per_s(const CutFlags& f) {
-  require_in_open_range("--speed-m-per-s", f.speed_m_per_s, 0, 1000.000001);
+  require_in_left_open_range("--speed-m-per-s", f.speed_m_per_s, 0, 1000);
   return f.speed_m_per_s;
 }
 

@@ -418,7 +418,7 @@ CommandRegistrar reg{"orthogonal", setup_orthogonal};
 }  // namespace
 
 std::string max_steps_help() {
-  return "step budget of a run, [1, 1e12]: a cut estimated to need more is refused before it starts, one that "
+  return "step budget of a run, an integer in [1, 1000000000000]: a cut estimated to need more is refused before it starts, one that "
          "runs out of it stops with an error (with --out its last state is kept, for --restart)";
 }
 

@@ -1,13 +1,14 @@
 #include "core/common/error.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace sphcut {
 namespace {
-std::string format_value(double v) {
+std::string format_value(double v) {  // 10 digits: "got 1000001", not the default's "got 1e+06"
   std::ostringstream s;
-  s << v;
+  s << std::setprecision(10) << v;
   return s.str();
 }
 }  // namespace
@@ -30,6 +31,13 @@ void require_in_range(const std::string& field, double value, double lo, double 
   require_finite(field, value);
   if (!(value >= lo && value <= hi))
     throw InvalidArgument(field, "must be in [" + format_value(lo) + ", " + format_value(hi) + "], got " +
+                                     format_value(value));
+}
+
+void require_in_left_open_range(const std::string& field, double value, double lo, double hi) {
+  require_finite(field, value);
+  if (!(value > lo && value <= hi))
+    throw InvalidArgument(field, "must be in (" + format_value(lo) + ", " + format_value(hi) + "], got " +
                                      format_value(value));
 }
 

@@ -54,5 +54,6 @@ void require_positive(const std::string& field, double value);           ///< va
 void require_non_negative(const std::string& field, double value);       ///< value >= 0
 void require_in_range(const std::string& field, double value, double lo, double hi);  ///< lo <= v <= hi
 void require_in_open_range(const std::string& field, double value, double lo, double hi);  ///< lo < v < hi
+void require_in_left_open_range(const std::string& field, double value, double lo, double hi);  ///< lo < v <= hi
 
 }  // namespace sphcut

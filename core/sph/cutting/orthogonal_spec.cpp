@@ -88,7 +88,7 @@ void validate(const OrthogonalSpec& s) {
                                  "carries them only when it gives them (CLI --hugoniot-s and --gruneisen-gamma0, "
                                  "API custom_material.mie_gruneisen)");
   require_in_range("feed_um", s.feed_um, 1, 5000);
-  require_in_open_range("speed_m_per_s", s.speed_m_per_s, 0, 1000.000001);
+  require_in_left_open_range("speed_m_per_s", s.speed_m_per_s, 0, 1000);
   require_in_range("velocity_scale", s.velocity_scale, 1, 100);
   require_in_range("mass_scale", s.mass_scale, 1, 1e4);
   require_in_range("particles_per_feed", s.particles_per_feed, 2, 40);

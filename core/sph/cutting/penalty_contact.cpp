@@ -10,7 +10,7 @@ PenaltyContact::PenaltyContact(ToolProfile tool, SceneLayout layout, double spee
                                PenaltyOptions o)
     : tool_(std::move(tool)), layout_(layout), speed_(speed), options_(o) {
   for (auto& f : face_force_) f.setZero();  // read before the first call by a face split
-  require_in_open_range("penalty.stiffness_factor", o.stiffness_factor, 0, 100.000001);
+  require_in_left_open_range("penalty.stiffness_factor", o.stiffness_factor, 0, 100);
   require_in_range("penalty.damping_ratio", o.damping_ratio, 0, 1);
   require_in_range("friction", o.friction, 0, 2);
   require_in_range("penalty.standoff_fraction", o.standoff_fraction, -1, 2);
