@@ -11,6 +11,7 @@
 
 #include "client/command_registry.hpp"
 #include "client/commands/milling_io.hpp"
+#include "core/common/error.hpp"
 #include "core/io/output_path.hpp"
 #ifdef SPHCUT_HAVE_REMOTE
 #include "client/remote/milling_remote.hpp"
@@ -37,8 +38,11 @@ void run_milling_predict(const MillingOptions& options, const std::shared_ptr<vo
 #ifdef SPHCUT_HAVE_REMOTE
   const auto& cached = *std::static_pointer_cast<CachedCoefficientFlags>(cached_flags);
   if (!cached.material.empty()) {
-    if (o.orthogonal.empty() && o.coefficients.empty())  // placeholder: validated cut, set replaced below
-      o.orthogonal = "shear_stress_mpa=1,shear_angle_deg=30,friction_angle_deg=30,rake_deg=0,kte=0,kre=0,kae=0";
+    if (!o.orthogonal.empty() || !o.coefficients.empty())  // they would be replaced by the cached set unread
+      throw sphcut::InvalidArgument(o.orthogonal.empty() ? "--coefficients" : "--orthogonal",
+                            "give the coefficients or --material (its cached SPH-derived set), not both");
+    // placeholder: validated cut, set replaced below
+    o.orthogonal = "shear_stress_mpa=1,shear_angle_deg=30,friction_angle_deg=30,rake_deg=0,kte=0,kre=0,kae=0";
     request = to_milling_request(o);
     ServicePrediction sp = predict_with_cached_coefficients(cached.session, cached.material, cached.rake_deg,
                                                             cached.edge_radius_um, request);

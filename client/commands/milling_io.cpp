@@ -48,6 +48,9 @@ milling::MillingRequest to_milling_request(const MillingOptions& o) {
     r.cutter.diameter_mm = o.diameter_mm;
     r.cutter.flutes = o.flutes;
     r.cutter.helix_deg = o.helix_deg;
+    if (o.corner_radius_mm != 0 && r.cutter.type != milling::CutterType::kBullNose)
+      throw InvalidArgument("--corner-radius-mm", "applies to --cutter bull only (a ball's corner is its radius, a "
+                                                  "flat end mill has none)");
     r.cutter.corner_radius_mm = o.corner_radius_mm;
     r.cutter.flute_length_mm = o.flute_length_mm;
     r.feed_per_tooth_mm = o.feed_per_tooth_mm;

@@ -41,7 +41,8 @@ void CoefficientModel::validate() const {
   try {
     coeff::validate(orthogonal_);
   } catch (const InvalidArgument& e) {
-    throw InvalidArgument("orthogonal." + e.field(), e.what());
+    const std::string what = e.what(), prefix = e.field() + ": ";  // the message without its own field
+    throw InvalidArgument("orthogonal." + e.field(), what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
   }
   // Fitted edge forces may come out of either sign from scattered runs: bounded, not signed.
   require_in_range("orthogonal.kte", edge_.kte_n_per_mm, -1e5, 1e5);

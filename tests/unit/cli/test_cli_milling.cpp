@@ -101,5 +101,28 @@ TEST(CliMilling, BadInputExitsNonZeroNamingFlagAndRange) {
   EXPECT_NE(key.err.find("--orthogonal shear_angle_deg"), std::string::npos) << key.err;
 }
 
+// Flags that did nothing are refused: a corner radius on a ball, coefficients beside --material
+// (the cached set replaced them unread), a Z-map that would not fit in memory, and coefficients
+// that overflow the forces (1e308 printed inf and nan) or sum the shear-plane angles past 90 deg.
+TEST(CliMilling, FlagsThatDidNothingOrOverflowAreRefused) {
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {kTable6 + kSeedOrthogonal + "--corner-radius-mm 1", "--corner-radius-mm: applies to --cutter bull only"},
+      {kTable6 + kSeedOrthogonal + "--material AA7075-T6", "--orthogonal: give the coefficients or --material"},
+      {"milling predict --cutter ball --diameter-mm 50 --flutes 2 --helix-deg 30 --feed-per-tooth-mm 0.15 "
+       "--axial-depth-mm 15 " + kSeedOrthogonal + "--model zmap --zmap-cell-mm 0.002",
+       "--zmap-cell-mm: a Z-map of ~6.3"},
+      {kTable6 + "--orthogonal shear_stress_mpa=1e308,shear_angle_deg=33.7,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29",
+       "--orthogonal shear_stress_mpa: must be in [0, 100000]"},
+      {kTable6 + "--orthogonal shear_stress_mpa=375,shear_angle_deg=51.3,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29",
+       "shear_angle_deg + friction_angle_deg - rake_deg must be < 90"},
+      {kTable6 + "--coefficients ktc=1e308,krc=1,kac=1,kte=1,kre=1,kae=1", "--coefficients ktc: must be in"},
+      {kTable6 + "--coefficients ktc=2000,krc=800,kac=0,kte=-15,kre=7,kae=0", "--coefficients kte: must be in [0,"}};
+  for (const auto& [args, message] : refused) {
+    const CliResult r = run_sphcut(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace sphcut::cli_test
