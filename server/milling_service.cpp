@@ -18,6 +18,9 @@ std::optional<v1::CoefficientSet> resolve_coefficient_set(Store& store, const v1
   }
   if (req.material_name().empty())
     throw InvalidArgument("material_name", "give coefficient_set or material_name (+ edge)");
+  // The edge a cached set is looked up by: a value no cut has is bad input, not a missing set.
+  require_in_open_range("edge.rake_deg", req.edge().rake_deg(), -45, 45);
+  require_in_range("edge.edge_radius_um", req.edge().edge_radius_um(), 0, 1000);
   return store.find_coefficient_set(req.material_name(), req.edge().rake_deg(), req.edge().edge_radius_um());
 }
 

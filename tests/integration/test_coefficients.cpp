@@ -90,6 +90,13 @@ TEST_F(CoefficientsTest, PredictionFromTheCachedSetAndFailedPreconditionWithout)
   const grpc::Status s0 = server_->milling().PredictForces(&c0, table6_request(), &missing);
   EXPECT_EQ(s0.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   EXPECT_NE(s0.error_message().find("AA7075-T6"), std::string::npos) << s0.error_message();
+  // An edge no cut has is bad input, not a set that is missing.
+  v1::PredictForcesRequest nan_rake = table6_request();
+  nan_rake.mutable_edge()->set_rake_deg(std::nan(""));
+  grpc::ClientContext cn;
+  const grpc::Status sn = server_->milling().PredictForces(&cn, nan_rake, &missing);
+  EXPECT_EQ(sn.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << sn.error_message();
+  EXPECT_EQ(sn.error_message().rfind("edge.rake_deg: ", 0), 0u) << sn.error_message();
 
   const v1::Job done = wait_terminal(server_->jobs(), characterize(seed_characterization()).name());
   ASSERT_EQ(done.state(), v1::JOB_STATE_SUCCEEDED) << done.error().message();
