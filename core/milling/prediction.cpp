@@ -33,6 +33,14 @@ void validate(const MillingRequest& r) {
   if (r.zmap_cell_mm != 0) require_in_range("zmap_cell_mm", r.zmap_cell_mm, 0.002, 1.0);
   if (r.edge_element_mm != 0) require_in_range("edge_element_mm", r.edge_element_mm, 0.001, 1.0);
   r.coefficients.validate();
+  // On an inclined surface the cut climbs |tan(slope)| R0 above the axial depth on one side: past
+  // the flutes the edge does not cut, and the forces would be silently short.
+  const double climb_mm =
+      r.axial_depth_mm + std::abs(std::tan(r.slope_deg * std::numbers::pi / 180)) * r.cutter.radius_mm();
+  if (climb_mm > r.cutter.effective_flute_length_mm() + 1e-12)
+    throw InvalidArgument("flute_length_mm", "the cut reaches axial_depth_mm + |tan(slope_deg)| R0 = " +
+                                                 std::to_string(climb_mm) + " mm up the tool, past its flute length " +
+                                                 std::to_string(r.cutter.effective_flute_length_mm()) + " mm");
   if (r.model == MillingModel::kZmap) {
     if (r.cutter.type != CutterType::kBall)
       throw InvalidArgument("cutter",
