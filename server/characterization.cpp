@@ -117,7 +117,7 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
                                           std::to_string(spec.feeds_um_size()));
   const long runs = long(spec.feeds_um_size()) * characterization_realisations(spec);
   if (runs > kMaxCharacterizationRuns)
-    throw InvalidArgument("realisations", "feeds x realisations must be at most " +
+    throw InvalidArgument(characterization_realisations(spec) > 1 ? "realisations" : "feeds_um", "feeds x realisations must be at most " +
                                               std::to_string(kMaxCharacterizationRuns) + " runs, got " +
                                               std::to_string(spec.feeds_um_size()) + " x " +
                                               std::to_string(characterization_realisations(spec)));

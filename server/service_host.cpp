@@ -25,7 +25,8 @@ void validate(const ServerOptions& o) {
   if (o.runner != "sph" && o.runner != "synthetic")
     throw InvalidArgument("runner", "must be 'sph' or 'synthetic', got '" + o.runner + "'");
   require_in_range("synthetic_run_ms", o.synthetic_run_ms, 0, 3.6e6);
-  if (!o.listen.empty()) {  // empty: in-process only (the CLI's embedded service)
+  const bool unix_socket = o.listen.rfind("unix:", 0) == 0 || o.listen.rfind("unix-abstract:", 0) == 0;
+  if (!o.listen.empty() && !unix_socket) {  // empty: in-process only (the CLI's embedded service)
     const auto colon = o.listen.rfind(':');
     const std::string port = colon == std::string::npos ? "" : o.listen.substr(colon + 1);
     const bool digits = !port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;

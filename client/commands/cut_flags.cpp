@@ -45,10 +45,7 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_steady_stop_tol(f.steady_stop_tol);
   s->set_active_zone_feeds(f.active_zone_feeds);
   s->set_threads(f.threads);
-  if (f.max_steps) {  // the API's 0 is its default budget; typed, the budget must be >= 1
-    require_in_range("--max-steps", double(*f.max_steps), 1, 1e12);
-    s->set_max_steps(*f.max_steps);
-  }
+  if (f.max_steps) s->set_max_steps(*f.max_steps);  // >= 1 (add_max_steps_flag): the API's 0 is its default
   // --solver keys as the in-process run reads them, sent only where they leave the defaults; they
   // override the flags above as in `orthogonal run` (heat_conduction=0/1 sets conduction off/on).
   if (!f.solver.empty())
@@ -99,7 +96,7 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
                   "update only particles within this many feeds of the tool (0 = all)");
   cmd->add_option("--threads", f.threads, "OpenMP threads per run (0 = the service's --threads-per-job, "
                   "which also caps it)");
-  cmd->add_option("--max-steps", f.max_steps, max_steps_help());
+  add_max_steps_flag(cmd, [&f](long n) { f.max_steps = n; });
   cmd->add_option("--solver", f.solver, "as in `sphcut orthogonal run`: " + solver_flag_help());
 }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -65,7 +66,7 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     const auto kv = parse_key_values("--jc", o.jc, "a_mpa,b_mpa,n,c,m,tm_k,tr_k,tanh_a,tanh_b,tanh_c,tanh_d");
     sph::Material m;
     m.name = "custom";
-    // Ranges in the units typed (the core checks Pa): the core's [0, 1e11] Pa is [0, 1e5] MPa.
+    // Ranges in the units typed (the core checks Pa, and A only from below).
     const double a_mpa = require_key(kv, "--jc", "a_mpa"), b_mpa = require_key(kv, "--jc", "b_mpa");
     require_positive("--jc a_mpa", a_mpa);
     require_in_range("--jc a_mpa", a_mpa, 0, 1e5);
@@ -88,6 +89,8 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     }
     if (o.youngs_gpa <= 0) throw InvalidArgument("--youngs-gpa", "is required with --jc and must be > 0");
     require_in_range("--youngs-gpa", o.youngs_gpa, 0, 2000);
+    require_in_range("--density-kg-m3", o.density_kg_m3, 1e-3, 1e5);  // osmium is 22 600
+    if (o.conductivity) require_in_range("--conductivity", *o.conductivity, 0, 1e4);
     if (o.poisson <= 0) throw InvalidArgument("--poisson", "is required with --jc, in (0, 0.5)");
     if (o.density_kg_m3 <= 0) throw InvalidArgument("--density-kg-m3", "is required with --jc and must be > 0");
     m.youngs_pa = o.youngs_gpa * 1e9;
@@ -267,9 +270,9 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     const sph::OrthogonalSpec spec = build_spec(o);
     sph::validate(spec);
     (void)sph::resolve_material(spec);  // NotFound before any progress is drawn
-    io::require_writable_output("--out", o.out);  // so are outputs that cannot be written
-    io::require_writable_output("--png", o.png);
     if (!o.remote.server.empty()) return run_remote(o, spec);
+    io::require_writable_output("--out", o.out);  // outputs that cannot be written, before any step
+    io::require_writable_output("--png", o.png);
     sph::RunControl control;
     control.out_h5_path = o.out;
     control.png_path = o.png;
@@ -280,6 +283,11 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     control.on_progress = [bar](double f, const std::string& note) { bar->update(f, note); };
     try {
       r = sph::run_orthogonal(spec, control);
+    } catch (const BudgetExhausted& e) {
+      bar->abandon("stopped");
+      if (o.out.empty()) throw;
+      throw BudgetExhausted(std::string(e.what()) + ": continue it with --restart " + o.out +
+                            " and a larger --max-steps");
     } catch (...) {
       bar->abandon("stopped");  // a run that failed must not read "100% done"
       throw;
@@ -389,7 +397,7 @@ void setup_orthogonal(CLI::App& app) {
   add_wall_friction_flags(run, s);
   add_eos_and_penetration_flags(run, s);
   run->add_option("--threads", s.threads, "OpenMP threads (0 = default)")->capture_default_str();
-  run->add_option("--max-steps", s.max_steps, max_steps_help())->capture_default_str();
+  add_max_steps_flag(run, [&s](long n) { s.max_steps = n; });
   run->add_option("--realisation-seed", s.realisation_seed, "ensemble member: seeded 1e-6 dx jitter of the "
                   "initial lattice (0 = unperturbed)")->capture_default_str();
   run->add_option("--steady-stop-tol", s.steady_stop_tol, "stop once Fc, Ft are steady to this relative "
@@ -417,9 +425,20 @@ CommandRegistrar reg{"orthogonal", setup_orthogonal};
 
 }  // namespace
 
-std::string max_steps_help() {
-  return "step budget of a run, an integer in [1, 1000000000000]: a cut estimated to need more is refused before it starts, one that "
-         "runs out of it stops with an error (with --out its last state is kept, for --restart)";
+void add_max_steps_flag(CLI::App* cmd, std::function<void(long)> set) {
+  cmd->add_option_function<double>(
+      "--max-steps",
+      [set](double v) {
+        if (!(v >= 1 && v <= 1e12) || v != std::floor(v)) {
+          char got[32];
+          std::snprintf(got, sizeof got, "%.10g", v);
+          throw InvalidArgument("--max-steps", std::string("must be an integer in [1, 1e12], got ") + got);
+        }
+        set(static_cast<long>(v));
+      },
+      "step budget of a run, an integer in [1, 1e12] (default 2e7): a cut estimated to need more is refused "
+      "before it starts, one that runs out of it stops with an error (with --out its last state is kept, for "
+      "--restart)");
 }
 
 std::string solver_flag_help() {

@@ -2,6 +2,7 @@
 // The `--solver key=value,...` flag of `sphcut orthogonal run`, shared by every command that
 // describes an SPH run (jobs submit, characterize, orthogonal run --server): one parser, one
 // key list, so a remote run reads the flag exactly as the in-process one does.
+#include <functional>
 #include <string>
 
 #include "core/sph/cutting/orthogonal_spec.hpp"
@@ -20,8 +21,9 @@ sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::strin
 /// The --solver help text: its keys and what they do (the one list every command shows).
 std::string solver_flag_help();
 
-/// The --max-steps help text (OrthogonalSpec::max_steps), one for every command that has it.
-std::string max_steps_help();
+/// Adds --max-steps (OrthogonalSpec::max_steps) to `cmd`: read as a number, so 2e7 can be typed,
+/// and refused by name unless an integer in [1, 1e12]; `set` receives it. Defined in orthogonal.cpp.
+void add_max_steps_flag(CLI::App* cmd, std::function<void(long)> set);
 
 /// Adds --wall-friction MU (sets spec.wall_friction; unset: the sticking wall) and
 /// --wall-friction-faces to a command that runs in process (orthogonal run, the studies).

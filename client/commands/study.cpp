@@ -55,7 +55,7 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
       ->capture_default_str();
   add_wall_friction_flags(cmd, s);
   add_eos_and_penetration_flags(cmd, s);
-  cmd->add_option("--max-steps", s.max_steps, max_steps_help())->capture_default_str();
+  add_max_steps_flag(cmd, [&s](long n) { s.max_steps = n; });
   cmd->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
       ->capture_default_str();

@@ -27,13 +27,13 @@ CoefficientModel CoefficientModel::from_orthogonal(const OrthogonalParameters& p
 void CoefficientModel::validate() const {
   if (constant_) {
     // Bounds far past any material (Ktc of hardened steel ~5e3 N/mm2), short of overflowing the
-    // forces; the tangential coefficients push against the cut, so they are not negative. Krc, Kac
-    // and the radial and axial edge terms may take either sign (the seed's Kac is -725).
+    // forces. Ktc pushes against the cut, so it is not negative; the others may take either sign
+    // (the seed's Kac is -725, and a fit of scattered runs can give a negative edge term).
     const auto& k = constant_values_;
     require_in_range("coefficients.ktc", k.ktc_n_per_mm2, 0.0, 1e6);
     require_in_range("coefficients.krc", k.krc_n_per_mm2, -1e6, 1e6);
     require_in_range("coefficients.kac", k.kac_n_per_mm2, -1e6, 1e6);
-    require_in_range("coefficients.kte", k.kte_n_per_mm, 0.0, 1e5);
+    require_in_range("coefficients.kte", k.kte_n_per_mm, -1e5, 1e5);
     require_in_range("coefficients.kre", k.kre_n_per_mm, -1e5, 1e5);
     require_in_range("coefficients.kae", k.kae_n_per_mm, -1e5, 1e5);
     return;

@@ -99,10 +99,12 @@ void validate(const Material& mat) {
   require_positive("youngs_pa", mat.youngs_pa);
   require_in_range("youngs_pa", mat.youngs_pa, 0.0, 2e12);
   require_in_open_range("poisson", mat.poisson, 0.0, 0.5);
-  require_in_range("density_kg_m3", mat.density_kg_m3, 1e-3, 1e5);  // 1 kg/m3 rubber rings of the verification cases
+  // The solver checks the simulated law too: density x mass_scale (<= 1e4), conductivity x velocity_scale
+  // (<= 100). The CLI bounds the typed values tighter (--density-kg-m3, --conductivity).
+  require_in_range("density_kg_m3", mat.density_kg_m3, 1e-3, 1e9);  // 1 kg/m3 rubber rings of the verification cases
   require_positive("cp_j_per_kg_k", mat.cp_j_per_kg_k);
   require_in_range("cp_j_per_kg_k", mat.cp_j_per_kg_k, 0.0, 1e5);
-  require_in_range("conductivity_w_per_m_k", mat.conductivity_w_per_m_k, 0.0, 1e4);
+  require_in_range("conductivity_w_per_m_k", mat.conductivity_w_per_m_k, 0.0, 1e6);
   require_in_range("taylor_quinney", mat.taylor_quinney, 0.0, 1.0);
   require_in_range("mg_s", mat.mg_s, 0.0, 5.0);
   require_in_range("mg_gamma0", mat.mg_gamma0, 0.0, 5.0);

@@ -176,6 +176,10 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   const SolverOptions opts = simulated_solver_options(spec);
   Solver solver(std::move(particles), mat, opts, scene.dx_m);
   if (t_restart > 0) solver.restore_time(t_restart, steps_restart);
+  if (solver.steps() >= spec.max_steps)  // before anything is appended to the run file
+    throw InvalidArgument("max_steps", "the restart file is at step " + std::to_string(solver.steps()) +
+                                           ", at or past the budget of " + std::to_string(spec.max_steps) +
+                                           ": raise max_steps to continue it");
   solver.set_tool_velocity(-v_sim, 0);
   const auto contact = analytic_contact(spec, tool, scene, v_sim, mat.youngs_pa);
   if (contact) {
@@ -214,8 +218,10 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     file = std::make_unique<io::ResultFile>(control.out_h5_path, append ? io::OpenMode::kAppend
                                                                         : io::OpenMode::kTruncate);
   }
+  long snapshot_step = -1;  // the step of the last snapshot written
   auto write_snapshot = [&]() {
-    if (!file) return;
+    if (!file || snapshot_step == solver.steps()) return;
+    snapshot_step = solver.steps();
     const ParticleSet& ps = solver.particles();
     file->append_snapshot(solver.time_s(), ps.x_m, ps.y_m, snapshot_fields(ps));
     auto j = nlohmann::json::parse(r.settings_json);
@@ -300,8 +306,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
                     "max_steps: the run used its budget of %ld steps at t = %.4g of %.4g us (the time step fell "
                     "below the estimate of %.3g steps)%s",
                     spec.max_steps, t * 1e6, end_time_s * 1e6, minimum_steps(spec),
-                    file ? "; the run file holds its last state: restart from it with a larger max_steps"
-                         : "");
+                    file ? "; the run file holds its last state" : "");
       throw BudgetExhausted(msg);
     }
     if ((solver.steps() - steps0) % 16 == 0) {

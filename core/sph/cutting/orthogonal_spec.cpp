@@ -16,9 +16,10 @@
 namespace sphcut::sph {
 namespace {
 
-/// The solver's time step at t = 0 (integrator.cpp): CFL on the wave speed plus the tool speed,
-/// halved for the second-order gradient, the conduction limit when conduction is on, max_dt.
-/// 0 when the material does not resolve (validate leaves that to the run's NotFound).
+/// The largest time step the solver can take (integrator.cpp): CFL on the wave speed alone (the
+/// particle speeds only shrink it), halved for the second-order gradient, the conduction limit when
+/// conduction is on, max_dt. 0 when the material does not resolve (validate leaves that to the
+/// run's NotFound).
 double initial_dt_s(const OrthogonalSpec& s) {
   Material m;
   try {
@@ -27,7 +28,7 @@ double initial_dt_s(const OrthogonalSpec& s) {
     return 0;
   }
   const double dx = s.feed_um * 1e-6 / s.particles_per_feed, h = s.solver.h_over_dx * dx;
-  double dt = s.solver.cfl * h / (m.sound_speed_m_per_s() + s.speed_m_per_s * s.velocity_scale);
+  double dt = s.solver.cfl * h / m.sound_speed_m_per_s();
   if (s.solver.second_order_gradient) dt *= 0.5;
   if (conduction_enabled(s)) dt = std::min(dt, 0.1 * m.density_kg_m3 * m.cp_j_per_kg_k * h * h / m.conductivity_w_per_m_k);
   return std::min(dt, s.solver.max_dt_s);
@@ -152,7 +153,7 @@ void validate(const OrthogonalSpec& s) {
     std::snprintf(msg, sizeof msg,
                   "the cut needs at least %.3g steps (%.3g mm of tool travel at %.3g m/s simulated, dt <= %.3g ns), "
                   "over the budget of %ld: raise velocity_scale or mass_scale, shorten cut_length_mm, or raise "
-                  "max_steps (up to 1e12)",
+                  "max_steps (an integer up to 1e12)",
                   need, plan_scene(scene_options(s), tool_profile(s)).tool_travel_m * 1e3,
                   s.speed_m_per_s * s.velocity_scale, initial_dt_s(s) * 1e9, s.max_steps);
     throw InvalidArgument("max_steps", msg);

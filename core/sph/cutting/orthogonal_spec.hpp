@@ -113,9 +113,9 @@ double simulated_peclet_number(const OrthogonalSpec& spec);
 bool conduction_enabled(const OrthogonalSpec& spec);
 
 /// Fewest steps the cut can take: the tool travel over the simulated speed, at the largest time
-/// step the solver would allow at t = 0 (CFL on the wave speed plus the tool speed, the conduction
-/// limit when conduction is on, max_dt). The step only shrinks as the chip speeds up, so a run
-/// takes at least this many (typically 1.0-1.3x). 0 when the material does not resolve.
+/// step the solver allows (CFL on the wave speed at rest, the conduction limit when conduction is
+/// on, max_dt). Particle speeds and accelerations only shrink the step, so a run takes at least
+/// this many (1.002-1.008x at 10-100 m/s, measured). 0 when the material does not resolve.
 double minimum_steps(const OrthogonalSpec& spec);
 
 /// Throws InvalidArgument naming the field with CLI-like names ("feed_um", "contact", ...).

@@ -116,7 +116,7 @@ TEST(CliMilling, FlagsThatDidNothingOrOverflowAreRefused) {
       {kTable6 + "--orthogonal shear_stress_mpa=375,shear_angle_deg=51.3,friction_angle_deg=38.7,rake_deg=0,kte=15,kre=29",
        "shear_angle_deg + friction_angle_deg - rake_deg must be < 90"},
       {kTable6 + "--coefficients ktc=1e308,krc=1,kac=1,kte=1,kre=1,kae=1", "--coefficients ktc: must be in"},
-      {kTable6 + "--coefficients ktc=2000,krc=800,kac=0,kte=-15,kre=7,kae=0", "--coefficients kte: must be in [0,"},
+      {kTable6 + "--coefficients ktc=-2000,krc=800,kac=0,kte=15,kre=7,kae=0", "--coefficients ktc: must be in [0,"},
       // on the 15 deg slope the cut climbs 2 + tan(15) 4 = 3.07 mm: short flutes halved the forces unsaid
       {kTable6 + kSeedOrthogonal + "--slope-deg 15 --flute-length-mm 2",
        "--flute-length-mm: the cut reaches axial_depth_mm + |tan(slope_deg)| R0 = 3.07"}};

@@ -113,7 +113,11 @@ TEST(CliOrthogonal, MaxStepsReachesTheRunAndRefusesACutThatCannotFinish) {
   EXPECT_FALSE(j["settings"]["spec"].contains("max_steps"));
   EXPECT_GE(j["steps"].get<double>(), j["settings"]["derived"]["minimum_steps"].get<double>());
   expect_refused_by_name("--max-steps 10", "--max-steps: the cut needs at least");
-  expect_refused_by_name("--max-steps 0", "--max-steps: must be in [1, 1e+12]");
+  expect_refused_by_name("--max-steps 25000.5", "--max-steps: must be an integer in [1, 1e12], got 25000.5");
+  const CliResult sci = run_sphcut(kTinyCut + "--max-steps 2e7 --format json");  // e-notation, as the help writes it
+  ASSERT_EQ(sci.exit_code, 0) << sci.err;
+  EXPECT_EQ(nlohmann::json::parse(sci.out)["settings"]["derived"]["max_steps"], 20000000);
+  expect_refused_by_name("--max-steps 0", "--max-steps: must be an integer in [1, 1e12], got 0");
   const CliResult slow = run_sphcut(
       "orthogonal run --material AA7075-T6 --feed-um 50 --rake-deg 0 --clearance-deg 7 --edge-radius-um 20 "
       "--speed-m-per-s 0.001");
@@ -182,7 +186,7 @@ TEST(CliOrthogonal, InputOnceTakenSilentlyIsRefusedByFlag) {
        "--particles-per-feed 4,,6",
        "--particles-per-feed: has an empty item"},
       {"jobs submit --material AA7075-T6 --feed-um 100 --clearance-deg 0", "--clearance-deg: must be in (0, 45)"},
-      {"jobs submit --material AA7075-T6 --feed-um 100 --max-steps 0", "--max-steps: must be in [1, 1e+12]"}};
+      {"jobs submit --material AA7075-T6 --feed-um 100 --max-steps 0", "--max-steps: must be an integer in [1, 1e12], got 0"}};
   for (const auto& [args, message] : refused) {
     const CliResult r = run_sphcut(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;

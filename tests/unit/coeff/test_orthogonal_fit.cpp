@@ -130,9 +130,9 @@ TEST(CoefficientModel, ConstantAndDerivedAlongTheEdge) {
   EXPECT_DOUBLE_EQ(d.at_helix_deg(12).kte_n_per_mm, 15.0);
   EXPECT_DOUBLE_EQ(d.at_helix_deg(12).kre_n_per_mm, 29.0);
   EXPECT_THROW(CoefficientModel::from_orthogonal({375, 0, 38.7, 0}, {}), InvalidArgument);
-  // Given coefficients: tangential ones not negative, all bounded (1e308 printed inf forces).
+  // Given coefficients: Ktc not negative, all bounded (1e308 printed inf forces).
   CuttingCoefficients bad = altintas;
-  bad.kte_n_per_mm = -15;
+  bad.ktc_n_per_mm2 = -2000;
   EXPECT_THROW(CoefficientModel::constant(bad), InvalidArgument);
   bad = altintas;
   bad.ktc_n_per_mm2 = 1e308;

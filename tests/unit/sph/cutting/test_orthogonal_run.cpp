@@ -415,8 +415,14 @@ TEST(OrthogonalRun, StepBudgetRefusesACutItCannotFinishAndStopsARunThatOutgrowsI
   EXPECT_GT(last.time_s * 1e6, 0.9 * end_us);
   RunControl r = c;
   r.restart_h5_path = h5;
+  // The same budget again is refused before anything is appended to the file.
+  EXPECT_THROW(run_orthogonal(tight, r), sphcut::InvalidArgument);
+  EXPECT_EQ(sphcut::io::snapshot_count(h5), saved);
   const auto res = run_orthogonal(s, r);  // the default budget: max_steps is not part of the spec's identity
-  EXPECT_GE(res.steps, tight.max_steps);
+  EXPECT_GT(res.steps, tight.max_steps);  // it went on from the budget's step
+  EXPECT_GT(sphcut::io::snapshot_count(h5), saved);
+  EXPECT_NEAR(res.cut_length_run_mm, full.cut_length_run_mm, 1e-3);  // to the end of the cut (within a step)
+  EXPECT_LT(res.time_us.front(), 1.0);  // the force history spans the run before the stop too
   EXPECT_GT(res.fc_n_per_mm, 0);
   std::filesystem::remove(h5);
   std::filesystem::remove(sphcut::io::xdmf_path_for(h5));
@@ -436,4 +442,17 @@ TEST(OrthogonalRun, UnwritablePictureFailsBeforeTheRunStarts) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-sphcut-dir/chip.png"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(h5));  // refused before the run file was opened
+}
+
+// The solver checks the simulated law (density x mass_scale, conductivity x velocity_scale): the
+// material bounds leave room for every scaling the spec allows, on every library entry.
+TEST(OrthogonalRun, TheMaterialBoundsAdmitEveryAllowedScaling) {
+  for (const Material& m : material_library()) {
+    auto s = tiny_spec();
+    s.material_name = m.name;
+    s.mass_scale = 1e4;
+    s.velocity_scale = 100;
+    EXPECT_NO_THROW(validate(s)) << m.name;
+    EXPECT_NO_THROW(validate(simulated_material(s))) << m.name;
+  }
 }
