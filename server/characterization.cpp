@@ -33,7 +33,11 @@ nlohmann::json to_json(const google::protobuf::Message& m) {
 nlohmann::json material_json(const v1::CharacterizeSpec& spec) {
   if (spec.material_name().empty()) return to_json(spec.custom_material());
   try {
-    return to_json(to_proto_material(sph::find_material(spec.material_name())));
+    // Without the Hugoniot constants: the runs' canonical texts carry them, and a library entry's
+    // key stays what it was before the API carried them (session 20).
+    v1::MaterialLaw law = to_proto_material(sph::find_material(spec.material_name()));
+    law.clear_mie_gruneisen();
+    return to_json(law);
   } catch (const NotFound&) {  // user data (Fit) may name a material outside the library
     return nlohmann::json{{"name", spec.material_name()}};
   }

@@ -14,6 +14,7 @@
 #include "core/sph/cutting/orthogonal_spec.hpp"
 #include "server/characterization.hpp"
 #include "server/cutting_convert.hpp"
+#include "server/material_convert.hpp"
 #include "server_process.hpp"
 
 namespace sphcut::testing {
@@ -365,6 +366,16 @@ TEST(SolverSettingsConvert, ATanhLawRoundTripsThroughTheApi) {
   EXPECT_FALSE(nlohmann::json::parse(sph::canonical_json(core))["material"]["jc"].contains("tanh"));
   EXPECT_FALSE(server::to_proto_spec(core).custom_material().has_tanh_softening());
   EXPECT_FALSE(server::to_proto_spec(core).custom_material().has_mie_gruneisen());
+}
+
+// The API's MaterialLaw carries a library entry's Hugoniot constants since session 20; the
+// characterisation's own material text leaves them out (its runs' texts carry them), so a library
+// material's cache key is what it was (the README job's 7ba77088e4ca5616 had become e0abd49e...).
+TEST(SolverSettingsKey, ALibraryMaterialsKeyLeavesOutTheApisHugoniotBlock) {
+  const std::string text = server::canonical_characterization_json(seed_characterization(), "sph", {});
+  EXPECT_EQ(text.find("mie_gruneisen"), std::string::npos) << text;
+  EXPECT_NE(text.find("AA7075-T6"), std::string::npos) << text;
+  EXPECT_TRUE(server::to_proto_material(sph::find_material("AA7075-T6")).has_mie_gruneisen());
 }
 
 // A custom law's Mie-Grueneisen constants reach the core through the API (and only a law that
