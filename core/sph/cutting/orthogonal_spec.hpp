@@ -115,7 +115,7 @@ bool conduction_enabled(const OrthogonalSpec& spec);
 /// Fewest steps the cut can take: the tool travel over the simulated speed, at the largest time
 /// step the solver allows (CFL on the wave speed at rest, the conduction limit when conduction is
 /// on, max_dt). Particle speeds and accelerations only shrink the step, so a run takes at least
-/// this many (1.002-1.008x at 10-100 m/s, measured). 0 when the material does not resolve.
+/// this many (measured: 1.004x at 10 m/s, 1.02x at 100 m/s). 0 when the material does not resolve.
 double minimum_steps(const OrthogonalSpec& spec);
 
 /// Throws InvalidArgument naming the field with CLI-like names ("feed_um", "contact", ...).
