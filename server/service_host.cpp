@@ -30,7 +30,7 @@ void validate(const ServerOptions& o) {
     const auto colon = o.listen.rfind(':');
     const std::string port = colon == std::string::npos ? "" : o.listen.substr(colon + 1);
     const bool digits = !port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
-    if (colon == 0 || !digits || std::stol(port) > 65535)
+    if (!digits || std::stol(port) > 65535)
       throw InvalidArgument("listen", "must be HOST:PORT with PORT in [0, 65535] (0 = any free port), got '" +
                                           o.listen + "'");
   }

@@ -220,7 +220,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   }
   long snapshot_step = -1;  // the step of the last snapshot written
   auto write_snapshot = [&]() {
-    if (!file || snapshot_step == solver.steps()) return;
+    if (!file) return;
     snapshot_step = solver.steps();
     const ParticleSet& ps = solver.particles();
     file->append_snapshot(solver.time_s(), ps.x_m, ps.y_m, snapshot_fields(ps));
@@ -300,7 +300,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
       next_snap += snap_s;
     }
     if (solver.steps() >= spec.max_steps && t < end_time_s && !r.stopped_early) {
-      write_snapshot();  // the state so far, for --restart with a larger budget
+      if (snapshot_step != solver.steps()) write_snapshot();  // the state so far, for --restart
       char msg[320];
       std::snprintf(msg, sizeof msg,
                     "max_steps: the run used its budget of %ld steps at t = %.4g of %.4g us (the time step fell "
