@@ -150,10 +150,7 @@ void validate_spec(const v1::OrthogonalSpec& spec) {
   try {
     sph::validate(core);
   } catch (const InvalidArgument& e) {
-    const std::string what = e.what();
-    const auto colon = what.find(": ");
-    throw InvalidArgument(proto_field_name(e.field()),
-                          colon == std::string::npos ? what : what.substr(colon + 2));
+    throw InvalidArgument(proto_field_name(e.field()), e.message());
   }
 }
 

@@ -50,9 +50,7 @@ void with_cut_flag_names(Call&& call, bool feeds_list = false) {
   try {
     call();
   } catch (const InvalidArgument& e) {
-    const std::string what = e.what();
-    const auto colon = what.find(": ");
-    throw InvalidArgument(cut_flag_for_api_field(e.field(), feeds_list), colon == std::string::npos ? what : what.substr(colon + 2));
+    throw InvalidArgument(cut_flag_for_api_field(e.field(), feeds_list), e.message());
   }
 }
 

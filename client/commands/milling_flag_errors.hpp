@@ -17,10 +17,7 @@ auto with_flag_names(F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const InvalidArgument& e) {
-    const std::string what = e.what();
-    const std::string prefix = e.field() + ": ";
-    const std::string message = what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
-    throw InvalidArgument(field_to_flag(e.field()), message);
+    throw InvalidArgument(field_to_flag(e.field()), e.message());
   }
 }
 

@@ -294,9 +294,7 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     }
     bar->finish();
   } catch (const InvalidArgument& e) {
-    const std::string what = e.what();
-    const auto colon = what.find(": ");
-    throw InvalidArgument(flag_for(e.field()), colon == std::string::npos ? what : what.substr(colon + 2));
+    throw InvalidArgument(flag_for(e.field()), e.message());
   }
   if (format == OutputFormat::kJson) {
     std::cout << result_json(r).dump(2) << "\n";

@@ -41,8 +41,7 @@ void CoefficientModel::validate() const {
   try {
     coeff::validate(orthogonal_);
   } catch (const InvalidArgument& e) {
-    const std::string what = e.what(), prefix = e.field() + ": ";  // the message without its own field
-    throw InvalidArgument("orthogonal." + e.field(), what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+    throw InvalidArgument("orthogonal." + e.field(), e.message());
   }
   // Fitted edge forces may come out of either sign from scattered runs: bounded, not signed.
   require_in_range("orthogonal.kte", edge_.kte_n_per_mm, -1e5, 1e5);

@@ -11,11 +11,13 @@ namespace sphcut {
 class InvalidArgument : public std::invalid_argument {
 public:
   InvalidArgument(std::string field, const std::string& message)
-      : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+      : std::invalid_argument(field + ": " + message), field_(std::move(field)), message_(message) {}
   const std::string& field() const { return field_; }
+  /// what() without the field: for re-raising under another name for the field (a CLI flag).
+  const std::string& message() const { return message_; }
 
 private:
-  std::string field_;
+  std::string field_, message_;
 };
 
 /// Something the request depends on does not exist yet (e.g. coefficients not fitted).

@@ -23,6 +23,7 @@
 #include "core/sph/simd_level.hpp"
 #include "core/sph/solver_state.hpp"
 #include "core/sph/thread_blocks.hpp"
+#include "core/sph/time_step.hpp"
 #include "core/sph/tool_boundary.hpp"
 #include "core/sph/tool_internal_forces.hpp"
 
@@ -432,12 +433,8 @@ double SolverState::step() {
   const double hook_contact_power = hooked ? -f_hook.dot(v_tool) - (sums[2] - power_before) : 0.0;
   if (!std::isfinite(a2max) || !std::isfinite(vmax))
     throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
-  double dt = opt.cfl * h / (c0 + vmax);
-  if (opt.second_order_gradient) dt *= 0.5;  // stiffer one-sided surface weights: plate stable at cfl 0.15, not 0.2
+  double dt = time_step_limit_s(opt, mat, h, c0, vmax, prm.conduction);
   if (a2max > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
-  if (prm.conduction)  // explicit diffusion limit, only binding for very fine or very conductive cases
-    dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h * h / mat.conductivity_w_per_m_k);
-  dt = std::min(dt, opt.max_dt_s);
   const double dt_avg = 0.5 * (dt_prev + dt);
 
   // Energy ledger: the powers of this evaluation act over the interval its kick covers (dt_avg:

@@ -12,26 +12,25 @@
 #include "core/sph/cutting/penalty_contact.hpp"
 #include "core/sph/cutting/penetration_stop.hpp"
 #include "core/sph/cutting/realisation.hpp"
+#include "core/sph/time_step.hpp"
 
 namespace sphcut::sph {
 namespace {
 
-/// The largest time step the solver can take (integrator.cpp): CFL on the wave speed alone (the
-/// particle speeds only shrink it), halved for the second-order gradient, the conduction limit when
-/// conduction is on, max_dt. 0 when the material does not resolve (validate leaves that to the
-/// run's NotFound).
-double initial_dt_s(const OrthogonalSpec& s) {
+/// The largest time step the run's solver can take: its limit (time_step.hpp) with every particle
+/// at rest, as speeds and accelerations only shrink it. 0 when the material does not resolve
+/// (validate leaves that to the run's NotFound).
+double largest_dt_s(const OrthogonalSpec& s) {
   Material m;
   try {
     m = simulated_material(s);
   } catch (const NotFound&) {
     return 0;
   }
-  const double dx = s.feed_um * 1e-6 / s.particles_per_feed, h = s.solver.h_over_dx * dx;
-  double dt = s.solver.cfl * h / m.sound_speed_m_per_s();
-  if (s.solver.second_order_gradient) dt *= 0.5;
-  if (conduction_enabled(s)) dt = std::min(dt, 0.1 * m.density_kg_m3 * m.cp_j_per_kg_k * h * h / m.conductivity_w_per_m_k);
-  return std::min(dt, s.solver.max_dt_s);
+  const SolverOptions opt = simulated_solver_options(s);
+  const double h = opt.h_over_dx * s.feed_um * 1e-6 / s.particles_per_feed;
+  return time_step_limit_s(opt, m, h, m.sound_speed_m_per_s(), 0.0,
+                           opt.heat_conduction && m.conductivity_w_per_m_k > 0);  // as the integrator's
 }
 const char* kernel_name(KernelKind k) { return k == KernelKind::kCubicSpline ? "cubic" : "wendland"; }
 
@@ -155,13 +154,13 @@ void validate(const OrthogonalSpec& s) {
                   "over the budget of %ld: raise velocity_scale or mass_scale, shorten cut_length_mm, or raise "
                   "max_steps (an integer up to 1e12)",
                   need, plan_scene(scene_options(s), tool_profile(s)).tool_travel_m * 1e3,
-                  s.speed_m_per_s * s.velocity_scale, initial_dt_s(s) * 1e9, s.max_steps);
+                  s.speed_m_per_s * s.velocity_scale, largest_dt_s(s) * 1e9, s.max_steps);
     throw InvalidArgument("max_steps", msg);
   }
 }
 
 double minimum_steps(const OrthogonalSpec& s) {
-  const double dt = initial_dt_s(s);
+  const double dt = largest_dt_s(s);
   if (!(dt > 0)) return 0;
   return std::ceil(plan_scene(scene_options(s), tool_profile(s)).tool_travel_m / (s.speed_m_per_s * s.velocity_scale) / dt);
 }
