@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/common/decimal_number.hpp"
 #include "core/common/error.hpp"
 
 namespace sphcut::cli {
@@ -14,14 +15,8 @@ std::string trim(const std::string& s) {
 }
 
 double parse_number(const std::string& field, const std::string& text) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
-    return v;
-  } catch (const std::exception&) {
-    throw InvalidArgument(field, "must be a finite number, got '" + text + "'");
-  }
+  if (const auto v = parse_decimal(text)) return *v;
+  throw InvalidArgument(field, "must be a finite decimal number, got '" + text + "'");
 }
 }  // namespace
 

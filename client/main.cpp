@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "client/command_registry.hpp"
+#include "client/decimal_options.hpp"
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sphcut ") + sphcut::kVersion);
   app.require_subcommand(1);
   sphcut::cli::setup_all_commands(app);
+  sphcut::cli::require_decimal_numbers(app);
   // CLI11 reads an empty value as 0 for a number ("--rake-deg ''" ran at 0 deg) and no value of
   // this CLI means anything empty: refuse it, naming the flag.
   for (int i = 1; i < argc; ++i) {
@@ -26,6 +28,9 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ValidationError& e) {  // a value's check (decimal_options.hpp): "--flag: why"
+    std::cerr << "error: invalid argument " << e.what() << "\n";
+    return 2;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints help, version or the parser's message
     return code == 0 ? 0 : 2;      // one exit code for bad input, as for the checks below

@@ -13,7 +13,7 @@ target_link_libraries(sphcut_server_lib PUBLIC sphcut_proto sphcut_core gRPC::gr
                       SQLite::SQLite3 spdlog::spdlog nlohmann_json::nlohmann_json)
 
 add_executable(sphcutd main.cpp)
-target_link_libraries(sphcutd PRIVATE sphcut_server_lib CLI11::CLI11)
+target_link_libraries(sphcutd PRIVATE sphcut_server_lib sphcut_cli_numbers CLI11::CLI11)  # client/CMakeLists.txt
 
 # Latency probe for cached predictions over loopback (a benchmark, not a test).
 add_executable(sphcut_latency bench/prediction_latency.cpp)

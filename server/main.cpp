@@ -7,6 +7,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "client/decimal_options.hpp"
 #include "core/common/version.hpp"
 #include "server/service_host.hpp"
 
@@ -22,7 +23,13 @@ int main(int argc, char** argv) {
   app.add_option("--max-queued", options.max_queued, "queued jobs before RESOURCE_EXHAUSTED")->capture_default_str();
   app.add_option("--runner", options.runner, "orthogonal runner: sph | synthetic (test double)")->capture_default_str();
   app.add_option("--synthetic-run-ms", options.synthetic_run_ms, "wall time of one synthetic run")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  sphcut::cli::require_decimal_numbers(app);  // "--workers 010" is ten workers, "0x2" refused
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // help, version, or the parser's message naming the flag
+    return code == 0 ? 0 : 2;      // bad input: the exit code of the other checks
+  }
   if (options.listen.empty()) {  // the daemon serves a port; only the CLI's embedded service has none
     std::cerr << "sphcutd: --listen must be HOST:PORT, got ''\n";
     return 2;

@@ -19,6 +19,9 @@ namespace sphcut::server {
 
 void validate(const ServerOptions& o) {
   if (o.data_dir.empty()) throw InvalidArgument("data_dir", "must name a directory");
+  std::error_code ec;
+  if (std::filesystem::exists(o.data_dir, ec) && !std::filesystem::is_directory(o.data_dir, ec))
+    throw InvalidArgument("data_dir", "'" + o.data_dir + "' exists and is not a directory");
   require_in_range("workers", o.workers, 1, 256);
   require_in_range("threads_per_job", o.threads_per_job, 1, 1024);
   require_in_range("max_queued", static_cast<double>(o.max_queued), 0, 1e6);

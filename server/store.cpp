@@ -5,6 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/common/decimal_number.hpp"
 #include "core/common/error.hpp"
 
 namespace sphcut::server {
@@ -71,13 +72,11 @@ std::string job_name(std::int64_t id) { return "jobs/" + std::to_string(id); }
 
 std::int64_t parse_job_name(const std::string& name) {
   const std::string prefix = "jobs/";
-  if (name.rfind(prefix, 0) == 0 && name.size() > prefix.size()) {
-    try {
-      size_t used = 0;
-      const long long id = std::stoll(name.substr(prefix.size()), &used);
-      if (used == name.size() - prefix.size() && id > 0) return id;
-    } catch (const std::exception&) {
-    }
+  // The canonical form only ("jobs/7", not "jobs/07", "jobs/+7" or "jobs/ 7"): a name is an identity.
+  if (name.rfind(prefix, 0) == 0 && name.size() > prefix.size() && name[prefix.size()] != '0') {
+    const auto id = parse_decimal_integer(std::string_view(name).substr(prefix.size()));
+    const bool digits_only = name.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+    if (id && digits_only && *id > 0) return *id;
   }
   throw InvalidArgument("name", "must be 'jobs/{id}' with a positive integer id, got '" + name + "'");
 }

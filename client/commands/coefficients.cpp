@@ -6,11 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
@@ -18,6 +16,7 @@
 #include "core/coeff/oblique.hpp"
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/common/error.hpp"
+#include "core/io/csv.hpp"
 
 namespace sphcut::cli {
 namespace {
@@ -62,53 +61,22 @@ void run_oblique(const ObliqueOptions& o) {
   }
 }
 
-// CSV with a header naming h_mm, fc_n, ft_n, hc_mm (any order, other columns ignored).
+// CSV with a header naming h_mm, fc_n, ft_n, hc_mm (any order, other columns ignored), read by
+// the core's CSV reader (quotes, ';' or tab separators, comments, a byte-order mark).
 std::vector<coeff::OrthogonalSample> read_samples(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InvalidArgument("--data", "cannot open '" + path + "'");
-  auto split = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) {
-      const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
-    return cells;
-  };
-  std::string line;
-  if (!std::getline(in, line))
-    throw InvalidArgument("--data", "'" + path + "' is empty; expected header h_mm,fc_n,ft_n,hc_mm");
-  const auto header = split(line);
-  const char* names[] = {"h_mm", "fc_n", "ft_n", "hc_mm"};
-  int col[4];
-  for (int c = 0; c < 4; ++c) {
-    col[c] = -1;
-    for (size_t k = 0; k < header.size(); ++k)
-      if (header[k] == names[c]) col[c] = static_cast<int>(k);
-    if (col[c] < 0)
-      throw InvalidArgument(
-          "--data", std::string("header lacks column '") + names[c] + "' (need h_mm,fc_n,ft_n,hc_mm)");
+  io::CsvTable table;
+  try {
+    table = io::read_csv(path, {"h_mm", "fc_n", "ft_n", "hc_mm"});
+  } catch (const InvalidArgument& e) {  // its field is the path: the flag's name instead
+    throw InvalidArgument("--data", "'" + path + "' " + e.message());
+  } catch (const NotFound& e) {
+    throw NotFound(std::string("--data: ") + e.what());
   }
+  if (table.rows() == 0) throw InvalidArgument("--data", "'" + path + "' has a header but no rows");
   std::vector<coeff::OrthogonalSample> rows;
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto cells = split(line);
-    double v[4];
-    for (int c = 0; c < 4; ++c) {
-      const std::string where = "line " + std::to_string(line_no) + " column " + names[c];
-      if (static_cast<size_t>(col[c]) >= cells.size()) throw InvalidArgument("--data", where + " is missing");
-      try {
-        size_t used = 0;
-        v[c] = std::stod(cells[col[c]], &used);
-        if (used != cells[col[c]].size()) throw std::invalid_argument("trailing");
-      } catch (const std::exception&) {
-        throw InvalidArgument("--data", where + ": '" + cells[col[c]] + "' is not a number");
-      }
-      if (!std::isfinite(v[c])) throw InvalidArgument("--data", where + " must be finite");
-    }
-    rows.push_back({v[0], v[1], v[2], v[3]});
-  }
+  for (std::size_t r = 0; r < table.rows(); ++r)
+    rows.push_back({table.column("h_mm")[r], table.column("fc_n")[r], table.column("ft_n")[r],
+                    table.column("hc_mm")[r]});
   return rows;
 }
 

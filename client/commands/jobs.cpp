@@ -58,6 +58,7 @@ v1::JobState parse_state(const std::string& text) {
 }
 
 void run_list(const JobsOptions& o) {
+  require_in_range("--page-size", o.page_size, 1, 1000);  // the API's 0 (its default page) is not typed
   Session session(o.session);
   v1::ListJobsRequest req;
   req.set_state(parse_state(o.state));

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <thread>
 
 #include "core/common/error.hpp"
@@ -24,6 +25,25 @@ void add_session_options(CLI::App* cmd, SessionOptions& o) {
   cmd->add_option("--runner", o.runner, "in-process orthogonal runner: sph | synthetic (test double)")->group("");
 }
 
+namespace {
+// A store is made where work runs; a command that only reads (jobs get/list/cancel, a milling
+// prediction from cached coefficients) does not leave an empty one behind a mistyped --data-dir.
+void check_data_dir(const std::string& dir, const SessionOptions& o) {
+  namespace fs = std::filesystem;
+  const char* env = std::getenv("SPHCUT_DATA_DIR");
+  std::string field = "data directory";  // where the directory came from, as the user gave it
+  if (!o.data_dir.empty())
+    field = "--data-dir";
+  else if (env && *env)
+    field = "SPHCUT_DATA_DIR";
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InvalidArgument(field, "'" + dir + "' exists and is not a directory");
+  if (!o.run_jobs && !o.data_dir.empty() && !fs::exists(fs::path(dir) / "sphcut.db", ec))
+    throw NotFound(field + ": no sphcut store in '" + dir + "' (nothing has run there)");
+}
+}  // namespace
+
 Session::Session(const SessionOptions& o) {
   if (o.server.empty()) {
     // The embedded service logs to stderr, warnings only: stdout stays the command's output.
@@ -34,6 +54,7 @@ Session::Session(const SessionOptions& o) {
     server::ServerOptions so;
     so.listen = "";
     so.data_dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
+    check_data_dir(so.data_dir, o);
     so.threads_per_job = o.threads_per_job > 0 ? o.threads_per_job
                                                : std::max(1u, std::thread::hardware_concurrency());
     so.runner = o.runner;

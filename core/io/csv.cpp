@@ -1,13 +1,12 @@
 #include "core/io/csv.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "core/common/decimal_number.hpp"
 #include "core/common/error.hpp"
 
 namespace sphcut::io {
@@ -112,12 +111,9 @@ CsvTable parse_csv(const std::string& text, const std::string& source_name,
       const std::string& cell = cells[c];
       const std::string where = "column '" + t.column_names[c] + "' (" + std::to_string(c + 1) + ")";
       if (cell.empty()) fail(where + " is empty");
-      errno = 0;
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        fail(where + ": '" + cell + "' is not a finite number");
-      t.columns[t.column_names[c]].push_back(v);
+      const auto v = parse_decimal(cell);
+      if (!v) fail(where + ": '" + cell + "' is not a finite decimal number");
+      t.columns[t.column_names[c]].push_back(*v);
     }
   }
   if (!have_header)

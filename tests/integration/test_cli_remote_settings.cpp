@@ -3,6 +3,8 @@
 // sphcutd (synthetic runner), and they come back in the run's settings and the cache key.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "server_process.hpp"
@@ -110,6 +112,37 @@ TEST_F(CliRemoteSettingsTest, CharacterizeKeysTheCacheBySolverOptions) {
   ASSERT_FALSE(again.is_null());
   EXPECT_TRUE(again.value("cache_hit", false));
   EXPECT_EQ(again["coefficient_set"]["name"], b);
+}
+
+TEST(CliLocalStore, ReadOnlyCommandsLeaveNoStoreBehindAMistypedDataDir) {
+  const std::filesystem::path root = fresh_data_dir("CliLocalStore");
+  const std::string missing = (root / "typo").string();
+  for (const std::string& cmd : {"jobs list", "jobs get jobs/1", "jobs cancel jobs/1"}) {
+    const auto r = run_sphcut(cmd + " --data-dir " + missing);
+    EXPECT_EQ(r.exit_code, 3) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("--data-dir: no sphcut store in '" + missing + "'"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(missing));
+  const std::string file = (root / "a_file").string();
+  std::ofstream(file) << "x";
+  const auto not_dir =
+      run_sphcut("jobs submit --data-dir " + file + " --runner synthetic " + kCut + " --feed-um 100");
+  EXPECT_EQ(not_dir.exit_code, 2) << not_dir.err;
+  EXPECT_NE(not_dir.err.find("--data-dir: '" + file + "' exists and is not a directory"), std::string::npos)
+      << not_dir.err;
+  // A store made by a run: the read-only commands find it; job names and page sizes as typed.
+  const std::string store = (root / "store").string();
+  const auto submitted = run_sphcut("jobs submit --data-dir " + store + " --runner synthetic " + kCut +
+                                    " --feed-um 100 --format json");
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
+  EXPECT_EQ(run_sphcut("jobs get jobs/1 --data-dir " + store).exit_code, 0);
+  const auto padded = run_sphcut("jobs get jobs/01 --data-dir " + store);
+  EXPECT_EQ(padded.exit_code, 2) << padded.err;
+  EXPECT_NE(padded.err.find("jobs/{id}"), std::string::npos) << padded.err;
+  const auto page = run_sphcut("jobs list --page-size 0 --data-dir " + store);
+  EXPECT_EQ(page.exit_code, 2);
+  EXPECT_NE(page.err.find("--page-size: must be in [1, 1000], got 0"), std::string::npos) << page.err;
+  EXPECT_EQ(run_sphcut("jobs list --page-size 1 --data-dir " + store).exit_code, 0);
 }
 
 }  // namespace

@@ -150,6 +150,18 @@ TEST_F(JobsTest, InvalidArgumentNamesTheField) {
   grpc::ClientContext ctx2;
   g.set_name("jobs/999");
   EXPECT_EQ(server_->jobs().GetJob(&ctx2, g, &j).error_code(), grpc::StatusCode::NOT_FOUND);
+  // A name is an identity: only the canonical spelling of job 1 names it.
+  create(100);
+  for (const char* other : {"jobs/01", "jobs/+1", "jobs/ 1", "jobs/1 ", "jobs/0x1", "jobs/1e0", "jobs/0"}) {
+    grpc::ClientContext c;
+    g.set_name(other);
+    const grpc::Status got = server_->jobs().GetJob(&c, g, &j);
+    EXPECT_EQ(got.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << other;
+    EXPECT_EQ(got.error_message().rfind("name", 0), 0u) << got.error_message();
+  }
+  grpc::ClientContext ctx3;
+  g.set_name("jobs/1");
+  EXPECT_TRUE(server_->jobs().GetJob(&ctx3, g, &j).ok());
 }
 
 }  // namespace

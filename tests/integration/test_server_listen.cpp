@@ -52,5 +52,20 @@ TEST(ServerListen, APortInUseOrOutOfRangeIsRefusedAtStartUp) {
   EXPECT_TRUE(first.jobs().ListJobs(&ctx, req, &resp).ok());
 }
 
+TEST(ServerListen, OptionsReadAsTypedOrRefusedByName) {
+  // Hexadecimal (and, through CLI11's base-0 integers, octal "010") was taken for a count.
+  const Exit hex =
+      run_sphcutd("--listen 127.0.0.1:0 --workers 0x2 --data-dir " + fresh_data_dir("options-hex"));
+  EXPECT_EQ(hex.code, 2) << hex.output;
+  EXPECT_NE(hex.output.find("--workers: must be a decimal integer, got '0x2'"), std::string::npos)
+      << hex.output;
+  const std::string file = fresh_data_dir("options-file") + "/not-a-directory";
+  std::fclose(std::fopen(file.c_str(), "w"));
+  const Exit not_dir = run_sphcutd("--listen 127.0.0.1:0 --data-dir " + file);
+  EXPECT_EQ(not_dir.code, 1) << not_dir.output;
+  EXPECT_NE(not_dir.output.find("data_dir: '" + file + "' exists and is not a directory"), std::string::npos)
+      << not_dir.output;
+}
+
 }  // namespace
 }  // namespace sphcut::testing

@@ -75,5 +75,30 @@ TEST(CliCoefficients, FitRejectsMalformedCsvNamingTheLine) {
   EXPECT_NE(missing.err.find("h_mm"), std::string::npos) << missing.err;
 }
 
+TEST(CliCoefficients, FitReadsTheCsvASpreadsheetWrites) {
+  // Excel's "CSV UTF-8": a byte-order mark, ';' separators, quoted names, CRLF; the seed's lines.
+  const std::string csv =
+      "\xEF\xBB\xBF\"h_mm\";\"fc_n\";\"ft_n\";\"hc_mm\"\r\n"
+      "0.05;102.2;98.9;0.075\r\n0.2;363.8;308.6;0.3\r\n0.25;451;378.5;0.375\r\n";
+  const CliResult r = run_sphcut("coefficients fit --data " + write_csv("excel_fit.csv", csv) +
+                                 " --width-mm 1 --rake-deg 0 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.at("ktc_n_per_mm2").get<double>(), 1744.0, 1.0);
+  EXPECT_NEAR(j.at("shear_angle_deg").get<double>(), 33.69, 0.01);  // atan(0.05 / 0.075)
+  EXPECT_EQ(j.at("rows").size(), 3u);
+  const CliResult hex = run_sphcut("coefficients fit --data " +
+                                   write_csv("hex_fit.csv", "h_mm,fc_n,ft_n,hc_mm\n0x1,102,99,0.07\n") +
+                                   " --width-mm 1 --rake-deg 0");
+  EXPECT_EQ(hex.exit_code, 2);
+  EXPECT_NE(hex.err.find("--data"), std::string::npos) << hex.err;
+  EXPECT_NE(hex.err.find("line 2"), std::string::npos) << hex.err;
+  const CliResult empty =
+      run_sphcut("coefficients fit --data " + write_csv("empty_fit.csv", "h_mm,fc_n,ft_n,hc_mm\n") +
+                 " --width-mm 1 --rake-deg 0");
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_NE(empty.err.find("no rows"), std::string::npos) << empty.err;
+}
+
 }  // namespace
 }  // namespace sphcut::cli_test

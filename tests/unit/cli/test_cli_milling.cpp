@@ -75,7 +75,7 @@ TEST(CliMilling, BadInputExitsNonZeroNamingFlagAndRange) {
       {"--axial-depth-mm", "-2", "[1e-06, 8]"},
       {"--helix-deg", "90", "[0, 70]"},
       {"--radial-depth-mm", "9", "[0, 8]"},
-      {"--feed-per-tooth-mm", "nan", "finite"},
+      {"--feed-per-tooth-mm", "nan", "must be a decimal number"},
       {"--diameter-mm", "0", "[0.001, 1000]"},
       {"--flutes", "0", "[1, 16]"},
       {"--model", "fem", "analytic, zmap"},
@@ -125,6 +125,33 @@ TEST(CliMilling, FlagsThatDidNothingOrOverflowAreRefused) {
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
   }
+}
+
+TEST(CliMilling, NumbersAreReadAsDecimal) {
+  // "010" flutes are ten (CLI11 had read eight, base 0): the slot's mean Fy = N c ap Ktc / 4.
+  const std::string cut =
+      "milling predict --cutter ball --diameter-mm 8 --helix-deg 30 --feed-per-tooth-mm 0.15 "
+      "--axial-depth-mm 2 --coefficients \"ktc=1000,krc=400,kac=0,kte=0,kre=0,kae=0\" ";
+  const CliResult ten = run_sphcut(cut + "--flutes 010 --format json");
+  ASSERT_EQ(ten.exit_code, 0) << ten.err;
+  EXPECT_NEAR(nlohmann::json::parse(ten.out).at("summary").at("fy_n").at("mean").get<double>(), 750.0, 1.5);
+  // Hexadecimal, infinities and fractions of a count are refused by flag (exit 2), not read.
+  for (const std::string& bad : {std::string("--flutes 2 --diameter-mm 0x8"), std::string("--flutes 2.5"),
+                                 std::string("--flutes 2 --helix-deg inf"), std::string("--flutes 0x2")}) {
+    const CliResult r = run_sphcut(cut + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    const std::string flag = bad.substr(bad.rfind("--"), bad.find(' ', bad.rfind("--")) - bad.rfind("--"));
+    EXPECT_NE(r.err.find("error: invalid argument " + flag + ": must be a decimal"), std::string::npos)
+        << r.err;
+  }
+  const CliResult key = run_sphcut(
+      "milling predict --cutter ball --diameter-mm 8 --flutes 2 --helix-deg 30 "
+      "--feed-per-tooth-mm 0.15 --axial-depth-mm 2 --coefficients "
+      "\"ktc=0x3e8,krc=400,kac=0,kte=0,kre=0,kae=0\"");
+  EXPECT_EQ(key.exit_code, 2);
+  EXPECT_NE(key.err.find("--coefficients ktc: must be a finite decimal number, got '0x3e8'"),
+            std::string::npos)
+      << key.err;
 }
 
 }  // namespace

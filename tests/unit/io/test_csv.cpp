@@ -54,7 +54,8 @@ TEST(Csv, BadNumberNamesLineAndColumn) {
 TEST(Csv, OtherMalformedInputsAreNamed) {
   EXPECT_NE(error_of("a,b\n1,2,3\n").find("line 2: has 3 fields, the header has 2"), std::string::npos);
   EXPECT_NE(error_of("a,b\n1,\n").find("line 2: column 'b' (2) is empty"), std::string::npos);
-  EXPECT_NE(error_of("a,b\n1,inf\n").find("not a finite number"), std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,inf\n").find("not a finite decimal number"), std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,0x10\n").find("'0x10' is not a finite decimal number"), std::string::npos);
   EXPECT_NE(error_of("a,b\n1,2x\n").find("'2x'"), std::string::npos);
   EXPECT_NE(error_of("a,a\n").find("line 1: column name 'a' appears twice"), std::string::npos);
   EXPECT_NE(error_of("# only a comment\n").find("no header"), std::string::npos);
