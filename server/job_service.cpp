@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/common/decimal_number.hpp"
 #include "core/common/error.hpp"
 #include "server/characterization.hpp"
 #include "server/status_mapping.hpp"
@@ -16,11 +17,10 @@ int page_size_or_default(int page_size) {
 
 std::int64_t parse_page_token(const std::string& token) {
   if (token.empty()) return 0;
-  try {
-    return std::stoll(token);
-  } catch (const std::exception&) {
+  const auto after = parse_decimal_integer(token);
+  if (!after || *after < 0 || token != std::to_string(*after))
     throw InvalidArgument("page_token", "must be a token returned by a previous List call");
-  }
+  return *after;
 }
 
 grpc::Status JobServiceImpl::CreateJob(grpc::ServerContext*, const v1::CreateJobRequest* req, v1::Job* out) {

@@ -164,5 +164,29 @@ TEST_F(JobsTest, InvalidArgumentNamesTheField) {
   EXPECT_TRUE(server_->jobs().GetJob(&ctx3, g, &j).ok());
 }
 
+TEST_F(JobsTest, AnUnknownMaterialOrAForeignPageTokenIsRefusedAtTheCall) {
+  // The job used to be queued and fail when it ran.
+  grpc::ClientContext ctx;
+  v1::CreateJobRequest req;
+  *req.mutable_job()->mutable_orthogonal() = orthogonal_spec(100);
+  req.mutable_job()->mutable_orthogonal()->set_material_name("AA7075-T7");
+  v1::Job job;
+  const grpc::Status s = server_->jobs().CreateJob(&ctx, req, &job);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::NOT_FOUND) << s.error_message();
+  EXPECT_NE(s.error_message().find("AA7075-T6"), std::string::npos) << s.error_message();  // lists the library
+  grpc::ClientContext list_ctx;
+  v1::ListJobsRequest list;
+  v1::ListJobsResponse page;
+  ASSERT_TRUE(server_->jobs().ListJobs(&list_ctx, list, &page).ok());
+  EXPECT_EQ(page.jobs_size(), 0);
+  for (const char* token : {"+1", " 1", "01", "-1", "1x", "0x1"}) {
+    grpc::ClientContext c;
+    list.set_page_token(token);
+    const grpc::Status got = server_->jobs().ListJobs(&c, list, &page);
+    EXPECT_EQ(got.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << token;
+    EXPECT_EQ(got.error_message().rfind("page_token", 0), 0u) << got.error_message();
+  }
+}
+
 }  // namespace
 }  // namespace sphcut::testing

@@ -80,6 +80,7 @@ void validate(const OrthogonalSpec& s) {
   if (!s.custom_material && s.material_name.empty())
     throw InvalidArgument("material", "a library name (--material) or a custom law (--jc) is required");
   if (s.custom_material) validate(*s.custom_material);
+  else find_material(s.material_name);  // NotFound listing the library: a queued job failed only when it ran
   if (!s.eos.empty() && s.eos != "linear" && s.eos != "mie_gruneisen")
     throw InvalidArgument("eos", "must be 'linear' or 'mie_gruneisen' (empty: the material's own), got '" + s.eos + "'");
   if (s.custom_material && !s.custom_material->hugoniot_given &&
