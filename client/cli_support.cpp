@@ -16,7 +16,7 @@ std::string trim(const std::string& s) {
 
 double parse_number(const std::string& field, const std::string& text) {
   if (const auto v = parse_decimal(text)) return *v;
-  throw InvalidArgument(field, "must be a finite decimal number, got '" + text + "'");
+  throw InvalidArgument(field, decimal_number_problem(text));
 }
 }  // namespace
 

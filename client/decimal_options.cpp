@@ -1,5 +1,8 @@
 #include "client/decimal_options.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <string>
 
 #include "core/common/decimal_number.hpp"
@@ -7,11 +10,18 @@
 namespace sphcut::cli {
 namespace {
 
+// The value handed on is the one the core's reader gives, written back exactly: CLI11 reads a
+// FLOAT through long double, which can round a second time, so a flag and the same text in a
+// key=value list could differ in the last bit.
 CLI::Validator decimal_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        return parse_decimal(text) ? ""
-                                   : "must be a decimal number (e.g. 50, -2.5, 1e-3), got '" + text + "'";
+        const std::string problem = decimal_number_problem(text);
+        if (!problem.empty()) return problem;
+        char buf[64];
+        const auto res = std::to_chars(buf, buf + sizeof buf, *parse_decimal(text));
+        text.assign(buf, res.ptr);
+        return "";
       },
       "", "decimal number");
 }
@@ -19,14 +29,35 @@ CLI::Validator decimal_number() {
 CLI::Validator decimal_integer(bool non_negative) {
   return CLI::Validator(
       [non_negative](std::string& text) -> std::string {
-        const auto v = parse_decimal_integer(text);
-        if (!v || (non_negative && *v < 0))
-          return std::string("must be a decimal integer") + (non_negative ? " >= 0" : "") + ", got '" + text +
-                 "'";
-        text = std::to_string(*v);  // CLI11 reads integers in base 0: no leading zero may reach it
+        const std::string problem = decimal_integer_problem(text, non_negative);
+        if (!problem.empty()) return problem;
+        // CLI11 reads integers in base 0: no leading zero may reach it
+        text = non_negative ? std::to_string(*parse_decimal_unsigned(text))
+                            : std::to_string(*parse_decimal_integer(text));
         return "";
       },
       "", "decimal integer");
+}
+
+// CLI11 reads a switch's value with stoll and ignores what follows: "0x1" was false, "2" true.
+CLI::Validator switch_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::string v = text;
+        std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        for (const char* yes : {"1", "true", "on", "yes"})
+          if (v == yes) {
+            text = "1";
+            return "";
+          }
+        for (const char* no : {"0", "false", "off", "no"})
+          if (v == no) {
+            text = "0";
+            return "";
+          }
+        return "must be 0 or 1 (or true/false, on/off, yes/no), got '" + text + "'";
+      },
+      "", "switch");
 }
 
 }  // namespace
@@ -34,10 +65,13 @@ CLI::Validator decimal_integer(bool non_negative) {
 void require_decimal_numbers(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
     const std::string type = opt->get_type_name();
+    const bool flag = type.empty() && opt->get_expected_min() == 0;
     if (type == "FLOAT")
       opt->transform(decimal_number());
     else if (type == "INT" || type == "UINT")
       opt->transform(decimal_integer(type == "UINT"));
+    else if (type == "BOOLEAN" || (flag && opt->get_name() != "--help" && opt->get_name() != "--version"))
+      opt->transform(switch_value());
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_numbers(*sub);
 }

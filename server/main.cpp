@@ -1,13 +1,14 @@
 // sphcutd: the sphcut gRPC service. SPH jobs on a worker pool, coefficient cache, predictions.
 //   sphcutd --listen 0.0.0.0:50051 --data-dir /var/lib/sphcut --workers 2 --threads-per-job 4
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
 
 #include "client/decimal_options.hpp"
+#include "core/common/error.hpp"
 #include "core/common/version.hpp"
 #include "server/service_host.hpp"
 
@@ -32,6 +33,14 @@ int main(int argc, char** argv) {
   }
   if (options.listen.empty()) {  // the daemon serves a port; only the CLI's embedded service has none
     std::cerr << "sphcutd: --listen must be HOST:PORT, got ''\n";
+    return 2;
+  }
+  try {  // bad options are bad input (exit 2), named as typed: --threads-per-job, not threads_per_job
+    sphcut::server::validate(options);
+  } catch (const sphcut::InvalidArgument& e) {
+    std::string flag = "--" + e.field();
+    for (char& c : flag) c = c == '_' ? '-' : c;
+    std::cerr << "sphcutd: invalid argument " << flag << ": " << e.message() << "\n";
     return 2;
   }
 

@@ -78,7 +78,10 @@ std::int64_t parse_job_name(const std::string& name) {
     const bool digits_only = name.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
     if (id && digits_only && *id > 0) return *id;
   }
-  throw InvalidArgument("name", "must be 'jobs/{id}' with a positive integer id, got '" + name + "'");
+  throw InvalidArgument("name",
+                        "must be 'jobs/{id}' with a positive integer id as the service writes it (no sign, "
+                        "blanks or leading zeros), got '" +
+                            name + "'");
 }
 
 std::int64_t now_unix_ms() {

@@ -66,7 +66,7 @@ void run_oblique(const ObliqueOptions& o) {
 std::vector<coeff::OrthogonalSample> read_samples(const std::string& path) {
   io::CsvTable table;
   try {
-    table = io::read_csv(path, {"h_mm", "fc_n", "ft_n", "hc_mm"});
+    table = io::read_csv(path, {"h_mm", "fc_n", "ft_n", "hc_mm"}, io::OtherColumns::kIgnored);
   } catch (const InvalidArgument& e) {  // its field is the path: the flag's name instead
     throw InvalidArgument("--data", "'" + path + "' " + e.message());
   } catch (const NotFound& e) {
@@ -88,7 +88,7 @@ void run_fit(const FitOptions& o) {
     f = with_flag_names([&] { return coeff::fit_orthogonal(samples, o.width_mm, o.rake_deg); });
   } catch (const InvalidArgument& e) {
     // Row-level fields ("--data[1].hc-mm") read better as the CSV they came from.
-    if (e.field().rfind("--data", 0) == 0) throw InvalidArgument("--data", e.what());
+    if (e.field() != "--data" && e.field().rfind("--data", 0) == 0) throw InvalidArgument("--data", e.what());
     throw;
   }
   if (format == OutputFormat::kJson) {

@@ -113,7 +113,10 @@ void setup_jobs(CLI::App& app) {
     o->session.run_jobs = false;
     run_get(*o);
   });
-  cmd->get_subcommand("watch")->callback([o] { run_watch(*o); });
+  cmd->get_subcommand("watch")->callback([o] {
+    o->session.names_a_job = true;
+    run_watch(*o);
+  });
   cmd->get_subcommand("cancel")->callback([o] { run_cancel(*o); });
   auto* list = cmd->add_subcommand("list", "list jobs, oldest first");
   common(list);

@@ -27,7 +27,8 @@ void add_session_options(CLI::App* cmd, SessionOptions& o) {
 
 namespace {
 // A store is made where work runs; a command that only reads (jobs get/list/cancel, a milling
-// prediction from cached coefficients) does not leave an empty one behind a mistyped --data-dir.
+// prediction from cached coefficients) or follows a job (jobs watch) does not leave an empty one
+// behind a mistyped --data-dir.
 void check_data_dir(const std::string& dir, const SessionOptions& o) {
   namespace fs = std::filesystem;
   const char* env = std::getenv("SPHCUT_DATA_DIR");
@@ -39,7 +40,7 @@ void check_data_dir(const std::string& dir, const SessionOptions& o) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InvalidArgument(field, "'" + dir + "' exists and is not a directory");
-  if (!o.run_jobs && !o.data_dir.empty() && !fs::exists(fs::path(dir) / "sphcut.db", ec))
+  if ((!o.run_jobs || o.names_a_job) && !o.data_dir.empty() && !fs::exists(fs::path(dir) / "sphcut.db", ec))
     throw NotFound(field + ": no sphcut store in '" + dir + "' (nothing has run there)");
 }
 }  // namespace

@@ -25,6 +25,7 @@ struct SessionOptions {
   int threads_per_job = 0;     // embedded SPH threads; 0 = all cores
   std::string runner = "sph";  // embedded runner ("synthetic" for quick tests)
   bool run_jobs = true;        // embedded: run queued jobs while this command lives
+  bool names_a_job = false;    // the command acts on a job that must exist (jobs watch)
 };
 
 /// $SPHCUT_DATA_DIR, else $HOME/.local/share/sphcut.

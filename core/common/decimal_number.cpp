@@ -17,6 +17,13 @@ std::string_view unsigned_part(std::string_view text, bool& negative) {
   return text;
 }
 
+bool all_digits(std::string_view t) {
+  if (t.empty()) return false;
+  for (char c : t)
+    if (!is_digit(c)) return false;
+  return true;
+}
+
 // The decimal grammar, checked before from_chars (which also reads "inf", "nan", "infinity").
 bool decimal_shape(std::string_view t) {
   std::size_t i = 0, mantissa_digits = 0;
@@ -36,6 +43,8 @@ bool decimal_shape(std::string_view t) {
   return i == t.size();
 }
 
+std::string got(std::string_view text) { return ", got '" + std::string(text) + "'"; }
+
 }  // namespace
 
 std::optional<double> parse_decimal(std::string_view text) {
@@ -52,15 +61,43 @@ std::optional<double> parse_decimal(std::string_view text) {
 std::optional<long long> parse_decimal_integer(std::string_view text) {
   bool negative = false;
   const std::string_view t = unsigned_part(text, negative);
-  if (t.empty()) return std::nullopt;
-  for (char c : t)
-    if (!is_digit(c)) return std::nullopt;
+  if (!all_digits(t)) return std::nullopt;
   // Read with the sign so that the most negative value fits.
   const std::string_view signed_text = negative ? text : t;
   long long v = 0;
   const auto [end, ec] = std::from_chars(signed_text.data(), signed_text.data() + signed_text.size(), v, 10);
   if (ec != std::errc() || end != signed_text.data() + signed_text.size()) return std::nullopt;
   return v;
+}
+
+std::optional<unsigned long long> parse_decimal_unsigned(std::string_view text) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (!all_digits(text)) return std::nullopt;
+  unsigned long long v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v, 10);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+std::string decimal_number_problem(std::string_view text) {
+  if (parse_decimal(text)) return "";
+  bool negative = false;
+  if (decimal_shape(unsigned_part(text, negative)))
+    return "is out of the range of a double (magnitude 2.3e-308 to 1.8e308, or 0)" + got(text);
+  return "must be a decimal number (e.g. 50, -2.5, 1e-3)" + got(text);
+}
+
+std::string decimal_integer_problem(std::string_view text, bool non_negative) {
+  bool negative = false;
+  const bool digits = all_digits(unsigned_part(text, negative));
+  if (non_negative) {
+    if (parse_decimal_unsigned(text)) return "";
+    if (digits && !negative) return "is out of range (at most 18446744073709551615)" + got(text);
+    return "must be a decimal integer >= 0" + got(text);
+  }
+  if (parse_decimal_integer(text)) return "";
+  if (digits) return "is out of range (magnitude at most 9223372036854775807)" + got(text);
+  return "must be a decimal integer" + got(text);
 }
 
 }  // namespace sphcut

@@ -1,7 +1,9 @@
 #include "core/io/csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -69,7 +71,7 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
 }
 
 CsvTable parse_csv(const std::string& text, const std::string& source_name,
-                   const std::vector<std::string>& required_columns) {
+                   const std::vector<std::string>& required_columns, OtherColumns other_columns) {
   CsvTable t;
   t.source = source_name;
   std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
@@ -92,27 +94,34 @@ CsvTable parse_csv(const std::string& text, const std::string& source_name,
                   : (stripped.find('\t') != std::string::npos ? '\t' : ',');
       t.column_names = split(stripped, sep, ok);
       if (!ok) fail("unterminated quote in the header");
+      while (t.column_names.size() > 1 && t.column_names.back().empty()) t.column_names.pop_back();
       std::set<std::string> seen;
       for (std::size_t c = 0; c < t.column_names.size(); ++c) {
         const auto& n = t.column_names[c];
         if (n.empty()) fail("column " + std::to_string(c + 1) + " of the header has no name");
         if (!seen.insert(n).second) fail("column name '" + n + "' appears twice in the header");
-        t.columns[n];
       }
+      for (const auto& n : t.column_names)
+        if (other_columns == OtherColumns::kNumeric ||
+            std::find(required_columns.begin(), required_columns.end(), n) != required_columns.end())
+          t.columns[n];
       have_header = true;
       continue;
     }
-    const auto cells = split(line, sep, ok);
+    auto cells = split(line, sep, ok);
     if (!ok) fail("unterminated quote");
+    // Separators after the last column (a spreadsheet's trailing comma) add empty fields, not data.
+    while (cells.size() > t.column_names.size() && cells.back().empty()) cells.pop_back();
     if (cells.size() != t.column_names.size())
       fail("has " + std::to_string(cells.size()) + " fields, the header has " +
            std::to_string(t.column_names.size()));
     for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (!t.columns.count(t.column_names[c])) continue;  // a column read as text, not wanted
       const std::string& cell = cells[c];
       const std::string where = "column '" + t.column_names[c] + "' (" + std::to_string(c + 1) + ")";
       if (cell.empty()) fail(where + " is empty");
       const auto v = parse_decimal(cell);
-      if (!v) fail(where + ": '" + cell + "' is not a finite decimal number");
+      if (!v) fail(where + " " + decimal_number_problem(cell));
       t.columns[t.column_names[c]].push_back(*v);
     }
   }
@@ -125,12 +134,15 @@ CsvTable parse_csv(const std::string& text, const std::string& source_name,
   return t;
 }
 
-CsvTable read_csv(const std::string& path, const std::vector<std::string>& required_columns) {
+CsvTable read_csv(const std::string& path, const std::vector<std::string>& required_columns,
+                  OtherColumns other_columns) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InvalidArgument(path, "is a directory, not a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw NotFound("cannot open CSV file '" + path + "'");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_csv(ss.str(), path, required_columns);
+  return parse_csv(ss.str(), path, required_columns, other_columns);
 }
 
 namespace {

@@ -24,13 +24,20 @@ struct CsvTable {
   const std::vector<double>& column(const std::string& name) const;
 };
 
+/// What happens to the columns not in `required_columns`: read as numbers like the rest, or left
+/// unread (a file with a run label or a note beside the data), in column_names but not in columns.
+enum class OtherColumns { kNumeric, kIgnored };
+
 /// Reads `path`; every name in `required_columns` must be in the header (InvalidArgument otherwise).
-/// A missing or unreadable file throws NotFound naming the path.
-CsvTable read_csv(const std::string& path, const std::vector<std::string>& required_columns = {});
+/// A missing or unreadable file throws NotFound naming the path. Empty fields past the header's
+/// last column (trailing separators) are dropped.
+CsvTable read_csv(const std::string& path, const std::vector<std::string>& required_columns = {},
+                  OtherColumns other_columns = OtherColumns::kNumeric);
 
 /// The same from text in memory; `source_name` stands in for the path in messages.
 CsvTable parse_csv(const std::string& text, const std::string& source_name,
-                   const std::vector<std::string>& required_columns = {});
+                   const std::vector<std::string>& required_columns = {},
+                   OtherColumns other_columns = OtherColumns::kNumeric);
 
 /// Writes a header line and one row per index, numbers in shortest round-trip form (read_csv gives
 /// back the exact doubles). Names containing ',' or '"' are quoted. InvalidArgument("columns") when

@@ -117,7 +117,10 @@ TEST_F(CliRemoteSettingsTest, CharacterizeKeysTheCacheBySolverOptions) {
 TEST(CliLocalStore, ReadOnlyCommandsLeaveNoStoreBehindAMistypedDataDir) {
   const std::filesystem::path root = fresh_data_dir("CliLocalStore");
   const std::string missing = (root / "typo").string();
-  for (const std::string& cmd : {"jobs list", "jobs get jobs/1", "jobs cancel jobs/1"}) {
+  for (const std::string& cmd :
+       {"jobs list", "jobs get jobs/1", "jobs cancel jobs/1", "jobs watch jobs/1", "coefficients list",
+        "milling predict --material AA7075-T6 --edge-radius-um 20 --cutter ball --diameter-mm 8 --flutes 2 "
+        "--helix-deg 30 --feed-per-tooth-mm 0.15 --axial-depth-mm 2"}) {
     const auto r = run_sphcut(cmd + " --data-dir " + missing);
     EXPECT_EQ(r.exit_code, 3) << cmd << ": " << r.err;
     EXPECT_NE(r.err.find("--data-dir: no sphcut store in '" + missing + "'"), std::string::npos) << r.err;
@@ -143,6 +146,17 @@ TEST(CliLocalStore, ReadOnlyCommandsLeaveNoStoreBehindAMistypedDataDir) {
   EXPECT_EQ(page.exit_code, 2);
   EXPECT_NE(page.err.find("--page-size: must be in [1, 1000], got 0"), std::string::npos) << page.err;
   EXPECT_EQ(run_sphcut("jobs list --page-size 1 --data-dir " + store).exit_code, 0);
+  // A switch takes 0/1 (true/false, on/off, yes/no), nothing CLI11's stoll made of "0x1" or "2".
+  for (const char* bad : {"--detach=0x1", "--detach=2", "--detach=1.5"}) {
+    const auto r = run_sphcut("jobs submit --data-dir " + store + " --runner synthetic " + kCut +
+                              " --feed-um 100 " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("error: invalid argument --detach: must be 0 or 1"), std::string::npos) << r.err;
+  }
+  const auto detached = run_sphcut("jobs submit --data-dir " + store + " --runner synthetic " + kCut +
+                                   " --feed-um 100 --detach=yes --format json");
+  ASSERT_EQ(detached.exit_code, 0) << detached.err;
+  EXPECT_EQ(nlohmann::json::parse(detached.out).at("state").get<std::string>(), "JOB_STATE_QUEUED");
 }
 
 }  // namespace

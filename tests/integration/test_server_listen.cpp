@@ -38,8 +38,9 @@ TEST(ServerListen, APortInUseOrOutOfRangeIsRefusedAtStartUp) {
   EXPECT_NE(second.output.find("cannot listen on " + first.address()), std::string::npos) << second.output;
 
   const Exit wrapped = run_sphcutd("--listen 127.0.0.1:99999 --data-dir " + fresh_data_dir("listen-range"));
-  EXPECT_EQ(wrapped.code, 1) << wrapped.output;
-  EXPECT_NE(wrapped.output.find("listen: must be HOST:PORT with PORT in [0, 65535]"), std::string::npos)
+  EXPECT_EQ(wrapped.code, 2) << wrapped.output;
+  EXPECT_NE(wrapped.output.find("invalid argument --listen: must be HOST:PORT with PORT in [0, 65535]"),
+            std::string::npos)
       << wrapped.output;
   const Exit empty = run_sphcutd("--listen '' --data-dir " + fresh_data_dir("listen-empty"));
   EXPECT_EQ(empty.code, 2) << empty.output;
@@ -62,9 +63,17 @@ TEST(ServerListen, OptionsReadAsTypedOrRefusedByName) {
   const std::string file = fresh_data_dir("options-file") + "/not-a-directory";
   std::fclose(std::fopen(file.c_str(), "w"));
   const Exit not_dir = run_sphcutd("--listen 127.0.0.1:0 --data-dir " + file);
-  EXPECT_EQ(not_dir.code, 1) << not_dir.output;
-  EXPECT_NE(not_dir.output.find("data_dir: '" + file + "' exists and is not a directory"), std::string::npos)
+  EXPECT_EQ(not_dir.code, 2) << not_dir.output;
+  EXPECT_NE(not_dir.output.find("invalid argument --data-dir: '" + file + "' exists and is not a directory"),
+            std::string::npos)
       << not_dir.output;
+  // The service's own range checks name the flag as typed, with the exit code of bad input.
+  const Exit zero =
+      run_sphcutd("--listen 127.0.0.1:0 --threads-per-job 0 --data-dir " + fresh_data_dir("options-0"));
+  EXPECT_EQ(zero.code, 2) << zero.output;
+  EXPECT_NE(zero.output.find("invalid argument --threads-per-job: must be in [1, 1024], got 0"),
+            std::string::npos)
+      << zero.output;
 }
 
 }  // namespace

@@ -93,6 +93,24 @@ TEST(CliCoefficients, FitReadsTheCsvASpreadsheetWrites) {
   EXPECT_EQ(hex.exit_code, 2);
   EXPECT_NE(hex.err.find("--data"), std::string::npos) << hex.err;
   EXPECT_NE(hex.err.find("line 2"), std::string::npos) << hex.err;
+  // Columns beside the four (a run label, a note) and trailing separators, as the old reader took.
+  const CliResult labelled =
+      run_sphcut("coefficients fit --data " +
+                 write_csv("labelled_fit.csv",
+                           "run,h_mm,fc_n,ft_n,hc_mm,note\nA,0.05,102.2,98.9,0.075,x,\n"
+                           "B,0.2,363.8,308.6,0.3,,\nC,0.25,451,378.5,0.375,y z,\n") +
+                 " --width-mm 1 --rake-deg 0 --format json");
+  ASSERT_EQ(labelled.exit_code, 0) << labelled.err;
+  EXPECT_NEAR(nlohmann::json::parse(labelled.out).at("ktc_n_per_mm2").get<double>(), 1744.0, 1.0);
+  const CliResult one = run_sphcut("coefficients fit --data " +
+                                   write_csv("one_fit.csv", "h_mm,fc_n,ft_n,hc_mm\n0.05,102,99,0.07\n") +
+                                   " --width-mm 1 --rake-deg 0");
+  EXPECT_EQ(one.exit_code, 2);
+  EXPECT_EQ(one.err.find("--data: --data"), std::string::npos) << one.err;
+  const CliResult dir = run_sphcut("coefficients fit --data " + std::string(::testing::TempDir()) +
+                                   " --width-mm 1 --rake-deg 0");
+  EXPECT_EQ(dir.exit_code, 2);
+  EXPECT_NE(dir.err.find("is a directory"), std::string::npos) << dir.err;
   const CliResult empty =
       run_sphcut("coefficients fit --data " + write_csv("empty_fit.csv", "h_mm,fc_n,ft_n,hc_mm\n") +
                  " --width-mm 1 --rake-deg 0");

@@ -144,12 +144,15 @@ TEST(CliMilling, NumbersAreReadAsDecimal) {
     EXPECT_NE(r.err.find("error: invalid argument " + flag + ": must be a decimal"), std::string::npos)
         << r.err;
   }
+  const CliResult huge = run_sphcut(cut + "--flutes 2 --helix-deg 1e400");
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_NE(huge.err.find("--helix-deg: is out of the range of a double"), std::string::npos) << huge.err;
   const CliResult key = run_sphcut(
       "milling predict --cutter ball --diameter-mm 8 --flutes 2 --helix-deg 30 "
       "--feed-per-tooth-mm 0.15 --axial-depth-mm 2 --coefficients "
       "\"ktc=0x3e8,krc=400,kac=0,kte=0,kre=0,kae=0\"");
   EXPECT_EQ(key.exit_code, 2);
-  EXPECT_NE(key.err.find("--coefficients ktc: must be a finite decimal number, got '0x3e8'"),
+  EXPECT_NE(key.err.find("--coefficients ktc: must be a decimal number (e.g. 50, -2.5, 1e-3), got '0x3e8'"),
             std::string::npos)
       << key.err;
 }

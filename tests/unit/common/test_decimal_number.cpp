@@ -37,5 +37,21 @@ TEST(DecimalNumber, IntegersAreReadInBaseTen) {
     EXPECT_FALSE(parse_decimal_integer(bad).has_value()) << "'" << bad << "'";
 }
 
+TEST(DecimalNumber, SaysWhetherTextIsNoNumberOrOutOfRange) {
+  EXPECT_EQ(decimal_number_problem("2.5"), "");
+  EXPECT_EQ(decimal_number_problem("0x8"), "must be a decimal number (e.g. 50, -2.5, 1e-3), got '0x8'");
+  EXPECT_NE(decimal_number_problem("1e-400").find("out of the range of a double"), std::string::npos);
+  EXPECT_NE(decimal_number_problem("-1e400").find("out of the range of a double"), std::string::npos);
+  EXPECT_EQ(decimal_integer_problem("-3", false), "");
+  EXPECT_EQ(decimal_integer_problem("2.5", false), "must be a decimal integer, got '2.5'");
+  EXPECT_NE(decimal_integer_problem("99999999999999999999", false).find("out of range"), std::string::npos);
+  // Seeds: the whole unsigned range, no sign below zero.
+  EXPECT_EQ(parse_decimal_unsigned("18446744073709551615"), std::numeric_limits<unsigned long long>::max());
+  EXPECT_EQ(decimal_integer_problem("18446744073709551615", true), "");
+  EXPECT_NE(decimal_integer_problem("18446744073709551616", true).find("out of range"), std::string::npos);
+  EXPECT_EQ(decimal_integer_problem("-1", true), "must be a decimal integer >= 0, got '-1'");
+  EXPECT_FALSE(parse_decimal_unsigned("-0").has_value());
+}
+
 }  // namespace
 }  // namespace sphcut

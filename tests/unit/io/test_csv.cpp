@@ -54,8 +54,10 @@ TEST(Csv, BadNumberNamesLineAndColumn) {
 TEST(Csv, OtherMalformedInputsAreNamed) {
   EXPECT_NE(error_of("a,b\n1,2,3\n").find("line 2: has 3 fields, the header has 2"), std::string::npos);
   EXPECT_NE(error_of("a,b\n1,\n").find("line 2: column 'b' (2) is empty"), std::string::npos);
-  EXPECT_NE(error_of("a,b\n1,inf\n").find("not a finite decimal number"), std::string::npos);
-  EXPECT_NE(error_of("a,b\n1,0x10\n").find("'0x10' is not a finite decimal number"), std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,inf\n").find("column 'b' (2) must be a decimal number"), std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,0x10\n").find("must be a decimal number (e.g. 50, -2.5, 1e-3), got '0x10'"),
+            std::string::npos);
+  EXPECT_NE(error_of("a,b\n1,1e999\n").find("is out of the range of a double"), std::string::npos);
   EXPECT_NE(error_of("a,b\n1,2x\n").find("'2x'"), std::string::npos);
   EXPECT_NE(error_of("a,a\n").find("line 1: column name 'a' appears twice"), std::string::npos);
   EXPECT_NE(error_of("# only a comment\n").find("no header"), std::string::npos);
@@ -89,6 +91,32 @@ TEST(Csv, WriteThenReadGivesTheExactDoubles) {
   EXPECT_EQ(parse_csv(quoted.str(), "mem").column_names[0], "a,b");
   std::ostringstream bad;
   EXPECT_THROW(write_csv(bad, {"a", "b"}, {{1.0}, {1.0, 2.0}}), InvalidArgument);
+}
+
+TEST(Csv, OtherColumnsCanBeLeftUnreadAndTrailingSeparatorsAreNotData) {
+  const std::string text = "run,h_mm,fc_n,note,\nA,0.05,102,first cut,\nB,0.2,364,\"a, b\",\n";
+  const CsvTable t = parse_csv(text, "cuts.csv", {"h_mm", "fc_n"}, OtherColumns::kIgnored);
+  EXPECT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.column("fc_n")[1], 364.0);
+  EXPECT_FALSE(t.has("run"));
+  EXPECT_EQ(t.column_names.size(), 4u);  // the trailing empty header field is dropped too
+  // Read as numbers by default, so a label is an error there.
+  EXPECT_THROW(parse_csv(text, "cuts.csv", {"h_mm", "fc_n"}), InvalidArgument);
+  // A non-empty field past the header is still a malformed row.
+  EXPECT_NE(error_of("a,b\n1,2,3\n").find("has 3 fields"), std::string::npos);
+}
+
+TEST(Csv, ADirectoryIsNamedAsOne) {
+  EXPECT_THROW(
+      {
+        try {
+          read_csv(::testing::TempDir());
+        } catch (const InvalidArgument& e) {
+          EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      InvalidArgument);
 }
 
 }  // namespace
