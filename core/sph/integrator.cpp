@@ -90,6 +90,19 @@ void SolverState::sort_by_cell() {
   }
 }
 
+const std::vector<std::uint32_t>& SolverState::tool_particles() {
+  const std::size_t n = p.size();
+  if (tool_index_stale || tool_index_build != grid_builds || tool_index_count != n) {
+    tool_index.clear();
+    for (std::size_t a = 0; a < n; ++a)
+      if (p.kind[a] == kRigid) tool_index.push_back(std::uint32_t(a));
+    tool_index_build = grid_builds;
+    tool_index_count = n;
+    tool_index_stale = false;
+  }
+  return tool_index;
+}
+
 const IndexRange* SolverState::cached_pass_rows(bool f32) {
   const std::size_t n = p.size();
   if (pass_rows_build == grid_builds && pass_rows.size() == 3 * n) return pass_rows.data();
@@ -189,8 +202,9 @@ void SolverState::estimates_and_stress_terms(double& vmax, bool early_terms, boo
   // The same neighbour loop sums what the ledger's contact power takes (tool_contact_power).
   for (auto* v : {&tool_gxx, &tool_gxy, &tool_gyx, &tool_gyy}) v->resize(n);
   const ToolMotionSums motion = tool_motion_sums();
-  tool_boundary_stress(grid, n, p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(), opt.kernel, h, threads,
-                       opt.tool_shear_from_material, txx.data(), tyy.data(), txy.data(), &motion);
+  tool_boundary_stress(grid, tool_particles(), p.x_m.data(), p.y_m.data(), p.kind.data(), rho_e.data(),
+                       opt.kernel, h, threads, opt.tool_shear_from_material, txx.data(), tyy.data(),
+                       txy.data(), &motion);
 }
 
 ToolMotionSums SolverState::tool_motion_sums() {
@@ -277,16 +291,18 @@ double SolverState::step() {
   if (!early_terms || opt.tool_stress_from_material) {
     const StressTermArrays terms = stress_term_arrays(f32);
     const StressTermForm form = stress_term_form(correct_momentum);
-    // With early terms only the tool particles are left: serial (see sort_by_cell's skin test).
-#pragma omp parallel for schedule(static) num_threads(threads) if (!early_terms)
-    for (std::size_t a = 0; a < n; ++a) {
-      const bool tool_from_material = rigid_mask[a] && opt.tool_stress_from_material;
-      if (early_terms && !tool_from_material) continue;
+    auto stress_terms_of = [&](std::size_t a) {
       if (rigid_as && rigid_mask[a]) {  // tool particles: the artificial stress of their material stress
         const double rho2 = rho_e[a] * rho_e[a];
         artificial_stress(txx[a] * rho2, tyy[a] * rho2, txy[a] * rho2, rho_e[a], as_eps, rxx[a], ryy[a], rxy[a]);
       }
       write_stress_terms(a, terms, form);
+    };
+    if (early_terms) {  // only the tool particles are left: serial (see sort_by_cell's skin test)
+      for (const std::uint32_t a : tool_particles()) stress_terms_of(a);
+    } else {
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (std::size_t a = 0; a < n; ++a) stress_terms_of(a);
     }
   }
 
@@ -361,16 +377,15 @@ double SolverState::step() {
   double fx = 0, fy = 0;
   for (auto& f : f_tool_groups) f.setZero();
   const bool grouped = !f_tool_groups.empty();
-  for (std::size_t a = 0; a < n; ++a)
-    if (rigid_mask[a]) {
-      fx += p.mass_kg_per_m[a] * ax[a];
-      fy += p.mass_kg_per_m[a] * ay[a];
-      if (grouped) {
-        const auto id = std::size_t(p.id[a]);
-        const std::size_t g = id < tool_group_of_id.size() ? tool_group_of_id[id] : 0;
-        f_tool_groups[g] += p.mass_kg_per_m[a] * Eigen::Vector2d(ax[a], ay[a]);
-      }
+  for (const std::uint32_t a : tool_particles()) {  // in index order: the bits of the loop over all
+    fx += p.mass_kg_per_m[a] * ax[a];
+    fy += p.mass_kg_per_m[a] * ay[a];
+    if (grouped) {
+      const auto id = std::size_t(p.id[a]);
+      const std::size_t g = id < tool_group_of_id.size() ? tool_group_of_id[id] : 0;
+      f_tool_groups[g] += p.mass_kg_per_m[a] * Eigen::Vector2d(ax[a], ay[a]);
     }
+  }
   if (grouped) {  // a group's force is what the material exerts on it: the tool's own pairs out
     ToolPairTerms terms{p.x_m.data(), p.y_m.data(), p.mass_kg_per_m.data(), p.kind.data(), p.id.data(),
                         cxx.data(),   cxy.data(),   cyx.data(),             cyy.data()};
@@ -446,10 +461,11 @@ double SolverState::step() {
     }
     // Tool stress from the material: the tool stores nothing, so what its stress terms take out
     // of the material beyond the tool's own work is dissipated at the contact.
-    const double d_contact = opt.tool_stress_from_material
-                                 ? -tool_contact_power(n, p.kind.data(), p.mass_kg_per_m.data(), cxx.data(), cxy.data(),
-                                                       cyx.data(), cyy.data(), tool_motion_sums())
-                                 : 0.0;
+    const double d_contact =
+        opt.tool_stress_from_material
+            ? -tool_contact_power(n, tool_particles(), p.mass_kg_per_m.data(), cxx.data(), cxy.data(),
+                                  cyx.data(), cyy.data(), tool_motion_sums())
+            : 0.0;
     w_ext += dt_avg * -f_tool.dot(v_tool);
     w_art += dt_avg * q_sum;
     w_contact += dt_avg * (d_contact + hook_contact_power);

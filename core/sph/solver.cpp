@@ -80,7 +80,10 @@ double Solver::h_m() const { return state_->h; }
 double Solver::last_dt_s() const { return state_->last_dt; }
 const Material& Solver::material() const { return state_->mat; }
 const SolverOptions& Solver::options() const { return state_->opt; }
-ParticleSet& Solver::particles() { return state_->p; }
+ParticleSet& Solver::particles() {
+  state_->tool_index_stale = true;  // the caller may change kinds
+  return state_->p;
+}
 const ParticleSet& Solver::particles() const { return state_->p; }
 void Solver::set_tool_velocity(double vx, double vy) { state_->v_tool = Eigen::Vector2d(vx, vy); }
 Eigen::Vector2d Solver::tool_velocity_m_per_s() const { return state_->v_tool; }

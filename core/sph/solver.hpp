@@ -42,7 +42,9 @@ class Solver {
 
   /// Current state. Order may change at every step (cell re-sort): follow particles by `id`.
   /// Velocities of the arrays are the mid-step (leapfrog) values. Callers may edit fields
-  /// between steps (e.g. initial velocities) but not add or remove particles.
+  /// between steps (e.g. initial velocities) but not add or remove particles. A call marks the
+  /// solver's list of tool particles for a rebuild at the next step; a reference kept across steps
+  /// must not turn particles into tool particles or back.
   ParticleSet& particles();
   const ParticleSet& particles() const;
 

@@ -73,6 +73,13 @@ class SolverState {
   // computed once per cell sort (pass_rows_build = grid_builds then) instead of every step.
   std::vector<IndexRange> pass_rows;
   long pass_rows_build = -1;
+  // The tool particles' indices in sorted order, for the per-step loops over the tool only (its
+  // pressure, stress terms, force and contact power had each scanned every particle, serially).
+  // Rebuilt after a sort, a change of count, or a caller's access to the particles.
+  std::vector<std::uint32_t> tool_index;
+  long tool_index_build = -1;
+  std::size_t tool_index_count = 0;
+  bool tool_index_stale = true;
   BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient
   std::vector<double> scratch_d;
@@ -92,6 +99,7 @@ class SolverState {
          w_contact = 0;
 
   void sort_by_cell();
+  const std::vector<std::uint32_t>& tool_particles();  // tool_index, rebuilt when stale
   const IndexRange* cached_pass_rows(bool f32);  // the rows above, rebuilt after a sort
   // estimates at the evaluation time; early_terms: also the momentum stress terms (stress_terms)
   // of every particle whose stress is final there (all but a tool taking the material's)

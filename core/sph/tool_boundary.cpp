@@ -29,12 +29,14 @@ inline void for_material_neighbours(const NeighbourGrid& grid, std::size_t a, co
 }
 
 template <class Kernel>
-void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y, const std::uint8_t* kind,
-                 const double* rho, const Kernel kern, int threads, bool with_shear, double* txx, double* tyy,
-                 double* txy, const ToolMotionSums* motion) {
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threads)
-  for (std::size_t a = 0; a < n; ++a) {
-    if (kind[a] != kTool) continue;
+void extrapolate(const NeighbourGrid& grid, const std::vector<std::uint32_t>& tools, const double* x,
+                 const double* y, const std::uint8_t* kind, const double* rho, const Kernel kern, int threads,
+                 bool with_shear, double* txx, double* tyy, double* txy, const ToolMotionSums* motion) {
+  // Static halves of the tool list: a dynamic schedule's shared counter cost a cache-line round
+  // trip between the cores per chunk (~0.5 us when the host puts them on different dies).
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t k = 0; k < tools.size(); ++k) {
+    const std::size_t a = tools[k];
     double sw = 0, wxx = 0, wyy = 0, wxy = 0;
     double gxx = 0, gxy = 0, gyx = 0, gyy = 0;
     for_material_neighbours(grid, a, x, y, kind, kern, [&](std::int32_t b, double dx, double dy, double w, double f) {
@@ -70,25 +72,31 @@ void extrapolate(const NeighbourGrid& grid, std::size_t n, const double* x, cons
 
 }  // namespace
 
-double tool_contact_power(std::size_t n, const std::uint8_t* kind, const double* mass, const double* cxx,
-                          const double* cxy, const double* cyx, const double* cyy, const ToolMotionSums& g) {
-  // Serial (a few microseconds: a parallel region costs more), by chunks added in order
-  // (chunked_sums.hpp), the order the threaded version of it summed in.
-  thread_local std::vector<double> scratch;
-  return chunked_sums<1>(n, 1, scratch, [&](std::size_t a0, std::size_t a1, double* power) {
-    for (std::size_t a = a0; a < a1; ++a)
-      if (kind[a] == kTool)
-        power[0] += mass[a] * (cxx[a] * g.g_xx[a] + cxy[a] * g.g_xy[a] + cyx[a] * g.g_yx[a] + cyy[a] * g.g_yy[a]);
-  })[0];
+double tool_contact_power(std::size_t n, const std::vector<std::uint32_t>& tools, const double* mass,
+                          const double* cxx, const double* cxy, const double* cyx, const double* cyy,
+                          const ToolMotionSums& g) {
+  // Serial (a few microseconds: a parallel region costs more), by the chunks of chunked_sums.hpp
+  // added in order, the order the threaded version of it summed in.
+  thread_local std::vector<double> part;
+  part.assign((n + kSumChunk - 1) / kSumChunk, 0.0);
+  for (const std::uint32_t a : tools)
+    part[a / kSumChunk] +=
+        mass[a] * (cxx[a] * g.g_xx[a] + cxy[a] * g.g_xy[a] + cyx[a] * g.g_yx[a] + cyy[a] * g.g_yy[a]);
+  double total = 0;
+  for (const double c : part) total += c;
+  return total;
 }
 
-void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x, const double* y,
-                          const std::uint8_t* kind, const double* rho, KernelKind kernel, double h, int threads,
-                          bool with_shear, double* txx, double* tyy, double* txy, const ToolMotionSums* motion) {
+void tool_boundary_stress(const NeighbourGrid& grid, const std::vector<std::uint32_t>& tools, const double* x,
+                          const double* y, const std::uint8_t* kind, const double* rho, KernelKind kernel,
+                          double h, int threads, bool with_shear, double* txx, double* tyy, double* txy,
+                          const ToolMotionSums* motion) {
   if (kernel == KernelKind::kWendlandC2)
-    extrapolate(grid, n, x, y, kind, rho, WendlandC2Kernel(h), threads, with_shear, txx, tyy, txy, motion);
+    extrapolate(grid, tools, x, y, kind, rho, WendlandC2Kernel(h), threads, with_shear, txx, tyy, txy,
+                motion);
   else
-    extrapolate(grid, n, x, y, kind, rho, CubicSplineKernel(h), threads, with_shear, txx, tyy, txy, motion);
+    extrapolate(grid, tools, x, y, kind, rho, CubicSplineKernel(h), threads, with_shear, txx, tyy, txy,
+                motion);
 }
 
 }  // namespace sphcut::sph

@@ -14,6 +14,7 @@
 // session 12 (the slipping wall's friction falls with resolution).
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "core/sph/neighbour_grid.hpp"
 #include "core/sph/solver_options.hpp"
@@ -33,9 +34,11 @@ struct ToolMotionSums {
 /// p_bar = -sum_b W_ab (sxx_b + syy_b) / 2 / sum_b W_ab and s_bar = sum_b W_ab sxy_b / sum_b W_ab
 /// over the non-tool b within the support (zero when it has none). Non-tool entries are only read.
 /// motion (may be null): also the sums tool_contact_power takes, in the same neighbour loop.
-void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double* x_m, const double* y_m,
-                          const std::uint8_t* kind, const double* rho_kg_per_m3, KernelKind kernel, double h_m,
-                          int threads, bool with_shear, double* t_xx, double* t_yy, double* t_xy,
+/// tools: the kTool particles' indices, ascending (the loops run over them only).
+void tool_boundary_stress(const NeighbourGrid& grid, const std::vector<std::uint32_t>& tools,
+                          const double* x_m, const double* y_m, const std::uint8_t* kind,
+                          const double* rho_kg_per_m3, KernelKind kernel, double h_m, int threads,
+                          bool with_shear, double* t_xx, double* t_yy, double* t_xy,
                           const ToolMotionSums* motion = nullptr);
 
 /// Power (W/m) the tool particles' stress terms take out of the material beyond the tool's own
@@ -44,7 +47,10 @@ void tool_boundary_stress(const NeighbourGrid& grid, std::size_t n, const double
 /// tool_boundary_stress (one neighbour loop for both). With tool stress from the material the tool
 /// stores no energy of its own, so this is the energy the contact dissipates (rake-face friction
 /// and the wall's normal work); the ledger books it as contact dissipation (negated).
-double tool_contact_power(std::size_t n, const std::uint8_t* kind, const double* mass, const double* c_xx,
-                          const double* c_xy, const double* c_yx, const double* c_yy, const ToolMotionSums& sums);
+/// n: all particles; tools: the kTool ones, ascending. Summed by the chunks of chunked_sums.hpp, so
+/// the bits are those of a loop over every particle.
+double tool_contact_power(std::size_t n, const std::vector<std::uint32_t>& tools, const double* mass,
+                          const double* c_xx, const double* c_xy, const double* c_yx, const double* c_yy,
+                          const ToolMotionSums& sums);
 
 }  // namespace sphcut::sph

@@ -261,9 +261,12 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   const std::size_t chip_every = kForceSamples / 50;
   std::size_t next_chip = chip_every;
   std::vector<double> chip_t_us, chip_hc_m;
+  // Held across steps: the guard turns workpiece particles into fixed ones, never into or out of
+  // tool ones, so the solver's tool index (which a fresh particles() call marks stale) stays right.
+  ParticleSet& live = solver.particles();
   while (solver.time_s() < end_time_s && !r.stopped_early) {
     const double dt = solver.step();
-    strays.retire(solver.particles());
+    strays.retire(live);
     const Eigen::Vector2d f = solver.tool_force_n_per_m();
     impulse_x += f.x() * dt, impulse_y += f.y() * dt;
     faces.add_step(solver, dt);
