@@ -1,13 +1,14 @@
 #pragma once
-// Every number flag of the CLI reads plain decimal (core/common/decimal_number.hpp): CLI11 reads
-// "0x32" as 50 for a FLOAT and "010" as 8 for an INT (base-0 strtoll), so `--flutes 010` had
-// cut with 8 flutes.
+// Every number flag of the CLI reads plain decimal (core/common/decimal_number.hpp), and every
+// switch 0/1: CLI11 reads "0x32" as 50 for a FLOAT, "010" as 8 for an INT (base-0 strtoll), so
+// `--flutes 010` had cut with 8 flutes, and a switch's "0x1" as false.
 #include <CLI/CLI.hpp>
 
 namespace sphcut::cli {
 
 /// Adds the decimal check to every FLOAT, INT and UINT option of `app` and its subcommands
-/// (integers are handed on in canonical form, "010" as "10"). Call after all options exist.
+/// (values are handed on in canonical form, "010" as "10"), and to every switch (BOOLEAN options,
+/// flags given "=value") one that takes 0/1, true/false, on/off, yes/no. Call after all options exist.
 void require_decimal_numbers(CLI::App& app);
 
 }  // namespace sphcut::cli
