@@ -4,7 +4,6 @@
 //   sphcut characterize ... --server localhost:50051 --detach
 #ifdef SPHCUT_HAVE_REMOTE
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -12,9 +11,11 @@
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
 #include "client/commands/cut_flags.hpp"
-#include "core/common/error.hpp"
+#include "client/fit_plot.hpp"
 #include "client/remote/printing.hpp"
 #include "client/remote/session.hpp"
+#include "core/common/error.hpp"
+#include "core/io/output_path.hpp"
 
 namespace sphcut::cli {
 namespace {
@@ -22,7 +23,7 @@ namespace {
 struct CharacterizeOptions {
   SessionOptions session;
   CutFlags cut;
-  std::string feeds_um = "50,200,250", request_id, format = "table";
+  std::string feeds_um = "50,200,250", request_id, format = "table", plot;
   bool detach = false;
   int realisations = 3;  // one run per feed fits beta_a anywhere in 14-33 deg (session 9): an ensemble by default
 };
@@ -31,6 +32,9 @@ void run_characterize(const CharacterizeOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const bool json = parse_format(o.format) == OutputFormat::kJson;
   require_in_range("--realisations", o.realisations, 1, 1000);  // the API's 0 (= 1) is not a CLI value
+  if (o.detach && !o.plot.empty())
+    throw InvalidArgument("--plot", "needs the fitted set: not with --detach (the job is still running)");
+  io::require_writable_output("--plot", o.plot);
   Session session(o.session);
   v1::CharacterizeRequest req;
   *req.mutable_spec() = to_characterize_spec(o.cut, parse_number_list("--feeds-um", o.feeds_um));
@@ -41,6 +45,24 @@ void run_characterize(const CharacterizeOptions& o) {
                       /*feeds_list=*/true);
   if (!o.detach && job.state() != v1::JOB_STATE_SUCCEEDED) job = watch_job(session, job.name());
   print_job(job, json);
+  if (!o.plot.empty() && job.has_coefficient_set()) {
+    const v1::CoefficientSet& set = job.coefficient_set();
+    FitPlotData d;
+    char title[200];
+    std::snprintf(title, sizeof title, "%s, rake %.3g°, edge radius %.3g µm, %.3g m/s",
+                  set.material_name().c_str(), set.edge().rake_deg(), set.edge().edge_radius_um(),
+                  set.speed_m_per_s());
+    d.title = title;
+    for (const auto& run : set.samples()) {
+      d.feed_um.push_back(run.feed_um());
+      d.fc_n_per_mm.push_back(run.fc_n_per_mm());
+      d.ft_n_per_mm.push_back(run.ft_n_per_mm());
+    }
+    d.kte_n_per_mm = set.kte_n_per_mm(), d.ktc_n_per_mm2 = set.ktc_n_per_mm2();
+    d.kre_n_per_mm = set.kre_n_per_mm(), d.kfc_n_per_mm2 = set.kfc_n_per_mm2();
+    write_fit_plot_png(o.plot, d);
+    if (!json) std::printf("  plot     %s\n", o.plot.c_str());
+  }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!json) std::printf("characterisation: %.1f s wall\n", wall_s);
 }
@@ -58,6 +80,8 @@ void setup_characterize(CLI::App& app) {
   cmd->add_option("--request-id", o->request_id, "idempotency key");
   cmd->add_flag("--detach", o->detach, "return the job at once instead of following it");
   cmd->add_option("--format", o->format, "table | json")->capture_default_str();
+  cmd->add_option("--plot", o->plot,
+                  "PNG of the runs' forces against h with the fitted lines (seed Fig. 13)");
   cmd->callback([o] { run_characterize(*o); });
 }
 

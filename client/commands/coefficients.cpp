@@ -13,10 +13,12 @@
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
 #include "client/commands/milling_flag_errors.hpp"
+#include "client/fit_plot.hpp"
 #include "core/coeff/oblique.hpp"
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/common/error.hpp"
 #include "core/io/csv.hpp"
+#include "core/io/output_path.hpp"
 
 namespace sphcut::cli {
 namespace {
@@ -28,7 +30,7 @@ struct ObliqueOptions {
 };
 
 struct FitOptions {
-  std::string data, format = "table";
+  std::string data, format = "table", plot;
   double width_mm = 1, rake_deg = 0;
 };
 
@@ -82,6 +84,7 @@ std::vector<coeff::OrthogonalSample> read_samples(const std::string& path) {
 
 void run_fit(const FitOptions& o) {
   const OutputFormat format = parse_format(o.format);
+  io::require_writable_output("--plot", o.plot);
   const auto samples = read_samples(o.data);
   coeff::OrthogonalFit f;
   try {
@@ -142,6 +145,21 @@ void run_fit(const FitOptions& o) {
       std::printf("  %10.4f %10.4f %12.3f %12.2f %12.3f\n", r.h_mm, r.chip_ratio, r.shear_angle_deg,
                   r.shear_stress_mpa, r.friction_angle_deg);
   }
+  if (!o.plot.empty()) {
+    FitPlotData d;
+    char title[160];
+    std::snprintf(title, sizeof title, "orthogonal fit, width %.3g mm, rake %.3g°", f.width_mm, f.rake_deg);
+    d.title = title;
+    for (const auto& row : samples) {
+      d.feed_um.push_back(row.h_mm * 1e3);
+      d.fc_n_per_mm.push_back(row.fc_n / f.width_mm);
+      d.ft_n_per_mm.push_back(row.ft_n / f.width_mm);
+    }
+    d.kte_n_per_mm = f.kte_n_per_mm, d.ktc_n_per_mm2 = f.ktc_n_per_mm2;
+    d.kre_n_per_mm = f.kre_n_per_mm, d.kfc_n_per_mm2 = f.kfc_n_per_mm2;
+    write_fit_plot_png(o.plot, d);
+    if (format == OutputFormat::kTable) std::printf("  plot     %s\n", o.plot.c_str());
+  }
 }
 
 void setup_coefficients(CLI::App& app) {
@@ -167,6 +185,7 @@ void setup_coefficients(CLI::App& app) {
   fit->add_option("--width-mm", fo->width_mm, "width of cut b, > 0")->required();
   fit->add_option("--rake-deg", fo->rake_deg, "rake angle, in (-45, 45)")->required();
   fit->add_option("--format", fo->format, "table | json | csv")->capture_default_str();
+  fit->add_option("--plot", fo->plot, "PNG of the forces against h with the fitted lines (seed Fig. 13)");
   fit->callback([fo] { run_fit(*fo); });
 }
 

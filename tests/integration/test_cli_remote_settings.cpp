@@ -117,11 +117,11 @@ TEST_F(CliRemoteSettingsTest, CharacterizeKeysTheCacheBySolverOptions) {
 TEST(CliLocalStore, ReadOnlyCommandsLeaveNoStoreBehindAMistypedDataDir) {
   const std::filesystem::path root = fresh_data_dir("CliLocalStore");
   const std::string missing = (root / "typo").string();
-  for (const std::string& cmd :
+  for (const char* cmd :
        {"jobs list", "jobs get jobs/1", "jobs cancel jobs/1", "jobs watch jobs/1", "coefficients list",
         "milling predict --material AA7075-T6 --edge-radius-um 20 --cutter ball --diameter-mm 8 --flutes 2 "
         "--helix-deg 30 --feed-per-tooth-mm 0.15 --axial-depth-mm 2"}) {
-    const auto r = run_sphcut(cmd + " --data-dir " + missing);
+    const auto r = run_sphcut(std::string(cmd) + " --data-dir " + missing);
     EXPECT_EQ(r.exit_code, 3) << cmd << ": " << r.err;
     EXPECT_NE(r.err.find("--data-dir: no sphcut store in '" + missing + "'"), std::string::npos) << r.err;
   }
@@ -157,6 +157,22 @@ TEST(CliLocalStore, ReadOnlyCommandsLeaveNoStoreBehindAMistypedDataDir) {
                                    " --feed-um 100 --detach=yes --format json");
   ASSERT_EQ(detached.exit_code, 0) << detached.err;
   EXPECT_EQ(nlohmann::json::parse(detached.out).at("state").get<std::string>(), "JOB_STATE_QUEUED");
+}
+
+TEST(CliCharacterize, PlotDrawsTheFittedSet) {
+  const std::filesystem::path root = fresh_data_dir("CliCharacterizePlot");
+  const std::string png = (root / "fit.png").string();
+  const auto r = run_sphcut("characterize --data-dir " + (root / "store").string() + " --runner synthetic " +
+                            kCut + " --feeds-um 50,200,250 --realisations 1 --plot " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("plot     " + png), std::string::npos) << r.out;
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  const auto detached =
+      run_sphcut("characterize --data-dir " + (root / "store").string() + " --runner synthetic " + kCut +
+                 " --feeds-um 50,200 --detach --plot " + png);
+  EXPECT_EQ(detached.exit_code, 2);
+  EXPECT_NE(detached.err.find("--plot: needs the fitted set: not with --detach"), std::string::npos)
+      << detached.err;
 }
 
 }  // namespace

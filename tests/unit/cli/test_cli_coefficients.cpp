@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <utility>
 
 #include "tests/unit/cli/cli_runner.hpp"
 
@@ -116,6 +117,34 @@ TEST(CliCoefficients, FitReadsTheCsvASpreadsheetWrites) {
                  " --width-mm 1 --rake-deg 0");
   EXPECT_EQ(empty.exit_code, 2);
   EXPECT_NE(empty.err.find("no rows"), std::string::npos) << empty.err;
+}
+
+// Width and height from a PNG's IHDR chunk (0, 0 when the file is no PNG).
+std::pair<int, int> png_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[24] = {};
+  in.read(reinterpret_cast<char*>(b), sizeof b);
+  if (!in || b[1] != 'P' || b[2] != 'N' || b[3] != 'G') return {0, 0};
+  auto be32 = [&](int i) { return (b[i] << 24) | (b[i + 1] << 16) | (b[i + 2] << 8) | b[i + 3]; };
+  return {be32(16), be32(20)};
+}
+
+TEST(CliCoefficients, FitPlotDrawsTheForcesAndLines) {
+  std::string csv =
+      "h_mm,fc_n,ft_n,hc_mm\n0.05,102.2,98.9,0.075\n0.2,363.8,308.6,0.3\n0.25,451,378.5,0.375\n";
+  const std::string png = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_fit.png";
+  std::remove(png.c_str());
+  const CliResult r = run_sphcut("coefficients fit --data " + write_csv("plot_fit.csv", csv) +
+                                 " --width-mm 1 --rake-deg 0 --plot " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("plot     " + png), std::string::npos) << r.out;
+  EXPECT_EQ(png_size(png), std::make_pair(1000, 600));
+  // An unwritable picture is refused before the fit, naming the flag.
+  const CliResult bad = run_sphcut("coefficients fit --data " + write_csv("plot_fit2.csv", csv) +
+                                   " --width-mm 1 --rake-deg 0 --plot /nonexistent-dir/fit.png");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--plot"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out.find("orthogonal fit"), std::string::npos) << bad.out;
 }
 
 }  // namespace
