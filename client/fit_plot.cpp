@@ -1,6 +1,7 @@
 #include "client/fit_plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/common/error.hpp"
@@ -13,9 +14,10 @@ void write_fit_plot_png(const std::string& path, const FitPlotData& d) {
   if (d.fc_n_per_mm.size() != d.feed_um.size() || d.ft_n_per_mm.size() != d.feed_um.size())
     throw InvalidArgument("--plot", "one Fc and one Ft per run are needed");
   const double h_max_um = 1.1 * *std::max_element(d.feed_um.begin(), d.feed_um.end());
-  auto line = [&](const char* fmt, double intercept, double slope_per_mm) {
+  auto line = [&](const char* force, double intercept, double slope_per_mm) {
     char label[120];
-    std::snprintf(label, sizeof label, fmt, intercept, slope_per_mm);
+    std::snprintf(label, sizeof label, "fit %s = %.1f %c %.0f h (h in mm)", force, intercept,
+                  slope_per_mm < 0 ? '-' : '+', std::abs(slope_per_mm));
     // N/mm at h in um: intercept + slope (N/mm^2) * h (mm)
     return io::PlotSeries{label,
                           {0.0, h_max_um},
@@ -23,10 +25,9 @@ void write_fit_plot_png(const std::string& path, const FitPlotData& d) {
                           io::PlotSeries::Style::kLine};
   };
   std::vector<io::PlotSeries> series{
-      io::PlotSeries{"Fc (runs)", d.feed_um, d.fc_n_per_mm, io::PlotSeries::Style::kPoints},
-      io::PlotSeries{"Ft (runs)", d.feed_um, d.ft_n_per_mm, io::PlotSeries::Style::kPoints},
-      line("fit Fc = %.1f + %.0f h (h in mm)", d.kte_n_per_mm, d.ktc_n_per_mm2),
-      line("fit Ft = %.1f + %.0f h (h in mm)", d.kre_n_per_mm, d.kfc_n_per_mm2)};
+      io::PlotSeries{"Fc (" + d.points + ")", d.feed_um, d.fc_n_per_mm, io::PlotSeries::Style::kPoints},
+      io::PlotSeries{"Ft (" + d.points + ")", d.feed_um, d.ft_n_per_mm, io::PlotSeries::Style::kPoints},
+      line("Fc", d.kte_n_per_mm, d.ktc_n_per_mm2), line("Ft", d.kre_n_per_mm, d.kfc_n_per_mm2)};
   io::LinePlotOptions o;
   o.title = d.title;
   o.x_label = "uncut chip thickness h (µm)";

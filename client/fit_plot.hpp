@@ -10,6 +10,7 @@ namespace sphcut::cli {
 struct FitPlotData {
   std::string title;
   std::vector<double> feed_um, fc_n_per_mm, ft_n_per_mm;  ///< one entry per run (or CSV row)
+  std::string points = "runs";                            ///< what a point is, for the legend
   double kte_n_per_mm = 0, ktc_n_per_mm2 = 0, kre_n_per_mm = 0, kfc_n_per_mm2 = 0;
 };
 

@@ -6,7 +6,6 @@
 //   sphcut study skips --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s 10
 //   sphcut study characterisation --particles-per-feed 4
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
 #include "client/commands/solver_flag.hpp"
+#include "client/fit_plot.hpp"
 #include "core/common/error.hpp"
 #include "core/io/output_path.hpp"
 #include "core/sph/material.hpp"
@@ -197,12 +197,13 @@ struct SkipsOptions {
 
 struct CharacterisationOptions {
   sph::OrthogonalSpec spec = study::seed_characterisation_spec();
-  std::string feeds = "50,200,250", solver, format = "table", fit_forces = "total";
+  std::string feeds = "50,200,250", solver, format = "table", fit_forces = "total", plot;
   int realisations = 1, threads = 0;
 };
 
 void run_characterisation_command(const CharacterisationOptions& o) {
   const auto format = parse_format(o.format);
+  io::require_writable_output("--plot", o.plot);
   study::CharacterisationOptions co;
   co.realisations = o.realisations;
   co.threads = o.threads;
@@ -219,6 +220,23 @@ void run_characterisation_command(const CharacterisationOptions& o) {
                                               parse_number_list("--feeds-um", o.feeds), {}, co);
   std::cout << (format == OutputFormat::kJson ? study::characterisation_json(t) + "\n"
                                               : study::characterisation_text(t));
+  if (o.plot.empty()) return;
+  FitPlotData d;  // the points the lines were fitted to: each feed's mean over its realisations
+  char label[160];
+  std::snprintf(label, sizeof label, "%s, ppf %.3g, %d run(s) per feed, %s forces",
+                o.spec.material_name.empty() ? "custom law" : o.spec.material_name.c_str(),
+                o.spec.particles_per_feed, t.realisations, t.fit_forces.c_str());
+  d.title = label;
+  d.points = t.realisations > 1 ? "feed means" : "runs";
+  for (const auto& f : t.feeds) {
+    d.feed_um.push_back(f.feed_um);
+    d.fc_n_per_mm.push_back(f.fc_n_per_mm.mean);
+    d.ft_n_per_mm.push_back(f.ft_n_per_mm.mean);
+  }
+  d.kte_n_per_mm = t.fit.kte_n_per_mm, d.ktc_n_per_mm2 = t.fit.ktc_n_per_mm2;
+  d.kre_n_per_mm = t.fit.kre_n_per_mm, d.kfc_n_per_mm2 = t.fit.kfc_n_per_mm2;
+  write_fit_plot_png(o.plot, d);
+  if (format == OutputFormat::kTable) std::printf("  plot     %s\n", o.plot.c_str());
 }
 
 void setup_study(CLI::App& app) {
@@ -304,6 +322,7 @@ void setup_study(CLI::App& app) {
                  "rubbing left out)")
       ->capture_default_str();
   ch->add_option("--format", h->format, "table | json")->capture_default_str();
+  ch->add_option("--plot", h->plot, "PNG of the forces against h with the fitted lines (seed Fig. 13)");
   ch->callback([h]() { run_characterisation_command(*h); });
 }
 

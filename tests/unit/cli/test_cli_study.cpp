@@ -1,8 +1,11 @@
 // CLI contract of `sphcut study stability --solver`: the keys reach every case (the defaults-only
 // subset takes them all; in the matrix the case's own CFL axis wins), an unknown key is refused;
-// --travel-feeds sets the length of each case.
+// --travel-feeds sets the length of each case; `study characterisation --plot` draws its fit.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "tests/unit/cli/cli_runner.hpp"
@@ -50,6 +53,25 @@ TEST(CliStudyStability, UnknownSolverKeyIsRefusedByName) {
   const CliResult r = run_sphcut(kOneCase + "--defaults-only --solver flot_pairs=1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("flot_pairs"), std::string::npos) << r.err;
+}
+
+TEST(CliStudyCharacterisation, PlotDrawsTheLinesThroughTheFeedMeans) {
+  const std::string png = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_study_fit.png";
+  std::remove(png.c_str());
+  const CliResult r = run_sphcut(
+      "study characterisation --particles-per-feed 3 --velocity-scale 20 --cut-length-mm 0.5 --feeds-um "
+      "50,100 "
+      "--realisations 1 --threads 1 --format json --plot " +
+      png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(png, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+  const CliResult bad =
+      run_sphcut("study characterisation --feeds-um 50,100 --plot /nonexistent-dir/fit.png");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--plot"), std::string::npos) << bad.err;
 }
 
 }  // namespace
