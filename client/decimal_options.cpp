@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <optional>
 #include <string>
 
 #include "core/common/decimal_number.hpp"
@@ -16,10 +17,10 @@ namespace {
 CLI::Validator decimal_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        const std::string problem = decimal_number_problem(text);
-        if (!problem.empty()) return problem;
+        const auto v = parse_decimal(text);
+        if (!v) return decimal_number_problem(text);
         char buf[64];
-        const auto res = std::to_chars(buf, buf + sizeof buf, *parse_decimal(text));
+        const auto res = std::to_chars(buf, buf + sizeof buf, *v);
         text.assign(buf, res.ptr);
         return "";
       },
@@ -29,11 +30,14 @@ CLI::Validator decimal_number() {
 CLI::Validator decimal_integer(bool non_negative) {
   return CLI::Validator(
       [non_negative](std::string& text) -> std::string {
-        const std::string problem = decimal_integer_problem(text, non_negative);
-        if (!problem.empty()) return problem;
-        // CLI11 reads integers in base 0: no leading zero may reach it
-        text = non_negative ? std::to_string(*parse_decimal_unsigned(text))
-                            : std::to_string(*parse_decimal_integer(text));
+        std::optional<std::string> canonical;  // CLI11 reads integers in base 0: no leading zero may reach it
+        if (non_negative) {
+          if (const auto v = parse_decimal_unsigned(text)) canonical = std::to_string(*v);
+        } else if (const auto v = parse_decimal_integer(text)) {
+          canonical = std::to_string(*v);
+        }
+        if (!canonical) return decimal_integer_problem(text, non_negative);
+        text = *canonical;
         return "";
       },
       "", "decimal integer");

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "client/decimal_options.hpp"
+#include "client/flag_name.hpp"
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
 #include "server/service_host.hpp"
@@ -35,14 +36,6 @@ int main(int argc, char** argv) {
     std::cerr << "sphcutd: --listen must be HOST:PORT, got ''\n";
     return 2;
   }
-  try {  // bad options are bad input (exit 2), named as typed: --threads-per-job, not threads_per_job
-    sphcut::server::validate(options);
-  } catch (const sphcut::InvalidArgument& e) {
-    std::string flag = "--" + e.field();
-    for (char& c : flag) c = c == '_' ? '-' : c;
-    std::cerr << "sphcutd: invalid argument " << flag << ": " << e.message() << "\n";
-    return 2;
-  }
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("sphcutd"));  // stdout carries only the port line
   std::signal(SIGPIPE, SIG_IGN);
@@ -64,6 +57,9 @@ int main(int argc, char** argv) {
     sigwait(&signals, &received);
     spdlog::info("signal {} received, shutting down", received);
     host.shutdown();
+  } catch (const sphcut::InvalidArgument& e) {  // the options' checks: bad input, named as typed
+    std::cerr << "sphcutd: invalid argument " << sphcut::cli::dashed_flag(e.field()) << ": " << e.message() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     spdlog::error("sphcutd: {}", e.what());
     return 1;

@@ -4,6 +4,7 @@
 #include "client/commands/cut_flags.hpp"
 
 #include "client/commands/solver_flag.hpp"
+#include "client/flag_name.hpp"
 #include "server/cutting_convert.hpp"
 
 namespace sphcut::cli {
@@ -101,10 +102,7 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
 }
 
 std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
-  auto dashed = [](std::string name) {
-    for (auto& c : name) if (c == '_') c = '-';
-    return "--" + name;
-  };
+
   // The SolverSettings fields that are flags of their own; the rest are --solver keys.
   static const char* const kFlagFields[] = {
       "particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale",
@@ -113,15 +111,15 @@ std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
       "active_zone_feeds", "threads", "max_steps"};
   if (field == "material_name") return "--material";
   if (field == "realisations") return "--realisations";
-  if (field.rfind("edge.", 0) == 0) return dashed(field.substr(5));
+  if (field.rfind("edge.", 0) == 0) return dashed_flag(field.substr(5));
   if (field.rfind("solver.", 0) == 0) {
     const std::string key = field.substr(7);
     for (const char* f : kFlagFields)
-      if (key == f) return dashed(key);
+      if (key == f) return dashed_flag(key);
     return "--solver " + key;
   }
   if (feeds_list && (field == "feed_um" || field == "feeds_um")) return "--feeds-um";
-  if (field == "feed_um" || field == "feeds_um" || field == "speed_m_per_s") return dashed(field);
+  if (field == "feed_um" || field == "feeds_um" || field == "speed_m_per_s") return dashed_flag(field);
   return field;
 }
 

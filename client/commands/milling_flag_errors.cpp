@@ -1,6 +1,6 @@
 #include "client/commands/milling_flag_errors.hpp"
 
-#include <algorithm>
+#include "client/flag_name.hpp"
 
 namespace sphcut::cli {
 
@@ -11,8 +11,7 @@ std::string field_to_flag(const std::string& field) {
     flag = field.substr(0, dot);
     key = field.substr(dot + 1);
   }
-  std::replace(flag.begin(), flag.end(), '_', '-');
-  return "--" + flag + (key.empty() ? "" : " " + key);
+  return dashed_flag(flag) + (key.empty() ? "" : " " + key);
 }
 
 }  // namespace sphcut::cli

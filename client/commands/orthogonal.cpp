@@ -17,6 +17,7 @@
 #include "client/command_registry.hpp"
 #include "client/commands/orthogonal_remote.hpp"
 #include "client/commands/solver_flag.hpp"
+#include "client/flag_name.hpp"
 #include "core/common/error.hpp"
 #include "core/io/output_path.hpp"
 #include "core/io/progress.hpp"
@@ -53,9 +54,7 @@ std::string flag_for(const std::string& field) {
   if (field == "mg_s") return "--hugoniot-s";
   if (field == "mg_gamma0") return "--gruneisen-gamma0";
   if (field.rfind("--", 0) == 0) return field;
-  std::string f = "--" + field;
-  for (auto& c : f) if (c == '_') c = '-';
-  return f;
+  return dashed_flag(field);
 }
 
 sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {

@@ -26,20 +26,20 @@ void add_session_options(CLI::App* cmd, SessionOptions& o) {
 }
 
 namespace {
+// Where the store directory came from, as the user gave it.
+std::string data_dir_source(const SessionOptions& o) {
+  const char* env = std::getenv("SPHCUT_DATA_DIR");
+  if (!o.data_dir.empty()) return "--data-dir";
+  return env && *env ? "SPHCUT_DATA_DIR" : "data directory";
+}
+
 // A store is made where work runs; a command that only reads (jobs get/list/cancel, a milling
 // prediction from cached coefficients) or follows a job (jobs watch) does not leave an empty one
 // behind a mistyped --data-dir.
 void check_data_dir(const std::string& dir, const SessionOptions& o) {
   namespace fs = std::filesystem;
-  const char* env = std::getenv("SPHCUT_DATA_DIR");
-  std::string field = "data directory";  // where the directory came from, as the user gave it
-  if (!o.data_dir.empty())
-    field = "--data-dir";
-  else if (env && *env)
-    field = "SPHCUT_DATA_DIR";
+  const std::string field = data_dir_source(o);
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InvalidArgument(field, "'" + dir + "' exists and is not a directory");
   if ((!o.run_jobs || o.names_a_job) && !o.data_dir.empty() && !fs::exists(fs::path(dir) / "sphcut.db", ec))
     throw NotFound(field + ": no sphcut store in '" + dir + "' (nothing has run there)");
 }
@@ -61,7 +61,12 @@ Session::Session(const SessionOptions& o) {
     so.runner = o.runner;
     so.synthetic_run_ms = 100;
     so.run_jobs = o.run_jobs;
-    host_ = std::make_unique<server::ServiceHost>(so);
+    try {
+      host_ = std::make_unique<server::ServiceHost>(so);
+    } catch (const InvalidArgument& e) {  // the service's own check of the directory, under the user's name for it
+      if (e.field() != "data_dir") throw;
+      throw InvalidArgument(data_dir_source(o), e.message());
+    }
     channel_ = host_->in_process_channel();
   } else {
     channel_ = grpc::CreateChannel(o.server, grpc::InsecureChannelCredentials());

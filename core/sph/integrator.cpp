@@ -92,12 +92,11 @@ void SolverState::sort_by_cell() {
 
 const std::vector<std::uint32_t>& SolverState::tool_particles() {
   const std::size_t n = p.size();
-  if (tool_index_stale || tool_index_build != grid_builds || tool_index_count != n) {
+  if (tool_index_stale || tool_index_build != grid_builds) {
     tool_index.clear();
     for (std::size_t a = 0; a < n; ++a)
       if (p.kind[a] == kRigid) tool_index.push_back(std::uint32_t(a));
     tool_index_build = grid_builds;
-    tool_index_count = n;
     tool_index_stale = false;
   }
   return tool_index;
@@ -317,7 +316,7 @@ double SolverState::step() {
   prm.artificial_stress = opt.artificial_stress_eps > 0;
   prm.artificial_stress_closing = opt.artificial_stress_form == ArtificialStressForm::kClosingPairs;
   prm.xsph_eps = opt.xsph_eps;
-  prm.conduction = opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
+  prm.conduction = conduction_on(opt, mat);
   prm.threads = threads;
   prm.balance = &fused_split;
   prm.renormalise = b_in_pass;
@@ -448,7 +447,7 @@ double SolverState::step() {
   const double hook_contact_power = hooked ? -f_hook.dot(v_tool) - (sums[2] - power_before) : 0.0;
   if (!std::isfinite(a2max) || !std::isfinite(vmax))
     throw NumericalFailure("non-finite acceleration or velocity at step " + std::to_string(steps));
-  double dt = time_step_limit_s(opt, mat, h, c0, vmax, prm.conduction);
+  double dt = time_step_limit_s(opt, mat, h, c0, vmax);
   if (a2max > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(a2max)));
   const double dt_avg = 0.5 * (dt_prev + dt);
 

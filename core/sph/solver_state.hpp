@@ -75,10 +75,9 @@ class SolverState {
   long pass_rows_build = -1;
   // The tool particles' indices in sorted order, for the per-step loops over the tool only (its
   // pressure, stress terms, force and contact power had each scanned every particle, serially).
-  // Rebuilt after a sort, a change of count, or a caller's access to the particles.
+  // Rebuilt after a cell sort (a changed count sorts too) or a caller's access to the particles.
   std::vector<std::uint32_t> tool_index;
   long tool_index_build = -1;
-  std::size_t tool_index_count = 0;
   bool tool_index_stale = true;
   BalancedBlocks renorm_split, fused_split, update_split;  // per-loop thread splits, balanced by time
   QuadraticScratch quadratic;  // weights of the opt-in second-order gradient

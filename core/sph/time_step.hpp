@@ -9,15 +9,20 @@
 
 namespace sphcut::sph {
 
+/// Whether the solver conducts heat: asked for, and a material that conducts.
+inline bool conduction_on(const SolverOptions& opt, const Material& mat) {
+  return opt.heat_conduction && mat.conductivity_w_per_m_k > 0;
+}
+
 /// CFL on the wave speed plus the fastest particle, halved with the second-order gradient (its
 /// stiffer one-sided surface weights: the plate is stable at cfl 0.15, not 0.2); the explicit
 /// diffusion limit when conduction is on (binding only for very fine or very conductive cases);
 /// max_dt. The integrator also bounds dt by its acceleration limit.
 inline double time_step_limit_s(const SolverOptions& opt, const Material& mat, double h_m, double c0_m_per_s,
-                                double vmax_m_per_s, bool conduction) {
+                                double vmax_m_per_s) {
   double dt = opt.cfl * h_m / (c0_m_per_s + vmax_m_per_s);
   if (opt.second_order_gradient) dt *= 0.5;
-  if (conduction) dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h_m * h_m / mat.conductivity_w_per_m_k);
+  if (conduction_on(opt, mat)) dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h_m * h_m / mat.conductivity_w_per_m_k);
   return std::min(dt, opt.max_dt_s);
 }
 

@@ -18,19 +18,12 @@ namespace sphcut::sph {
 namespace {
 
 /// The largest time step the run's solver can take: its limit (time_step.hpp) with every particle
-/// at rest, as speeds and accelerations only shrink it. 0 when the material does not resolve
-/// (validate leaves that to the run's NotFound).
+/// at rest, as speeds and accelerations only shrink it.
 double largest_dt_s(const OrthogonalSpec& s) {
-  Material m;
-  try {
-    m = simulated_material(s);
-  } catch (const NotFound&) {
-    return 0;
-  }
+  const Material m = simulated_material(s);  // validate() has resolved the library name already
   const SolverOptions opt = simulated_solver_options(s);
   const double h = opt.h_over_dx * s.feed_um * 1e-6 / s.particles_per_feed;
-  return time_step_limit_s(opt, m, h, m.sound_speed_m_per_s(), 0.0,
-                           opt.heat_conduction && m.conductivity_w_per_m_k > 0);  // as the integrator's
+  return time_step_limit_s(opt, m, h, m.sound_speed_m_per_s(), 0.0);  // as the integrator's
 }
 const char* kernel_name(KernelKind k) { return k == KernelKind::kCubicSpline ? "cubic" : "wendland"; }
 
