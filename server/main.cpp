@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
     spdlog::info("signal {} received, shutting down", received);
     host.shutdown();
   } catch (const sphcut::InvalidArgument& e) {  // the options' checks: bad input, named as typed
-    std::cerr << "sphcutd: invalid argument " << sphcut::cli::dashed_flag(e.field()) << ": " << e.message() << "\n";
+    std::cerr << "sphcutd: invalid argument " << sphcut::cli::dashed_flag(e.field()) << ": " << e.message()
+              << "\n";
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("sphcutd: {}", e.what());

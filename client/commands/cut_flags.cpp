@@ -102,7 +102,6 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
 }
 
 std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
-
   // The SolverSettings fields that are flags of their own; the rest are --solver keys.
   static const char* const kFlagFields[] = {
       "particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale",

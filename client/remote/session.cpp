@@ -63,7 +63,7 @@ Session::Session(const SessionOptions& o) {
     so.run_jobs = o.run_jobs;
     try {
       host_ = std::make_unique<server::ServiceHost>(so);
-    } catch (const InvalidArgument& e) {  // the service's own check of the directory, under the user's name for it
+    } catch (const InvalidArgument& e) {  // the service's check of the directory, under the user's name
       if (e.field() != "data_dir") throw;
       throw InvalidArgument(data_dir_source(o), e.message());
     }

@@ -22,7 +22,8 @@ inline double time_step_limit_s(const SolverOptions& opt, const Material& mat, d
                                 double vmax_m_per_s) {
   double dt = opt.cfl * h_m / (c0_m_per_s + vmax_m_per_s);
   if (opt.second_order_gradient) dt *= 0.5;
-  if (conduction_on(opt, mat)) dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h_m * h_m / mat.conductivity_w_per_m_k);
+  if (conduction_on(opt, mat))
+    dt = std::min(dt, 0.1 * mat.density_kg_m3 * mat.cp_j_per_kg_k * h_m * h_m / mat.conductivity_w_per_m_k);
   return std::min(dt, opt.max_dt_s);
 }
 
