@@ -9,13 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/coeff/orthogonal_fit.hpp"
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
-#include "server/material_convert.hpp"
-
-#include "core/coeff/orthogonal_fit.hpp"
 #include "core/sph/cutting/realisation.hpp"
+#include "core/study/characterisation.hpp"
 #include "core/study/ensemble_fit.hpp"
+#include "server/material_convert.hpp"
 
 namespace sphcut::server {
 namespace {
@@ -105,6 +105,8 @@ v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_u
   run.set_feed_um(feed_um);
   run.set_speed_m_per_s(characterization_speed_m_per_s(spec));
   *run.mutable_solver() = spec.solver();
+  if (spec.solver().particles_per_feed() == 0)  // a characterisation's own default resolution
+    run.mutable_solver()->set_particles_per_feed(study::kCharacterisationParticlesPerFeed);
   run.mutable_solver()->set_realisation_seed(spec.solver().realisation_seed() + realisation);
   return run;
 }

@@ -83,6 +83,7 @@ void apply_settings(const v1::SolverSettings& p, sph::OrthogonalSpec& s) {
   s.tool_backstop_dx = p.tool_backstop_dx();
   s.penetration_stop_dx = p.penetration_stop_dx();
   if (p.has_wall_friction()) s.wall_friction = p.wall_friction();
+  s.sticking_wall = p.sticking_wall();
   if (!p.wall_friction_faces().empty()) s.wall_friction_faces = p.wall_friction_faces();
   if (!p.velocity_scale_thermal().empty()) s.velocity_scale_thermal = p.velocity_scale_thermal();
   if (!p.conduction().empty()) s.conduction = p.conduction();
@@ -104,11 +105,14 @@ const std::map<std::string, std::string>& field_paths() {
         {"jc.eps_rate0_per_s", "custom_material.reference_strain_rate_per_s"}};
     for (const char* f : {"rake_deg", "clearance_deg", "edge_radius_um", "wear_land_um", "wear_angle_deg"})
       m[f] = std::string("edge.") + f;
+    // clang-format off
     for (const char* f :
-         {"particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale", "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction", "wall_friction_faces",
-          "threads", "max_steps", "realisation_seed", "steady_stop_tol", "active_zone_feeds", "conduction",
-          "velocity_scale_thermal"})
+         {"particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale",
+          "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction",
+          "wall_friction_faces", "sticking_wall", "threads", "max_steps", "realisation_seed", "steady_stop_tol",
+          "active_zone_feeds", "conduction", "velocity_scale_thermal"})
       m[f] = std::string("solver.") + f;
+    // clang-format on
     for (const char* f : {"youngs_pa", "poisson", "density_kg_m3", "cp_j_per_kg_k", "conductivity_w_per_m_k",
                           "taylor_quinney"})
       m[f] = std::string("custom_material.") + f;
@@ -174,6 +178,7 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
   p.set_tool_backstop_dx(s.tool_backstop_dx);
   p.set_penetration_stop_dx(s.penetration_stop_dx);
   if (s.wall_friction) p.set_wall_friction(*s.wall_friction);
+  p.set_sticking_wall(s.sticking_wall);
   if (s.wall_friction_faces != d.wall_friction_faces) p.set_wall_friction_faces(s.wall_friction_faces);
   p.set_steady_stop_tol(s.steady_stop_tol);
   p.set_active_zone_feeds(s.active_zone_feeds);

@@ -64,7 +64,7 @@ class SphRunner final : public OrthogonalRunner {
       face->set_fc_n_per_mm(f.fc_n_per_mm);
       face->set_ft_n_per_mm(f.ft_n_per_mm);
     }
-    if (core.wall_friction) {
+    if (sph::wall_friction_in_effect(core)) {
       auto* wall = out.mutable_wall_friction();
       wall->set_bounded_particles(static_cast<std::int64_t>(r.wall_bounded_particles));
       wall->set_slipping_per_step(r.wall_slipping_per_step);

@@ -16,6 +16,7 @@
 #include "client/remote/session.hpp"
 #include "core/common/error.hpp"
 #include "core/io/output_path.hpp"
+#include "core/study/characterisation.hpp"
 
 namespace sphcut::cli {
 namespace {
@@ -25,7 +26,7 @@ struct CharacterizeOptions {
   CutFlags cut;
   std::string feeds_um = "50,200,250", request_id, format = "table", plot;
   bool detach = false;
-  int realisations = 3;  // one run per feed fits beta_a anywhere in 14-33 deg (session 9): an ensemble by default
+  int realisations = study::kCharacterisationRealisations;  // one run per feed is one chaotic sample
 };
 
 void run_characterize(const CharacterizeOptions& o) {

@@ -39,6 +39,7 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_tool_backstop_dx(f.tool_backstop_dx);
   s->set_penetration_stop_dx(f.penetration_stop_dx);
   if (f.wall_friction) s->set_wall_friction(*f.wall_friction);
+  s->set_sticking_wall(f.sticking_wall);
   s->set_wall_friction_faces(f.wall_friction_faces);
   s->set_kernel(f.kernel);
   s->set_velocity_scale_thermal(f.velocity_scale_thermal);
@@ -90,9 +91,10 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--penetration-stop-dx", f.penetration_stop_dx,
                   "particle contact: particles deeper than this many dx inside the tool cannot move further in "
                   "(0 = off)");
-  cmd->add_option_function<double>(
-      "--wall-friction", [&f](const double& mu) { f.wall_friction = mu; },
-      "particle contact: Coulomb bound mu on the tool wall's traction, [0, 2] (default: off, the sticking wall)");
+  cmd->add_option_function<std::string>(
+      "--wall-friction",
+      [&f](const std::string& word) { apply_wall_friction_word(word, f.wall_friction, f.sticking_wall); },
+      kWallFrictionHelp);
   cmd->add_option("--wall-friction-faces", f.wall_friction_faces,
                   "where --wall-friction acts: flank (wear land + clearance face; default) | all");
   cmd->add_option("--kernel", f.kernel, "cubic | wendland");
@@ -123,6 +125,7 @@ std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
   if (field.rfind("edge.", 0) == 0) return dashed_flag(field.substr(5));
   if (field.rfind("solver.", 0) == 0) {
     const std::string key = field.substr(7);
+    if (key == "sticking_wall") return "--wall-friction";  // its word 'sticking'
     for (const char* f : kFlagFields)
       if (key == f) return dashed_flag(key);
     return "--solver " + key;

@@ -21,7 +21,8 @@ struct CutFlags {
   double workpiece_margin_um = 0, workpiece_depth_um = 0, tool_backstop_dx = 0, penetration_stop_dx = 0;
   std::string contact, kernel, eos;
   double friction = 0;
-  std::optional<double> wall_friction;             // unset = off (the sticking wall)
+  std::optional<double> wall_friction;             // unset = the server's default (0.5 on the flank)
+  bool sticking_wall = false;                      // --wall-friction sticking
   std::string wall_friction_faces;                 // "" = flank
   std::string velocity_scale_thermal, conduction;  // "" = the server's default (consistent, auto)
   double steady_stop_tol = 0, active_zone_feeds = 0;

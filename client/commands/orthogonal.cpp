@@ -3,14 +3,14 @@
 // --server, the same run as a job on a sphcutd.
 //   sphcut orthogonal run --material Al6061-T6 --feed-um 250 --rake-deg 5 --clearance-deg 7
 //     --edge-radius-um 25 --speed-m-per-s 10 --out run.h5 --png chip.png --format json
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "client/cli_support.hpp"
@@ -18,6 +18,7 @@
 #include "client/commands/orthogonal_remote.hpp"
 #include "client/commands/solver_flag.hpp"
 #include "client/flag_name.hpp"
+#include "core/common/decimal_number.hpp"
 #include "core/common/error.hpp"
 #include "core/io/output_path.hpp"
 #include "core/io/progress.hpp"
@@ -51,6 +52,7 @@ std::string flag_for(const std::string& field) {
   if (field == "cp_j_per_kg_k") return "--cp";
   if (field == "conductivity_w_per_m_k") return "--conductivity";
   if (field == "material") return "--material";
+  if (field == "sticking_wall") return "--wall-friction";  // its word 'sticking'
   if (field == "mg_s") return "--hugoniot-s";
   if (field == "mg_gamma0") return "--gruneisen-gamma0";
   if (field.rfind("--", 0) == 0) return field;
@@ -512,11 +514,23 @@ void add_eos_and_penetration_flags(CLI::App* cmd, sph::OrthogonalSpec& s) {
       ->capture_default_str();
 }
 
+void apply_wall_friction_word(const std::string& word, std::optional<double>& mu, bool& sticking) {
+  if (word == "sticking") {
+    sticking = true, mu.reset();
+    return;
+  }
+  const auto v = parse_decimal(word);
+  if (!v)
+    throw InvalidArgument("--wall-friction",
+                          "must be a Coulomb coefficient in [0, 2] or 'sticking', got '" + word + "'");
+  mu = *v, sticking = false;
+}
+
 void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& s) {
-  cmd->add_option_function<double>(
-      "--wall-friction", [&s](const double& mu) { s.wall_friction = mu; },
-      "particle contact: Coulomb bound mu on the tool wall's traction (|tau| <= mu p; the wall lets go where it "
-      "would pull), [0, 2] (default: off, the sticking wall)");
+  cmd->add_option_function<std::string>(
+      "--wall-friction",
+      [&s](const std::string& word) { apply_wall_friction_word(word, s.wall_friction, s.sticking_wall); },
+      kWallFrictionHelp);
   cmd->add_option("--wall-friction-faces", s.wall_friction_faces,
                   "where --wall-friction acts: flank (wear land + clearance face) | all")
       ->capture_default_str();

@@ -35,7 +35,17 @@ void add_whole_number_flag(CLI::App* cmd, const std::string& flag, double lo, do
 /// and refused by name unless an integer in [1, 1e12]; `set` receives it. Defined in orthogonal.cpp.
 void add_max_steps_flag(CLI::App* cmd, std::function<void(long)> set);
 
-/// Adds --wall-friction MU (sets spec.wall_friction; unset: the sticking wall) and
+/// --wall-friction's help, the same on every command that has it.
+inline constexpr const char* kWallFrictionHelp =
+    "particle contact: the tool wall's friction, MU in [0, 2] (a Coulomb bound |tau| <= MU p on "
+    "--wall-friction-faces; the wall lets go where it would pull) or 'sticking' (no bound: the material's "
+    "shear stress on every face, whose flank drag goes as the spacing) (default: 0.5 on the flank)";
+
+/// --wall-friction's word: "sticking" (sets `sticking`, clears `mu`) or a decimal MU (its range is the
+/// core's check). Anything else is refused naming --wall-friction. Defined in orthogonal.cpp.
+void apply_wall_friction_word(const std::string& word, std::optional<double>& mu, bool& sticking);
+
+/// Adds --wall-friction MU|sticking (spec.wall_friction, spec.sticking_wall; unset: 0.5 on the flank) and
 /// --wall-friction-faces to a command that runs in process (orthogonal run, the studies).
 /// Defined in orthogonal.cpp.
 void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& spec);

@@ -79,6 +79,7 @@ void print_progress(const char* what, const std::string& line) { std::fprintf(st
 std::string study_flag_for(const std::string& field, const std::map<std::string, std::string>& renamed) {
   if (const auto it = renamed.find(field); it != renamed.end()) return it->second;
   if (field == "material" || field == "material_name") return "--material";
+  if (field == "sticking_wall") return "--wall-friction";  // its word 'sticking'
   if (field.rfind("solver.", 0) == 0) return "--solver " + field.substr(7);
   if (field.rfind("--", 0) == 0) return field;
   return dashed_flag(field);
@@ -246,9 +247,13 @@ struct SkipsOptions {
 };
 
 struct CharacterisationOptions {
-  sph::OrthogonalSpec spec = study::seed_characterisation_spec();
+  sph::OrthogonalSpec spec = [] {
+    auto s = study::seed_characterisation_spec();
+    s.particles_per_feed = study::kCharacterisationParticlesPerFeed;
+    return s;
+  }();
   std::string feeds = "50,200,250", solver, format = "table", fit_forces = "total", plot;
-  int realisations = 1, threads = 0;
+  int realisations = study::kCharacterisationRealisations, threads = 0;
 };
 
 void run_characterisation_command(const CharacterisationOptions& o) {

@@ -54,6 +54,14 @@ struct CharacterisationOptions {
   std::string fit_forces = "total";
 };
 
+/// A characterisation's default resolution and ensemble (`sphcut characterize`, `study
+/// characterisation`, the API's CharacterizeSpec without particles_per_feed): with the flank's
+/// default Coulomb bound, the seed's Table 3 forces and chips at 9 per feed sit within 5 % of 13.5
+/// per feed, and 3 feeds x 2 realisations take 274 s on 2 cores (core/study/README.md, session 23).
+/// At 6 per feed Ft at 250 um is 12 % off.
+inline constexpr double kCharacterisationParticlesPerFeed = 9;
+inline constexpr int kCharacterisationRealisations = 2;
+
 /// The seed's Table 3 case: AA7075-T6, rake 0, clearance 7, edge radius 20 um, 10 m/s.
 sph::OrthogonalSpec seed_characterisation_spec();
 

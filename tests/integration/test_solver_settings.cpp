@@ -63,6 +63,7 @@ v1::SolverSettings all_options_changed() {
   // these settings clears them (without_wall_friction)
   s.set_wall_friction(0.3);
   s.set_wall_friction_faces("all");
+  s.set_sticking_wall(true);  // contradicts wall_friction: each is keyed alone below
   return s;
 }
 
@@ -71,6 +72,7 @@ v1::SolverSettings all_options_changed() {
 v1::SolverSettings without_wall_friction(v1::SolverSettings s) {
   s.clear_wall_friction();
   s.clear_wall_friction_faces();
+  s.clear_sticking_wall();
   return s;
 }
 
@@ -117,8 +119,9 @@ class SolverSettingsTest : public ::testing::Test {
   std::unique_ptr<ServerProcess> server_;
 };
 
-// Wall friction (a presence field: 0 = frictionless is a value) reaches the run's settings, and an
-// unset one stays out of them (the cache key of runs without it is unchanged).
+// Wall friction (a presence field: 0 = frictionless is a value) reaches the run's settings; an
+// unset one is the default bound, and the sticking wall stays out of them (the cache key of the
+// runs made before the bound became the default is unchanged).
 TEST_F(SolverSettingsTest, WallFrictionRoundTripsIntoTheRunsSettings) {
   v1::OrthogonalSpec spec = orthogonal_spec(100);
   spec.mutable_solver()->set_wall_friction(0);
@@ -126,7 +129,18 @@ TEST_F(SolverSettingsTest, WallFrictionRoundTripsIntoTheRunsSettings) {
   const nlohmann::json got = run_settings(spec)["spec"];
   EXPECT_EQ(got["wall_friction"], 0.0);
   EXPECT_EQ(got["wall_friction_faces"], "all");
-  EXPECT_FALSE(run_settings(orthogonal_spec(100))["spec"].contains("wall_friction"));
+  const nlohmann::json plain = run_settings(orthogonal_spec(100));
+  EXPECT_EQ(plain["spec"]["wall_friction"], sph::kDefaultWallFriction);
+  EXPECT_EQ(plain["spec"]["wall_friction_faces"], "flank");
+  v1::OrthogonalSpec sticking = orthogonal_spec(100);
+  sticking.mutable_solver()->set_sticking_wall(true);
+  const nlohmann::json stuck = run_settings(sticking);
+  EXPECT_FALSE(stuck["spec"].contains("wall_friction"));
+  sticking.mutable_solver()->set_wall_friction(0.5);
+  v1::Job job;
+  const grpc::Status s = create(sticking, &job);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(s.error_message().rfind("solver.wall_friction: ", 0), 0u) << s.error_message();
 }
 
 TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {

@@ -33,7 +33,7 @@ TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
   sph::OrthogonalSpec s = study::seed_characterisation_spec();
   s.velocity_scale = validation::validation_velocity_scale();
   s.velocity_scale_thermal = "consistent";
-  s.particles_per_feed = validation::validation_particles_per_feed(6);  // sphcut characterize's default
+  s.particles_per_feed = validation::validation_particles_per_feed(study::kCharacterisationParticlesPerFeed);
   s.solver = validation::validation_solver_options();
   // Each feed an ensemble of seeded realisations (Ft's sd is ~20 % of its mean per run), the fit on
   // the mean forces, its error from the spread of the per-realisation fits.

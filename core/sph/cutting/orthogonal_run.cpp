@@ -102,28 +102,40 @@ double effective_edge_radius_um(const OrthogonalSpec& spec, const SceneLayout& s
   return spec.contact == "particles" ? std::max(spec.edge_radius_um, 0.5 * s.dx_m * 1e6) : spec.edge_radius_um;
 }
 
+// What holds the material at the tool, as the run has it (the spec leaves the default bound implicit).
+std::string tool_wall_name(const OrthogonalSpec& spec) {
+  if (spec.contact != "particles") return "analytic surface (penalty contact)";
+  if (const auto mu = wall_friction_in_effect(spec))
+    return "coulomb mu " + format_number(*mu) + " on " +
+           (spec.wall_friction_faces == "all" ? "all faces" : "the flank");
+  if (!spec.solver.tool_stress_from_material) return "particles without borrowed stress";
+  return spec.solver.tool_shear_from_material ? "sticking" : "slipping";
+}
+
 std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const SceneLayout& s,
                           double v_sim, const Solver& solver, double end_time_s) {
   nlohmann::json j;
   j["spec"] = nlohmann::json::parse(canonical_json(spec));
-  j["derived"] = {{"dx_um", s.dx_m * 1e6},
-                  {"edge_radius_over_dx", edge_radius_over_dx(spec, s)},
-                  {"effective_edge_radius_um", effective_edge_radius_um(spec, s)},
-                  {"h_um", solver.h_m() * 1e6},
-                  {"simulated_speed_m_per_s", v_sim},
-                  {"velocity_scale", spec.velocity_scale},
-                  {"mass_scale", spec.mass_scale},
-                  {"simulated_density_kg_m3", mat.density_kg_m3},
-                  {"sound_speed_m_per_s", mat.sound_speed_m_per_s()},
-                  {"cut_length_mm", s.cut_length_m * 1e3},
-                  {"workpiece_length_mm", s.workpiece_length_m * 1e3},
-                  {"workpiece_height_mm", s.workpiece_height_m * 1e3},
-                  {"end_time_us", end_time_s * 1e6},
-                  {"av_heating_fraction", solver.options().av_heating_fraction},
-                  {"threads", spec.threads},
-                  {"max_steps", spec.max_steps},
-                  {"minimum_steps", minimum_steps(spec)},
-                  {"force_convention", "force on the tool; tool moves along -x; Fc = +x, Ft = +y; per mm width"}};
+  j["derived"] = {
+      {"dx_um", s.dx_m * 1e6},
+      {"edge_radius_over_dx", edge_radius_over_dx(spec, s)},
+      {"effective_edge_radius_um", effective_edge_radius_um(spec, s)},
+      {"tool_wall", tool_wall_name(spec)},
+      {"h_um", solver.h_m() * 1e6},
+      {"simulated_speed_m_per_s", v_sim},
+      {"velocity_scale", spec.velocity_scale},
+      {"mass_scale", spec.mass_scale},
+      {"simulated_density_kg_m3", mat.density_kg_m3},
+      {"sound_speed_m_per_s", mat.sound_speed_m_per_s()},
+      {"cut_length_mm", s.cut_length_m * 1e3},
+      {"workpiece_length_mm", s.workpiece_length_m * 1e3},
+      {"workpiece_height_mm", s.workpiece_height_m * 1e3},
+      {"end_time_us", end_time_s * 1e6},
+      {"av_heating_fraction", solver.options().av_heating_fraction},
+      {"threads", spec.threads},
+      {"max_steps", spec.max_steps},
+      {"minimum_steps", minimum_steps(spec)},
+      {"force_convention", "force on the tool; tool moves along -x; Fc = +x, Ft = +y; per mm width"}};
   return j.dump();
 }
 
@@ -222,10 +234,11 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   }
 
   std::size_t wall_bounded = 0;
-  if (spec.wall_friction) {
+  const std::optional<double> wall_mu = wall_friction_in_effect(spec);
+  if (wall_mu) {
     auto normals = wall_friction_normals(spec, tool, solver.particles(), tool_position_m(scene, v_sim, solver.time_s()));
     for (const auto& nrm : normals) wall_bounded += nrm.squaredNorm() > 0;
-    solver.set_tool_wall_friction(std::move(normals), *spec.wall_friction);
+    solver.set_tool_wall_friction(std::move(normals), *wall_mu);
   }
   if (spec.active_zone_feeds > 0) solver.set_freeze_rule(active_zone_rule(spec, scene, v_sim));
 
@@ -410,7 +423,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.energy = solver.energy();
   r.energy_imbalance = r.energy.imbalance;
   r.retired_particles = strays.retired();
-  if (spec.wall_friction) {
+  if (wall_mu) {
     const double steps_run = double(std::max(1L, solver.steps() - steps0));
     r.wall_bounded_particles = wall_bounded;
     r.wall_slipping_per_step = double(solver.wall_slip_particle_steps()) / steps_run;

@@ -114,10 +114,20 @@ void validate(const OrthogonalSpec& s) {
     if (s.solver.second_order_gradient)
       throw InvalidArgument("wall_friction", "not with solver.second_order_gradient (its forces are not pair terms)");
   }
+  if (s.sticking_wall) {
+    if (s.wall_friction)
+      throw InvalidArgument("wall_friction",
+                            "a Coulomb bound contradicts the sticking wall: give one of them");
+    if (s.contact != "particles")
+      throw InvalidArgument("sticking_wall",
+                            "the sticking wall is the tool particles': only with --contact particles");
+  }
   if (s.wall_friction_faces != "flank" && s.wall_friction_faces != "all")
     throw InvalidArgument("wall_friction_faces", "must be 'flank' or 'all', got '" + s.wall_friction_faces + "'");
-  if (!s.wall_friction && s.wall_friction_faces != "flank")
-    throw InvalidArgument("wall_friction_faces", "needs a friction coefficient for the wall too");
+  if (!wall_friction_in_effect(s) && s.wall_friction_faces != "flank")
+    throw InvalidArgument("wall_friction_faces",
+                          "needs a Coulomb bound on the wall (not with the sticking wall, "
+                          "the penalty contact or a wall without borrowed stress)");
   require_in_range("threads", s.threads, 0, 256);
   require_in_range("max_steps", double(s.max_steps), 1, 1e12);
   if (s.realisation_seed < 0)  // the integer bound in full: require_in_range prints 2.14748e+09
@@ -248,10 +258,17 @@ std::shared_ptr<PenetrationStop> penetration_stop(const OrthogonalSpec& spec, co
                                            Eigen::Vector2d(-tool_speed_m_per_s, 0));
 }
 
+std::optional<double> wall_friction_in_effect(const OrthogonalSpec& spec) {
+  if (spec.sticking_wall || spec.contact != "particles") return std::nullopt;
+  if (spec.wall_friction) return spec.wall_friction;
+  if (!spec.solver.tool_stress_from_material || spec.solver.second_order_gradient) return std::nullopt;
+  return kDefaultWallFriction;
+}
+
 std::vector<Eigen::Vector2d> wall_friction_normals(const OrthogonalSpec& spec, const ToolProfile& tool,
                                                    const ParticleSet& ps, const Eigen::Vector2d& origin) {
   std::vector<Eigen::Vector2d> normals;
-  if (!spec.wall_friction) return normals;
+  if (!wall_friction_in_effect(spec)) return normals;
   const bool all = spec.wall_friction_faces == "all";
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kTool)) continue;
@@ -289,8 +306,10 @@ std::string canonical_json(const OrthogonalSpec& s) {
   if (s.workpiece_depth_um > 0) j["workpiece_depth_um"] = s.workpiece_depth_um;
   if (s.tool_backstop_dx > 0) j["tool_backstop_dx"] = s.tool_backstop_dx;
   if (s.penetration_stop_dx > 0) j["penetration_stop_dx"] = s.penetration_stop_dx;
-  if (s.wall_friction) {
-    j["wall_friction"] = *s.wall_friction;
+  // The wall in effect: a sticking wall keeps the key it had before the bound became the default,
+  // and the default bound shares one with the same mu given explicitly.
+  if (const auto mu = wall_friction_in_effect(s)) {
+    j["wall_friction"] = *mu;
     j["wall_friction_faces"] = s.wall_friction_faces;
   }
   j["contact"] = s.contact;

@@ -53,9 +53,12 @@ struct OrthogonalSpec {
                                            ///< inward velocity relative to the tool is removed, an inelastic
                                            ///< impact booked in the ledger; penetration_stop.hpp), [0, 1]; 0 = off
   /// "particles" only: a Coulomb bound mu on the tool particles' wall traction (|tau| <= mu p, and
-  /// the wall lets go where it would pull; tool_wall_friction.hpp), [0, 2]; unset = the sticking
-  /// wall. Needs solver.tool_stress_from_material (the default).
+  /// the wall lets go where it would pull; tool_wall_friction.hpp), [0, 2]; unset = the default,
+  /// kDefaultWallFriction on the flank (wall_friction_in_effect). Needs solver.tool_stress_from_material.
   std::optional<double> wall_friction;
+  /// "particles" only: the wall sticks on every face, unbounded (the default of sessions 12-22: its
+  /// flank drags a particle layer whose force goes as dx; core/sph/cutting/README.md, session 23).
+  bool sticking_wall = false;
   std::string wall_friction_faces = "flank";  ///< where it acts: "flank" (wear land + clearance face) | "all"
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
   /// Step budget, [1, 1e12]: validate() refuses a cut whose minimum_steps() exceed it (a slow speed
@@ -85,6 +88,18 @@ struct OrthogonalSpec {
   /// metals at large K (copper x100 at 8 um spacing is about the acoustic step).
   std::string velocity_scale_thermal = "consistent";
 };
+
+/// The flank's Coulomb coefficient when none is given. On the flank the sticking wall carries a
+/// one-spacing layer of material along with the tool, whose drag is a first-order resolution error
+/// (core/sph/cutting/README.md, sessions 14-17); bounded, the forces at 9 particles per feed are
+/// the sticking wall's dx -> 0 limit (session 23). 0.5: carbide on aluminium and titanium, 0.3-0.6.
+inline constexpr double kDefaultWallFriction = 0.5;
+
+/// The wall's Coulomb coefficient the run uses: wall_friction when given; else, for the particle
+/// contact whose wall borrows the material's stress as pair terms, kDefaultWallFriction; none for
+/// the sticking wall, the penalty contact, a wall without borrowed stress and the second-order
+/// gradient (whose forces are not pair terms).
+std::optional<double> wall_friction_in_effect(const OrthogonalSpec& spec);
 
 /// Conduction is computed in "auto" mode when the real v h rho cp / k is below this: at higher
 /// Péclet numbers heat is carried out of the shear zone by the material faster than it diffuses.

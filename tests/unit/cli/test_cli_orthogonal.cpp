@@ -75,7 +75,10 @@ TEST(CliOrthogonal, RunControlAndLawFlagsAreRefusedByNameBeforeAnyProgress) {
       {"--png-field bogus", "--png-field: must be von_mises, eps_p or temperature, got 'bogus'"},
       {"--png-field eps_p", "--png-field: colours the --png picture: give --png too"},
       {"--wear-angle-deg 5", "--wear-angle-deg: is the angle of a wear land: give the land's length too"},
-      {"--wall-friction-faces all", "--wall-friction-faces: needs a friction coefficient for the wall too"},
+      {"--wall-friction sticking --wall-friction-faces all",
+       "--wall-friction-faces: needs a Coulomb bound on the wall"},
+      {"--wall-friction 0.5x",
+       "--wall-friction: must be a Coulomb coefficient in [0, 2] or 'sticking', got '0.5x'"},
       {"--conduction off --solver heat_conduction=1",
        "--solver heat_conduction: contradicts --conduction off"},
       {"--server localhost:99999",
@@ -290,10 +293,23 @@ TEST(CliOrthogonal, WallFrictionReachesTheSpecAndReportsItsWall) {
   ASSERT_TRUE(j.contains("wall_friction"));
   EXPECT_GT(j["wall_friction"]["bounded_particles"].get<double>(), 0);
   EXPECT_GE(j["wall_friction"]["slipping_per_step"].get<double>(), j["wall_friction"]["released_per_step"].get<double>());
+  // the default: 0.5 on the flank, reported as such
   const CliResult plain = run_sphcut(kTinyCut + "--format json");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
-  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("wall_friction"));
+  const auto p = nlohmann::json::parse(plain.out);
+  EXPECT_EQ(p["settings"]["spec"]["wall_friction"], 0.5);
+  EXPECT_EQ(p["settings"]["derived"]["tool_wall"], "coulomb mu 0.5 on the flank");
+  EXPECT_GT(p["wall_friction"]["bounded_particles"].get<double>(), 0);
+  // the sticking wall: no bound, none reported
+  const CliResult stick = run_sphcut(kTinyCut + "--wall-friction sticking --format json");
+  ASSERT_EQ(stick.exit_code, 0) << stick.err;
+  const auto s = nlohmann::json::parse(stick.out);
+  EXPECT_FALSE(s.contains("wall_friction"));
+  EXPECT_FALSE(s["settings"]["spec"].contains("wall_friction"));
+  EXPECT_EQ(s["settings"]["derived"]["tool_wall"], "sticking");
   expect_refused_by_name("--wall-friction 3", "--wall-friction: must be in [0, 2]");
+  expect_refused_by_name("--contact penalty --wall-friction sticking",
+                         "--wall-friction: the sticking wall is the tool particles'");
   expect_refused_by_name("--contact penalty --wall-friction 0.4", "--wall-friction: bounds the tool particles' wall");
   expect_refused_by_name("--wall-friction 0.4 --wall-friction-faces rake",
                          "--wall-friction-faces: must be 'flank' or 'all'");

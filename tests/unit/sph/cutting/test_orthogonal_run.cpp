@@ -99,12 +99,16 @@ TEST(OrthogonalRun, ToolFaceForcesAddUpToTheToolForce) {
 // The sticking wall drags the flank through the layer that rides on it (a force that falls with
 // the spacing; core/sph/cutting/README.md, sessions 14-17). The Coulomb bound on the flank takes
 // that drag off: the clearance face keeps its pressure, and its cutting-direction force drops
-// inside the friction cone; the ledger stays closed.
+// inside the friction cone; the ledger stays closed. The bound is the default (session 23): the
+// same mu given explicitly is the same run.
 TEST(OrthogonalRun, WallFrictionTakesTheDragOffTheFlankAndKeepsTheLedgerClosed) {
   auto s = coarse_spec();
+  s.sticking_wall = true;
   const auto stick = run_orthogonal(s);
-  s.wall_friction = 0.5;
+  s.sticking_wall = false;
   const auto slip = run_orthogonal(s);
+  s.wall_friction = kDefaultWallFriction;
+  EXPECT_EQ(run_orthogonal(s).fc_n_per_mm, slip.fc_n_per_mm);
   const ToolFaceForce f0 = face_force(stick.tool_faces, ToolFace::kClearanceFace);
   const ToolFaceForce f1 = face_force(slip.tool_faces, ToolFace::kClearanceFace);
   std::printf("clearance face Fc / Ft: sticking %.1f / %.1f, mu 0.5 %.1f / %.1f N/mm; total Fc %.1f / %.1f; "
@@ -157,14 +161,22 @@ TEST(OrthogonalRun, CanonicalJsonIsStableAndSensitive) {
   EXPECT_EQ(canonical_json(a), canonical_json(b));
   b.edge_radius_um = 21;
   EXPECT_NE(canonical_json(a), canonical_json(b));
-  // wall friction: absent from the key when off (cached runs keep theirs), part of it when on
-  EXPECT_EQ(canonical_json(a).find("wall_friction"), std::string::npos);
-  auto c = coarse_spec(), d = coarse_spec();
-  c.wall_friction = 0.5;
-  d.wall_friction = 0.5;
+  // wall friction: the default bound and the same mu given share a key; the sticking wall is absent
+  // from it (the runs cached before the bound became the default keep theirs); mu and faces enter
+  auto c = coarse_spec(), d = coarse_spec(), e = coarse_spec(), stick = coarse_spec();
+  c.wall_friction = kDefaultWallFriction;
+  EXPECT_EQ(canonical_json(a), canonical_json(c));
   d.wall_friction_faces = "all";
-  EXPECT_NE(canonical_json(a), canonical_json(c));
-  EXPECT_NE(canonical_json(c), canonical_json(d));
+  EXPECT_NE(canonical_json(a), canonical_json(d));
+  e.wall_friction = 0.3;
+  EXPECT_NE(canonical_json(a), canonical_json(e));
+  stick.sticking_wall = true;
+  EXPECT_EQ(canonical_json(stick).find("wall_friction"), std::string::npos);
+  EXPECT_NE(canonical_json(a).find("\"wall_friction\":0.5"), std::string::npos);
+  // the penalty contact has no wall to bound: no key
+  auto pen = coarse_spec();
+  pen.contact = "penalty";
+  EXPECT_EQ(canonical_json(pen).find("wall_friction"), std::string::npos);
 }
 
 // Each wall-friction refusal names its field and says why.
@@ -198,8 +210,25 @@ TEST(OrthogonalRun, WallFrictionIsValidatedByName) {
   s.wall_friction_faces = "rake";
   refused(s, "wall_friction_faces", "'flank' or 'all'");
   s = coarse_spec();
-  s.wall_friction_faces = "all";  // the faces without a coefficient
-  refused(s, "wall_friction_faces", "needs a friction coefficient for the wall");
+  s.wall_friction_faces = "all";  // the default bound on every face
+  EXPECT_NO_THROW(validate(s));
+  s.sticking_wall = true;  // the faces without a bound
+  refused(s, "wall_friction_faces", "needs a Coulomb bound on the wall");
+  s = coarse_spec();
+  s.sticking_wall = true;
+  EXPECT_NO_THROW(validate(s));
+  s.wall_friction = 0.5;
+  refused(s, "wall_friction", "contradicts the sticking wall");
+  s = coarse_spec();
+  s.sticking_wall = true;
+  s.contact = "penalty";
+  refused(s, "sticking_wall", "--contact particles");
+  // where the bound cannot act, the default leaves the wall as the options make it
+  s = coarse_spec();
+  s.solver.second_order_gradient = true;
+  EXPECT_FALSE(wall_friction_in_effect(s));
+  s = coarse_spec();
+  EXPECT_EQ(wall_friction_in_effect(s), kDefaultWallFriction);
 }
 
 TEST(OrthogonalRun, CancelThenRestartFinishesTheRunFromTheLastSnapshot) {

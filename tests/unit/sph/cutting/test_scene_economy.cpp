@@ -141,6 +141,10 @@ TEST(ActiveZoneRun, HoldsFarMaterialAndKeepsTheForces) {
   s.particles_per_feed = 3;
   s.threads = 1;
   s.conduction = "off";  // the mechanics only (the real Pe 41.5 would switch conduction on)
+  // The sticking wall, as measured here in sessions 5-9: with the default flank bound (session 23)
+  // the zone's mean hc at this 3-per-feed resolution reads 286 against 359 um (-20 %; Fc +7 %,
+  // Ft +5 %), outside the 15 % below, so the zone stays off by default (core/study/README.md).
+  s.sticking_wall = true;
   // Three seeded realisations each: one pair of runs of this chaotic chip moves by 10-25 % (session
   // 9, seeds 0-5: hc gap -14 to +14 %, Ft gap -24 to +106 %), the means of three far less. Fc is
   // biased: the zone lowers it by 8.5-17 % in every one of those seeds (mean -12 %).
