@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/common/error.hpp"
+#include "core/sph/material.hpp"
 #include "server/characterization.hpp"
 #include "server/job_executor.hpp"
 #include "server/job_queue.hpp"
@@ -91,6 +92,10 @@ grpc::Status CoefficientServiceImpl::ListCoefficientSets(grpc::ServerContext*,
     auto sets = deps_.store.list_coefficient_sets(req->material_name(), req->page_token(), limit + 1);
     const bool more = static_cast<int>(sets.size()) > limit;
     if (more) sets.pop_back();
+    // A material with no set cached that the library lacks is the library's refusal, as in
+    // PredictForces (a set from Fit may name a material outside the library, so the cache is asked first).
+    if (sets.empty() && req->page_token().empty() && !req->material_name().empty())
+      (void)sph::find_material(req->material_name());
     for (auto& s : sets) *out->add_coefficient_sets() = std::move(s);
     if (more) out->set_next_page_token(sets.back().name());
   });

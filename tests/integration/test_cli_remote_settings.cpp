@@ -156,6 +156,18 @@ TEST_F(CliRemoteSettingsTest, MillingFromTheCacheNamesItsFlagsAndTheCommandThatM
   EXPECT_EQ(nlohmann::json::parse(predicted.out).at("fx_n").size(), 360u);
 }
 
+// A material the library lacks is not found (it had listed nothing, exit 0), as milling predict's.
+TEST_F(CliRemoteSettingsTest, CoefficientsListOfAMaterialTheLibraryLacksIsNotFound) {
+  const auto bogus = run_sphcut("coefficients list --material Bogus --server " + server_->address());
+  EXPECT_EQ(bogus.exit_code, 3) << bogus.err;
+  EXPECT_EQ(bogus.err.rfind("error: not found: material 'Bogus' is not in the library; known: ", 0), 0u)
+      << bogus.err;
+  EXPECT_EQ(bogus.out, "");
+  const auto known = run_sphcut("coefficients list --material Ti6Al4V --server " + server_->address());
+  EXPECT_EQ(known.exit_code, 0) << known.err;
+  EXPECT_NE(known.out.find("no coefficient sets cached"), std::string::npos) << known.out;
+}
+
 // Without --material the prediction runs here from the coefficients given: the flags that pick a
 // cached set, or the service and store to ask, had been ignored unsaid (rc 0).
 TEST(CliMillingLocal, FlagsOfTheCachedSetAreRefusedWithoutMaterial) {

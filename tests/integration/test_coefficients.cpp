@@ -292,6 +292,40 @@ TEST(FitEnsemble, RunsWithoutAMeasuredChipDoNotThinTheMeanChip) {
       << set.fit_note();
 }
 
+// Listing the sets of a material the library lacks is the library's refusal (it had been an empty
+// list, exit 0 in the CLI), unless sets are cached under that name (Fit of user data).
+TEST_F(CoefficientsTest, ListingAMaterialTheLibraryLacksIsNotFoundUnlessCached) {
+  const auto list = [&](const std::string& material, v1::ListCoefficientSetsResponse* out) {
+    grpc::ClientContext ctx;
+    v1::ListCoefficientSetsRequest req;
+    req.set_material_name(material);
+    return server_->coefficients().ListCoefficientSets(&ctx, req, out);
+  };
+  v1::ListCoefficientSetsResponse out;
+  const grpc::Status bogus = list("Bogus", &out);
+  EXPECT_EQ(bogus.error_code(), grpc::StatusCode::NOT_FOUND) << bogus.error_message();
+  EXPECT_EQ(bogus.error_message().rfind("material 'Bogus' is not in the library; known: ", 0), 0u)
+      << bogus.error_message();
+  ASSERT_TRUE(list("Ti6Al4V", &out).ok());  // in the library, nothing cached: an empty list
+  EXPECT_EQ(out.coefficient_sets_size(), 0);
+
+  grpc::ClientContext fit_ctx;
+  v1::FitRequest fit;
+  fit.set_material_name("MyAlloy");
+  for (double feed : {50.0, 200.0}) {
+    v1::OrthogonalResult* r = fit.add_samples();
+    r->set_feed_um(feed);
+    r->set_fc_n_per_mm(15 + 1.744 * feed);
+    r->set_ft_n_per_mm(29 + 1.398 * feed);
+    r->set_chip_thickness_um(feed / 0.667);
+  }
+  v1::CoefficientSet set;
+  ASSERT_TRUE(server_->coefficients().Fit(&fit_ctx, fit, &set).ok());
+  v1::ListCoefficientSetsResponse mine;
+  ASSERT_TRUE(list("MyAlloy", &mine).ok());
+  EXPECT_EQ(mine.coefficient_sets_size(), 1);
+}
+
 TEST_F(CoefficientsTest, ListMaterialsHasTheLibrary) {
   grpc::ClientContext ctx;
   v1::ListMaterialsResponse out;
