@@ -110,7 +110,10 @@ v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_u
 }
 
 void validate_characterization(const v1::CharacterizeSpec& spec, const OrthogonalRunner& runner) {
-  const std::set<double> distinct(spec.feeds_um().begin(), spec.feeds_um().end());
+  std::set<double> distinct;
+  for (double feed : spec.feeds_um())  // twice would run, and weigh in the fit, that feed twice
+    if (!distinct.insert(feed).second)
+      throw InvalidArgument("feeds_um", "lists " + format_number(feed) + " um twice: give each feed once");
   if (distinct.size() < 2)
     throw InvalidArgument("feeds_um", "needs at least 2 distinct feeds (um) to fit a line");
   if (spec.realisations() < 0 || spec.realisations() > 1000)

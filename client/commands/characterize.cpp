@@ -35,11 +35,11 @@ void run_characterize(const CharacterizeOptions& o) {
   if (o.detach && !o.plot.empty())
     throw InvalidArgument("--plot", "needs the fitted set: not with --detach (the job is still running)");
   io::require_writable_output("--plot", o.plot);
-  Session session(o.session);
-  v1::CharacterizeRequest req;
+  v1::CharacterizeRequest req;  // the flags read before a store is opened or a server asked
   *req.mutable_spec() = to_characterize_spec(o.cut, parse_distinct_number_list("--feeds-um", o.feeds_um));
   req.mutable_spec()->set_realisations(o.realisations);
   req.set_request_id(o.request_id);
+  Session session(o.session);
   v1::Job job;
   with_cut_flag_names([&] { check(session.coefficients().Characterize(make_context().get(), req, &job)); },
                       /*feeds_list=*/true);

@@ -278,6 +278,14 @@ TEST(CliLocalStore, ReadOnlyCommandsLeaveNoStoreBehindAMistypedDataDir) {
   EXPECT_EQ(nlohmann::json::parse(detached.out).at("state").get<std::string>(), "JOB_STATE_QUEUED");
 }
 
+// The feed list is read before a server is asked (a duplicate had waited 10 s for an unreachable
+// one, then said "cannot connect").
+TEST(CliCharacterize, ADuplicateFeedIsRefusedBeforeAServerIsAsked) {
+  const auto r = run_sphcut("characterize --server 127.0.0.1:1 " + kCut + " --feeds-um 50,50,200");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: invalid argument --feeds-um: lists a value twice in '50,50,200'\n");
+}
+
 TEST(CliCharacterize, PlotDrawsTheFittedSet) {
   const std::filesystem::path root = fresh_data_dir("CliCharacterizePlot");
   const std::string png = (root / "fit.png").string();

@@ -170,6 +170,12 @@ TEST_F(CoefficientsTest, InvalidRequestsNameTheField) {
   characterize(one_feed, &s);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_EQ(s.error_message().rfind("feeds_um", 0), 0u) << s.error_message();
+  // A feed listed twice had been run, and weighed in the fit, twice (the CLI refused it, the API not).
+  v1::CharacterizeSpec twice = seed_characterization();
+  twice.add_feeds_um(200);
+  characterize(twice, &s);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(s.error_message(), "feeds_um: lists 200 um twice: give each feed once");
 
   wait_terminal(server_->jobs(), characterize(seed_characterization()).name());
   v1::PredictForcesRequest bad = table6_request();
