@@ -14,7 +14,13 @@
 namespace sphcut::cli {
 
 std::string default_data_dir() {
-  if (const char* env = std::getenv("SPHCUT_DATA_DIR"); env && *env) return env;
+  if (const char* env = std::getenv("SPHCUT_DATA_DIR")) {
+    if (*env) return env;
+    // Set but empty (a script's unset variable, most likely): the default store would be used unsaid.
+    throw InvalidArgument("SPHCUT_DATA_DIR",
+                          "is set but empty: name a directory, or unset it for the default "
+                          "~/.local/share/sphcut");
+  }
   const char* home = std::getenv("HOME");
   return std::string(home && *home ? home : ".") + "/.local/share/sphcut";
 }

@@ -28,7 +28,7 @@ struct SessionOptions {
   bool names_a_job = false;    // the command acts on a job that must exist (jobs watch)
 };
 
-/// $SPHCUT_DATA_DIR, else $HOME/.local/share/sphcut.
+/// $SPHCUT_DATA_DIR, else $HOME/.local/share/sphcut; InvalidArgument("SPHCUT_DATA_DIR") if set but empty.
 std::string default_data_dir();
 
 /// Adds --server and --data-dir (and hidden --runner) to `cmd`.

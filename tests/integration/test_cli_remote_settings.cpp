@@ -3,9 +3,11 @@
 // sphcutd (synthetic runner), and they come back in the run's settings and the cache key.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -181,6 +183,30 @@ TEST(CliMillingLocal, FlagsOfTheCachedSetAreRefusedWithoutMaterial) {
         << r.err;
   }
   EXPECT_EQ(run_sphcut(kTable6Cut + coefficients).exit_code, 0);
+}
+
+// SPHCUT_DATA_DIR set but empty had meant the default store, unsaid: it is refused by name.
+TEST(CliLocalStore, AnEmptySphcutDataDirIsRefusedByName) {
+  const char* inherited = std::getenv("SPHCUT_DATA_DIR");
+  const std::optional<std::string> saved = inherited ? std::optional<std::string>(inherited) : std::nullopt;
+  ::setenv("SPHCUT_DATA_DIR", "", 1);
+  const auto list = run_sphcut("coefficients list");
+  const auto submit = run_sphcut("jobs submit --runner synthetic " + kCut + " --feed-um 100");
+  const std::string store = fresh_data_dir("CliEmptyDataDir");
+  const auto given =
+      run_sphcut("jobs submit --runner synthetic --data-dir " + store + " " + kCut + " --feed-um 100");
+  if (saved)  // the test process's own value, back as it was
+    ::setenv("SPHCUT_DATA_DIR", saved->c_str(), 1);
+  else
+    ::unsetenv("SPHCUT_DATA_DIR");
+  for (const auto& r : {list, submit}) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(
+        r.err,
+        "error: invalid argument SPHCUT_DATA_DIR: is set but empty: name a directory, or unset it for the "
+        "default ~/.local/share/sphcut\n");
+  }
+  EXPECT_EQ(given.exit_code, 0) << given.err;  // --data-dir wins: the variable is not read
 }
 
 // A coefficient set's name is 'coefficients/' and 16 lowercase hex digits: another is bad input
