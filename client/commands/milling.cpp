@@ -96,6 +96,9 @@ void run_milling_predict(const MillingOptions& options, const std::shared_ptr<vo
     if (!o.orthogonal.empty() || !o.coefficients.empty())  // they would be replaced by the cached set unread
       throw sphcut::InvalidArgument(o.orthogonal.empty() ? "--coefficients" : "--orthogonal",
                             "give the coefficients or --material (its cached SPH-derived set), not both");
+    // The edge the set is looked up by, checked as the service checks it, before the store is opened.
+    require_in_open_range("--rake-deg", cached.rake_deg, -45, 45);
+    require_in_range("--edge-radius-um", cached.edge_radius_um, 0, 1000);
     // placeholder: validated cut, set replaced below
     o.orthogonal = "shear_stress_mpa=1,shear_angle_deg=30,friction_angle_deg=30,rake_deg=0,kte=0,kre=0,kae=0";
     request = to_milling_request(o);

@@ -46,7 +46,8 @@ void add_milling_options(CLI::App* cmd, MillingOptions& o) {
   cmd->add_option("--model", o.model, "analytic | zmap")->capture_default_str();
   cmd->add_option("--angle-step-deg", o.angle_step_deg, "rotation step, in [0.05, 10]")
       ->capture_default_str();
-  cmd->add_option("--zmap-cell-mm", o.zmap_cell_mm, "Z-map cell size, in [0.002, 1]; 0 = R0/200");
+  cmd->add_option("--zmap-cell-mm", o.zmap_cell_mm,
+                  "Z-map cell size, in [0.002, 1]; 0 = R0/200 (--model zmap only)");
   cmd->add_option("--edge-element-mm", o.edge_element_mm,
                   "edge element length, in [0.001, 1]; 0 = model default");
   cmd->add_option("--format", o.format, "table | json | csv")->capture_default_str();
@@ -76,6 +77,10 @@ milling::MillingRequest to_milling_request(const MillingOptions& o) {
         r.spindle_rpm = o.spindle_rpm;
         r.slope_deg = o.slope_deg;
         r.model = milling::parse_model(o.model);
+        // The only Z-map-only flag (--edge-element-mm sets both models' edge elements).
+        if (r.model == milling::MillingModel::kAnalytic && o.zmap_cell_mm != 0)
+          throw InvalidArgument("--zmap-cell-mm",
+                                "applies to --model zmap only (the analytic prediction has no Z-map)");
         r.angle_step_deg = o.angle_step_deg;
         r.zmap_cell_mm = o.zmap_cell_mm;
         r.edge_element_mm = o.edge_element_mm;

@@ -185,6 +185,19 @@ TEST(CliMillingLocal, FlagsOfTheCachedSetAreRefusedWithoutMaterial) {
   EXPECT_EQ(run_sphcut(kTable6Cut + coefficients).exit_code, 0);
 }
 
+// The edge a cached set is looked up by is checked before the store is opened (a store that is
+// not there had been reported first, exit 3, for a --rake-deg no cut has).
+TEST(CliMillingLocal, TheCachedSetsEdgeIsCheckedBeforeTheStore) {
+  for (const auto& [flag, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--rake-deg 1e30", "error: invalid argument --rake-deg: must be in (-45, 45), got 1e+30\n"},
+           {"--edge-radius-um -1",
+            "error: invalid argument --edge-radius-um: must be in [0, 1000], got -1\n"}}) {
+    const auto r = run_sphcut(kTable6Cut + " --material AA7075-T6 --data-dir /nonexistent " + flag);
+    EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.err;
+    EXPECT_EQ(r.err, message) << flag;
+  }
+}
+
 // SPHCUT_DATA_DIR set but empty had meant the default store, unsaid: it is refused by name.
 TEST(CliLocalStore, AnEmptySphcutDataDirIsRefusedByName) {
   const char* inherited = std::getenv("SPHCUT_DATA_DIR");

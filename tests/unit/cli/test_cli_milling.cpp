@@ -106,7 +106,8 @@ TEST(CliMilling, BadInputExitsNonZeroNamingFlagAndRange) {
 }
 
 // Flags that did nothing are refused: a corner radius on a ball, coefficients beside --material
-// (the cached set replaced them unread), a Z-map that would not fit in memory, and coefficients
+// (the cached set replaced them unread), a Z-map cell with the analytic model (ignored), a Z-map
+// that would not fit in memory, and coefficients
 // that overflow the forces (1e308 printed inf and nan) or sum the shear-plane angles past 90 deg.
 TEST(CliMilling, FlagsThatDidNothingOrOverflowAreRefused) {
   const std::vector<std::pair<std::string, std::string>> refused = {
@@ -114,6 +115,9 @@ TEST(CliMilling, FlagsThatDidNothingOrOverflowAreRefused) {
        "--corner-radius-mm: applies to --cutter bull only"},
       {kTable6 + kSeedOrthogonal + "--material AA7075-T6",
        "--orthogonal: give the coefficients or --material"},
+      {kTable6 + kSeedOrthogonal + "--model analytic --zmap-cell-mm 0.05",
+       "--zmap-cell-mm: applies to --model zmap only"},
+      {kTable6 + kSeedOrthogonal + "--zmap-cell-mm 0.05", "--zmap-cell-mm: applies to --model zmap only"},
       {"milling predict --cutter ball --diameter-mm 50 --flutes 2 --helix-deg 30 --feed-per-tooth-mm 0.15 "
        "--axial-depth-mm 15 " +
            kSeedOrthogonal + "--model zmap --zmap-cell-mm 0.002",
@@ -193,7 +197,8 @@ TEST(CliMilling, HelpAndMessagesStateTheSameRange) {
        "--feed-per-tooth-mm: must be in [1e-06, 2]"},
       {table6_with("--axial-depth-mm", "0"), "axial depth ap, in [1e-06, flute length]",
        "--axial-depth-mm: must be in [1e-06, 8]"},
-      {cut + "--zmap-cell-mm 5", "Z-map cell size, in [0.002, 1]", "--zmap-cell-mm: must be in [0.002, 1]"},
+      {cut + "--model zmap --zmap-cell-mm 5", "Z-map cell size, in [0.002, 1]",
+       "--zmap-cell-mm: must be in [0.002, 1]"},
       {cut + "--edge-element-mm 5", "edge element length, in [0.001, 1]",
        "--edge-element-mm: must be in [0.001, 1]"},
       {cut + "--flute-length-mm 1000", "in [0.001, 100 D]", "--flute-length-mm: must be in [0.001, 800]"},
