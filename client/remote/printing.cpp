@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "core/io/progress.hpp"
 
@@ -126,9 +127,16 @@ v1::Job watch_job(Session& session, const std::string& name) {
   v1::WatchJobRequest req;
   req.set_name(name);
   auto stream = session.jobs().WatchJob(&ctx, req);
-  io::ProgressBar bar(name);
   v1::Job job;
-  while (stream->Read(&job)) bar.update(job.progress(), job.progress_note());
+  // A name the service refuses, or no such job, ends the stream before its first job: the error
+  // alone, with no bar drawn for a job that is not there.
+  if (!stream->Read(&job)) {
+    check(stream->Finish());
+    throw std::runtime_error("the service sent no state of " + name);
+  }
+  io::ProgressBar bar(name);
+  do bar.update(job.progress(), job.progress_note());
+  while (stream->Read(&job));
   if (job.state() == v1::JOB_STATE_SUCCEEDED)
     bar.finish();
   else

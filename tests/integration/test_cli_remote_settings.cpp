@@ -170,6 +170,16 @@ TEST_F(CliRemoteSettingsTest, CoefficientsListOfAMaterialTheLibraryLacksIsNotFou
   EXPECT_NE(known.out.find("no coefficient sets cached"), std::string::npos) << known.out;
 }
 
+// Watching a job that is not there is its error alone (a "0.0% failed" progress line had come first).
+TEST_F(CliRemoteSettingsTest, WatchingAJobThatIsNotThereDrawsNoProgress) {
+  const auto malformed = run_sphcut("jobs watch jobs/0 --server " + server_->address());
+  EXPECT_EQ(malformed.exit_code, 2) << malformed.err;
+  EXPECT_EQ(malformed.err.rfind("error: invalid argument name: must be 'jobs/{id}'", 0), 0u) << malformed.err;
+  const auto unknown = run_sphcut("jobs watch jobs/99 --server " + server_->address());
+  EXPECT_EQ(unknown.exit_code, 3) << unknown.err;
+  EXPECT_EQ(unknown.err, "error: not found: no job jobs/99\n");
+}
+
 // Without --material the prediction runs here from the coefficients given: the flags that pick a
 // cached set, or the service and store to ask, had been ignored unsaid (rc 0).
 TEST(CliMillingLocal, FlagsOfTheCachedSetAreRefusedWithoutMaterial) {
