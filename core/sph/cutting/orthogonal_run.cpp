@@ -1,11 +1,11 @@
 #include "core/sph/cutting/orthogonal_run.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
 #include "core/io/output_path.hpp"
@@ -128,18 +128,22 @@ std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const
 }
 
 // The settings of the run file a restart continues, or why the file is not one: a missing file is
-// not found, as before any check; one that is not HDF5 or holds no run's settings is bad input.
+// not found, as before any check; one that is not HDF5 or holds no run's settings is bad input,
+// said without the HDF5 library's text (a user gave a path, not a call stack).
 nlohmann::json restart_settings(const std::string& path) {
+  const std::string no_settings = "not a run file of sphcut ('" + path + "' holds no run settings)";
   nlohmann::json settings;
   try {
     settings = nlohmann::json::parse(io::read_settings_json(path));
   } catch (const NotFound&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InvalidArgument("restart", std::string("not a run file of sphcut: ") + e.what());
+    if (!std::filesystem::exists(path)) throw;
+    throw InvalidArgument("restart", no_settings);
+  } catch (const nlohmann::json::exception&) {
+    throw InvalidArgument("restart", no_settings);
+  } catch (const std::exception&) {
+    throw InvalidArgument("restart", "not a run file of sphcut ('" + path + "' cannot be read as HDF5)");
   }
-  if (!settings.is_object() || !settings.contains("spec"))
-    throw InvalidArgument("restart", "not a run file of sphcut: its settings hold no spec");
+  if (!settings.is_object() || !settings.contains("spec")) throw InvalidArgument("restart", no_settings);
   return settings;
 }
 

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
@@ -275,6 +276,33 @@ TEST(OrthogonalRun, ChipPictureColoursByTheChosenFieldAndRefusesAnUnknownOne) {
     EXPECT_EQ(e.field(), "png_field");
     EXPECT_NE(std::string(e.what()).find("temperature"), std::string::npos);
   }
+}
+
+// A --restart file that is not a run file is bad input named by its path, without the HDF5
+// library's text (it had been "H5File constructor: H5Fopen failed"); an HDF5 file without a run's
+// settings is the same (it had been "not found"); a missing file is still not found.
+TEST(OrthogonalRun, ARestartFileThatIsNoRunFileIsBadInputWithoutHdf5Text) {
+  const std::string text = temp_path("not_hdf5.h5"), bare = temp_path("no_settings.h5");
+  std::ofstream(text) << "root:x:0:0\n";
+  { sphcut::io::ResultFile f(bare); }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {text, "not a run file of sphcut ('" + text + "' cannot be read as HDF5)"},
+      {bare, "not a run file of sphcut ('" + bare + "' holds no run settings)"}};
+  for (const auto& [path, message] : cases) {
+    RunControl c;
+    c.restart_h5_path = path;
+    try {
+      validate(c);
+      ADD_FAILURE() << path;
+    } catch (const sphcut::InvalidArgument& e) {
+      EXPECT_EQ(e.field(), "restart");
+      EXPECT_EQ(e.message(), message);
+    }
+  }
+  RunControl missing;
+  missing.restart_h5_path = text + ".missing";
+  EXPECT_THROW(validate(missing), sphcut::NotFound);
+  for (const auto& p : {text, bare, bare.substr(0, bare.size() - 3) + ".xmf"}) std::filesystem::remove(p);
 }
 
 // The run reports its heat: plastic work warms the workpiece; with no heat source (Taylor-Quinney
