@@ -3,11 +3,11 @@
 // economy and the SPH numerics of --solver), shared by `jobs submit` and `characterize`, and
 // their translation into proto specs. Same flag names and meanings as `sphcut orthogonal run`.
 #include <CLI/CLI.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "client/commands/solver_flag.hpp"
 #include "core/common/error.hpp"
 #include "sphcut/v1/jobs.pb.h"
 
@@ -50,7 +50,7 @@ void with_cut_flag_names(Call&& call, bool feeds_list = false) {
   try {
     call();
   } catch (const InvalidArgument& e) {
-    throw InvalidArgument(cut_flag_for_api_field(e.field(), feeds_list), e.message());
+    throw InvalidArgument(cut_flag_for_api_field(e.field(), feeds_list), run_fields_to_flags(e.message()));
   }
 }
 

@@ -3,18 +3,19 @@
 // --server, the same run as a job on a sphcutd.
 //   sphcut orthogonal run --material Al6061-T6 --feed-um 250 --rake-deg 5 --clearance-deg 7
 //     --edge-radius-um 25 --speed-m-per-s 10 --out run.h5 --png chip.png --format json
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "client/cli_support.hpp"
 #include "client/command_registry.hpp"
+#include "client/commands/milling_flag_errors.hpp"
 #include "client/commands/orthogonal_remote.hpp"
 #include "client/commands/solver_flag.hpp"
 #include "client/flag_name.hpp"
@@ -317,7 +318,7 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     }
     bar->finish();
   } catch (const InvalidArgument& e) {
-    throw InvalidArgument(flag_for(e.field()), e.message());
+    throw InvalidArgument(flag_for(e.field()), run_fields_to_flags(e.message()));
   }
   if (format == OutputFormat::kJson) {
     std::cout << result_json(r).dump(2) << "\n";
@@ -473,6 +474,11 @@ void add_max_steps_flag(CLI::App* cmd, std::function<void(long)> set) {
       "before it starts, one that runs out of it stops with an error (with --out its last state is kept, for "
       "--restart)",
       std::move(set));
+}
+
+std::string run_fields_to_flags(const std::string& message) {
+  return fields_to_flags(message,
+                         {"speed_m_per_s", "velocity_scale", "mass_scale", "cut_length_mm", "max_steps"});
 }
 
 std::set<std::string> solver_flag_keys(const std::string& solver_text) {

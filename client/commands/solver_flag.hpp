@@ -23,6 +23,11 @@ sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::strin
 /// unknown one), so a command can tell a key from the flag that sets the same option.
 std::set<std::string> solver_flag_keys(const std::string& solver_text);
 
+/// `message` with the spec fields that every command describing a run has as flags of the same
+/// name (speed_m_per_s, velocity_scale, mass_scale, cut_length_mm, max_steps) written as those
+/// flags: the step-budget check names several of them. Defined in orthogonal.cpp.
+std::string run_fields_to_flags(const std::string& message);
+
 /// The --solver help text: its keys and what they do (the one list every command shows).
 std::string solver_flag_help();
 

@@ -107,7 +107,7 @@ void with_study_flag_names(Command&& command, const std::map<std::string, std::s
   try {
     command();
   } catch (const InvalidArgument& e) {
-    throw InvalidArgument(study_flag_for(e.field(), renamed), e.message());
+    throw InvalidArgument(study_flag_for(e.field(), renamed), run_fields_to_flags(e.message()));
   }
 }
 

@@ -79,22 +79,32 @@ TEST_F(CliRemoteSettingsTest, BadOptionsNameTheFlag) {
   // The service's message names the API field; the CLI names the flag it came from.
   const std::vector<std::pair<std::string, std::string>> refused = {
       {"characterize " + kCut + " --feeds-um 50,200 --conduction sometimes", "--conduction: must be"},
-      {"characterize " + kCut + " --feeds-um 50,200 --particles-per-feed 1", "--particles-per-feed: must be in [2, 40]"},
+      {"characterize " + kCut + " --feeds-um 50,200 --particles-per-feed 1",
+       "--particles-per-feed: must be in [2, 40]"},
       {"characterize " + kCut + " --feeds-um 50,200 --solver cfl=2", "--solver cfl: must be in"},
       {"characterize " + kCut + " --feeds-um 50,0", "--feeds-um: must be in [1, 5000]"},
       // one request cannot queue days of runs: at most 50 feeds and 2000 runs
-      {"characterize " + kCut + " --feeds-um " + [] {
-         std::string feeds = "10";
-         for (int f = 11; f <= 60; ++f) feeds += "," + std::to_string(f);
-         return feeds;
-       }(), "--feeds-um: at most 50 feeds, got 51"},
+      {"characterize " + kCut + " --feeds-um " +
+           [] {
+             std::string feeds = "10";
+             for (int f = 11; f <= 60; ++f) feeds += "," + std::to_string(f);
+             return feeds;
+           }(),
+       "--feeds-um: at most 50 feeds, got 51"},
       {"characterize " + kCut + " --feeds-um 50,100,150 --realisations 1000",
        "--realisations: feeds x realisations must be at most 2000 runs, got 3 x 1000"},
       {"characterize --material AA7075-T6 --rake-deg 60 --feeds-um 50,200", "--rake-deg: must be in"},
       {"jobs submit " + kCut + " --feed-um 100 --max-steps 10", "--max-steps: the cut needs at least"},
+      // the step count a tiny speed makes names the speed, in the flags' words
+      {"jobs submit --material AA7075-T6 --feed-um 100 --speed-m-per-s 1e-30",
+       "steps at --speed-m-per-s 1e-30 ("},
+      {"characterize --material AA7075-T6 --feeds-um 50,200 --speed-m-per-s 1e-30",
+       "over the --max-steps budget of 20000000: raise --speed-m-per-s, --velocity-scale or --mass-scale"},
       // the API's 0 means its default speed; typed, it is refused
-      {"jobs submit --material AA7075-T6 --feed-um 100 --speed-m-per-s 0", "--speed-m-per-s: must be in (0, "},
-      {"characterize --material AA7075-T6 --feeds-um 50,200 --speed-m-per-s 0", "--speed-m-per-s: must be in (0, "}};
+      {"jobs submit --material AA7075-T6 --feed-um 100 --speed-m-per-s 0",
+       "--speed-m-per-s: must be in (0, "},
+      {"characterize --material AA7075-T6 --feeds-um 50,200 --speed-m-per-s 0",
+       "--speed-m-per-s: must be in (0, "}};
   for (const auto& [args, message] : refused) {
     r = run_sphcut(args + " --server " + server_->address());
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;

@@ -140,15 +140,18 @@ void validate(const OrthogonalSpec& s) {
   if (len_m * 4 * s.feed_um * 1e-6 / (dx_m * dx_m) > 5e6)
     throw InvalidArgument("particles_per_feed", "scene would exceed 5 million particles; lower the resolution "
                                                 "or the cut length");
-  // A cut that cannot finish in its step budget is refused now, not after hours of silence.
+  // A cut that cannot finish in its step budget is refused now, not after hours of silence. The
+  // message names the fields that set the count (a tiny speed had read as a budget too small).
   if (const double need = minimum_steps(s); !(need <= double(s.max_steps))) {  // NaN too
-    char msg[400];
-    std::snprintf(msg, sizeof msg,
-                  "the cut needs at least %.3g steps (%.3g mm of tool travel at %.3g m/s simulated, dt <= %.3g ns), "
-                  "over the budget of %ld: raise the velocity or mass scaling, shorten the cut, or raise the "
-                  "budget (an integer up to 1e12)",
-                  need, plan_scene(scene_options(s), tool_profile(s)).tool_travel_m * 1e3,
-                  s.speed_m_per_s * s.velocity_scale, largest_dt_s(s) * 1e9, s.max_steps);
+    char msg[600];
+    std::snprintf(
+        msg, sizeof msg,
+        "the cut needs at least %.3g steps at speed_m_per_s %.3g (%.3g mm of tool travel at %.3g m/s "
+        "simulated with velocity_scale %.3g, dt <= %.3g ns), over the max_steps budget of %ld: raise "
+        "speed_m_per_s, velocity_scale or mass_scale, shorten the cut (cut_length_mm), or raise "
+        "max_steps (an integer up to 1e12)",
+        need, s.speed_m_per_s, plan_scene(scene_options(s), tool_profile(s)).tool_travel_m * 1e3,
+        s.speed_m_per_s * s.velocity_scale, s.velocity_scale, largest_dt_s(s) * 1e9, s.max_steps);
     throw InvalidArgument("max_steps", msg);
   }
 }

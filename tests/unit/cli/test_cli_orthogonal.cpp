@@ -198,6 +198,17 @@ TEST(CliOrthogonal, MaxStepsReachesTheRunAndRefusesACutThatCannotFinish) {
   EXPECT_EQ(slow.exit_code, 2) << slow.err;
   EXPECT_NE(slow.err.find("--max-steps: the cut needs at least 9.5"), std::string::npos) << slow.err;
   EXPECT_EQ(slow.err.find("orthogonal:"), std::string::npos) << slow.err;  // no progress bar: refused first
+  // A speed that makes the count is named with the budget, as flags (it had read as --max-steps alone).
+  const CliResult tiny = run_sphcut(
+      "orthogonal run --material AA7075-T6 --feed-um 50 --rake-deg 0 --clearance-deg 7 --edge-radius-um 20 "
+      "--speed-m-per-s 1e-30");
+  EXPECT_EQ(tiny.exit_code, 2) << tiny.err;
+  for (const char* part :
+       {"error: invalid argument --max-steps: the cut needs at least ", " steps at --speed-m-per-s 1e-30 (",
+        "with --velocity-scale 1,",
+        "over the --max-steps budget of 20000000: raise --speed-m-per-s, "
+        "--velocity-scale or --mass-scale, shorten the cut (--cut-length-mm), or raise --max-steps"})
+    EXPECT_NE(tiny.err.find(part), std::string::npos) << part << "\n" << tiny.err;
 }
 
 // Outputs that cannot be written are refused by flag before the work, not after it.

@@ -415,14 +415,23 @@ TEST(OrthogonalRun, StepBudgetRefusesACutItCannotFinishAndStopsARunThatOutgrowsI
     ADD_FAILURE() << "a budget under the cut's minimum was accepted";
   } catch (const sphcut::InvalidArgument& e) {
     EXPECT_EQ(e.field(), "max_steps");
-    EXPECT_NE(std::string(e.what()).find("raise the velocity or mass scaling"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("raise speed_m_per_s, velocity_scale or mass_scale"),
+              std::string::npos)
+        << e.what();
   }
   small.max_steps = 0;
   EXPECT_THROW(validate(small), sphcut::InvalidArgument);
   // A slow speed is refused at once (it would need ~1e9 steps), not run for days.
   auto slow = s;
   slow.speed_m_per_s = 1e-4;
-  EXPECT_THROW(validate(slow), sphcut::InvalidArgument);
+  try {  // the message names the speed that made the count, not only the budget
+    validate(slow);
+    ADD_FAILURE() << "a cut at 1e-4 m/s was accepted";
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "max_steps");
+    EXPECT_NE(e.message().find("steps at speed_m_per_s 0.0001 "), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("over the max_steps budget of 20000000"), std::string::npos) << e.message();
+  }
   slow.speed_m_per_s = 1e-300;
   EXPECT_THROW(validate(slow), sphcut::InvalidArgument);
 
