@@ -36,9 +36,10 @@ int main(int argc, char** argv) {
                  "jobs that may wait for a worker before a new one gets RESOURCE_EXHAUSTED, in [1, 1000000]")
       ->capture_default_str();
   app.add_option("--runner", options.runner, "orthogonal runner: sph | synthetic (test double)")->capture_default_str();
-  app.add_option("--synthetic-run-ms", options.synthetic_run_ms,
-                 "wall time of one synthetic run, in [0, 3600000]")
-      ->capture_default_str();
+  auto* synthetic_run_ms =
+      app.add_option("--synthetic-run-ms", options.synthetic_run_ms,
+                     "with --runner synthetic: wall time of one synthetic run, in [0, 3600000]")
+          ->capture_default_str();
   sphcut::cli::require_decimal_numbers(app);  // "--workers 010" is ten workers, "0x2" refused
   if (const auto problem = sphcut::cli::empty_value_problem(argc, argv)) {  // as sphcut does
     std::cerr << "sphcutd: invalid argument " << *problem << "\n";
@@ -55,6 +56,12 @@ int main(int argc, char** argv) {
   }
   if (options.listen.empty()) {  // the daemon serves a port; only the CLI's embedded service has none
     std::cerr << "sphcutd: invalid argument --listen: must be HOST:PORT, got ''\n";
+    return 2;
+  }
+  if (synthetic_run_ms->count() > 0 && options.runner != "synthetic") {  // it would be ignored unsaid
+    std::cerr
+        << "sphcutd: invalid argument --synthetic-run-ms: applies to --runner synthetic only, got --runner "
+        << options.runner << "\n";
     return 2;
   }
 

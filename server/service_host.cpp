@@ -43,8 +43,12 @@ std::string host_problem(const std::string& host) {
       return "'" + host + "' is not an IPv6 address in brackets (e.g. [::1])";
     return "";
   }
-  if (host.find(':') != std::string::npos)
-    return "'" + host + "' is an IPv6 address: put it in brackets (e.g. [::1]:50051)";
+  if (host.find(':') != std::string::npos) {
+    in6_addr a6{};
+    if (inet_pton(AF_INET6, host.c_str(), &a6) == 1)
+      return "'" + host + "' is an IPv6 address: put it in brackets (e.g. [::1]:50051)";
+    return "'" + host + "' is not a host name, an IPv4 address or an IPv6 address (in brackets, e.g. [::1])";
+  }
   if (host.find_first_not_of("0123456789.") == std::string::npos) {
     in_addr a4{};
     if (inet_pton(AF_INET, host.c_str(), &a4) != 1)

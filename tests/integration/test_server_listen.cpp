@@ -69,6 +69,8 @@ TEST(ServerListen, AHostThatIsNoAddressIsRefusedByNameBeforeGrpcStarts) {
       {"999.1.1.1:0", "'999.1.1.1' is not an IPv4 address"},
       {"1.2.3:0", "'1.2.3' is not an IPv4 address"},
       {"::1:0", "'::1' is an IPv6 address: put it in brackets"},
+      {"a:b:c:0",
+       "'a:b:c' is not a host name, an IPv4 address or an IPv6 address"},  // had been "an IPv6 address"
       {"[::1:0", "'[::1' is not an IPv6 address in brackets"},
       {"bad_host:0", "'bad_host' is not a host name"}};
   for (const auto& [listen, why] : refused) {
@@ -136,7 +138,7 @@ TEST(ServerListen, CountsAreRefusedWithTheirRangeAsTyped) {
        "sphcutd: invalid argument --workers: must be in [1, 256], got 99999999999"},
       {"--listen 127.0.0.1:0 --threads-per-job 99999999999",
        "sphcutd: invalid argument --threads-per-job: must be in [1, 1024], got 99999999999"},
-      {"--listen 127.0.0.1:0 --synthetic-run-ms 99999999999",
+      {"--listen 127.0.0.1:0 --runner synthetic --synthetic-run-ms 99999999999",
        "sphcutd: invalid argument --synthetic-run-ms: must be in [0, 3600000], got 99999999999"},
       {"--listen 127.0.0.1:0 --max-queued 99999999999",
        "sphcutd: invalid argument --max-queued: must be in [1, 1000000] (0 would refuse every new job), got "
@@ -156,6 +158,17 @@ TEST(ServerListen, CountsAreRefusedWithTheirRangeAsTyped) {
 }
 
 TEST(ServerListen, OptionsReadAsTypedOrRefusedByName) {
+  // A synthetic run's time without the synthetic runner had been ignored.
+  for (const char* runner : {"", "--runner sph "}) {
+    const Exit e = run_sphcutd(std::string("--listen 127.0.0.1:0 ") + runner +
+                               "--synthetic-run-ms 5 --data-dir " + fresh_data_dir("options-synthetic"));
+    EXPECT_EQ(e.code, 2) << runner << e.output;
+    EXPECT_NE(
+        e.output.find("sphcutd: invalid argument --synthetic-run-ms: applies to --runner synthetic only, "
+                      "got --runner sph\n"),
+        std::string::npos)
+        << e.output;
+  }
   // Hexadecimal (and, through CLI11's base-0 integers, octal "010") was taken for a count.
   const Exit hex =
       run_sphcutd("--listen 127.0.0.1:0 --workers 0x2 --data-dir " + fresh_data_dir("options-hex"));
