@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "client/decimal_options.hpp"
 #include "core/common/decimal_number.hpp"
 #include "core/common/error.hpp"
 
@@ -22,11 +23,11 @@ double parse_number(const std::string& field, const std::string& text) {
 }  // namespace
 
 std::map<std::string, double> parse_key_values(const std::string& flag, const std::string& text,
-                                               const std::string& allowed) {
+                                               const std::string& allowed, const std::string& switches) {
   std::map<std::string, double> out;
   std::stringstream items(text);
   std::string item;
-  const std::string allowed_list = "," + allowed + ",";
+  const std::string allowed_list = "," + allowed + ",", switch_list = "," + switches + ",";
   while (std::getline(items, item, ',')) {
     item = trim(item);
     if (item.empty()) continue;
@@ -37,7 +38,14 @@ std::map<std::string, double> parse_key_values(const std::string& flag, const st
     if (allowed_list.find("," + key + ",") == std::string::npos)
       throw InvalidArgument(flag, "unknown key '" + key + "' (keys: " + allowed + ")");
     if (out.count(key)) throw InvalidArgument(flag + " " + key, "is given twice");  // which would win is a guess
-    out[key] = parse_number(flag + " " + key, trim(item.substr(eq + 1)));
+    const std::string value = trim(item.substr(eq + 1));
+    if (switch_list.find("," + key + ",") == std::string::npos) {
+      out[key] = parse_number(flag + " " + key, value);
+    } else if (const auto on = switch_word(value)) {
+      out[key] = *on ? 1 : 0;
+    } else {
+      throw InvalidArgument(flag + " " + key, switch_word_problem(value));
+    }
   }
   return out;
 }

@@ -7,9 +7,11 @@
 namespace sphcut::cli {
 
 /// Parses "a=1,b=2.5" into {a:1, b:2.5}. `flag` names the option in error messages; every key
-/// must be one of `allowed` (comma-separated list) and every value a finite number.
+/// must be one of `allowed` (comma-separated list) and every value a finite number, except the
+/// keys in `switches` (the same form), read as a switch flag is (switch_word: 0/1, true/false,
+/// on/off, yes/no) into 1 or 0.
 std::map<std::string, double> parse_key_values(const std::string& flag, const std::string& text,
-                                               const std::string& allowed);
+                                               const std::string& allowed, const std::string& switches = "");
 
 /// Returns the value for `key` or throws InvalidArgument naming `flag.key` as missing.
 double require_key(const std::map<std::string, double>& values, const std::string& flag,

@@ -47,24 +47,29 @@ CLI::Validator decimal_integer(bool non_negative) {
 CLI::Validator switch_value() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        std::string v = text;
-        std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        for (const char* yes : {"1", "true", "on", "yes"})
-          if (v == yes) {
-            text = "1";
-            return "";
-          }
-        for (const char* no : {"0", "false", "off", "no"})
-          if (v == no) {
-            text = "0";
-            return "";
-          }
-        return "must be 0 or 1 (or true/false, on/off, yes/no), got '" + text + "'";
+        const auto on = switch_word(text);
+        if (!on) return switch_word_problem(text);
+        text = *on ? "1" : "0";
+        return "";
       },
       "", "switch");
 }
 
 }  // namespace
+
+std::optional<bool> switch_word(const std::string& text) {
+  std::string v = text;
+  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* yes : {"1", "true", "on", "yes"})
+    if (v == yes) return true;
+  for (const char* no : {"0", "false", "off", "no"})
+    if (v == no) return false;
+  return std::nullopt;
+}
+
+std::string switch_word_problem(const std::string& text) {
+  return "must be 0 or 1 (or true/false, on/off, yes/no), got '" + text + "'";
+}
 
 void require_decimal_numbers(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {

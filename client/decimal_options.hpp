@@ -13,6 +13,13 @@ namespace sphcut::cli {
 /// flags given "=value") one that takes 0/1, true/false, on/off, yes/no. Call after all options exist.
 void require_decimal_numbers(CLI::App& app);
 
+/// A switch's value as every switch reads it (the flags above, and --solver's switch keys): 0 or 1,
+/// true/false, on/off, yes/no, in any case; nothing for another word.
+std::optional<bool> switch_word(const std::string& text);
+
+/// What a switch takes, for a message: "must be 0 or 1 (or true/false, on/off, yes/no), got 'TEXT'".
+std::string switch_word_problem(const std::string& text);
+
 /// CLI11 reads an empty value as 0 for a number ("--rake-deg ''" ran at 0 deg) and takes the next
 /// argument as the value of "--flag=": no value means anything empty, so the command line is
 /// refused before parsing. Returns "--flag: empty value" (or the empty word's place), or nothing.

@@ -65,6 +65,12 @@ const char* const kSolverKeys =
     "second_order_gradient,xsph_eps,cfl,heat_conduction,thermal_softening,rate_hardening,"
     "tool_stress_from_material,tool_shear_from_material,stress_estimate_from_actual_rate,float_pairs,"
     "fused_renormalisation,neighbour_skin,tension_cutoff_mpa";
+// The keys among them that are switches: each takes what a switch flag takes (0/1, true/false,
+// on/off, yes/no), so the help's one rule holds for all of them.
+const char* const kSolverSwitches =
+    "kernel_wendland,renormalise,renormalise_momentum,av_heating,artificial_stress_closing,"
+    "second_order_gradient,heat_conduction,thermal_softening,rate_hardening,tool_stress_from_material,"
+    "tool_shear_from_material,stress_estimate_from_actual_rate,float_pairs,fused_renormalisation";
 
 sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
   sph::OrthogonalSpec s = o.spec;
@@ -136,15 +142,8 @@ sph::OrthogonalSpec build_spec(const OrthogonalOptions& o) {
     s.material_name = o.material;
   }
   if (!o.solver.empty()) {
-    const auto kv = parse_key_values("--solver", o.solver, kSolverKeys);
-    auto flag = [](const std::string& key, double v) {  // a switch is 0 or 1, not any number
-      if (v != 0 && v != 1) {
-        char got[32];
-        std::snprintf(got, sizeof got, "%g", v);
-        throw InvalidArgument("--solver " + key, std::string("must be 0 or 1, got ") + got);
-      }
-      return v == 1;
-    };
+    const auto kv = parse_key_values("--solver", o.solver, kSolverKeys, kSolverSwitches);
+    auto flag = [](const std::string&, double v) { return v == 1; };  // a switch key, read as 0 or 1
     for (const auto& [k, v] : kv) {
       if (k == "kernel_wendland") s.solver.kernel = flag(k, v) ? sph::KernelKind::kWendlandC2 : sph::KernelKind::kCubicSpline;
       else if (k == "h_over_dx") s.solver.h_over_dx = v;
@@ -484,20 +483,23 @@ std::string run_fields_to_flags(const std::string& message) {
 std::set<std::string> solver_flag_keys(const std::string& solver_text) {
   std::set<std::string> keys;
   if (solver_text.empty()) return keys;
-  for (const auto& [key, value] : parse_key_values("--solver", solver_text, kSolverKeys)) keys.insert(key);
+  for (const auto& [key, value] : parse_key_values("--solver", solver_text, kSolverKeys, kSolverSwitches))
+    keys.insert(key);
   return keys;
 }
 
 std::string solver_flag_help() {
-  return "solver options key=value,...: h_over_dx, cfl, av_alpha, av_beta, av_heating (0/1), renormalise_min_det, "
-         "artificial_stress_eps, artificial_stress_n, xsph_eps, renormalise, renormalise_momentum (corrected stress term too), "
-         "kernel_wendland, heat_conduction, "
-         "thermal_softening, rate_hardening, tool_stress_from_material, tool_shear_from_material (sticking tool wall), "
+  return "solver options key=value,...; numbers: h_over_dx, cfl, av_alpha, av_beta, renormalise_min_det, "
+         "artificial_stress_eps, artificial_stress_n (an integer in [1, 8]), xsph_eps, "
+         "neighbour_skin (cell sort only when a particle moved half this fraction of 2h, in [0, 0.5]), "
+         "tension_cutoff_mpa (spall: EOS pressure held >= -this, MPa; 0 = no limit); "
+         "switches, each 0 or 1 (or true/false, on/off, yes/no): av_heating, renormalise, "
+         "renormalise_momentum (corrected stress term too), kernel_wendland, heat_conduction, "
+         "thermal_softening, rate_hardening, "
+         "tool_stress_from_material, tool_shear_from_material (sticking tool wall), "
          "artificial_stress_closing (closing-pairs form), second_order_gradient (quadratic-exact, half dt), "
          "stress_estimate_from_actual_rate (no first-order dt force bias), float_pairs (float pair sums), "
-         "fused_renormalisation (B inside the force pass, lagged in the momentum term) (0/1), "
-         "neighbour_skin (cell sort only when a particle moved half this fraction of 2h, in [0, 0.5]), "
-         "tension_cutoff_mpa (spall: EOS pressure held >= -this, MPa; 0 = no limit)";
+         "fused_renormalisation (B inside the force pass, lagged in the momentum term)";
 }
 
 sph::OrthogonalSpec apply_solver_flag(sph::OrthogonalSpec spec, const std::string& solver_text) {

@@ -2,6 +2,7 @@
 // and its reported settings, and an unknown key is refused by name.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -53,6 +54,43 @@ TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreRep
     EXPECT_EQ(on[key], with_keys) << key;
     EXPECT_EQ(off[key], by_default) << key;
   }
+}
+
+// Every --solver switch takes what a switch flag takes, 0/1, true/false, on/off, yes/no in any case
+// ("av_heating=true" had been refused as not a number under a help that said 0/1), and the help
+// says so once for all of them.
+TEST(CliOrthogonal, EverySolverSwitchTakesTheWordsOfASwitchFlag) {
+  const nlohmann::json words = solver_settings(
+      "--solver artificial_stress_closing=true,second_order_gradient=on,stress_estimate_from_actual_rate=YES,"
+      "tool_shear_from_material=false,renormalise_momentum=Off,float_pairs=no,fused_renormalisation=0");
+  EXPECT_EQ(words["artificial_stress_form"], "closing_pairs");
+  EXPECT_EQ(words["second_order_gradient"], true);
+  EXPECT_EQ(words["stress_estimate_from_actual_rate"], true);
+  EXPECT_EQ(words["tool_shear_from_material"], false);
+  EXPECT_EQ(words["renormalise_momentum"], false);
+  EXPECT_EQ(words["pair_precision"], "double");
+  EXPECT_EQ(words["fused_renormalisation"], false);
+  for (const char* key :
+       {"kernel_wendland", "renormalise", "renormalise_momentum", "av_heating", "artificial_stress_closing",
+        "second_order_gradient", "heat_conduction", "thermal_softening", "rate_hardening",
+        "tool_stress_from_material", "tool_shear_from_material", "stress_estimate_from_actual_rate",
+        "float_pairs", "fused_renormalisation"}) {
+    const CliResult r = run_sphcut(kTinyCut + "--solver " + key + "=maybe");
+    EXPECT_EQ(r.exit_code, 2) << key << "\n" << r.err;
+    EXPECT_EQ(r.err, std::string("error: invalid argument --solver ") + key +
+                         ": must be 0 or 1 (or true/false, on/off, yes/no), got 'maybe'\n");
+  }
+  const CliResult number = run_sphcut(kTinyCut + "--solver cfl=true");  // a number key takes a number
+  EXPECT_EQ(number.exit_code, 2) << number.err;
+  EXPECT_NE(number.err.find("--solver cfl: must be a decimal number"), std::string::npos) << number.err;
+  const CliResult help = run_sphcut("orthogonal run --help");
+  std::string text;  // the help with its line breaks and indents folded to single spaces
+  for (const char c : help.out)
+    if (!(std::isspace(static_cast<unsigned char>(c)) && !text.empty() && text.back() == ' '))
+      text += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+  EXPECT_NE(text.find("switches, each 0 or 1 (or true/false, on/off, yes/no): av_heating, renormalise,"),
+            std::string::npos)
+      << help.out;
 }
 
 TEST(CliOrthogonal, RealisationSeedReachesTheSettingsAndIsValidated) {
@@ -264,14 +302,18 @@ TEST(CliOrthogonal, InputOnceTakenSilentlyIsRefusedByFlag) {
       {kTinyCut + "--velocity-scale ''", "--velocity-scale: empty value"},
       {kTinyCut + "--velocity-scale=", "--velocity-scale: empty value"},
       {kTinyCut + "--solver cfl=0.2,cfl=0.3", "--solver cfl: is given twice"},
-      {kTinyCut + "--solver av_heating=2", "--solver av_heating: must be 0 or 1, got 2"},
+      {kTinyCut + "--solver av_heating=2",
+       "--solver av_heating: must be 0 or 1 (or true/false, on/off, yes/no), got '2'"},
       {kTinyCut + "--poisson 0.6", "--poisson: applies to a --jc law"},
       {kTinyCut + "--cp 900", "--cp: applies to a --jc law"},
-      {"study convergence --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s 10 "
+      {"study convergence --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s "
+       "10 "
        "--particles-per-feed 4,,6",
        "--particles-per-feed: has an empty item"},
-      {"jobs submit --material AA7075-T6 --feed-um 100 --clearance-deg 0", "--clearance-deg: must be in (0, 45)"},
-      {"jobs submit --material AA7075-T6 --feed-um 100 --max-steps 0", "--max-steps: must be an integer in [1, 1e12], got 0"}};
+      {"jobs submit --material AA7075-T6 --feed-um 100 --clearance-deg 0",
+       "--clearance-deg: must be in (0, 45)"},
+      {"jobs submit --material AA7075-T6 --feed-um 100 --max-steps 0",
+       "--max-steps: must be an integer in [1, 1e12], got 0"}};
   for (const auto& [args, message] : refused) {
     const CliResult r = run_sphcut(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
