@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <optional>
+#include <regex>
 #include <string>
 
 #include "core/common/decimal_number.hpp"
@@ -27,15 +28,20 @@ CLI::Validator decimal_number() {
       "", "decimal number");
 }
 
-CLI::Validator decimal_integer(bool non_negative) {
+CLI::Validator decimal_integer(bool non_negative, const std::string& range) {
   return CLI::Validator(
-      [non_negative](std::string& text) -> std::string {
+      [non_negative, range](std::string& text) -> std::string {
         std::optional<std::string> canonical;  // CLI11 reads integers in base 0: no leading zero may reach it
         if (non_negative) {
           if (const auto v = parse_decimal_unsigned(text)) canonical = std::to_string(*v);
         } else if (const auto v = parse_decimal_integer(text)) {
           canonical = std::to_string(*v);
         }
+        // Digits past 64 bits: the flag's own range says more than the type's.
+        const std::size_t sign = !text.empty() && (text[0] == '-' || text[0] == '+');
+        const bool digits =
+            text.size() > sign && text.find_first_not_of("0123456789", sign) == std::string::npos;
+        if (!canonical && digits && !range.empty()) return "must be in " + range + ", got " + text;
         if (!canonical) return decimal_integer_problem(text, non_negative);
         text = *canonical;
         return "";
@@ -56,6 +62,12 @@ CLI::Validator switch_value() {
 }
 
 }  // namespace
+
+std::string stated_range(const std::string& help) {
+  static const std::regex range(R"([\[(]-?[0-9]+, -?[0-9]+[\])])");
+  std::smatch m;
+  return std::regex_search(help, m, range) ? m.str() : "";
+}
 
 std::optional<bool> switch_word(const std::string& text) {
   std::string v = text;
@@ -78,7 +90,7 @@ void require_decimal_numbers(CLI::App& app) {
     if (type == "FLOAT")
       opt->transform(decimal_number());
     else if (type == "INT" || type == "UINT")
-      opt->transform(decimal_integer(type == "UINT"));
+      opt->transform(decimal_integer(type == "UINT", stated_range(opt->get_description())));
     else if (type == "BOOLEAN" || (flag && opt->get_name() != "--help" && opt->get_name() != "--version"))
       opt->transform(switch_value());
   }

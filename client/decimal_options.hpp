@@ -9,9 +9,14 @@
 namespace sphcut::cli {
 
 /// Adds the decimal check to every FLOAT, INT and UINT option of `app` and its subcommands
-/// (values are handed on in canonical form, "010" as "10"), and to every switch (BOOLEAN options,
-/// flags given "=value") one that takes 0/1, true/false, on/off, yes/no. Call after all options exist.
+/// (values are handed on in canonical form, "010" as "10"; an integer past 64 bits is told the
+/// range its help states), and to every switch (BOOLEAN options, flags given "=value") one that
+/// takes 0/1, true/false, on/off, yes/no. Call after all options exist.
 void require_decimal_numbers(CLI::App& app);
+
+/// The first integer range a flag's help states ("[1, 16]" of "number of flutes, in [1, 16]"), or
+/// "" when it states none: what a value past the flag's type is told it may be.
+std::string stated_range(const std::string& help);
 
 /// A switch's value as every switch reads it (the flags above, and --solver's switch keys): 0 or 1,
 /// true/false, on/off, yes/no, in any case; nothing for another word.

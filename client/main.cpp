@@ -10,6 +10,15 @@
 #include "core/common/error.hpp"
 #include "core/common/version.hpp"
 
+namespace {
+// The option `flag` of the deepest parsed subcommand that has it (--threads differs per command).
+const CLI::Option* parsed_option(const CLI::App& app, const std::string& flag) {
+  for (const CLI::App* sub : app.get_subcommands())
+    if (const CLI::Option* o = parsed_option(*sub, flag)) return o;
+  return app.get_option_no_throw(flag);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"sphcut: SPH virtual cutting tests, cutting coefficients and milling forces"};
   app.set_version_flag("--version", std::string("sphcut ") + sphcut::kVersion);
@@ -27,14 +36,17 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const CLI::ConversionError& e) {
     // A decimal integer that does not fit the flag's type (decimal_options.hpp checked the rest):
-    // CLI11 says "Could not convert: --cases = 99999999999".
+    // CLI11 says "Could not convert: --cases = 99999999999". Told the range its help states.
     std::string what = e.what();
     if (const auto at = what.find(": "); at != std::string::npos) what = what.substr(at + 2);
     const auto eq = what.find(" = ");
     const std::string flag = eq == std::string::npos ? "argument" : what.substr(0, eq);
     const std::string got = eq == std::string::npos ? what : what.substr(eq + 3);
-    std::cerr << "error: invalid argument " << flag << ": out of range for this flag (see --help), got " << got
-              << "\n";
+    const CLI::Option* option = parsed_option(app, flag);
+    const std::string range = option ? sphcut::cli::stated_range(option->get_description()) : "";
+    std::cerr << "error: invalid argument " << flag << ": "
+              << (range.empty() ? "out of range for this flag (see --help)" : "must be in " + range)
+              << ", got " << got << "\n";
     return 2;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints help, version or the parser's message

@@ -104,7 +104,8 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
                   "stop once Fc, Ft are steady to this relative tolerance (0 = full cut length)");
   cmd->add_option("--active-zone-feeds", f.active_zone_feeds,
                   "update only particles within this many feeds of the tool (0 = all)");
-  cmd->add_option("--threads", f.threads, "OpenMP threads per run (0 = the service's --threads-per-job, "
+  cmd->add_option("--threads", f.threads,
+                  "OpenMP threads per run, [0, 256] (0 = the service's --threads-per-job, "
                   "which also caps it)");
   add_max_steps_flag(cmd, [&f](long n) { f.max_steps = n; });
   cmd->add_option("--solver", f.solver, "as in `sphcut orthogonal run`: " + solver_flag_help());

@@ -131,7 +131,7 @@ void setup_jobs(CLI::App& app) {
   auto* list = cmd->add_subcommand("list", "list jobs, oldest first");
   common(list);
   list->add_option("--state", o->state, "QUEUED | RUNNING | SUCCEEDED | FAILED | CANCELLED");
-  list->add_option("--page-size", o->page_size, "jobs per page (1..1000)")->capture_default_str();
+  list->add_option("--page-size", o->page_size, "jobs per page, in [1, 1000]")->capture_default_str();
   list->callback([o] {
     o->session.run_jobs = false;
     run_list(*o);

@@ -146,7 +146,7 @@ TEST(ServerListen, CountsAreRefusedWithTheirRangeAsTyped) {
       {"--listen 127.0.0.1:0 --max-queued 0",
        "sphcutd: invalid argument --max-queued: must be in [1, 1000000]"},
       {"--listen 127.0.0.1:0 --workers 99999999999999999999",
-       "sphcutd: invalid argument --workers: is out of range"}};
+       "sphcutd: invalid argument --workers: must be in [1, 256], got 99999999999999999999"}};
   for (const auto& [args, message] : refused) {
     const Exit e = run_sphcutd(args + " --data-dir " + fresh_data_dir("options-count"));
     EXPECT_EQ(e.code, 2) << args << ": " << e.output;

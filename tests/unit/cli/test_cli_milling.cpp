@@ -82,6 +82,8 @@ TEST(CliMilling, BadInputExitsNonZeroNamingFlagAndRange) {
       {"--feed-per-tooth-mm", "nan", "must be a decimal number"},
       {"--diameter-mm", "0", "[0.001, 1000]"},
       {"--flutes", "0", "[1, 16]"},
+      {"--flutes", "99999999999",
+       "--flutes: must be in [1, 16], got 99999999999"},  // past an int: its range too
       {"--model", "fem", "analytic, zmap"},
       {"--milling", "sideways", "up or down"},
   };

@@ -110,6 +110,7 @@ TEST(CliOrthogonal, RunControlAndLawFlagsAreRefusedByNameBeforeAnyProgress) {
       std::distance(std::istream_iterator<std::string>(tiny_cut), std::istream_iterator<std::string>());
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--snapshots 0", "--snapshots: must be in [1, 1000], got 0"},
+      {"--snapshots 99999999999", "--snapshots: must be in [1, 1000], got 99999999999"},
       {"--png-field bogus", "--png-field: must be von_mises, eps_p or temperature, got 'bogus'"},
       {"--png-field eps_p", "--png-field: colours the --png picture: give --png too"},
       {"--wear-angle-deg 5", "--wear-angle-deg: is the angle of a wear land: give the land's length too"},

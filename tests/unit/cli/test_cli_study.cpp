@@ -69,8 +69,9 @@ TEST(CliStudy, BadInputIsRefusedByTheTypedFlagBeforeAnyRun) {
       {"study stability --solver cfl=5",
        "--solver cfl: must be in [1e-06, 1], got 5"},  // the matrix overrides it
       {"study stability --format csv", "--format: must be table or json, got 'csv'"},
-      {"study stability --cases 99999999999",
-       "--cases: out of range for this flag (see --help), got 99999999999"},
+      {"study stability --cases 99999999999", "--cases: must be in [1, 100000], got 99999999999"},
+      {"study stability --cases 99999999999999999999",
+       "--cases: must be in [1, 100000], got 99999999999999999999"},
       {"study convergence --material AA7075-T6 --feed-um -1 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s "
        "10",
        "--feed-um: must be in [1, 5000], got -1"},
