@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <optional>
+#include <regex>
 #include <string>
 
 #include "core/common/decimal_number.hpp"
@@ -27,15 +28,20 @@ CLI::Validator decimal_number() {
       "", "decimal number");
 }
 
-CLI::Validator decimal_integer(bool non_negative) {
+CLI::Validator decimal_integer(bool non_negative, const std::string& range) {
   return CLI::Validator(
-      [non_negative](std::string& text) -> std::string {
+      [non_negative, range](std::string& text) -> std::string {
         std::optional<std::string> canonical;  // CLI11 reads integers in base 0: no leading zero may reach it
         if (non_negative) {
           if (const auto v = parse_decimal_unsigned(text)) canonical = std::to_string(*v);
         } else if (const auto v = parse_decimal_integer(text)) {
           canonical = std::to_string(*v);
         }
+        // Digits past 64 bits: the flag's own range says more than the type's.
+        const std::size_t sign = !text.empty() && (text[0] == '-' || text[0] == '+');
+        const bool digits =
+            text.size() > sign && text.find_first_not_of("0123456789", sign) == std::string::npos;
+        if (!canonical && digits && !range.empty()) return "must be in " + range + ", got " + text;
         if (!canonical) return decimal_integer_problem(text, non_negative);
         text = *canonical;
         return "";
@@ -47,24 +53,35 @@ CLI::Validator decimal_integer(bool non_negative) {
 CLI::Validator switch_value() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        std::string v = text;
-        std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        for (const char* yes : {"1", "true", "on", "yes"})
-          if (v == yes) {
-            text = "1";
-            return "";
-          }
-        for (const char* no : {"0", "false", "off", "no"})
-          if (v == no) {
-            text = "0";
-            return "";
-          }
-        return "must be 0 or 1 (or true/false, on/off, yes/no), got '" + text + "'";
+        const auto on = switch_word(text);
+        if (!on) return switch_word_problem(text);
+        text = *on ? "1" : "0";
+        return "";
       },
       "", "switch");
 }
 
 }  // namespace
+
+std::string stated_range(const std::string& help) {
+  static const std::regex range(R"([\[(]-?[0-9]+, -?[0-9]+[\])])");
+  std::smatch m;
+  return std::regex_search(help, m, range) ? m.str() : "";
+}
+
+std::optional<bool> switch_word(const std::string& text) {
+  std::string v = text;
+  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* yes : {"1", "true", "on", "yes"})
+    if (v == yes) return true;
+  for (const char* no : {"0", "false", "off", "no"})
+    if (v == no) return false;
+  return std::nullopt;
+}
+
+std::string switch_word_problem(const std::string& text) {
+  return "must be 0 or 1 (or true/false, on/off, yes/no), got '" + text + "'";
+}
 
 void require_decimal_numbers(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
@@ -73,7 +90,7 @@ void require_decimal_numbers(CLI::App& app) {
     if (type == "FLOAT")
       opt->transform(decimal_number());
     else if (type == "INT" || type == "UINT")
-      opt->transform(decimal_integer(type == "UINT"));
+      opt->transform(decimal_integer(type == "UINT", stated_range(opt->get_description())));
     else if (type == "BOOLEAN" || (flag && opt->get_name() != "--help" && opt->get_name() != "--version"))
       opt->transform(switch_value());
   }

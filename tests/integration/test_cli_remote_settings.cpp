@@ -3,9 +3,11 @@
 // sphcutd (synthetic runner), and they come back in the run's settings and the cache key.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -77,22 +79,32 @@ TEST_F(CliRemoteSettingsTest, BadOptionsNameTheFlag) {
   // The service's message names the API field; the CLI names the flag it came from.
   const std::vector<std::pair<std::string, std::string>> refused = {
       {"characterize " + kCut + " --feeds-um 50,200 --conduction sometimes", "--conduction: must be"},
-      {"characterize " + kCut + " --feeds-um 50,200 --particles-per-feed 1", "--particles-per-feed: must be in [2, 40]"},
+      {"characterize " + kCut + " --feeds-um 50,200 --particles-per-feed 1",
+       "--particles-per-feed: must be in [2, 40]"},
       {"characterize " + kCut + " --feeds-um 50,200 --solver cfl=2", "--solver cfl: must be in"},
       {"characterize " + kCut + " --feeds-um 50,0", "--feeds-um: must be in [1, 5000]"},
       // one request cannot queue days of runs: at most 50 feeds and 2000 runs
-      {"characterize " + kCut + " --feeds-um " + [] {
-         std::string feeds = "10";
-         for (int f = 11; f <= 60; ++f) feeds += "," + std::to_string(f);
-         return feeds;
-       }(), "--feeds-um: at most 50 feeds, got 51"},
+      {"characterize " + kCut + " --feeds-um " +
+           [] {
+             std::string feeds = "10";
+             for (int f = 11; f <= 60; ++f) feeds += "," + std::to_string(f);
+             return feeds;
+           }(),
+       "--feeds-um: at most 50 feeds, got 51"},
       {"characterize " + kCut + " --feeds-um 50,100,150 --realisations 1000",
        "--realisations: feeds x realisations must be at most 2000 runs, got 3 x 1000"},
       {"characterize --material AA7075-T6 --rake-deg 60 --feeds-um 50,200", "--rake-deg: must be in"},
       {"jobs submit " + kCut + " --feed-um 100 --max-steps 10", "--max-steps: the cut needs at least"},
+      // the step count a tiny speed makes names the speed, in the flags' words
+      {"jobs submit --material AA7075-T6 --feed-um 100 --speed-m-per-s 1e-30",
+       "steps at --speed-m-per-s 1e-30 ("},
+      {"characterize --material AA7075-T6 --feeds-um 50,200 --speed-m-per-s 1e-30",
+       "over the --max-steps budget of 20000000: raise --speed-m-per-s, --velocity-scale or --mass-scale"},
       // the API's 0 means its default speed; typed, it is refused
-      {"jobs submit --material AA7075-T6 --feed-um 100 --speed-m-per-s 0", "--speed-m-per-s: must be in (0, "},
-      {"characterize --material AA7075-T6 --feeds-um 50,200 --speed-m-per-s 0", "--speed-m-per-s: must be in (0, "}};
+      {"jobs submit --material AA7075-T6 --feed-um 100 --speed-m-per-s 0",
+       "--speed-m-per-s: must be in (0, "},
+      {"characterize --material AA7075-T6 --feeds-um 50,200 --speed-m-per-s 0",
+       "--speed-m-per-s: must be in (0, "}};
   for (const auto& [args, message] : refused) {
     r = run_sphcut(args + " --server " + server_->address());
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
@@ -156,6 +168,28 @@ TEST_F(CliRemoteSettingsTest, MillingFromTheCacheNamesItsFlagsAndTheCommandThatM
   EXPECT_EQ(nlohmann::json::parse(predicted.out).at("fx_n").size(), 360u);
 }
 
+// A material the library lacks is not found (it had listed nothing, exit 0), as milling predict's.
+TEST_F(CliRemoteSettingsTest, CoefficientsListOfAMaterialTheLibraryLacksIsNotFound) {
+  const auto bogus = run_sphcut("coefficients list --material Bogus --server " + server_->address());
+  EXPECT_EQ(bogus.exit_code, 3) << bogus.err;
+  EXPECT_EQ(bogus.err.rfind("error: not found: material 'Bogus' is not in the library; known: ", 0), 0u)
+      << bogus.err;
+  EXPECT_EQ(bogus.out, "");
+  const auto known = run_sphcut("coefficients list --material Ti6Al4V --server " + server_->address());
+  EXPECT_EQ(known.exit_code, 0) << known.err;
+  EXPECT_NE(known.out.find("no coefficient sets cached"), std::string::npos) << known.out;
+}
+
+// Watching a job that is not there is its error alone (a "0.0% failed" progress line had come first).
+TEST_F(CliRemoteSettingsTest, WatchingAJobThatIsNotThereDrawsNoProgress) {
+  const auto malformed = run_sphcut("jobs watch jobs/0 --server " + server_->address());
+  EXPECT_EQ(malformed.exit_code, 2) << malformed.err;
+  EXPECT_EQ(malformed.err.rfind("error: invalid argument name: must be 'jobs/{id}'", 0), 0u) << malformed.err;
+  const auto unknown = run_sphcut("jobs watch jobs/99 --server " + server_->address());
+  EXPECT_EQ(unknown.exit_code, 3) << unknown.err;
+  EXPECT_EQ(unknown.err, "error: not found: no job jobs/99\n");
+}
+
 // Without --material the prediction runs here from the coefficients given: the flags that pick a
 // cached set, or the service and store to ask, had been ignored unsaid (rc 0).
 TEST(CliMillingLocal, FlagsOfTheCachedSetAreRefusedWithoutMaterial) {
@@ -169,6 +203,43 @@ TEST(CliMillingLocal, FlagsOfTheCachedSetAreRefusedWithoutMaterial) {
         << r.err;
   }
   EXPECT_EQ(run_sphcut(kTable6Cut + coefficients).exit_code, 0);
+}
+
+// The edge a cached set is looked up by is checked before the store is opened (a store that is
+// not there had been reported first, exit 3, for a --rake-deg no cut has).
+TEST(CliMillingLocal, TheCachedSetsEdgeIsCheckedBeforeTheStore) {
+  for (const auto& [flag, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--rake-deg 1e30", "error: invalid argument --rake-deg: must be in (-45, 45), got 1e+30\n"},
+           {"--edge-radius-um -1",
+            "error: invalid argument --edge-radius-um: must be in [0, 1000], got -1\n"}}) {
+    const auto r = run_sphcut(kTable6Cut + " --material AA7075-T6 --data-dir /nonexistent " + flag);
+    EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.err;
+    EXPECT_EQ(r.err, message) << flag;
+  }
+}
+
+// SPHCUT_DATA_DIR set but empty had meant the default store, unsaid: it is refused by name.
+TEST(CliLocalStore, AnEmptySphcutDataDirIsRefusedByName) {
+  const char* inherited = std::getenv("SPHCUT_DATA_DIR");
+  const std::optional<std::string> saved = inherited ? std::optional<std::string>(inherited) : std::nullopt;
+  ::setenv("SPHCUT_DATA_DIR", "", 1);
+  const auto list = run_sphcut("coefficients list");
+  const auto submit = run_sphcut("jobs submit --runner synthetic " + kCut + " --feed-um 100");
+  const std::string store = fresh_data_dir("CliEmptyDataDir");
+  const auto given =
+      run_sphcut("jobs submit --runner synthetic --data-dir " + store + " " + kCut + " --feed-um 100");
+  if (saved)  // the test process's own value, back as it was
+    ::setenv("SPHCUT_DATA_DIR", saved->c_str(), 1);
+  else
+    ::unsetenv("SPHCUT_DATA_DIR");
+  for (const auto& r : {list, submit}) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(
+        r.err,
+        "error: invalid argument SPHCUT_DATA_DIR: is set but empty: name a directory, or unset it for the "
+        "default ~/.local/share/sphcut\n");
+  }
+  EXPECT_EQ(given.exit_code, 0) << given.err;  // --data-dir wins: the variable is not read
 }
 
 // A coefficient set's name is 'coefficients/' and 16 lowercase hex digits: another is bad input
@@ -264,6 +335,14 @@ TEST(CliLocalStore, ReadOnlyCommandsLeaveNoStoreBehindAMistypedDataDir) {
                                    " --feed-um 100 --detach=yes --format json");
   ASSERT_EQ(detached.exit_code, 0) << detached.err;
   EXPECT_EQ(nlohmann::json::parse(detached.out).at("state").get<std::string>(), "JOB_STATE_QUEUED");
+}
+
+// The feed list is read before a server is asked (a duplicate had waited 10 s for an unreachable
+// one, then said "cannot connect").
+TEST(CliCharacterize, ADuplicateFeedIsRefusedBeforeAServerIsAsked) {
+  const auto r = run_sphcut("characterize --server 127.0.0.1:1 " + kCut + " --feeds-um 50,50,200");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: invalid argument --feeds-um: lists a value twice in '50,50,200'\n");
 }
 
 TEST(CliCharacterize, PlotDrawsTheFittedSet) {

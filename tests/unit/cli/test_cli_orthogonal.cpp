@@ -2,6 +2,7 @@
 // and its reported settings, and an unknown key is refused by name.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -55,6 +56,43 @@ TEST(CliOrthogonal, SolverKeysForTheClosingPairsRemedyAndQuadraticGradientAreRep
   }
 }
 
+// Every --solver switch takes what a switch flag takes, 0/1, true/false, on/off, yes/no in any case
+// ("av_heating=true" had been refused as not a number under a help that said 0/1), and the help
+// says so once for all of them.
+TEST(CliOrthogonal, EverySolverSwitchTakesTheWordsOfASwitchFlag) {
+  const nlohmann::json words = solver_settings(
+      "--solver artificial_stress_closing=true,second_order_gradient=on,stress_estimate_from_actual_rate=YES,"
+      "tool_shear_from_material=false,renormalise_momentum=Off,float_pairs=no,fused_renormalisation=0");
+  EXPECT_EQ(words["artificial_stress_form"], "closing_pairs");
+  EXPECT_EQ(words["second_order_gradient"], true);
+  EXPECT_EQ(words["stress_estimate_from_actual_rate"], true);
+  EXPECT_EQ(words["tool_shear_from_material"], false);
+  EXPECT_EQ(words["renormalise_momentum"], false);
+  EXPECT_EQ(words["pair_precision"], "double");
+  EXPECT_EQ(words["fused_renormalisation"], false);
+  for (const char* key :
+       {"kernel_wendland", "renormalise", "renormalise_momentum", "av_heating", "artificial_stress_closing",
+        "second_order_gradient", "heat_conduction", "thermal_softening", "rate_hardening",
+        "tool_stress_from_material", "tool_shear_from_material", "stress_estimate_from_actual_rate",
+        "float_pairs", "fused_renormalisation"}) {
+    const CliResult r = run_sphcut(kTinyCut + "--solver " + key + "=maybe");
+    EXPECT_EQ(r.exit_code, 2) << key << "\n" << r.err;
+    EXPECT_EQ(r.err, std::string("error: invalid argument --solver ") + key +
+                         ": must be 0 or 1 (or true/false, on/off, yes/no), got 'maybe'\n");
+  }
+  const CliResult number = run_sphcut(kTinyCut + "--solver cfl=true");  // a number key takes a number
+  EXPECT_EQ(number.exit_code, 2) << number.err;
+  EXPECT_NE(number.err.find("--solver cfl: must be a decimal number"), std::string::npos) << number.err;
+  const CliResult help = run_sphcut("orthogonal run --help");
+  std::string text;  // the help with its line breaks and indents folded to single spaces
+  for (const char c : help.out)
+    if (!(std::isspace(static_cast<unsigned char>(c)) && !text.empty() && text.back() == ' '))
+      text += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+  EXPECT_NE(text.find("switches, each 0 or 1 (or true/false, on/off, yes/no): av_heating, renormalise,"),
+            std::string::npos)
+      << help.out;
+}
+
 TEST(CliOrthogonal, RealisationSeedReachesTheSettingsAndIsValidated) {
   const CliResult r = run_sphcut(kTinyCut + "--realisation-seed 5 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -72,6 +110,7 @@ TEST(CliOrthogonal, RunControlAndLawFlagsAreRefusedByNameBeforeAnyProgress) {
       std::distance(std::istream_iterator<std::string>(tiny_cut), std::istream_iterator<std::string>());
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--snapshots 0", "--snapshots: must be in [1, 1000], got 0"},
+      {"--snapshots 99999999999", "--snapshots: must be in [1, 1000], got 99999999999"},
       {"--png-field bogus", "--png-field: must be von_mises, eps_p or temperature, got 'bogus'"},
       {"--png-field eps_p", "--png-field: colours the --png picture: give --png too"},
       {"--wear-angle-deg 5", "--wear-angle-deg: is the angle of a wear land: give the land's length too"},
@@ -83,7 +122,8 @@ TEST(CliOrthogonal, RunControlAndLawFlagsAreRefusedByNameBeforeAnyProgress) {
        "--solver heat_conduction: contradicts --conduction off"},
       {"--server localhost:99999",
        "--server: must be HOST:PORT with PORT in [1, 65535], got 'localhost:99999'"},
-      {"--restart " + not_h5, "--restart: not a run file of sphcut: HDF5 cannot read"},
+      {"--restart " + not_h5,
+       "--restart: not a run file of sphcut ('" + not_h5 + "' cannot be read as HDF5)\n"},
       {"--request-id x", "--request-id requires --server"},
       {"--wear-land-um 50 --wear-angle-deg 7",
        "--wear-angle-deg: must be in [-10, 7) (below the clearance angle), got 7"},
@@ -200,6 +240,17 @@ TEST(CliOrthogonal, MaxStepsReachesTheRunAndRefusesACutThatCannotFinish) {
   EXPECT_EQ(slow.exit_code, 2) << slow.err;
   EXPECT_NE(slow.err.find("--max-steps: the cut needs at least 9.5"), std::string::npos) << slow.err;
   EXPECT_EQ(slow.err.find("orthogonal:"), std::string::npos) << slow.err;  // no progress bar: refused first
+  // A speed that makes the count is named with the budget, as flags (it had read as --max-steps alone).
+  const CliResult tiny = run_sphcut(
+      "orthogonal run --material AA7075-T6 --feed-um 50 --rake-deg 0 --clearance-deg 7 --edge-radius-um 20 "
+      "--speed-m-per-s 1e-30");
+  EXPECT_EQ(tiny.exit_code, 2) << tiny.err;
+  for (const char* part :
+       {"error: invalid argument --max-steps: the cut needs at least ", " steps at --speed-m-per-s 1e-30 (",
+        "with --velocity-scale 1,",
+        "over the --max-steps budget of 20000000: raise --speed-m-per-s, "
+        "--velocity-scale or --mass-scale, shorten the cut (--cut-length-mm), or raise --max-steps"})
+    EXPECT_NE(tiny.err.find(part), std::string::npos) << part << "\n" << tiny.err;
 }
 
 // Outputs that cannot be written are refused by flag before the work, not after it.
@@ -255,14 +306,18 @@ TEST(CliOrthogonal, InputOnceTakenSilentlyIsRefusedByFlag) {
       {kTinyCut + "--velocity-scale ''", "--velocity-scale: empty value"},
       {kTinyCut + "--velocity-scale=", "--velocity-scale: empty value"},
       {kTinyCut + "--solver cfl=0.2,cfl=0.3", "--solver cfl: is given twice"},
-      {kTinyCut + "--solver av_heating=2", "--solver av_heating: must be 0 or 1, got 2"},
+      {kTinyCut + "--solver av_heating=2",
+       "--solver av_heating: must be 0 or 1 (or true/false, on/off, yes/no), got '2'"},
       {kTinyCut + "--poisson 0.6", "--poisson: applies to a --jc law"},
       {kTinyCut + "--cp 900", "--cp: applies to a --jc law"},
-      {"study convergence --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s 10 "
+      {"study convergence --material AA7075-T6 --feed-um 50 --rake-deg 0 --edge-radius-um 20 --speed-m-per-s "
+       "10 "
        "--particles-per-feed 4,,6",
        "--particles-per-feed: has an empty item"},
-      {"jobs submit --material AA7075-T6 --feed-um 100 --clearance-deg 0", "--clearance-deg: must be in (0, 45)"},
-      {"jobs submit --material AA7075-T6 --feed-um 100 --max-steps 0", "--max-steps: must be an integer in [1, 1e12], got 0"}};
+      {"jobs submit --material AA7075-T6 --feed-um 100 --clearance-deg 0",
+       "--clearance-deg: must be in (0, 45)"},
+      {"jobs submit --material AA7075-T6 --feed-um 100 --max-steps 0",
+       "--max-steps: must be an integer in [1, 1e12], got 0"}};
   for (const auto& [args, message] : refused) {
     const CliResult r = run_sphcut(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
@@ -306,6 +307,33 @@ TEST(OrthogonalRun, ChipPictureColoursByTheChosenFieldAndRefusesAnUnknownOne) {
   }
 }
 
+// A --restart file that is not a run file is bad input named by its path, without the HDF5
+// library's text (it had been "H5File constructor: H5Fopen failed"); an HDF5 file without a run's
+// settings is the same (it had been "not found"); a missing file is still not found.
+TEST(OrthogonalRun, ARestartFileThatIsNoRunFileIsBadInputWithoutHdf5Text) {
+  const std::string text = temp_path("not_hdf5.h5"), bare = temp_path("no_settings.h5");
+  std::ofstream(text) << "root:x:0:0\n";
+  { sphcut::io::ResultFile f(bare); }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {text, "not a run file of sphcut ('" + text + "' cannot be read as HDF5)"},
+      {bare, "not a run file of sphcut ('" + bare + "' holds no run settings)"}};
+  for (const auto& [path, message] : cases) {
+    RunControl c;
+    c.restart_h5_path = path;
+    try {
+      validate(c);
+      ADD_FAILURE() << path;
+    } catch (const sphcut::InvalidArgument& e) {
+      EXPECT_EQ(e.field(), "restart");
+      EXPECT_EQ(e.message(), message);
+    }
+  }
+  RunControl missing;
+  missing.restart_h5_path = text + ".missing";
+  EXPECT_THROW(validate(missing), sphcut::NotFound);
+  for (const auto& p : {text, bare, bare.substr(0, bare.size() - 3) + ".xmf"}) std::filesystem::remove(p);
+}
+
 // The run reports its heat: plastic work warms the workpiece; with no heat source (Taylor-Quinney
 // 0, no artificial-viscosity heating) every particle keeps the reference temperature exactly.
 TEST(OrthogonalRun, ReportsTheHottestParticleAndTheMoltenShare) {
@@ -416,14 +444,23 @@ TEST(OrthogonalRun, StepBudgetRefusesACutItCannotFinishAndStopsARunThatOutgrowsI
     ADD_FAILURE() << "a budget under the cut's minimum was accepted";
   } catch (const sphcut::InvalidArgument& e) {
     EXPECT_EQ(e.field(), "max_steps");
-    EXPECT_NE(std::string(e.what()).find("raise the velocity or mass scaling"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("raise speed_m_per_s, velocity_scale or mass_scale"),
+              std::string::npos)
+        << e.what();
   }
   small.max_steps = 0;
   EXPECT_THROW(validate(small), sphcut::InvalidArgument);
   // A slow speed is refused at once (it would need ~1e9 steps), not run for days.
   auto slow = s;
   slow.speed_m_per_s = 1e-4;
-  EXPECT_THROW(validate(slow), sphcut::InvalidArgument);
+  try {  // the message names the speed that made the count, not only the budget
+    validate(slow);
+    ADD_FAILURE() << "a cut at 1e-4 m/s was accepted";
+  } catch (const sphcut::InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "max_steps");
+    EXPECT_NE(e.message().find("steps at speed_m_per_s 0.0001 "), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("over the max_steps budget of 20000000"), std::string::npos) << e.message();
+  }
   slow.speed_m_per_s = 1e-300;
   EXPECT_THROW(validate(slow), sphcut::InvalidArgument);
 
