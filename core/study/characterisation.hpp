@@ -56,9 +56,9 @@ struct CharacterisationOptions {
 
 /// A characterisation's default resolution and ensemble (`sphcut characterize`, `study
 /// characterisation`, the API's CharacterizeSpec without particles_per_feed): with the flank's
-/// default Coulomb bound, the seed's Table 3 forces and chips at 9 per feed sit within 5 % of 13.5
-/// per feed, and 3 feeds x 2 realisations take 274 s on 2 cores (core/study/README.md, session 23).
-/// At 6 per feed Ft at 250 um is 12 % off.
+/// default Coulomb bound, the seed's Table 3 forces and chips at 9 per feed sit within 5.0 / 6.4 /
+/// 5.2 % (Fc / Ft / hc) of 13.5 per feed, and 3 feeds x 2 realisations take 274 s on 2 cores
+/// (core/sph/cutting/README.md, session 23). At 6 per feed Ft at 250 um is 18 % above 9's.
 inline constexpr double kCharacterisationParticlesPerFeed = 9;
 inline constexpr int kCharacterisationRealisations = 2;
 

@@ -105,11 +105,13 @@ double effective_edge_radius_um(const OrthogonalSpec& spec, const SceneLayout& s
 // What holds the material at the tool, as the run has it (the spec leaves the default bound implicit).
 std::string tool_wall_name(const OrthogonalSpec& spec) {
   if (spec.contact != "particles") return "analytic surface (penalty contact)";
+  const std::string unbounded = spec.solver.tool_shear_from_material ? "sticking" : "slipping";
   if (const auto mu = wall_friction_in_effect(spec))
-    return "coulomb mu " + format_number(*mu) + " on " +
-           (spec.wall_friction_faces == "all" ? "all faces" : "the flank");
+    return "coulomb mu " + format_number(*mu) +
+           (spec.wall_friction_faces == "all" ? " on all faces"
+                                              : " on the flank, " + unbounded + " elsewhere");
   if (!spec.solver.tool_stress_from_material) return "particles without borrowed stress";
-  return spec.solver.tool_shear_from_material ? "sticking" : "slipping";
+  return unbounded;
 }
 
 std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const SceneLayout& s,

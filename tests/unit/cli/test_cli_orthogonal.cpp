@@ -353,7 +353,7 @@ TEST(CliOrthogonal, WallFrictionReachesTheSpecAndReportsItsWall) {
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   const auto p = nlohmann::json::parse(plain.out);
   EXPECT_EQ(p["settings"]["spec"]["wall_friction"], 0.5);
-  EXPECT_EQ(p["settings"]["derived"]["tool_wall"], "coulomb mu 0.5 on the flank");
+  EXPECT_EQ(p["settings"]["derived"]["tool_wall"], "coulomb mu 0.5 on the flank, sticking elsewhere");
   EXPECT_GT(p["wall_friction"]["bounded_particles"].get<double>(), 0);
   // the sticking wall: no bound, none reported
   const CliResult stick = run_sphcut(kTinyCut + "--wall-friction sticking --format json");
