@@ -73,6 +73,8 @@ void setup_characterize(CLI::App& app) {
   auto* cmd = app.add_subcommand("characterize", "SPH sweep over feeds + fit -> cached cutting coefficients");
   add_session_options(cmd, o->session);
   add_cut_flags(cmd, o->cut);
+  cmd->get_option("--particles-per-feed")
+      ->description("SPH resolution across the feed, [2, 40] (0 = 9, a characterisation's default)");
   cmd->add_option("--feeds-um", o->feeds_um,
                   "uncut chip thicknesses, um, each in [1, 5000], at least two distinct")
       ->capture_default_str();
