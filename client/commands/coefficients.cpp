@@ -18,6 +18,7 @@
 #include "core/coeff/orthogonal_fit.hpp"
 #include "core/common/error.hpp"
 #include "core/io/csv.hpp"
+#include "core/io/json_number.hpp"
 #include "core/io/output_path.hpp"
 
 namespace sphcut::cli {
@@ -33,10 +34,6 @@ struct FitOptions {
   std::string data, format = "table", plot;
   double width_mm = 1, rake_deg = 0;
 };
-
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 void run_oblique(const ObliqueOptions& o) {
   const OutputFormat format = parse_format(o.format);
@@ -126,10 +123,10 @@ void run_fit(const FitOptions& o) {
                         {"kre_n_per_mm", f.kre_n_per_mm},
                         {"ktc_n_per_mm2", f.ktc_n_per_mm2},
                         {"kfc_n_per_mm2", f.kfc_n_per_mm2},
-                        {"kte_stderr", number_or_null(f.kte_stderr)},
-                        {"kre_stderr", number_or_null(f.kre_stderr)},
-                        {"ktc_stderr", number_or_null(f.ktc_stderr)},
-                        {"kfc_stderr", number_or_null(f.kfc_stderr)},
+                        {"kte_stderr", io::finite_or_null(f.kte_stderr)},
+                        {"kre_stderr", io::finite_or_null(f.kre_stderr)},
+                        {"ktc_stderr", io::finite_or_null(f.ktc_stderr)},
+                        {"kfc_stderr", io::finite_or_null(f.kfc_stderr)},
                         {"r2_cutting", f.r2_cutting},
                         {"r2_thrust", f.r2_thrust},
                         {"shear_angle_deg", f.shear_angle_deg},
@@ -139,10 +136,10 @@ void run_fit(const FitOptions& o) {
                         {"width_mm", f.width_mm},
                         {"mean_chip_ratio", f.mean_chip_ratio},
                         {"chip_line",
-                         {{"intercept_mm", number_or_null(f.chip_line_intercept_mm)},
-                          {"chip_ratio", number_or_null(f.chip_line_ratio)},
-                          {"shear_angle_deg", number_or_null(f.shear_angle_from_chip_line_deg)},
-                          {"shear_stress_mpa", number_or_null(f.shear_stress_from_chip_line_mpa)}}},
+                         {{"intercept_mm", io::finite_or_null(f.chip_line_intercept_mm)},
+                          {"chip_ratio", io::finite_or_null(f.chip_line_ratio)},
+                          {"shear_angle_deg", io::finite_or_null(f.shear_angle_from_chip_line_deg)},
+                          {"shear_stress_mpa", io::finite_or_null(f.shear_stress_from_chip_line_mpa)}}},
                         {"rows", rows}};
     std::cout << j.dump(2) << "\n";
   } else if (format == OutputFormat::kCsv) {

@@ -1,16 +1,16 @@
 #include "core/study/characterisation.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
 
 #include "core/common/error.hpp"
+#include "core/io/json_number.hpp"
 #include "core/sph/cutting/realisation.hpp"
 #include "core/study/run_pool.hpp"
 
@@ -19,10 +19,11 @@ namespace {
 // Standard error as a percentage of the mean-force fit's value.
 double pct(const EnsembleStat& s, double value) { return 100 * s.stderr_ / std::fabs(value); }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 nlohmann::json stat_json(const EnsembleStat& s) {
-  return {{"n", s.n}, {"mean", s.mean}, {"sd", finite_or_null(s.sd)}, {"stderr", finite_or_null(s.stderr_)}};
+  return {{"n", s.n},
+          {"mean", s.mean},
+          {"sd", io::finite_or_null(s.sd)},
+          {"stderr", io::finite_or_null(s.stderr_)}};
 }
 }  // namespace
 
@@ -179,10 +180,10 @@ std::string characterisation_json(const CharacterisationTiming& t) {
                           {"shear_stress_mpa", f.shear_stress_mpa},
                           {"friction_angle_deg", f.friction_angle_deg},
                           {"chip_line",
-                           {{"intercept_um", finite_or_null(f.chip_line_intercept_mm * 1e3)},
-                            {"chip_ratio", finite_or_null(f.chip_line_ratio)},
-                            {"shear_angle_deg", finite_or_null(f.shear_angle_from_chip_line_deg)},
-                            {"shear_stress_mpa", finite_or_null(f.shear_stress_from_chip_line_mpa)}}}};
+                           {{"intercept_um", io::finite_or_null(f.chip_line_intercept_mm * 1e3)},
+                            {"chip_ratio", io::finite_or_null(f.chip_line_ratio)},
+                            {"shear_angle_deg", io::finite_or_null(f.shear_angle_from_chip_line_deg)},
+                            {"shear_stress_mpa", io::finite_or_null(f.shear_stress_from_chip_line_mpa)}}}};
   };
   nlohmann::json runs = nlohmann::json::array(), feeds = nlohmann::json::array(), fits = nlohmann::json::array();
   for (const auto& r : t.runs) {
@@ -209,7 +210,7 @@ std::string characterisation_json(const CharacterisationTiming& t) {
   const auto& f = t.fit;
   auto err = [&](const EnsembleStat& s, double v) {
     auto j = stat_json(s);
-    j["stderr_pct"] = std::isfinite(s.stderr_) ? nlohmann::json(pct(s, v)) : nlohmann::json();
+    j["stderr_pct"] = io::finite_or_null(pct(s, v));
     return j;
   };
   nlohmann::json j{{"realisations", t.realisations},

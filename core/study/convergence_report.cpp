@@ -1,10 +1,10 @@
 // Text, JSON and PNG views of a convergence table (declared in convergence_study.hpp).
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/io/json_number.hpp"
 #include "core/io/plot.hpp"
 #include "core/study/convergence_study.hpp"
 
@@ -23,7 +23,7 @@ std::string estimate_line(const char* name, const RichardsonEstimate& e, const c
 
 nlohmann::json estimate_json(const RichardsonEstimate& e) {
   nlohmann::json j{{"valid", e.valid}, {"note", e.note}, {"extrapolated", e.extrapolated}};
-  j["observed_order"] = std::isfinite(e.observed_order) ? nlohmann::json(e.observed_order) : nlohmann::json();
+  j["observed_order"] = io::finite_or_null(e.observed_order);
   return j;
 }
 
