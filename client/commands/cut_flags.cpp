@@ -80,7 +80,9 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
   cmd->add_option("--workpiece-depth-um", f.workpiece_depth_um,
                   "material under the machined surface, um (0 = auto: 2 feeds, >= 3 edge radii, >= 10 dx)");
   cmd->add_option("--velocity-scale", f.velocity_scale, "velocity scaling of the seed (0 = 1)");
-  cmd->add_option("--mass-scale", f.mass_scale, "mass scaling (0 = 1)");
+  cmd->add_option("--mass-scale", f.mass_scale,
+                  "mass scaling M: density x M, specific heat / M (rho c_p and the heat of the plastic work "
+                  "kept), AV heat / sqrt(M); dt x sqrt(M), [1, 10000] (0 = 1)");
   cmd->add_option("--contact", f.contact, "particles | penalty");
   cmd->add_option("--eos", f.eos,
                   "equation of state: linear | mie_gruneisen (the library entry's Hugoniot constants); default: "

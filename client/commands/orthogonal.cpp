@@ -406,7 +406,10 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--wear-angle-deg", s.wear_angle_deg, "wear-land angle to the cut direction (deg)")->capture_default_str();
   run->add_option("--speed-m-per-s", s.speed_m_per_s, "cutting speed (m/s)")->required();
   run->add_option("--velocity-scale", s.velocity_scale, "simulated speed = speed x K (seed: 10)")->capture_default_str();
-  run->add_option("--mass-scale", s.mass_scale, "density scaling factor (larger dt)")->capture_default_str();
+  run->add_option("--mass-scale", s.mass_scale,
+                  "mass scaling M: density x M, specific heat / M (rho c_p and the heat of the plastic work "
+                  "kept), AV heat / sqrt(M); dt x sqrt(M), [1, 10000]")
+      ->capture_default_str();
   run->add_option("--particles-per-feed", s.particles_per_feed, "resolution: particles across the feed")->capture_default_str();
   run->add_option("--cut-length-mm", s.cut_length_mm, "tool travel (mm), 0 = auto")->capture_default_str();
   run->add_option("--workpiece-margin-um", s.workpiece_margin_um,

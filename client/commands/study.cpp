@@ -43,7 +43,10 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
   req(cmd->add_option("--edge-radius-um", s.edge_radius_um, "cutting-edge radius (um)"));
   req(cmd->add_option("--speed-m-per-s", s.speed_m_per_s, "cutting speed (m/s)"));
   cmd->add_option("--velocity-scale", s.velocity_scale, "simulated speed = speed x K")->capture_default_str();
-  cmd->add_option("--mass-scale", s.mass_scale, "density scaling factor")->capture_default_str();
+  cmd->add_option("--mass-scale", s.mass_scale,
+                  "mass scaling M: density x M, specific heat / M (rho c_p and the heat of the plastic work "
+                  "kept), AV heat / sqrt(M); dt x sqrt(M), [1, 10000]")
+      ->capture_default_str();
   cmd->add_option("--cut-length-mm", s.cut_length_mm, "tool travel (mm), 0 = auto")->capture_default_str();
   cmd->add_option("--workpiece-margin-um", s.workpiece_margin_um,
                   "material left ahead of the tool at the end of the cut (um), 0 = auto (3 feeds, >= 15 dx)")

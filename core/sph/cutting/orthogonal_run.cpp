@@ -128,6 +128,7 @@ std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const
       {"velocity_scale", spec.velocity_scale},
       {"mass_scale", spec.mass_scale},
       {"simulated_density_kg_m3", mat.density_kg_m3},
+      {"simulated_cp_j_per_kg_k", mat.cp_j_per_kg_k},
       {"sound_speed_m_per_s", mat.sound_speed_m_per_s()},
       {"cut_length_mm", s.cut_length_m * 1e3},
       {"workpiece_length_mm", s.workpiece_length_m * 1e3},

@@ -178,7 +178,8 @@ double simulated_conductivity_w_per_m_k(const OrthogonalSpec& s) {
 }
 
 double simulated_av_heating_fraction(const OrthogonalSpec& s) {
-  return s.velocity_scale_thermal == "consistent" ? 1.0 / s.velocity_scale : 1.0;
+  const double speed = s.velocity_scale_thermal == "consistent" ? 1.0 / s.velocity_scale : 1.0;
+  return speed / std::sqrt(s.mass_scale);
 }
 
 double real_peclet_number(const OrthogonalSpec& s) {
@@ -191,7 +192,7 @@ double simulated_peclet_number(const OrthogonalSpec& s) {
   const Material m = resolve_material(s);
   const double k = simulated_conductivity_w_per_m_k(s);
   if (!(k > 0)) return std::numeric_limits<double>::infinity();
-  const double rho_cp = m.density_kg_m3 * s.mass_scale * m.cp_j_per_kg_k;
+  const double rho_cp = m.density_kg_m3 * m.cp_j_per_kg_k;  // mass scaling keeps rho c_p (simulated_material)
   return s.speed_m_per_s * s.velocity_scale * s.feed_um * 1e-6 * rho_cp / k;
 }
 
@@ -218,7 +219,12 @@ ToolProfile tool_profile(const OrthogonalSpec& s) {
 
 Material simulated_material(const OrthogonalSpec& s) {
   Material m = resolve_material(s);
-  m.density_kg_m3 *= s.mass_scale;  // mass scaling: heavier particles, larger stable dt
+  // Mass scaling: heavier particles, a larger stable dt (sqrt(M)). The specific heat falls by as
+  // much, so rho c_p, the heat of a unit of plastic work and the diffusivity are the real ones:
+  // with the material's own c_p a x16 run heated 16 times too little, and read Fc +53-82 % high
+  // (AA7075-T6, ppf 9; core/study/README.md, "Session 24").
+  m.density_kg_m3 *= s.mass_scale;
+  m.cp_j_per_kg_k /= s.mass_scale;
   m.conductivity_w_per_m_k = simulated_conductivity_w_per_m_k(s);  // thermally consistent velocity scaling
   return m;
 }
@@ -302,6 +308,9 @@ std::string canonical_json(const OrthogonalSpec& s) {
   j["speed_m_per_s"] = s.speed_m_per_s;
   j["velocity_scale"] = s.velocity_scale;
   j["mass_scale"] = s.mass_scale;
+  // Only for a scaled mass: its runs heat as the real material since session 24, so they do not
+  // share a key with the runs cached before, and an unscaled spec keeps its key.
+  if (s.mass_scale != 1) j["mass_scale_thermal"] = "rho_cp_kept";
   j["particles_per_feed"] = s.particles_per_feed;
   j["cut_length_mm"] = s.cut_length_mm;
   // Only when set: a spec on the automatic workpiece keeps the key (and cached results) it had.

@@ -35,7 +35,7 @@ struct OrthogonalSpec {
   double wear_angle_deg = 0;               ///< wear-land angle to the cutting direction, [-10, clearance)
   double speed_m_per_s = 0;                ///< physical cutting speed, (0, 1000]
   double velocity_scale = 1;               ///< simulated speed = speed x this (seed: 10), [1, 100]
-  double mass_scale = 1;                   ///< density x this, larger dt (reported), [1, 1e4]
+  double mass_scale = 1;                   ///< density x this, c_p / this (rho c_p kept), dt x sqrt, [1, 1e4]
   double particles_per_feed = 6;           ///< resolution: dx = feed / this, [2, 40]
   double cut_length_mm = 0;                ///< tool travel, [0, 50]; 0 = auto (10 feeds, >= 40 dx)
   double workpiece_margin_um = 0;          ///< material left ahead of the tool at the end of the cut,
@@ -110,17 +110,19 @@ inline constexpr double kConductionPecletThreshold = 100;
 double simulated_conductivity_w_per_m_k(const OrthogonalSpec& spec);
 
 /// Share of the artificial-viscosity dissipation that heats the material: 1 / velocity_scale when
-/// velocity_scale_thermal is "consistent", else 1. The AV's heat per unit mass of cut material grows
-/// with the simulated speed (its stress goes as rho c0 h |grad v|), the plastic work's does not: at
-/// x10 the full AV heat melts the tool-contact layer (core/sph/cutting/README.md, session 13).
+/// velocity_scale_thermal is "consistent" (else 1), times 1 / sqrt(mass_scale). The AV's heat per
+/// unit volume of cut material grows with the simulated speed and with rho_sim c0_sim = sqrt(M) rho
+/// c0 (its stress goes as rho c0 h |grad v|), the plastic work's does not: at x10 the full AV heat
+/// melts the tool-contact layer (core/sph/cutting/README.md, session 13), and at mass_scale 16 it
+/// made the hottest particle 3.5 times as hot (core/study/README.md, session 24).
 double simulated_av_heating_fraction(const OrthogonalSpec& spec);
 
 /// Thermal Péclet number of the real cut, v h rho cp / k (unscaled speed, density, conductivity):
 /// whether the real process conducts heat out of the shear zone while it cuts.
 double real_peclet_number(const OrthogonalSpec& spec);
 
-/// Thermal Péclet number of the simulated cut, v_sim h rho_sim cp / k_sim: equals the real one
-/// under "consistent" velocity scaling without mass scaling.
+/// Thermal Péclet number of the simulated cut, v_sim h rho_sim cp_sim / k_sim: equals the real one
+/// under "consistent" velocity scaling, whatever the mass scaling (which keeps rho c_p).
 double simulated_peclet_number(const OrthogonalSpec& spec);
 
 /// Whether the run computes heat conduction ("auto" resolved by the real Péclet number: a real
@@ -145,8 +147,9 @@ ToolGeometry tool_geometry(const OrthogonalSpec& spec);
 /// The tool of the spec, its profile built out to max(1 mm, 40 feeds).
 ToolProfile tool_profile(const OrthogonalSpec& spec);
 
-/// The material law the solver runs with: the resolved law, its density times mass_scale and its
-/// conductivity the simulated one (simulated_conductivity_w_per_m_k).
+/// The material law the solver runs with: the resolved law, its density times mass_scale, its
+/// specific heat divided by it (so rho c_p is the real one), and its conductivity the simulated one
+/// (simulated_conductivity_w_per_m_k).
 Material simulated_material(const OrthogonalSpec& spec);
 
 /// The solver options the run uses: spec.solver with the spec's threads (when set), the conduction

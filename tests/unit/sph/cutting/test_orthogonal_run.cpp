@@ -178,6 +178,11 @@ TEST(OrthogonalRun, CanonicalJsonIsStableAndSensitive) {
   auto pen = coarse_spec();
   pen.contact = "penalty";
   EXPECT_EQ(canonical_json(pen).find("wall_friction"), std::string::npos);
+  // a scaled mass heats as the real material since session 24: a new key for it, none for M = 1
+  auto heavy = coarse_spec();
+  heavy.mass_scale = 4;
+  EXPECT_NE(canonical_json(heavy).find("\"mass_scale_thermal\":\"rho_cp_kept\""), std::string::npos);
+  EXPECT_EQ(canonical_json(a).find("mass_scale_thermal"), std::string::npos);
 }
 
 // Each wall-friction refusal names its field and says why.
@@ -376,6 +381,41 @@ TEST(OrthogonalRun, ConsistentVelocityScalingHeatsWithOneKthOfTheArtificialVisco
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(consistent.settings_json)["derived"]["av_heating_fraction"].get<double>(),
                    0.1);
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(full.settings_json)["derived"]["av_heating_fraction"].get<double>(), 1.0);
+}
+
+// Mass scaling keeps rho c_p: the heavier particles hold 1/M of the specific heat, so a unit of
+// plastic work heats as much as in the real material (with c_p kept, before session 24, the x16
+// run's rise was ~1/16 of this one's and its forces 53-82 % high; core/study/README.md). With
+// plastic heat alone the hottest particles agree (measured 429 / 438 K over Tr); the mechanics differ a
+// little (a 4x longer step), so within 10 %, not to the bit. The AV heat, whose stress goes as
+// rho_sim c0_sim = sqrt(M) rho c0, is taken at 1 / sqrt(M), times 1 / K under consistent velocity
+// scaling.
+TEST(OrthogonalRun, MassScalingKeepsTheHeatOfThePlasticWork) {
+  auto s = tiny_spec();
+  s.conduction = "off";
+  s.solver.av_heating = false;
+  const auto real = run_orthogonal(s);
+  s.mass_scale = 16;
+  const auto heavy = run_orthogonal(s);
+  const double tr_k = find_material("AA7075-T6").jc.tr_k;
+  const double rise = real.max_temperature_k - tr_k, heavy_rise = heavy.max_temperature_k - tr_k;
+  std::printf(
+      "hottest particle, plastic heat only: %.1f K over Tr unscaled, %.1f K at mass_scale 16 (%ld / %ld "
+      "steps)\n",
+      rise, heavy_rise, real.steps, heavy.steps);
+  EXPECT_GT(rise, 20);
+  EXPECT_NEAR(heavy_rise / rise, 1.0, 0.1);
+  EXPECT_NEAR(double(real.steps) / double(heavy.steps), 4.0, 0.4);  // dt ~ sqrt(M)
+  const auto derived = nlohmann::json::parse(heavy.settings_json)["derived"];
+  EXPECT_DOUBLE_EQ(
+      derived["simulated_density_kg_m3"].get<double>() * derived["simulated_cp_j_per_kg_k"].get<double>(),
+      2810 * 960.0);
+  s.solver.av_heating = true;
+  EXPECT_DOUBLE_EQ(simulated_solver_options(s).av_heating_fraction, 0.25);
+  s.velocity_scale = 10;
+  EXPECT_DOUBLE_EQ(simulated_solver_options(s).av_heating_fraction, 0.025);
+  s.velocity_scale_thermal = "none";
+  EXPECT_DOUBLE_EQ(simulated_solver_options(s).av_heating_fraction, 0.25);
 }
 
 // The equation of state is the material's own unless the spec picks one: the Mie-Grueneisen EOS

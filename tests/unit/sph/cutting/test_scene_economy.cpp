@@ -65,9 +65,12 @@ TEST(ConductionAuto, ResolvedByTheRealPecletNumber) {
   EXPECT_NEAR(simulated_conductivity_w_per_m_k(s), 1300, 1e-9);
   EXPECT_NEAR(simulated_peclet_number(s), pe, 1e-9);
   s.velocity_scale_thermal = "none";  // the material's own k: 10x the Péclet number
-  s.mass_scale = 2;                   // and twice as heavy: alpha halves
+  s.mass_scale = 2;                   // twice as heavy, half the specific heat: alpha is kept
   EXPECT_NEAR(simulated_conductivity_w_per_m_k(s), 130, 1e-9);
-  EXPECT_NEAR(simulated_peclet_number(s), 20 * pe, 1e-9);
+  EXPECT_NEAR(simulated_peclet_number(s), 10 * pe, 1e-9);
+  const Material sim = simulated_material(s);
+  EXPECT_DOUBLE_EQ(sim.density_kg_m3, 2 * 2810);
+  EXPECT_DOUBLE_EQ(sim.density_kg_m3 * sim.cp_j_per_kg_k, 2810 * 960.0);
   EXPECT_NEAR(real_peclet_number(s), pe, 1e-9);  // the real cut does not change
   EXPECT_TRUE(conduction_enabled(s));            // decided on the real Pe 10.4, not the simulated 208
   s = seed_cut();
