@@ -94,7 +94,9 @@ std::string data_hash(const v1::CharacterizeSpec& spec, const std::string& label
 }
 
 int characterization_realisations(const v1::CharacterizeSpec& spec) {
-  return spec.realisations() > 0 ? spec.realisations() : 1;
+  // Unset: the characterisation's default ensemble, as `sphcut characterize` sends it (one run per
+  // feed is one chaotic sample and gives no error estimate).
+  return spec.realisations() > 0 ? spec.realisations() : study::kCharacterisationRealisations;
 }
 
 v1::OrthogonalSpec feed_run_spec(const v1::CharacterizeSpec& spec, double feed_um, int realisation) {
@@ -119,7 +121,9 @@ void validate_characterization(const v1::CharacterizeSpec& spec, const Orthogona
   if (distinct.size() < 2)
     throw InvalidArgument("feeds_um", "needs at least 2 distinct feeds (um) to fit a line");
   if (spec.realisations() < 0 || spec.realisations() > 1000)
-    throw InvalidArgument("realisations", "must be in [0, 1000] (0 = 1), got " + std::to_string(spec.realisations()));
+    throw InvalidArgument(
+        "realisations", "must be in [0, 1000] (0 = " + std::to_string(study::kCharacterisationRealisations) +
+                            "), got " + std::to_string(spec.realisations()));
   // One request must not queue days of runs (or gigabytes of run keys) on a shared server.
   if (spec.feeds_um_size() > kMaxCharacterizationFeeds)
     throw InvalidArgument("feeds_um", "at most " + std::to_string(kMaxCharacterizationFeeds) + " feeds, got " +

@@ -63,6 +63,7 @@ grpc::Status CoefficientServiceImpl::Fit(grpc::ServerContext*, const v1::FitRequ
     spec.set_material_name(req->material_name());
     *spec.mutable_edge() = req->edge();
     spec.set_speed_m_per_s(req->speed_m_per_s());
+    spec.set_realisations(1);  // each sample is its own point of the fit, not a member of an ensemble
     for (const auto& r : runs) spec.add_feeds_um(r.feed_um());
     std::string data;
     for (const auto& r : runs) data += r.SerializeAsString();

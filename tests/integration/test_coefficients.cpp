@@ -56,7 +56,7 @@ TEST_F(CoefficientsTest, CharacterizationFitsTheRunsLinesAndIsCached) {
   EXPECT_NEAR(set.ktc_n_per_mm2(), 1744.0, 1e-6);
   EXPECT_NEAR(set.kfc_n_per_mm2(), 1398.0, 1e-6);
   EXPECT_NEAR(set.shear_angle_deg(), 33.7, 0.05);  // chip ratio 0.667 at rake 0: atan(0.667)
-  EXPECT_EQ(set.samples_size(), 3);
+  EXPECT_EQ(set.samples_size(), 6);                // 3 feeds x the default 2 realisations
   EXPECT_EQ(set.job_names(0), job.name());
   EXPECT_EQ(set.runner(), "synthetic");
   EXPECT_EQ(set.name(), "coefficients/" + set.spec_hash());
@@ -200,14 +200,19 @@ TEST_F(CoefficientsTest, EnsembleRunsEveryRealisationAndKeysOnTheirNumber) {
   // The synthetic runs do not depend on the seed: no spread.
   EXPECT_NEAR(set.ensemble_error().friction_angle_deg(), 0, 1e-9);
   // One realisation is another key (and reports no ensemble spread).
-  const v1::Job single = wait_terminal(server_->jobs(), characterize(seed_characterization()).name());
+  v1::CharacterizeSpec one = seed_characterization();
+  one.set_realisations(1);
+  const v1::Job single = wait_terminal(server_->jobs(), characterize(one).name());
   EXPECT_NE(single.coefficient_set().spec_hash(), set.spec_hash());
   EXPECT_EQ(single.coefficient_set().ensemble_error().realisations(), 1);
   EXPECT_TRUE(std::isnan(single.coefficient_set().ensemble_error().friction_angle_deg()));
-  // realisations 0 means 1: the same key as leaving it out.
+  // Unset (or 0) is the characterisation's default ensemble, 2, as `sphcut characterize` sends it:
+  // the same key as the set above.
   v1::CharacterizeSpec zero = seed_characterization();
   zero.set_realisations(0);
-  EXPECT_TRUE(characterize(zero).cache_hit());
+  const v1::Job unset = characterize(zero);
+  EXPECT_TRUE(unset.cache_hit());
+  EXPECT_EQ(unset.coefficient_set().spec_hash(), set.spec_hash());
 
   v1::CharacterizeSpec bad = seed_characterization();
   bad.set_realisations(-1);
