@@ -31,6 +31,16 @@ void require_count_in_range(const std::string& field, std::int64_t value, std::i
                                      ", got " + std::to_string(value));
 }
 
+// The directory the store lives in, made if missing: a path that cannot be one is bad input named
+// as the option, not a filesystem exception's text.
+void create_data_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InvalidArgument("data_dir", "cannot create directory '" + dir + "': " + ec.message());
+}
+
+}  // namespace
+
 // Why HOST in HOST:PORT is not one gRPC can bind ("" when it is): a name, an IPv4 address, or an
 // IPv6 address in brackets. Checked here, before gRPC logs its own parse error.
 std::string host_problem(const std::string& host) {
@@ -72,16 +82,6 @@ std::string host_problem(const std::string& host) {
     start = dot + 1;
   }
 }
-
-// The directory the store lives in, made if missing: a path that cannot be one is bad input named
-// as the option, not a filesystem exception's text.
-void create_data_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InvalidArgument("data_dir", "cannot create directory '" + dir + "': " + ec.message());
-}
-
-}  // namespace
 
 std::optional<int> port_of(const std::string& host_port, int min_port) {
   const auto colon = host_port.rfind(':');

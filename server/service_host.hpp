@@ -33,6 +33,10 @@ void validate(const ServerOptions& options);
 /// server's --listen takes 0 (any free port), a client's target does not.
 std::optional<int> port_of(const std::string& host_port, int min_port);
 
+/// Why HOST (of HOST:PORT, without the port) is not a host name, an IPv4 address or a bracketed
+/// IPv6 address; "" when it is one. The server's --listen and a client's --server use it.
+std::string host_problem(const std::string& host);
+
 class ServiceHost {
  public:
   /// Opens the store under data_dir (InvalidArgument("data_dir") when it cannot be made), recovers

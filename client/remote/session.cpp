@@ -39,8 +39,10 @@ namespace {
 // (dns:///host:port, unix:/path) goes to gRPC as it is.
 void check_server_address(const std::string& target) {
   if (target.find(":/") != std::string::npos || target.rfind("unix:", 0) == 0) return;
-  if (target.rfind(':', 0) == 0 || !server::port_of(target, 1))
+  if (!server::port_of(target, 1))
     throw InvalidArgument("--server", "must be HOST:PORT with PORT in [1, 65535], got '" + target + "'");
+  if (const std::string problem = server::host_problem(target.substr(0, target.rfind(':'))); !problem.empty())
+    throw InvalidArgument("--server", "must be HOST:PORT: " + problem + ", got '" + target + "'");
 }
 
 // Where the store directory came from, as the user gave it.

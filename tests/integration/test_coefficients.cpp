@@ -185,6 +185,13 @@ TEST_F(CoefficientsTest, InvalidRequestsNameTheField) {
   s = server_->milling().PredictForces(&ctx, bad, &out);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_NE(s.error_message().find("axial_depth_mm"), std::string::npos) << s.error_message();
+  // A Z-map cell size with the analytic model (the default) would be ignored: refused by name.
+  v1::PredictForcesRequest cell = table6_request();
+  cell.set_zmap_cell_mm(0.05);
+  grpc::ClientContext cell_ctx;
+  s = server_->milling().PredictForces(&cell_ctx, cell, &out);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(s.error_message().rfind("zmap_cell_mm: applies to model zmap only", 0), 0u) << s.error_message();
 }
 
 TEST_F(CoefficientsTest, EnsembleRunsEveryRealisationAndKeysOnTheirNumber) {

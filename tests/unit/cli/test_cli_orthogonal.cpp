@@ -122,6 +122,9 @@ TEST(CliOrthogonal, RunControlAndLawFlagsAreRefusedByNameBeforeAnyProgress) {
        "--solver heat_conduction: contradicts --conduction off"},
       {"--server localhost:99999",
        "--server: must be HOST:PORT with PORT in [1, 65535], got 'localhost:99999'"},
+      {"--server a:b:c:1",  // had waited for gRPC's connect timeout
+       "--server: must be HOST:PORT: 'a:b:c' is not a host name, an IPv4 address or an IPv6 address"},
+      {"--server ::1:50051", "--server: must be HOST:PORT: '::1' is an IPv6 address: put it in brackets"},
       {"--restart " + not_h5,
        "--restart: not a run file of sphcut ('" + not_h5 + "' cannot be read as HDF5)\n"},
       {"--request-id x", "--request-id requires --server"},
