@@ -1,25 +1,24 @@
 // Validation (label: validation): AA7075-T6, seed Table 3 (feeds 50, 200, 250 um, rake 0, edge
-// radius 20 um, 10 m/s) at the real cutting speed and the default resolution of `sphcut
-// characterize` (ppf 6; SPHCUT_VALIDATION_VELOCITY_SCALE / _PPF override), with heat conduction
-// (real Péclet number 10-52 < 100). The seed's §2.2 runs x10: here x10 gives Ft ~15 % below the
-// x1 run at 50 and 250 um even with the thermally consistent scaling (k x 10), and without it
-// Fc 21 % low at 50 um (core/study/README.md). Then the coefficient fit (seed eq.
-// 5-8) to phi_c, tau_s, beta_a, compared with seed Table 5 (33.7 deg, 375 MPa, 38.7 deg) within
-// 10 %. Kte, Kre are reported (seed: 15 and 29 N/mm). The seed publishes no per-feed Fc, Ft, hc
-// (its Table 3 lists only the cutting conditions, Figure 13 the force lines): the per-feed
-// "seed" numbers printed are those its Table 5 and edge coefficients imply (reference README §2):
-// Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Measured: core/study/README.md and
-// core/sph/cutting/README.md. Each feed is an ensemble of SPHCUT_VALIDATION_REALISATIONS (4) seeded
-// realisations (one run's Ft moves by ~20 %). Session 10, fit on the mean forces (SE from the
-// per-realisation fits): seeds 0-11 (this test, 766 s) phi_c 33.9 +- 0.2 deg, tau_s 417 +- 29 MPa
-// (+11 %), beta_a 32.8 +- 1.9 deg (-15 %): fails tau_s and beta_a; 24 realisations phi_c 34.2,
-// tau_s 436 +- 17 (+16 %), beta_a 30.9 +- 1.3 (-20 %, 6 SE): Ft is low at the larger feeds (267 /
-// 264 N/mm at 200 / 250 um against the seed's 308 / 378), the slipping tool wall
-// (core/sph/cutting/README.md); with tool_shear_from_material (a sticking wall, session 4, one run)
-// phi_c 27.6 deg, tau_s 396 MPa, beta_a 43.7 deg (fails phi_c). Session 12, the sticking wall the
-// default, seeds 0-11 (498 s): phi_c 26.8 +- 0.1 deg (-20 %), tau_s 458 +- 6 MPa (+22 %), beta_a
-// 38.9 +- 0.8 deg (+0.5 %), Ktc 1918, Kfc 1547 N/mm2 (+10 %, +11 %): fails phi_c and tau_s; the
-// chip is 29-40 % thicker than the seed's implied one (hc 104.6 / 386.8 / 482.0 um).
+// radius 20 um, 10 m/s) at the real cutting speed and the characterisation's default resolution
+// (study::kCharacterisationParticlesPerFeed, 9 since session 23; SPHCUT_VALIDATION_VELOCITY_SCALE /
+// _PPF override), with heat conduction (real Péclet number 10-52 < 100) and the default tool wall
+// (a Coulomb bound mu 0.5 on the flank since session 23). Then the coefficient fit (seed eq. 5-8)
+// to phi_c, tau_s, beta_a, compared with seed Table 5 (33.7 deg, 375 MPa, 38.7 deg) within 10 %.
+// Kte, Kre are reported (seed: 15 and 29 N/mm). The seed publishes no per-feed Fc, Ft, hc (its
+// Table 3 lists only the cutting conditions, Figure 13 the force lines): the per-feed "seed"
+// numbers printed are those its Table 5 and edge coefficients imply (reference README §2):
+// Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Each feed is an ensemble of
+// SPHCUT_VALIDATION_REALISATIONS (12) seeded realisations.
+//
+// This test fails, and the reason shown is convergence (core/sph/cutting/README.md, "Session 23"):
+// the default characterisation (ppf 9, N = 2) reads phi_c 28.95 (-14 %), tau_s 327 (-13 %), beta_a
+// 34.6 deg (-11 %). The sticking wall of sessions 12-22 came within 10 % on tau_s and beta_a at ppf
+// 6 only through a flank drag that goes as the spacing; its dx -> 0 forces are the bounded wall's,
+// and those sit -8 / +9 / +10 % from the handbook's Fc (reference §5) where the seed's own lines
+// are +13 / +43 / +50 % over it. Its assertions are the and are kept: not tuned to pass.
+// History: session 10 (slipping wall, seeds 0-11) phi_c 33.9, tau_s 417 (+11 %), beta_a 32.8 deg
+// (-15 %); session 12 (sticking wall, seeds 0-11) phi_c 26.8 (-20 %), tau_s 458 (+22 %), beta_a
+// 38.9 deg (+0.5 %).
 #include <gtest/gtest.h>
 
 #include <cmath>
