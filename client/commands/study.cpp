@@ -324,10 +324,11 @@ void setup_study(CLI::App& app) {
   auto* stab = group->add_subcommand("stability", "matrix of short stress cases: finished / non-finite / blown-up");
   stab->add_option("--cases", s->cases, "number of cases, [1, 100000] ([1, 1000] with --defaults-only)")
       ->capture_default_str();
-  auto* seed = stab->add_option("--seed", s->seed,
-                                "matrix seed, an integer in [0, 18446744073709551615] (a seed draws the same "
-                                "cases on every machine)")
-                   ->capture_default_str();
+  auto* seed =
+      stab->add_option("--seed", s->seed,
+                       "matrix seed, an integer in [0, 18446744073709551615] (the same seed draws the "
+                       "same cases)")
+          ->capture_default_str();
   add_whole_number_flag(stab, "--max-steps", 10, 1e7, "step cap per case, an integer in [10, 1e7] (default 800)",
                         [s](long n) { s->max_steps = int(n); });
   stab->add_option("--tool-backstop-dx", s->tool_backstop_dx,
