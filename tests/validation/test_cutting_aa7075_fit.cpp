@@ -10,13 +10,15 @@
 // Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Each feed is an ensemble of
 // SPHCUT_VALIDATION_REALISATIONS (12) seeded realisations.
 //
-// This test fails, and the reason shown is convergence (core/sph/cutting/README.md, "Session 23"):
-// the default characterisation (ppf 9, N = 2) reads phi_c 28.95 (-14 %), tau_s 327 (-13 %), beta_a
-// 34.6 deg (-11 %). The sticking wall of sessions 12-22 came within 10 % on tau_s and beta_a at ppf
-// 6 only through a flank drag that goes as the spacing; its dx -> 0 forces are the bounded wall's,
-// and those sit -8 / +9 / +10 % from the handbook's Fc (reference §5) where the seed's own lines
-// are +13 / +43 / +50 % over it. Its assertions are the and are kept: not tuned to pass.
-// History: session 10 (slipping wall, seeds 0-11) phi_c 33.9, tau_s 417 (+11 %), beta_a 32.8 deg
+// This test fails, and the reason shown is convergence (core/sph/cutting/README.md, "Session 23").
+// Session 24, this test (AV heating off, seeds 0-11, 1649 s on 2 cores): phi_c 28.8 +- 0.1 deg
+// (-14.5 %), tau_s 320 +- 2 MPa (-14.7 %), beta_a 38.3 +- 0.2 deg (-1.0 %), Kte 21.6, Kre 31.5
+// N/mm, Ktc 1341, Kfc 1060 N/mm2. It fails on phi_c and tau_s. The default characterisation (AV
+// heating on, N = 2) reads phi_c 28.95, tau_s 327, beta_a 34.6 deg. The sticking wall of sessions 12-22 came
+// within 10 % on tau_s and beta_a at ppf 6 only through a flank drag that goes as the spacing; its dx -> 0
+// forces are the bounded wall's, and those sit -8 / +9 / +10 % from the handbook's Fc (reference §5) where
+// the seed's own lines are +13 / +43 / +50 % over it. Its assertions are the and are kept: not tuned
+// to pass. History: session 10 (slipping wall, seeds 0-11) phi_c 33.9, tau_s 417 (+11 %), beta_a 32.8 deg
 // (-15 %); session 12 (sticking wall, seeds 0-11) phi_c 26.8 (-20 %), tau_s 458 (+22 %), beta_a
 // 38.9 deg (+0.5 %).
 #include <gtest/gtest.h>
