@@ -25,13 +25,6 @@ milling::MillingRequest to_core(const v1::CoefficientSet& set, const v1::Predict
   r.slope_deg = req.slope_deg();
   r.model = milling::parse_model(req.model().empty() ? "analytic" : req.model());
   r.angle_step_deg = or_default(req.angle_step_deg(), 1.0);
-  // A cell size the analytic model would ignore is a request for the other model, not a no-op (the
-  // CLI refuses --zmap-cell-mm alike; core keeps it, since its studies reuse a Z-map request for the
-  // analytic reference).
-  if (r.model == milling::MillingModel::kAnalytic && req.zmap_cell_mm() != 0)
-    throw InvalidArgument("zmap_cell_mm",
-                          "applies to model zmap only (the analytic prediction has no Z-map), got " +
-                              format_number(req.zmap_cell_mm()) + " mm");
   r.zmap_cell_mm = req.zmap_cell_mm();
   r.edge_element_mm = req.edge_element_mm();
   // Shearing coefficients per edge element from the oblique transform at its local helix.

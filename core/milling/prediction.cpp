@@ -36,6 +36,11 @@ void validate(const MillingRequest& r) {
   require_in_open_range("slope_deg", r.slope_deg, -45.0, 45.0);
   require_in_range("angle_step_deg", r.angle_step_deg, 0.05, 10.0);
   if (r.zmap_cell_mm != 0) require_in_range("zmap_cell_mm", r.zmap_cell_mm, 0.002, 1.0);
+  // A cell size the analytic model would ignore is a request for the other model, not a no-op.
+  if (r.model == MillingModel::kAnalytic && r.zmap_cell_mm != 0)
+    throw InvalidArgument("zmap_cell_mm",
+                          "applies to model zmap only (the analytic prediction has no Z-map), got " +
+                              format_number(r.zmap_cell_mm) + " mm");
   if (r.edge_element_mm != 0) require_in_range("edge_element_mm", r.edge_element_mm, 0.001, 1.0);
   r.coefficients.validate();
   // On an inclined surface the cut climbs |tan(slope)| R0 above the axial depth on one side: past

@@ -28,8 +28,10 @@ milling::MillingRequest reference_milling_request() {
 }
 
 MillingConvergenceRow compare_zmap_to_analytic(milling::MillingRequest request) {
-  request.model = milling::MillingModel::kAnalytic;
-  const auto a = milling::predict_milling_forces(request);
+  milling::MillingRequest analytic = request;  // the reference: the same cut, without a Z-map
+  analytic.model = milling::MillingModel::kAnalytic;
+  analytic.zmap_cell_mm = 0;
+  const auto a = milling::predict_milling_forces(analytic);
   request.model = milling::MillingModel::kZmap;
   const auto z = milling::predict_milling_forces(request);
   if (a.fx_n.size() != z.fx_n.size())

@@ -15,6 +15,7 @@ using testing::table6_request;
 
 MillingPrediction run(MillingRequest r, MillingModel model) {
   r.model = model;
+  if (model == MillingModel::kAnalytic) r.zmap_cell_mm = 0;  // the analytic model has no Z-map
   return predict_milling_forces(r);
 }
 
