@@ -8,15 +8,34 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
+#include <vector>
 
 namespace sphcut::testing {
+
+namespace {
+// The data dirs this test process made, removed when it exits (its servers have stopped by then),
+// so that test runs leave nothing in the temp dir.
+struct DataDirs {
+  std::vector<std::filesystem::path> dirs;
+  ~DataDirs() {
+    std::error_code ignored;
+    for (const auto& d : dirs) std::filesystem::remove_all(d, ignored);
+  }
+};
+DataDirs& data_dirs() {
+  static DataDirs d;
+  return d;
+}
+}  // namespace
 
 std::string fresh_data_dir(const std::string& test_name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("sphcut-it-" + test_name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  data_dirs().dirs.push_back(dir);
   return dir.string();
 }
 

@@ -17,6 +17,23 @@ struct CliResult {
   std::string out, err;
 };
 
+// A file in the temp dir named for this process (ctest runs tests side by side, one process each),
+// removed when the test's scope ends so that test runs leave nothing behind.
+class ScratchFile {
+ public:
+  explicit ScratchFile(const std::string& name)
+      : path_(std::string(::testing::TempDir()) + "sphcut_cli_" + std::to_string(::getpid()) + "_" + name) {
+    std::remove(path_.c_str());
+  }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  ~ScratchFile() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 inline CliResult run_sphcut(const std::string& args) {
   static int counter = 0;
   // The pid keeps tests that ctest runs side by side (one process each) off each other's file.

@@ -1,9 +1,9 @@
 // CLI contract of `sphcut coefficients oblique|fit` (names and JSON keys are a public contract).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <utility>
@@ -36,10 +36,11 @@ TEST(CliCoefficients, ObliqueRejectsHelixOutOfRange) {
 }
 
 std::string write_csv(const std::string& name, const std::string& text) {
-  // per process: concurrent test runs (other build trees) share the temp dir
-  const std::string path = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_" + name;
-  std::ofstream(path) << text;
-  return path;
+  // Kept to the process's end (tests pass the path on inline), then removed.
+  static std::vector<std::unique_ptr<ScratchFile>> files;
+  files.push_back(std::make_unique<ScratchFile>(name));
+  std::ofstream(files.back()->path()) << text;
+  return files.back()->path();
 }
 
 // The three angles break the shear plane's rule together: the message names the three flags (it
@@ -197,8 +198,8 @@ std::pair<int, int> png_size(const std::string& path) {
 TEST(CliCoefficients, FitPlotDrawsTheForcesAndLines) {
   std::string csv =
       "h_mm,fc_n,ft_n,hc_mm\n0.05,102.2,98.9,0.075\n0.2,363.8,308.6,0.3\n0.25,451,378.5,0.375\n";
-  const std::string png = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_fit.png";
-  std::remove(png.c_str());
+  const ScratchFile png_file("fit.png");
+  const std::string& png = png_file.path();
   const CliResult r = run_sphcut("coefficients fit --data " + write_csv("plot_fit.csv", csv) +
                                  " --width-mm 1 --rake-deg 0 --plot " + png);
   ASSERT_EQ(r.exit_code, 0) << r.err;

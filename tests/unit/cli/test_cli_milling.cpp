@@ -1,6 +1,5 @@
 // CLI contract of `sphcut milling predict`: JSON keys, summary, plot, and bad-input messages.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -40,8 +39,8 @@ TEST(CliMilling, JsonHasTheContractKeysAndAClosedFormMean) {
 }
 
 TEST(CliMilling, ReadmeJobPrintsTableAndWritesPlot) {
-  const std::string png = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_milling_cli.png";
-  std::remove(png.c_str());
+  const ScratchFile png_file("milling_cli.png");
+  const std::string& png = png_file.path();
   const CliResult r =
       run_sphcut(kTable6 + "--slope-deg 15 " + kSeedOrthogonal + "--model zmap --format table --plot " + png);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -2,7 +2,6 @@
 // subset takes them all; in the matrix the case's own CFL axis wins), an unknown key is refused;
 // --travel-feeds sets the length of each case; `study characterisation --plot` draws its fit.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -111,8 +110,8 @@ TEST(CliStudy, BadInputIsRefusedByTheTypedFlagBeforeAnyRun) {
 }
 
 TEST(CliStudyCharacterisation, PlotDrawsTheLinesThroughTheFeedMeans) {
-  const std::string png = std::string(::testing::TempDir()) + std::to_string(::getpid()) + "_study_fit.png";
-  std::remove(png.c_str());
+  const ScratchFile png_file("study_fit.png");
+  const std::string& png = png_file.path();
   const CliResult r = run_sphcut(
       "study characterisation --particles-per-feed 3 --velocity-scale 20 --cut-length-mm 0.5 --feeds-um "
       "50,100 "
