@@ -41,7 +41,14 @@ void check_server_address(const std::string& target) {
   if (target.find(":/") != std::string::npos || target.rfind("unix:", 0) == 0) return;
   if (!server::port_of(target, 1))
     throw InvalidArgument("--server", "must be HOST:PORT with PORT in [1, 65535], got '" + target + "'");
-  if (const std::string problem = server::host_problem(target.substr(0, target.rfind(':'))); !problem.empty())
+  const std::string host = target.substr(0, target.rfind(':'));
+  // The server's own wording offers addresses to listen on (0.0.0.0); a client names one machine.
+  if (host.empty())
+    throw InvalidArgument("--server",
+                          "must be HOST:PORT: no HOST before the port (the server's machine, e.g. "
+                          "localhost:50051 or 192.168.1.20:50051), got '" +
+                              target + "'");
+  if (const std::string problem = server::host_problem(host); !problem.empty())
     throw InvalidArgument("--server", "must be HOST:PORT: " + problem + ", got '" + target + "'");
 }
 

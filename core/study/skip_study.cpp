@@ -34,9 +34,11 @@ std::vector<SkipVariant> default_skip_variants(const sph::OrthogonalSpec& given)
   auto vel = base;
   vel.velocity_scale = std::min(100.0, 10 * base.velocity_scale);
   v.push_back(variant("velocity_scale=" + number(vel.velocity_scale), vel));
+  // x4: half the steps, Fc +3 to +5 %; the scale a user would weigh against the 5 % budget
+  // (x16 moves Fc +7 to +11 %, core/study/README.md "Session 24").
   auto mass = base;
-  mass.mass_scale = 100;
-  v.push_back(variant("mass_scale=100", mass));
+  mass.mass_scale = 4;
+  v.push_back(variant("mass_scale=4", mass));
   auto longer = base;
   // The auto length is max(10 feeds, 40 dx); twice that shows what auto-sizing saves.
   const double auto_mm = std::max(10 * base.feed_um, 40 * base.feed_um / base.particles_per_feed) * 1e-3;

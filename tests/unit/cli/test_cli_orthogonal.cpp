@@ -125,6 +125,8 @@ TEST(CliOrthogonal, RunControlAndLawFlagsAreRefusedByNameBeforeAnyProgress) {
       {"--server a:b:c:1",  // had waited for gRPC's connect timeout
        "--server: must be HOST:PORT: 'a:b:c' is not a host name, an IPv4 address or an IPv6 address"},
       {"--server ::1:50051", "--server: must be HOST:PORT: '::1' is an IPv6 address: put it in brackets"},
+      {"--server :50051",
+       "--server: must be HOST:PORT: no HOST before the port (the server's machine, e.g. localhost:50051"},
       {"--restart " + not_h5,
        "--restart: not a run file of sphcut ('" + not_h5 + "' cannot be read as HDF5)\n"},
       {"--request-id x", "--request-id requires --server"},

@@ -100,7 +100,7 @@ TEST(SkipStudy, ReportsSpeedupAndRelativeChangeAgainstTheBase) {
   auto variants = default_skip_variants(base);
   ASSERT_EQ(variants.size(), 12u);  // + steady-stop x2, active zone x3, defaults, noise (test_skip_study)
   EXPECT_EQ(variants[1].spec.velocity_scale, 10);
-  EXPECT_EQ(variants[2].spec.mass_scale, 100);
+  EXPECT_EQ(variants[2].spec.mass_scale, 4);
   EXPECT_NEAR(variants[3].spec.cut_length_mm, 2 * 10 * 50e-3, 1e-12);  // 10 feeds > 40 dx at ppf 6
   EXPECT_EQ(variants[4].spec.conduction, "off");  // Pe 10.4 < 100: "auto" conducts in the base
   // Fake: cost ~ steps ~ 1 / (velocity_scale sqrt(mass_scale)); Fc up 3 % with velocity scaling.
@@ -117,7 +117,7 @@ TEST(SkipStudy, ReportsSpeedupAndRelativeChangeAgainstTheBase) {
   EXPECT_NEAR(variants[1].speedup, 10, 1e-12);
   EXPECT_NEAR(variants[1].wall_speedup, 10, 1e-12);
   EXPECT_NEAR(variants[1].fc_change, 0.03, 1e-12);
-  EXPECT_NEAR(variants[2].speedup, 10, 1e-12);
+  EXPECT_NEAR(variants[2].speedup, 2, 1e-12);
   EXPECT_DOUBLE_EQ(variants[2].fc_change, 0);
   EXPECT_FALSE(variants[4].ok);
   EXPECT_NE(skip_study_text(variants).find("FAILED: fake"), std::string::npos);
