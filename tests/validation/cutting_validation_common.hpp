@@ -22,6 +22,8 @@ inline double validation_particles_per_feed(double fallback = 5.0) {
 /// dissipation does not heat the material. With it on, the workpiece particles rubbing on the
 /// tool particles at the flank reached 3800 K (4x the Al6061 melting point) in the Al6061 run:
 /// numerical heat at the rigid contact, not physics. Plastic work still heats (Taylor-Quinney).
+/// (That was the sticking flank, before the bound of session 23. The AA7075 fit runs the shipped
+/// options instead: without AV heat its thin cut's ledger opens to 25 %.)
 inline sph::SolverOptions validation_solver_options() {
   sph::SolverOptions o;
   o.av_heating = false;

@@ -11,10 +11,12 @@
 // SPHCUT_VALIDATION_REALISATIONS (12) seeded realisations.
 //
 // This test fails, and the reason shown is convergence (core/sph/cutting/README.md, "Session 23").
-// Session 24, this test (AV heating off, seeds 0-11, 1649 s on 2 cores): phi_c 28.8 +- 0.1 deg
-// (-14.5 %), tau_s 320 +- 2 MPa (-14.7 %), beta_a 38.3 +- 0.2 deg (-1.0 %), Kte 21.6, Kre 31.5
-// N/mm, Ktc 1341, Kfc 1060 N/mm2. It fails on phi_c and tau_s. The default characterisation (AV
-// heating on, N = 2) reads phi_c 28.95, tau_s 327, beta_a 34.6 deg. The sticking wall of sessions 12-22 came
+// Session 25, this test with the shipped solver options (AV heating on, seeds 0-11, 2248 s on 2
+// loaded cores): phi_c 29.5 +- 0.2 deg (-12.4 %), tau_s 321 +- 3 MPa (-14.5 %), beta_a 35.6 +- 0.5
+// deg (-8.0 %), Kte 22.6, Kre 40.0 N/mm, Ktc 1258, Kfc 902 N/mm2; ledger imbalance 0.0-7.6 %. It
+// fails on phi_c and tau_s. Session 24 ran it with AV heating off: phi_c 28.8, tau_s 320, beta_a
+// 38.3 deg, with ledgers open to 25 %. At ppf 20 (two feeds, session 25) phi_c stays and tau_s
+// falls a further 10 %. The sticking wall of sessions 12-22 came
 // within 10 % on tau_s and beta_a at ppf 6 only through a flank drag that goes as the spacing; its dx -> 0
 // forces are the bounded wall's, and those sit -8 / +9 / +10 % from the handbook's Fc (reference §5) where
 // the seed's own lines are +13 / +43 / +50 % over it. Its assertions are the and are kept: not tuned
@@ -35,7 +37,9 @@ TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
   s.velocity_scale = validation::validation_velocity_scale();
   s.velocity_scale_thermal = "consistent";
   s.particles_per_feed = validation::validation_particles_per_feed(study::kCharacterisationParticlesPerFeed);
-  s.solver = validation::validation_solver_options();
+  // The shipped characterisation's solver options (AV heating on), not the other validations' (off):
+  // this test validates `sphcut characterize`, and with AV heating off the thin cut's ledger
+  // opens to 15-25 % (core/sph/cutting/README.md, "Session 25").
   // Each feed an ensemble of seeded realisations (Ft's sd is ~20 % of its mean per run), the fit on
   // the mean forces, its error from the spread of the per-realisation fits.
   study::CharacterisationOptions o;
