@@ -10,13 +10,14 @@
 // Fc = 15 + 1744 h, Ft = 29 + 1398 h, hc = h / tan(33.7 deg). Each feed is an ensemble of
 // SPHCUT_VALIDATION_REALISATIONS (12) seeded realisations.
 //
-// This test fails, and the reason shown is convergence (core/sph/cutting/README.md, "Session 23").
+// This test fails. Session 23 read the gap as our convergence; session 25's ppf 20 runs say otherwise
+// (core/sph/cutting/README.md, "Session 25"): phi_c does not move with resolution and tau_s falls.
 // Session 25, this test with the shipped solver options (AV heating on, seeds 0-11, 2248 s on 2
 // loaded cores): phi_c 29.5 +- 0.2 deg (-12.4 %), tau_s 321 +- 3 MPa (-14.5 %), beta_a 35.6 +- 0.5
 // deg (-8.0 %), Kte 22.6, Kre 40.0 N/mm, Ktc 1258, Kfc 902 N/mm2; ledger imbalance 0.0-7.6 %. It
 // fails on phi_c and tau_s. Session 24 ran it with AV heating off: phi_c 28.8, tau_s 320, beta_a
-// 38.3 deg, with ledgers open to 25 %. At ppf 20 (two feeds, session 25) phi_c stays and tau_s
-// falls a further 10 %. The sticking wall of sessions 12-22 came
+// 38.3 deg, with ledgers open to 25 %. At ppf 20 (two feeds) phi_c stays and tau_s falls a further
+// 10 %. The sticking wall of sessions 12-22 came
 // within 10 % on tau_s and beta_a at ppf 6 only through a flank drag that goes as the spacing; its dx -> 0
 // forces are the bounded wall's, and those sit -8 / +9 / +10 % from the handbook's Fc (reference §5) where
 // the seed's own lines are +13 / +43 / +50 % over it. Its assertions are the and are kept: not tuned
