@@ -3,7 +3,7 @@
 
 #include <cmath>
 #include <fstream>
-#include <memory>
+#include <list>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <utility>
@@ -37,10 +37,9 @@ TEST(CliCoefficients, ObliqueRejectsHelixOutOfRange) {
 
 std::string write_csv(const std::string& name, const std::string& text) {
   // Kept to the process's end (tests pass the path on inline), then removed.
-  static std::vector<std::unique_ptr<ScratchFile>> files;
-  files.push_back(std::make_unique<ScratchFile>(name));
-  std::ofstream(files.back()->path()) << text;
-  return files.back()->path();
+  static std::list<ScratchFile> files;  // a list: its elements never move
+  std::ofstream(files.emplace_back(name).path()) << text;
+  return files.back().path();
 }
 
 // The three angles break the shear plane's rule together: the message names the three flags (it
