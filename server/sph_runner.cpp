@@ -64,6 +64,31 @@ class SphRunner final : public OrthogonalRunner {
       face->set_fc_n_per_mm(f.fc_n_per_mm);
       face->set_ft_n_per_mm(f.ft_n_per_mm);
     }
+    auto* layer = out.mutable_rake_layer();
+    layer->set_band_from_um(r.rake_layer.band_from_um);
+    layer->set_band_to_um(r.rake_layer.band_to_um);
+    layer->set_bin_width_um(r.rake_layer.bin_width_um);
+    layer->set_states(static_cast<std::int64_t>(r.rake_layer.states));
+    for (std::size_t k = 0; k < r.rake_layer.distance_um.size(); ++k) {
+      auto* bin = layer->add_bins();
+      bin->set_distance_um(r.rake_layer.distance_um[k]);
+      bin->set_particles(r.rake_layer.particles[k]);
+      bin->set_eps_p(r.rake_layer.eps_p[k]);
+      bin->set_temperature_k(r.rake_layer.temperature_k[k]);
+      bin->set_shear_stress_mpa(r.rake_layer.shear_stress_mpa[k]);
+      bin->set_slip_speed_m_per_s(r.rake_layer.slip_speed_m_per_s[k]);
+    }
+    layer->set_along_bin_um(r.rake_layer.along_bin_um);
+    layer->set_contact_height_um(r.rake_layer.contact_height_um);
+    for (std::size_t k = 0; k < r.rake_layer.along_height_um.size(); ++k) {
+      auto* bin = layer->add_along();
+      bin->set_height_um(r.rake_layer.along_height_um[k]);
+      bin->set_particles(r.rake_layer.along_particles[k]);
+      bin->set_pressure_mpa(r.rake_layer.along_pressure_mpa[k]);
+      bin->set_shear_stress_mpa(r.rake_layer.along_shear_stress_mpa[k]);
+      bin->set_temperature_k(r.rake_layer.along_temperature_k[k]);
+      bin->set_eps_p(r.rake_layer.along_eps_p[k]);
+    }
     if (sph::wall_friction_in_effect(core)) {
       auto* wall = out.mutable_wall_friction();
       wall->set_bounded_particles(static_cast<std::int64_t>(r.wall_bounded_particles));

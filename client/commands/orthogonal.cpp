@@ -208,6 +208,29 @@ nlohmann::json tool_faces_json(const std::vector<sph::ToolFaceForce>& faces) {
   return j;
 }
 
+// The secondary shear zone along the rake face, one array entry per distance bin.
+nlohmann::json rake_layer_json(const sph::RakeLayerProfile& l) {
+  return {{"band_from_um", l.band_from_um},
+          {"band_to_um", l.band_to_um},
+          {"bin_width_um", l.bin_width_um},
+          {"states", l.states},
+          {"distance_um", l.distance_um},
+          {"particles", l.particles},
+          {"eps_p", l.eps_p},
+          {"temperature_k", l.temperature_k},
+          {"shear_stress_mpa", l.shear_stress_mpa},
+          {"slip_speed_m_per_s", l.slip_speed_m_per_s},
+          {"contact_height_um", l.contact_height_um},
+          {"along",
+           {{"bin_um", l.along_bin_um},
+            {"height_um", l.along_height_um},
+            {"particles", l.along_particles},
+            {"pressure_mpa", l.along_pressure_mpa},
+            {"shear_stress_mpa", l.along_shear_stress_mpa},
+            {"temperature_k", l.along_temperature_k},
+            {"eps_p", l.along_eps_p}}}};
+}
+
 // The wall-friction counts, only for a run that had it (its settings say so).
 void add_wall_friction(nlohmann::json& j, const sph::OrthogonalResult& r) {
   if (r.wall_bounded_particles == 0) return;
@@ -261,6 +284,7 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
           {"real_peclet_number", r.real_peclet_number},
           {"conductivity_w_per_m_k", r.conductivity_w_per_m_k},
           {"settings", nlohmann::json::parse(r.settings_json)}};
+  j["rake_layer"] = rake_layer_json(r.rake_layer);
   add_wall_friction(j, r);
   return j;
 }
@@ -333,7 +357,7 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
         for (const auto& f : r.tool_faces)
           std::cout << "tool_faces." << f.face << ".fc_n_per_mm," << nlohmann::json(f.fc_n_per_mm).dump() << "\n"
                     << "tool_faces." << f.face << ".ft_n_per_mm," << nlohmann::json(f.ft_n_per_mm).dump() << "\n";
-      } else if (it.key() != "settings" && it.key() != "chip_profile") {
+      } else if (it.key() != "settings" && it.key() != "chip_profile" && it.key() != "rake_layer") {
         std::cout << it.key() << "," << it.value().dump() << "\n";
       }
     return;
@@ -346,6 +370,17 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
     std::printf("by tool face (Fc / Ft N/mm):");
     for (const auto& f : r.tool_faces) std::printf("  %s %.1f / %.1f", f.face.c_str(), f.fc_n_per_mm, f.ft_n_per_mm);
     std::printf("\n");
+  }
+  if (!r.rake_layer.distance_um.empty()) {
+    const auto& l = r.rake_layer;
+    std::printf(
+        "rake-face layer (%.0f-%.0f um up the face): first row %.1f um off it at %.0f K, strain %.2f, "
+        "shear %.0f MPa, slip %.2f m/s; at %.1f um: %.0f K, strain %.2f, shear %.0f MPa, slip %.2f m/s\n",
+        l.band_from_um, l.band_to_um, l.distance_um.front(), l.temperature_k.front(), l.eps_p.front(),
+        l.shear_stress_mpa.front(), l.slip_speed_m_per_s.front(), l.distance_um.back(),
+        l.temperature_k.back(), l.eps_p.back(), l.shear_stress_mpa.back(), l.slip_speed_m_per_s.back());
+    if (l.contact_height_um > 0)
+      std::printf("chip contact on the rake face up to %.0f um\n", l.contact_height_um);
   }
   if (r.edge_blunted)
     std::printf("note: the edge radius is %.2f particle spacings, so the particle tool's edge meets the material "

@@ -58,6 +58,19 @@ TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
   for (const auto& f : r.tool_faces()) fc_faces += f.fc_n_per_mm(), ft_faces += f.ft_n_per_mm();
   EXPECT_NEAR(fc_faces, r.fc_n_per_mm(), 1e-9 * std::abs(r.fc_n_per_mm()));
   EXPECT_NEAR(ft_faces, r.ft_n_per_mm(), 1e-9 * std::abs(r.ft_n_per_mm()));
+  // So does the rake face's contact layer, bin by bin.
+  ASSERT_GT(r.rake_layer().bins_size(), 0);
+  EXPECT_GT(r.rake_layer().states(), 0);
+  EXPECT_DOUBLE_EQ(r.rake_layer().bin_width_um(), r.feed_um() / 20);
+  EXPECT_DOUBLE_EQ(r.rake_layer().along_bin_um(), r.feed_um() / 4);
+  ASSERT_GT(r.rake_layer().along_size(), 0);
+  EXPECT_GT(r.rake_layer().contact_height_um(), 0);
+  for (const auto& bin : r.rake_layer().bins()) {
+    EXPECT_GT(bin.distance_um(), 0);
+    EXPECT_LT(bin.distance_um(), r.feed_um() / 2);
+    EXPECT_GT(bin.particles(), 0);
+    EXPECT_GE(bin.temperature_k(), 290);
+  }
   EXPECT_GT(r.particles(), 100);
   EXPECT_GT(r.steps(), 100);
   ASSERT_FALSE(r.result_file().empty());

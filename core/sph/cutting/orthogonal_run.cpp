@@ -307,6 +307,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   const std::size_t chip_every = kForceSamples / 50;
   std::size_t next_chip = chip_every;
   std::vector<double> chip_t_us, chip_hc_m;
+  RakeLayerSampler rake_layer(tool, scene, v_sim);
   // Held across steps: the guard turns workpiece particles into fixed ones, never into or out of
   // tool ones, so the solver's tool index (which a fresh particles() call marks stale) stays right.
   ParticleSet& live = solver.particles();
@@ -338,6 +339,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
         next_chip = fc.size() + chip_every;
         const double hc = measure_chip(solver.particles(), tool, scene, tool_position_m(scene, v_sim, t)).thickness_m;
         if (hc > 0) chip_t_us.push_back(t * 1e6), chip_hc_m.push_back(hc);
+        rake_layer.add(solver.particles(), tool_position_m(scene, v_sim, t), t);
       }
       if (spec.steady_stop_tol > 0 && fc.size() >= next_check && t < end_time_s) {
         next_check = fc.size() + check_every;
@@ -414,6 +416,8 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     if (chip_t_us[k] >= r.steady_window_start_us) hc_sum += chip_hc_m[k], ++r.chip_thickness_samples;
   r.chip_thickness_um = r.chip_thickness_samples > 0 ? hc_sum / double(r.chip_thickness_samples) * 1e6 : 0.0;
   r.chip_ratio = r.chip_thickness_um > 0 ? scene.feed_m * 1e6 / r.chip_thickness_um : 0.0;
+  rake_layer.add(solver.particles(), origin, solver.time_s());
+  r.rake_layer = rake_layer.profile(r.steady_window_start_us * 1e-6);
   r.chip_type = chip.chip_type;
   r.segment_pitch_um = chip.segment_pitch_m * 1e6;
   r.chip_peak_um = chip.peak_m * 1e6, r.chip_valley_um = chip.valley_m * 1e6;

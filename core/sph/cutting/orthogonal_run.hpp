@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/sph/cutting/orthogonal_spec.hpp"
+#include "core/sph/cutting/rake_layer.hpp"
 #include "core/sph/cutting/tool_face_forces.hpp"
 #include "core/sph/solver_options.hpp"
 
@@ -71,6 +72,9 @@ struct OrthogonalResult {
   /// clearance face), over the same window; they sum to fc/ft_n_per_mm. Empty after a restart
   /// from a file written without the split.
   std::vector<ToolFaceForce> tool_faces;
+  /// The material along the rake face by distance from it (the secondary shear zone), averaged
+  /// over the states sampled with the chip thickness in the steady window and the final state.
+  RakeLayerProfile rake_layer;
   // Scene economy, as applied (also in settings_json "economy"):
   double chip_thickness_final_um = 0;  ///< hc of the last state alone
   std::size_t chip_thickness_samples = 0;  ///< chip states averaged into chip_thickness_um

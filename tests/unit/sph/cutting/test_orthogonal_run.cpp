@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,25 @@ TEST(OrthogonalRun, CoarseCutFormsAChipWithSteadyPlausibleForces) {
   const auto settings = nlohmann::json::parse(r.settings_json);
   EXPECT_DOUBLE_EQ(settings["derived"]["velocity_scale"].get<double>(), 1.0);
   EXPECT_NEAR(settings["derived"]["dx_um"].get<double>(), 50.0, 1e-9);
+  // The rake face's contact layer: the sticking wall's traction drags the tool up the face with
+  // the chip, and J2 plasticity caps it at the shear yield stress, (A + B eps^n) / sqrt(3) at most
+  // (AA7075-T6 has no rate term; heat only softens; the mean of a concave law is below its value
+  // at the mean strain).
+  const RakeLayerProfile& layer = r.rake_layer;
+  ASSERT_FALSE(layer.distance_um.empty());
+  EXPECT_GE(layer.states, 2u);
+  EXPECT_DOUBLE_EQ(layer.bin_width_um, 10);
+  EXPECT_GT(layer.distance_um.front(), 0);
+  EXPECT_LT(layer.distance_um.back(), 100);
+  EXPECT_GT(layer.shear_stress_mpa.front(), 0);
+  EXPECT_LT(layer.shear_stress_mpa.front(),
+            (496 + 310 * std::pow(layer.eps_p.front(), 0.3)) / std::sqrt(3.0));
+  EXPECT_GE(layer.temperature_k.front(), 293 - 1e-6);  // plastic work only heats
+  EXPECT_GT(layer.eps_p.front(), 0.5);
+  // Along the face the chip presses on the tool, and its contact reaches past the uncut surface.
+  ASSERT_FALSE(layer.along_height_um.empty());
+  EXPECT_GT(layer.along_pressure_mpa.front(), 0);
+  EXPECT_GT(layer.contact_height_um, 200);
 }
 
 // The split by tool face is a partition of the measured force: over the same steady window the
