@@ -46,7 +46,7 @@ void RakeLayerSampler::add(const ParticleSet& ps, const Eigen::Vector2d& origin,
     if (std::abs(tool_.rake_plane_distance_m(p)) > 0.5 * feed_m_ + bin_m_) continue;  // cheap reject first
     const ToolDistance q = tool_.query(p);
     const double height = q.closest_m.dot(up);
-    if (q.distance_m <= 0 || height < 0 || height >= 4 * feed_m_) continue;
+    if (q.distance_m <= 0 || height < 0 || height >= kAlongBins * along_bin_m_) continue;
     if (tool_.face_of_normal(q.normal) != ToolFace::kRakeFace) continue;
     // Shear traction on the tool, t.S.n (the pressure has no share in it since t is normal to n).
     const Eigen::Vector2d n = q.normal;

@@ -28,7 +28,7 @@ struct RakeLayerProfile {
   std::vector<double> slip_speed_m_per_s;   ///< mean speed up the face relative to the tool
   /// Along the face: the contact row (material within feed / 10 of the face, or one particle
   /// spacing where that is more: the first row sits half a spacing off the tool) in bins of feed / 4
-  /// by height up the face from the tool's lowest point, out to 4 feeds. Its normal and shear
+  /// by height up the face from the tool's lowest point, out to 8 feeds. Its normal and shear
   /// stress are the distributions a tool-chip contact model (Zorev's) describes.
   double along_bin_um = 0;                 ///< feed / 4
   std::vector<double> along_height_um;     ///< bin centre
@@ -47,12 +47,12 @@ struct RakeLayerProfile {
 class RakeLayerSampler {
  public:
   static constexpr int kBins = 10;       ///< bins of feed / 20 out to half a feed from the face
-  static constexpr int kAlongBins = 16;  ///< bins of feed / 4 up to 4 feeds up the face
+  static constexpr int kAlongBins = 32;  ///< bins of feed / 4 up to 8 feeds up the face
 
   RakeLayerSampler(const ToolProfile& tool, const SceneLayout& layout, double tool_speed_m_per_s);
 
   /// Adds the workpiece particles whose nearest tool surface is the rake face: within half a feed
-  /// of it and 1 to 2 feeds up it (across), within the contact row up to 4 feeds (along).
+  /// of it and 1 to 2 feeds up it (across), within the contact row up to 8 feeds (along).
   /// `tool_origin_m` is the tool-frame origin in the world frame.
   void add(const ParticleSet& ps, const Eigen::Vector2d& tool_origin_m, double time_s);
 
