@@ -208,6 +208,9 @@ nlohmann::json tool_faces_json(const std::vector<sph::ToolFaceForce>& faces) {
   return j;
 }
 
+// A chip whose thickness trends by more than this across the steady window is flagged.
+constexpr double kChipDriftWarning = 0.05;
+
 // The secondary shear zone along the rake face, one array entry per distance bin.
 nlohmann::json rake_layer_json(const sph::RakeLayerProfile& l) {
   return {{"band_from_um", l.band_from_um},
@@ -241,49 +244,50 @@ void add_wall_friction(nlohmann::json& j, const sph::OrthogonalResult& r) {
 
 nlohmann::json result_json(const sph::OrthogonalResult& r) {
   nlohmann::json j = {{"fc_n_per_mm", r.fc_n_per_mm},
-          {"fc_stderr_n_per_mm", r.fc_stderr_n_per_mm},
-          {"ft_n_per_mm", r.ft_n_per_mm},
-          {"ft_stderr_n_per_mm", r.ft_stderr_n_per_mm},
-          {"tool_faces", tool_faces_json(r.tool_faces)},
-          {"chip_thickness_um", r.chip_thickness_um},
-          {"chip_thickness_final_um", r.chip_thickness_final_um},
-          {"chip_thickness_samples", r.chip_thickness_samples},
-          {"chip_peak_um", r.chip_peak_um},
-          {"chip_valley_um", r.chip_valley_um},
-          {"chip_ratio", r.chip_ratio},
-          {"chip_flow_ratio", r.chip_flow_ratio},
-          {"chip_band_thickness_um", r.chip_band_thickness_um},
-          {"chip_type", r.chip_type},
-          {"segment_pitch_um", r.segment_pitch_um},
-          {"segmentation_degree", r.segmentation_degree},
-          {"thickness_segmented", r.thickness_segmented},
-          {"bands_periodic", r.bands_periodic},
-          {"shear_band_strain_contrast", r.shear_band_strain_contrast},
-          {"chip_profile",
-           {{"s_um", r.chip_profile_s_um},
-            {"thickness_um", r.chip_profile_thickness_um},
-            {"eps_p", r.chip_profile_eps_p}}},
-          {"steady_window_us", {r.steady_window_start_us, r.steady_window_end_us}},
-          {"steady_found", r.steady_found},
-          {"energy_imbalance", r.energy_imbalance},
-          {"energy_ledger_mj_per_mm", energy_ledger_json(r.energy)},
-          {"retired_particles", r.retired_particles},
-          {"penetration_stops", r.penetration_stops},
-          {"max_temperature_k", r.max_temperature_k},
-          {"molten_fraction", r.molten_fraction},
-          {"effective_edge_radius_um", r.effective_edge_radius_um},
-          {"particles", r.particles},
-          {"steps", r.steps},
-          {"wall_s", r.wall_s},
-          {"particle_steps_per_s", r.particle_steps_per_s},
-          {"stopped_early", r.stopped_early},
-          {"cut_length_run_mm", r.cut_length_run_mm},
-          {"frozen_fraction", r.frozen_fraction},
-          {"conduction_on", r.conduction_on},
-          {"peclet_number", r.peclet_number},
-          {"real_peclet_number", r.real_peclet_number},
-          {"conductivity_w_per_m_k", r.conductivity_w_per_m_k},
-          {"settings", nlohmann::json::parse(r.settings_json)}};
+                      {"fc_stderr_n_per_mm", r.fc_stderr_n_per_mm},
+                      {"ft_n_per_mm", r.ft_n_per_mm},
+                      {"ft_stderr_n_per_mm", r.ft_stderr_n_per_mm},
+                      {"tool_faces", tool_faces_json(r.tool_faces)},
+                      {"chip_thickness_um", r.chip_thickness_um},
+                      {"chip_thickness_final_um", r.chip_thickness_final_um},
+                      {"chip_thickness_samples", r.chip_thickness_samples},
+                      {"chip_thickness_drift", r.chip_thickness_drift},
+                      {"chip_peak_um", r.chip_peak_um},
+                      {"chip_valley_um", r.chip_valley_um},
+                      {"chip_ratio", r.chip_ratio},
+                      {"chip_flow_ratio", r.chip_flow_ratio},
+                      {"chip_band_thickness_um", r.chip_band_thickness_um},
+                      {"chip_type", r.chip_type},
+                      {"segment_pitch_um", r.segment_pitch_um},
+                      {"segmentation_degree", r.segmentation_degree},
+                      {"thickness_segmented", r.thickness_segmented},
+                      {"bands_periodic", r.bands_periodic},
+                      {"shear_band_strain_contrast", r.shear_band_strain_contrast},
+                      {"chip_profile",
+                       {{"s_um", r.chip_profile_s_um},
+                        {"thickness_um", r.chip_profile_thickness_um},
+                        {"eps_p", r.chip_profile_eps_p}}},
+                      {"steady_window_us", {r.steady_window_start_us, r.steady_window_end_us}},
+                      {"steady_found", r.steady_found},
+                      {"energy_imbalance", r.energy_imbalance},
+                      {"energy_ledger_mj_per_mm", energy_ledger_json(r.energy)},
+                      {"retired_particles", r.retired_particles},
+                      {"penetration_stops", r.penetration_stops},
+                      {"max_temperature_k", r.max_temperature_k},
+                      {"molten_fraction", r.molten_fraction},
+                      {"effective_edge_radius_um", r.effective_edge_radius_um},
+                      {"particles", r.particles},
+                      {"steps", r.steps},
+                      {"wall_s", r.wall_s},
+                      {"particle_steps_per_s", r.particle_steps_per_s},
+                      {"stopped_early", r.stopped_early},
+                      {"cut_length_run_mm", r.cut_length_run_mm},
+                      {"frozen_fraction", r.frozen_fraction},
+                      {"conduction_on", r.conduction_on},
+                      {"peclet_number", r.peclet_number},
+                      {"real_peclet_number", r.real_peclet_number},
+                      {"conductivity_w_per_m_k", r.conductivity_w_per_m_k},
+                      {"settings", nlohmann::json::parse(r.settings_json)}};
   j["rake_layer"] = rake_layer_json(r.rake_layer);
   add_wall_friction(j, r);
   return j;
@@ -389,6 +393,11 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   std::printf("chip %s, thickness %.1f um (peak %.1f, valley %.1f), ratio h/hc %.3f, pitch %.1f um\n",
               r.chip_type.c_str(), r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio,
               r.segment_pitch_um);
+  if (std::abs(r.chip_thickness_drift) > kChipDriftWarning)
+    std::printf(
+        "note: the chip thickness drifts %+.0f %% across the steady window: the chip is not steady "
+        "yet (a longer --cut-length-mm shows where it goes)\n",
+        100 * r.chip_thickness_drift);
   std::printf("chip evidence: thickness degree %.2f (%s), bands %s, shear-band strain contrast %.2f\n",
               r.segmentation_degree, r.thickness_segmented ? "periodic" : "not periodic",
               r.bands_periodic ? "periodic" : "not periodic", r.shear_band_strain_contrast);

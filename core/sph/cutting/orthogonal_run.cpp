@@ -412,8 +412,15 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   r.chip_thickness_final_um = chip.thickness_m * 1e6;
   double hc_sum = chip.thickness_m;
   r.chip_thickness_samples = chip.thickness_m > 0 ? 1 : 0;
+  std::vector<double> window_t_us, window_hc_m;  // the samples averaged, for the thickness's trend
   for (std::size_t k = 0; k < chip_t_us.size(); ++k)
-    if (chip_t_us[k] >= r.steady_window_start_us) hc_sum += chip_hc_m[k], ++r.chip_thickness_samples;
+    if (chip_t_us[k] >= r.steady_window_start_us) {
+      hc_sum += chip_hc_m[k], ++r.chip_thickness_samples;
+      window_t_us.push_back(chip_t_us[k]), window_hc_m.push_back(chip_hc_m[k]);
+    }
+  if (chip.thickness_m > 0)
+    window_t_us.push_back(solver.time_s() * 1e6), window_hc_m.push_back(chip.thickness_m);
+  r.chip_thickness_drift = relative_trend(window_t_us, window_hc_m);
   r.chip_thickness_um = r.chip_thickness_samples > 0 ? hc_sum / double(r.chip_thickness_samples) * 1e6 : 0.0;
   r.chip_ratio = r.chip_thickness_um > 0 ? scene.feed_m * 1e6 / r.chip_thickness_um : 0.0;
   rake_layer.add(solver.particles(), origin, solver.time_s());

@@ -77,6 +77,10 @@ struct OrthogonalResult {
   RakeLayerProfile rake_layer;
   // Scene economy, as applied (also in settings_json "economy"):
   double chip_thickness_final_um = 0;  ///< hc of the last state alone
+  /// Linear trend of the chip thickness samples across the steady window (and the last state),
+  /// relative to their mean (relative_trend): a chip that keeps thickening while the forces
+  /// settle reads > 0.05 (the table warns).
+  double chip_thickness_drift = 0;
   std::size_t chip_thickness_samples = 0;  ///< chip states averaged into chip_thickness_um
   bool stopped_early = false;        ///< steady-stop ended the run before the full cut length
   double cut_length_run_mm = 0;      ///< tool travel in the material when the run ended

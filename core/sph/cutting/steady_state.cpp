@@ -131,4 +131,18 @@ bool forces_steady(const std::vector<double>& fc, const std::vector<double>& ft,
   return true;
 }
 
+double relative_trend(const std::vector<double>& t, const std::vector<double>& v) {
+  const std::size_t n = std::min(t.size(), v.size());
+  if (n < 3) return 0;
+  double t_mean = 0, v_mean = 0;
+  for (std::size_t i = 0; i < n; ++i) t_mean += t[i], v_mean += v[i];
+  t_mean /= double(n), v_mean /= double(n);
+  double stt = 0, stv = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    stt += (t[i] - t_mean) * (t[i] - t_mean), stv += (t[i] - t_mean) * (v[i] - v_mean);
+  if (stt <= 0 || v_mean == 0) return 0;
+  const auto [lo, hi] = std::minmax_element(t.begin(), t.begin() + std::ptrdiff_t(n));
+  return stv / stt * (*hi - *lo) / std::abs(v_mean);
+}
+
 }  // namespace sphcut::sph

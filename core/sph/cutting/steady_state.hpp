@@ -44,4 +44,9 @@ BatchMeans window_stats(const std::vector<double>& values, const SteadyWindow& w
 bool forces_steady(const std::vector<double>& fc, const std::vector<double>& ft, double tolerance,
                    std::size_t min_window_samples);
 
+/// Least-squares linear trend of samples v(t) across their time span, relative to their mean:
+/// slope x (t_last - t_first) / |mean| (0 for fewer than 3 samples, equal times or a zero mean).
+/// Why: the chip thickness is sampled, not binned, and can keep growing while the forces settle.
+double relative_trend(const std::vector<double>& t, const std::vector<double>& v);
+
 }  // namespace sphcut::sph

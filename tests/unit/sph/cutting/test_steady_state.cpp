@@ -67,3 +67,17 @@ TEST(SteadyState, BatchMeansAccountForAutocorrelation) {
   EXPECT_LT(bm.stderr_, 1.6 * exact);
   EXPECT_GT(bm.stderr_, 2.0 * naive);
 }
+
+TEST(SteadyState, RelativeTrendOfALineIsItsRiseOverItsMean) {
+  std::vector<double> t, v;
+  for (int i = 0; i <= 10; ++i) t.push_back(i), v.push_back(100 + 2 * i);  // rises by 20 about a mean of 110
+  EXPECT_NEAR(relative_trend(t, v), 20.0 / 110.0, 1e-12);
+  for (double& x : v) x = 220 - x;  // falling: 120 down to 100, mean 110
+  EXPECT_NEAR(relative_trend(t, v), -20.0 / 110.0, 1e-12);
+  // Zero-mean noise about a constant has no trend; too few samples or no time span give none.
+  std::vector<double> flat{100, 101, 99, 100, 99, 101, 100};  // orthogonal to t - mean(t)
+  std::vector<double> tf{0, 1, 2, 3, 4, 5, 6};
+  EXPECT_NEAR(relative_trend(tf, flat), 0.0, 1e-12);
+  EXPECT_EQ(relative_trend({0, 1}, {1, 2}), 0.0);
+  EXPECT_EQ(relative_trend({3, 3, 3}, {1, 2, 3}), 0.0);
+}
