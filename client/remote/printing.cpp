@@ -94,9 +94,19 @@ void print_coefficient_set(const v1::CoefficientSet& s, bool json) {
                 pct(e.ktc_n_per_mm2(), s.ktc_n_per_mm2()), e.kfc_n_per_mm2(), pct(e.kfc_n_per_mm2(), s.kfc_n_per_mm2()));
   }
   if (!s.fit_note().empty()) std::printf("  note: %s\n", s.fit_note().c_str());
-  for (const auto& r : s.samples())
-    std::printf("    feed %7.1f um: Fc %8.2f N/mm  Ft %8.2f N/mm  hc %7.1f um\n", r.feed_um(), r.fc_n_per_mm(),
+  bool drifting = false;
+  for (const auto& r : s.samples()) {
+    std::printf("    feed %7.1f um: Fc %8.2f N/mm  Ft %8.2f N/mm  hc %7.1f um", r.feed_um(), r.fc_n_per_mm(),
                 r.ft_n_per_mm(), r.chip_thickness_um());
+    // Sets cached before session 26 carry no drift (0): nothing to say about them.
+    if (r.chip_thickness_drift() != 0) std::printf(" (drift %+.0f %%)", 100 * r.chip_thickness_drift());
+    std::printf("\n");
+    drifting = drifting || std::fabs(r.chip_thickness_drift()) > 0.05;
+  }
+  if (drifting)
+    std::printf(
+        "  note: a chip still thickening across its steady window (drift over 5 %%) makes phi_c depend on "
+        "the cut length (README, Known limitations)\n");
 }
 
 void print_remote_prediction(const v1::PredictForcesResponse& p, bool json) {
