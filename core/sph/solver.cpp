@@ -97,8 +97,13 @@ void Solver::set_tool_force_groups(std::vector<std::uint8_t> group_of_id, int gr
   state_->f_tool_groups.assign(std::size_t(groups), Eigen::Vector2d::Zero());
 }
 const std::vector<Eigen::Vector2d>& Solver::tool_force_by_group_n_per_m() const { return state_->f_tool_groups; }
-void Solver::set_tool_wall_friction(std::vector<Eigen::Vector2d> normal_of_id, double mu) {
+void Solver::set_tool_wall_friction(std::vector<Eigen::Vector2d> normal_of_id, double mu,
+                                    std::vector<double> mu_of_id) {
   if (!std::isfinite(mu) || mu < 0) throw InvalidArgument("wall_friction", "the coefficient must be finite and >= 0");
+  for (double m : mu_of_id)
+    if (std::isnan(m) || m < 0)
+      throw InvalidArgument("wall_friction",
+                            "each particle's coefficient must be >= 0 (or +infinity: no limit)");
   for (const Eigen::Vector2d& nrm : normal_of_id)
     if (nrm.squaredNorm() != 0 && std::abs(nrm.norm() - 1) > 1e-9)
       throw InvalidArgument("wall_friction", "each normal must be zero or of unit length");
@@ -106,7 +111,7 @@ void Solver::set_tool_wall_friction(std::vector<Eigen::Vector2d> normal_of_id, d
     throw InvalidArgument("wall_friction", "needs tool_stress_from_material (the wall's stress is what it bounds)");
   if (state_->opt.second_order_gradient)
     throw InvalidArgument("wall_friction", "not with second_order_gradient (its forces are not pair terms)");
-  state_->wall_friction = {std::move(normal_of_id), mu};
+  state_->wall_friction = {std::move(normal_of_id), mu, std::move(mu_of_id)};
 }
 long Solver::wall_slip_particle_steps() const { return state_->wall_slip_particle_steps; }
 long Solver::wall_release_particle_steps() const { return state_->wall_release_particle_steps; }

@@ -72,7 +72,10 @@ class Solver {
   /// Throws InvalidArgument ("wall_friction") for a negative or non-finite coefficient, a normal
   /// that is neither zero nor unit, or options without tool stress from the material (no
   /// borrowed stress to bound) or with the second-order gradient (its forces are not pair terms).
-  void set_tool_wall_friction(std::vector<Eigen::Vector2d> normal_of_id, double friction_coefficient);
+  /// mu_of_id (WallFriction::mu_of_id): per-particle coefficients, each >= 0 or +infinity (no
+  /// Coulomb limit: the particle only lets go where it would pull).
+  void set_tool_wall_friction(std::vector<Eigen::Vector2d> normal_of_id, double friction_coefficient,
+                              std::vector<double> mu_of_id = {});
   /// Tool particles whose traction the bound scaled (slipped or let go), summed over the steps
   /// so far, and of those the ones that let go (the wall would have pulled).
   long wall_slip_particle_steps() const;

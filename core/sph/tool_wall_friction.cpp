@@ -58,7 +58,8 @@ WallFrictionStats bound(const NeighbourGrid& grid, std::size_t n, const WallFric
     // part; a wall that would pull (N < 0) lets go, its normal part too.
     const double normal = total.dot(nrm);
     const double tangential = (total - normal * nrm).norm();
-    const double limit = wall.mu * std::max(normal, 0.0);
+    const double mu = id < wall.mu_of_id.size() ? wall.mu_of_id[id] : wall.mu;
+    const double limit = std::isinf(mu) ? (normal > 0 ? mu : 0.0) : mu * std::max(normal, 0.0);
     const double release = normal < 0 ? 1.0 : 0.0;
     if (tangential <= limit && release == 0) continue;
     const double slip = tangential > limit ? 1.0 - limit / tangential : 0.0;  // 1 - lambda

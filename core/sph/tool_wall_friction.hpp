@@ -45,10 +45,14 @@ struct WallFrictionOutputs {
 };
 
 /// The wall's friction: the outward unit normal of each tool particle by id (zero: no bound on
-/// that particle, a face left sticking) and the Coulomb coefficient mu >= 0 (0: frictionless).
+/// that particle, a face left sticking) and the Coulomb coefficient mu >= 0 (0: frictionless);
+/// mu_of_id, where it reaches an id, gives that particle its own coefficient, and +infinity
+/// there means no Coulomb limit: the particle sticks where pressed and only lets go where it
+/// would pull (no adhesion).
 struct WallFriction {
   std::vector<Eigen::Vector2d> normal_of_id;
   double mu = 0;
+  std::vector<double> mu_of_id;
 };
 
 /// What one evaluation's bound did.

@@ -109,7 +109,10 @@ std::string tool_wall_name(const OrthogonalSpec& spec) {
   if (const auto mu = wall_friction_in_effect(spec))
     return "coulomb mu " + format_number(*mu) +
            (spec.wall_friction_faces == "all" ? " on all faces"
-                                              : " on the flank, " + unbounded + " elsewhere");
+            : spec.wall_friction_faces == "no_adhesion"
+                ? " on the flank, sticking where pressed and let go where "
+                  "it would pull elsewhere (no adhesion)"
+                : " on the flank, " + unbounded + " elsewhere");
   if (!spec.solver.tool_stress_from_material) return "particles without borrowed stress";
   return unbounded;
 }
@@ -245,7 +248,9 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   if (wall_mu) {
     auto normals = wall_friction_normals(spec, tool, solver.particles(), tool_position_m(scene, v_sim, solver.time_s()));
     for (const auto& nrm : normals) wall_bounded += nrm.squaredNorm() > 0;
-    solver.set_tool_wall_friction(std::move(normals), *wall_mu);
+    solver.set_tool_wall_friction(std::move(normals), *wall_mu,
+                                  wall_friction_coefficients(spec, tool, solver.particles(),
+                                                             tool_position_m(scene, v_sim, solver.time_s())));
   }
   if (spec.active_zone_feeds > 0) solver.set_freeze_rule(active_zone_rule(spec, scene, v_sim));
 

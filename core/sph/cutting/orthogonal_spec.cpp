@@ -122,8 +122,10 @@ void validate(const OrthogonalSpec& s) {
       throw InvalidArgument("sticking_wall",
                             "the sticking wall is the tool particles': only with --contact particles");
   }
-  if (s.wall_friction_faces != "flank" && s.wall_friction_faces != "all")
-    throw InvalidArgument("wall_friction_faces", "must be 'flank' or 'all', got '" + s.wall_friction_faces + "'");
+  if (s.wall_friction_faces != "flank" && s.wall_friction_faces != "all" &&
+      s.wall_friction_faces != "no_adhesion")
+    throw InvalidArgument("wall_friction_faces",
+                          "must be 'flank', 'all' or 'no_adhesion', got '" + s.wall_friction_faces + "'");
   if (!wall_friction_in_effect(s) && s.wall_friction_faces != "flank")
     throw InvalidArgument("wall_friction_faces",
                           "needs a Coulomb bound on the wall (not with the sticking wall, "
@@ -278,7 +280,7 @@ std::vector<Eigen::Vector2d> wall_friction_normals(const OrthogonalSpec& spec, c
                                                    const ParticleSet& ps, const Eigen::Vector2d& origin) {
   std::vector<Eigen::Vector2d> normals;
   if (!wall_friction_in_effect(spec)) return normals;
-  const bool all = spec.wall_friction_faces == "all";
+  const bool all = spec.wall_friction_faces != "flank";
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kTool)) continue;
     const auto id = std::size_t(ps.id[i]);
@@ -288,6 +290,22 @@ std::vector<Eigen::Vector2d> wall_friction_normals(const OrthogonalSpec& spec, c
     if (all || face == ToolFace::kWearLand || face == ToolFace::kClearanceFace) normals[id] = d.normal;
   }
   return normals;
+}
+
+std::vector<double> wall_friction_coefficients(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                               const ParticleSet& ps, const Eigen::Vector2d& origin) {
+  std::vector<double> mu_of_id;
+  const auto mu = wall_friction_in_effect(spec);
+  if (!mu || spec.wall_friction_faces != "no_adhesion") return mu_of_id;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kTool)) continue;
+    const auto id = std::size_t(ps.id[i]);
+    if (mu_of_id.size() <= id) mu_of_id.resize(id + 1, *mu);
+    const ToolFace face = tool.face_of(Eigen::Vector2d(ps.x_m[i] - origin.x(), ps.y_m[i] - origin.y()));
+    const bool flank = face == ToolFace::kWearLand || face == ToolFace::kClearanceFace;
+    mu_of_id[id] = flank ? *mu : std::numeric_limits<double>::infinity();
+  }
+  return mu_of_id;
 }
 
 std::string canonical_json(const OrthogonalSpec& s) {

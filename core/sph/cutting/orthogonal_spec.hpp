@@ -59,7 +59,10 @@ struct OrthogonalSpec {
   /// "particles" only: the wall sticks on every face, unbounded (the default of sessions 12-22: its
   /// flank drags a particle layer whose force goes as dx; core/sph/cutting/README.md, session 23).
   bool sticking_wall = false;
-  std::string wall_friction_faces = "flank";  ///< where it acts: "flank" (wear land + clearance face) | "all"
+  /// Where the bound acts: "flank" (wear land + clearance face) | "all" | "no_adhesion" (the flank
+  /// as "flank"; the rake face and edge stick where pressed but let go where they would pull: the
+  /// default wall holds the chip there in tension, so its contact grows with the cut; session 26).
+  std::string wall_friction_faces = "flank";
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
   /// Step budget, [1, 1e12]: validate() refuses a cut whose minimum_steps() exceed it (a slow speed
   /// or a long cut at fine spacing can need days of steps), and the run stops with an error past it
@@ -180,6 +183,13 @@ std::shared_ptr<PenaltyContact> analytic_contact(const OrthogonalSpec& spec, con
 /// Empty without wall friction. tool_origin_m: where the tool frame's origin sits in the scene.
 std::vector<Eigen::Vector2d> wall_friction_normals(const OrthogonalSpec& spec, const ToolProfile& tool,
                                                    const ParticleSet& particles, const Eigen::Vector2d& tool_origin_m);
+
+/// Per tool particle by id, the Coulomb coefficient where it differs from the spec's one face to
+/// another ("no_adhesion": mu on the flank, +infinity, no Coulomb limit, on the rake face and edge);
+/// empty otherwise (one coefficient for every bounded particle).
+std::vector<double> wall_friction_coefficients(const OrthogonalSpec& spec, const ToolProfile& tool,
+                                               const ParticleSet& particles,
+                                               const Eigen::Vector2d& tool_origin_m);
 
 /// Stable JSON of every field that determines the answer (sorted keys, resolved material law,
 /// all solver options, solver version): the cache-key input. `threads` is left out (it does not

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -212,6 +213,39 @@ TEST(ToolWallFriction, KeepsMomentumAndTheStressPowerIdentityToRoundOff) {
     const double balance = s.force_power() + s.material_stress_power() - s.tool_stress_power();
     EXPECT_NEAR(balance, 0.0, 1e-10 * scale);
   }
+}
+
+TEST(ToolWallFriction, AnInfiniteCoefficientOnlyLetsGoWhereTheWallWouldPull) {
+  // No adhesion: per-particle mu = +infinity keeps every pressed particle's traction as it was
+  // (sticking, however large its shear) and releases the ones that would pull: a pressed layer
+  // and a layer in tension.
+  long pressed = 0, pulled = 0;
+  for (const double pressure_pa : {200e6, -200e6}) {
+    WallScene s(7, pressure_pa);
+    std::vector<Eigen::Vector2d> before(s.n);
+    for (std::size_t a = 0; a < s.n; ++a)
+      if (s.kind[a] == kTool) before[a] = s.tool_particle_force(a);
+    const std::vector<double> ax0 = s.ax, ay0 = s.ay;
+    WallFriction w = s.wall(0.0);  // the shared coefficient 0 would make every particle slip
+    w.mu_of_id.assign(w.normal_of_id.size(), std::numeric_limits<double>::infinity());
+    const WallFrictionStats stats = s.apply(w);
+    for (std::size_t a = 0; a < s.n; ++a) {
+      if (s.kind[a] != kTool || before[a].norm() == 0) continue;
+      const Eigen::Vector2d f_on_tool =
+          before[a] + s.m[a] * Eigen::Vector2d(s.ax[a] - ax0[a], s.ay[a] - ay0[a]);
+      const double scale = before[a].norm();
+      if (-before[a].y() < 0) {
+        EXPECT_NEAR(f_on_tool.norm(), 0.0, 1e-12 * scale);
+        ++pulled;
+      } else {
+        EXPECT_NEAR((f_on_tool - before[a]).norm(), 0.0, 1e-12 * scale);
+        ++pressed;
+      }
+    }
+    EXPECT_EQ(stats.released_particles, stats.slipping_particles);  // nothing slipped: only releases
+  }
+  EXPECT_GT(pressed, 5);
+  EXPECT_GT(pulled, 5);
 }
 
 TEST(ToolWallFriction, ParticlesWithoutANormalAreLeftAlone) {
