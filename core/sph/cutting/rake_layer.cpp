@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
 namespace sphcut::sph {
 
@@ -15,30 +14,21 @@ RakeLayerSampler::RakeLayerSampler(const ToolProfile& tool, const SceneLayout& l
       contact_row_m_(std::max(layout.feed_m / 10, layout.dx_m)),
       speed_m_per_s_(tool_speed_m_per_s) {}
 
-namespace {
-// The per-bin sums of a state, across the face and along it (one list each, in the same order).
-template <class S,
-          class V = std::conditional_t<std::is_const_v<S>, const std::vector<double>, std::vector<double>>>
-std::vector<V*> across(S& s) {
-  return {&s.count, &s.eps_p, &s.temperature_k, &s.shear_pa, &s.slip_m_per_s};
+RakeLayerSampler::State& RakeLayerSampler::State::operator+=(const State& o) {
+  for (int k = 0; k < kBins; ++k) {
+    count[k] += o.count[k], eps_p[k] += o.eps_p[k], temperature_k[k] += o.temperature_k[k];
+    shear_pa[k] += o.shear_pa[k], slip_m_per_s[k] += o.slip_m_per_s[k];
+  }
+  for (int b = 0; b < kAlongBins; ++b) {
+    a_count[b] += o.a_count[b], a_pressure_pa[b] += o.a_pressure_pa[b], a_shear_pa[b] += o.a_shear_pa[b];
+    a_temperature_k[b] += o.a_temperature_k[b], a_eps_p[b] += o.a_eps_p[b];
+  }
+  return *this;
 }
-template <class S,
-          class V = std::conditional_t<std::is_const_v<S>, const std::vector<double>, std::vector<double>>>
-std::vector<V*> along(S& s) {
-  return {&s.a_count, &s.a_pressure_pa, &s.a_shear_pa, &s.a_temperature_k, &s.a_eps_p};
-}
-void add_to(const std::vector<std::vector<double>*>& to,
-            const std::vector<const std::vector<double>*>& from) {
-  for (std::size_t k = 0; k < to.size(); ++k)
-    for (std::size_t b = 0; b < to[k]->size(); ++b) (*to[k])[b] += (*from[k])[b];
-}
-}  // namespace
 
 void RakeLayerSampler::add(const ParticleSet& ps, const Eigen::Vector2d& origin, double time_s) {
   State s;
   s.time_s = time_s;
-  for (auto* v : across(s)) v->assign(kBins, 0.0);
-  for (auto* v : along(s)) v->assign(kAlongBins, 0.0);
   const Eigen::Vector2d up = tool_.rake_direction();
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece)) continue;
@@ -79,14 +69,11 @@ RakeLayerProfile RakeLayerSampler::profile(double from_time_s) const {
   r.band_from_um = feed_m_ * 1e6, r.band_to_um = 2 * feed_m_ * 1e6, r.bin_width_um = bin_m_ * 1e6;
   r.along_bin_um = along_bin_m_ * 1e6;
   State sum;
-  for (auto* v : across(sum)) v->assign(kBins, 0.0);
-  for (auto* v : along(sum)) v->assign(kAlongBins, 0.0);
   std::vector<std::size_t> in_contact(kAlongBins, 0);  // states with the contact row there
   for (const State& s : states_) {
     if (s.time_s < from_time_s) continue;
     ++r.states;
-    add_to(across(sum), across(s));
-    add_to(along(sum), along(s));
+    sum += s;
     for (int b = 0; b < kAlongBins; ++b) in_contact[b] += s.a_count[b] > 0;
   }
   for (int k = 0; k < kBins; ++k) {

@@ -5,6 +5,7 @@
 // strained and how hot, how fast it slips) and along it (the contact row by height up the face:
 // contact pressure and shear stress distributions, the interface temperature, the contact length).
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "core/sph/cutting/tool_profile.hpp"
@@ -60,10 +61,13 @@ class RakeLayerSampler {
   RakeLayerProfile profile(double from_time_s) const;
 
  private:
-  struct State {
+  template <int N>
+  using Bins = std::array<double, N>;
+  struct State {  // sums per bin
     double time_s = 0;
-    std::vector<double> count, eps_p, temperature_k, shear_pa, slip_m_per_s;           // sums per bin
-    std::vector<double> a_count, a_pressure_pa, a_shear_pa, a_temperature_k, a_eps_p;  // along, sums per bin
+    Bins<kBins> count{}, eps_p{}, temperature_k{}, shear_pa{}, slip_m_per_s{};
+    Bins<kAlongBins> a_count{}, a_pressure_pa{}, a_shear_pa{}, a_temperature_k{}, a_eps_p{};
+    State& operator+=(const State& o);
   };
   const ToolProfile& tool_;
   double feed_m_, bin_m_, along_bin_m_, contact_row_m_, speed_m_per_s_;

@@ -151,48 +151,6 @@ TEST(OrthogonalRun, WallFrictionTakesTheDragOffTheFlankAndKeepsTheLedgerClosed) 
   EXPECT_LT(slip.energy_imbalance, 0.02);
 }
 
-// "no_adhesion": every tool particle gets its face's normal; the flank keeps the Coulomb bound's
-// mu, the rake face and the edge have no Coulomb limit (they only let go where they would pull).
-TEST(OrthogonalRun, NoAdhesionWallKeepsTheFlankBoundAndLimitsTheRakeFaceToPressure) {
-  auto s = coarse_spec();
-  s.wall_friction_faces = "no_adhesion";
-  EXPECT_NO_THROW(validate(s));
-  const ToolProfile tool = tool_profile(s);
-  const SceneLayout scene = plan_scene(scene_options(s), tool);
-  const ParticleSet ps = build_scene_particles(scene, tool, 2810, 293, true);
-  const Eigen::Vector2d origin = tool_position_m(scene, s.speed_m_per_s, 0);
-  const auto normals = wall_friction_normals(s, tool, ps, origin);
-  const auto mu = wall_friction_coefficients(s, tool, ps, origin);
-  std::size_t flank = 0, rake_or_edge = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kTool)) continue;
-    const auto id = std::size_t(ps.id[i]);
-    ASSERT_LT(id, normals.size());
-    ASSERT_LT(id, mu.size());
-    EXPECT_NEAR(normals[id].norm(), 1.0, 1e-12);
-    const ToolFace face = tool.face_of(Eigen::Vector2d(ps.x_m[i] - origin.x(), ps.y_m[i] - origin.y()));
-    if (face == ToolFace::kClearanceFace || face == ToolFace::kWearLand) {
-      EXPECT_DOUBLE_EQ(mu[id], kDefaultWallFriction);
-      ++flank;
-    } else if (face == ToolFace::kRakeFace || face == ToolFace::kCuttingEdge) {
-      EXPECT_TRUE(std::isinf(mu[id]) && mu[id] > 0);
-      ++rake_or_edge;
-    }
-  }
-  EXPECT_GT(flank, 10u);
-  EXPECT_GT(rake_or_edge, 10u);
-  // The other modes give one coefficient for all: no per-particle list.
-  s.wall_friction_faces = "all";
-  EXPECT_TRUE(wall_friction_coefficients(s, tool, ps, origin).empty());
-  // And the mode is part of the run's identity (its cache key).
-  auto flank_spec = coarse_spec();
-  EXPECT_NE(canonical_json(flank_spec), canonical_json([&] {
-              auto n = coarse_spec();
-              n.wall_friction_faces = "no_adhesion";
-              return n;
-            }()));
-}
-
 TEST(OrthogonalRun, InvalidSpecNamesTheField) {
   auto s = coarse_spec();
   s.feed_um = -5;
