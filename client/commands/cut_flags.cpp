@@ -97,10 +97,7 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
       "--wall-friction",
       [&f](const std::string& word) { apply_wall_friction_word(word, f.wall_friction, f.sticking_wall); },
       kWallFrictionHelp);
-  cmd->add_option(
-      "--wall-friction-faces", f.wall_friction_faces,
-      "where --wall-friction acts: flank (wear land + clearance face; default) | all | no_adhesion (the "
-      "flank, and the rake face and edge stick where pressed but let go where they would pull)");
+  cmd->add_option("--wall-friction-faces", f.wall_friction_faces, kWallFrictionFacesHelp);
   cmd->add_option("--kernel", f.kernel, "cubic | wendland");
   cmd->add_option("--velocity-scale-thermal", f.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale; "

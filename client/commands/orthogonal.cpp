@@ -586,10 +586,7 @@ void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& s) {
       "--wall-friction",
       [&s](const std::string& word) { apply_wall_friction_word(word, s.wall_friction, s.sticking_wall); },
       kWallFrictionHelp);
-  cmd->add_option(
-         "--wall-friction-faces", s.wall_friction_faces,
-         "where --wall-friction acts: flank (wear land + clearance face) | all | no_adhesion (the flank, and "
-         "the rake face and edge stick where pressed but let go where they would pull)")
+  cmd->add_option("--wall-friction-faces", s.wall_friction_faces, kWallFrictionFacesHelp)
       ->capture_default_str();
 }
 }  // namespace sphcut::cli

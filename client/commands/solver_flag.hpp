@@ -46,6 +46,13 @@ inline constexpr const char* kWallFrictionHelp =
     "--wall-friction-faces; the wall lets go where it would pull) or 'sticking' (no bound: the material's "
     "shear stress on every face, whose flank drag goes as the spacing) (default: 0.5 on the flank)";
 
+/// --wall-friction-faces' help, the same on every command that has it.
+inline constexpr const char* kWallFrictionFacesHelp =
+    "where --wall-friction acts: flank (wear land + clearance face; default) | all | no_adhesion (the flank, "
+    "and the rake face and edge stick where pressed but let go where they would pull: mu 20) | release "
+    "(every "
+    "face so, the flank too)";
+
 /// --wall-friction's word: "sticking" (sets `sticking`, clears `mu`) or a decimal MU (its range is the
 /// core's check). Anything else is refused naming --wall-friction. Defined in orthogonal.cpp.
 void apply_wall_friction_word(const std::string& word, std::optional<double>& mu, bool& sticking);

@@ -106,12 +106,15 @@ double effective_edge_radius_um(const OrthogonalSpec& spec, const SceneLayout& s
 std::string tool_wall_name(const OrthogonalSpec& spec) {
   if (spec.contact != "particles") return "analytic surface (penalty contact)";
   const std::string unbounded = spec.solver.tool_shear_from_material ? "sticking" : "slipping";
+  if (spec.wall_friction_faces == "release" && wall_friction_in_effect(spec))
+    return "coulomb mu " + format_number(kStickWherePressedWallFriction) +
+           " on all faces: sticking where pressed, let go where it would pull (no adhesion)";
   if (const auto mu = wall_friction_in_effect(spec))
     return "coulomb mu " + format_number(*mu) +
            (spec.wall_friction_faces == "all" ? " on all faces"
             : spec.wall_friction_faces == "no_adhesion"
-                ? " on the flank, sticking where pressed and let go where "
-                  "it would pull elsewhere (no adhesion)"
+                ? " on the flank, mu " + format_number(kStickWherePressedWallFriction) +
+                      " elsewhere: sticking where pressed, let go where it would pull (no adhesion)"
                 : " on the flank, " + unbounded + " elsewhere");
   if (!spec.solver.tool_stress_from_material) return "particles without borrowed stress";
   return unbounded;

@@ -123,9 +123,9 @@ void validate(const OrthogonalSpec& s) {
                             "the sticking wall is the tool particles': only with --contact particles");
   }
   if (s.wall_friction_faces != "flank" && s.wall_friction_faces != "all" &&
-      s.wall_friction_faces != "no_adhesion")
-    throw InvalidArgument("wall_friction_faces",
-                          "must be 'flank', 'all' or 'no_adhesion', got '" + s.wall_friction_faces + "'");
+      s.wall_friction_faces != "no_adhesion" && s.wall_friction_faces != "release")
+    throw InvalidArgument("wall_friction_faces", "must be 'flank', 'all', 'no_adhesion' or 'release', got '" +
+                                                     s.wall_friction_faces + "'");
   if (!wall_friction_in_effect(s) && s.wall_friction_faces != "flank")
     throw InvalidArgument("wall_friction_faces",
                           "needs a Coulomb bound on the wall (not with the sticking wall, "
@@ -296,14 +296,15 @@ std::vector<double> wall_friction_coefficients(const OrthogonalSpec& spec, const
                                                const ParticleSet& ps, const Eigen::Vector2d& origin) {
   std::vector<double> mu_of_id;
   const auto mu = wall_friction_in_effect(spec);
-  if (!mu || spec.wall_friction_faces != "no_adhesion") return mu_of_id;
+  const bool release_everywhere = spec.wall_friction_faces == "release";
+  if (!mu || (spec.wall_friction_faces != "no_adhesion" && !release_everywhere)) return mu_of_id;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kTool)) continue;
     const auto id = std::size_t(ps.id[i]);
     if (mu_of_id.size() <= id) mu_of_id.resize(id + 1, *mu);
     const ToolFace face = tool.face_of(Eigen::Vector2d(ps.x_m[i] - origin.x(), ps.y_m[i] - origin.y()));
     const bool flank = face == ToolFace::kWearLand || face == ToolFace::kClearanceFace;
-    mu_of_id[id] = flank ? *mu : std::numeric_limits<double>::infinity();
+    mu_of_id[id] = flank && !release_everywhere ? *mu : kStickWherePressedWallFriction;
   }
   return mu_of_id;
 }

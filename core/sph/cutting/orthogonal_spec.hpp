@@ -60,8 +60,9 @@ struct OrthogonalSpec {
   /// flank drags a particle layer whose force goes as dx; core/sph/cutting/README.md, session 23).
   bool sticking_wall = false;
   /// Where the bound acts: "flank" (wear land + clearance face) | "all" | "no_adhesion" (the flank
-  /// as "flank"; the rake face and edge stick where pressed but let go where they would pull: the
-  /// default wall holds the chip there in tension, so its contact grows with the cut; session 26).
+  /// as "flank"; the rake face and edge stick where pressed but let go where they would pull, with
+  /// kStickWherePressedWallFriction: the default wall holds the chip there in tension, so its
+  /// contact grows with the cut; session 26) | "release" (every face so, the flank too).
   std::string wall_friction_faces = "flank";
   int threads = 0;                         ///< OpenMP threads, [0, 256]; 0 = default
   /// Step budget, [1, 1e12]: validate() refuses a cut whose minimum_steps() exceed it (a slow speed
@@ -97,6 +98,15 @@ struct OrthogonalSpec {
 /// (core/sph/cutting/README.md, sessions 14-17); bounded, the forces at 9 particles per feed are
 /// the sticking wall's dx -> 0 limit (session 23). 0.5: carbide on aluminium and titanium, 0.3-0.6.
 inline constexpr double kDefaultWallFriction = 0.5;
+
+/// The Coulomb coefficient of the faces that stick where pressed ("no_adhesion"'s rake face and
+/// edge, every face of "release"). Finite so that the traction goes to zero with the pressure: an
+/// infinite one jumps from full stick to full release as the pressure changes sign, and such
+/// particles chatter (AA7075 50 um at ppf 9: ledger 7.0 % open, 898 K; a coefficient of 1000:
+/// 7.6 %; 100 and 20: 1.0 %, the forces within the runs' scatter; core/sph/cutting/README.md,
+/// session 27). At 20 a pressed particle slips only where its pressure is under a twentieth of
+/// its shear (~20 MPa against the contact's 330-470 MPa).
+inline constexpr double kStickWherePressedWallFriction = 20;
 
 /// The wall's Coulomb coefficient the run uses: wall_friction when given; else, for the particle
 /// contact whose wall borrows the material's stress as pair terms, kDefaultWallFriction; none for

@@ -372,7 +372,7 @@ TEST(CliOrthogonal, WallFrictionReachesTheSpecAndReportsItsWall) {
                          "--wall-friction: the sticking wall is the tool particles'");
   expect_refused_by_name("--contact penalty --wall-friction 0.4", "--wall-friction: bounds the tool particles' wall");
   expect_refused_by_name("--wall-friction 0.4 --wall-friction-faces rake",
-                         "--wall-friction-faces: must be 'flank', 'all' or 'no_adhesion'");
+                         "--wall-friction-faces: must be 'flank', 'all', 'no_adhesion' or 'release'");
 }
 
 // The spall limit reaches the run's solver settings in MPa (absent when off: the cache key stays),

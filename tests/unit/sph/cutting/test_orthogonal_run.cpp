@@ -234,7 +234,7 @@ TEST(OrthogonalRun, WallFrictionIsValidatedByName) {
   s = coarse_spec();
   s.wall_friction = 0.5;
   s.wall_friction_faces = "rake";
-  refused(s, "wall_friction_faces", "'flank', 'all' or 'no_adhesion'");
+  refused(s, "wall_friction_faces", "'flank', 'all', 'no_adhesion' or 'release'");
   s = coarse_spec();
   s.wall_friction_faces = "all";  // the default bound on every face
   EXPECT_NO_THROW(validate(s));

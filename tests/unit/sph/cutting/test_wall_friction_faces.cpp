@@ -21,41 +21,56 @@ OrthogonalSpec spec() {
   s.particles_per_feed = 4;
   return s;
 }
-}  // namespace
 
-// "no_adhesion": every tool particle gets its face's normal; the flank keeps the Coulomb bound's
-// mu, the rake face and the edge have no Coulomb limit (they only let go where they would pull).
-TEST(WallFrictionFaces, NoAdhesionKeepsTheFlankBoundAndLimitsTheRakeFaceToPressure) {
-  auto s = spec();
-  s.wall_friction_faces = "no_adhesion";
-  EXPECT_NO_THROW(validate(s));
+// The coefficients one mode gives each face of a real scene's tool particles (every one with its
+// face's unit normal); counts the flank's and the rake face's and edge's particles.
+struct FaceCoefficients {
+  std::size_t flank = 0, rake_or_edge = 0;
+};
+
+FaceCoefficients check_faces(const OrthogonalSpec& s, double flank_mu, double rake_and_edge_mu) {
   const ToolProfile tool = tool_profile(s);
   const SceneLayout scene = plan_scene(scene_options(s), tool);
   const ParticleSet ps = build_scene_particles(scene, tool, 2810, 293, true);
   const Eigen::Vector2d origin = tool_position_m(scene, s.speed_m_per_s, 0);
   const auto normals = wall_friction_normals(s, tool, ps, origin);
   const auto mu = wall_friction_coefficients(s, tool, ps, origin);
-  std::size_t flank = 0, rake_or_edge = 0;
+  FaceCoefficients count;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kTool)) continue;
     const auto id = std::size_t(ps.id[i]);
-    ASSERT_LT(id, normals.size());
-    ASSERT_LT(id, mu.size());
+    EXPECT_LT(id, normals.size());
+    EXPECT_LT(id, mu.size());
+    if (id >= normals.size() || id >= mu.size()) return count;
     EXPECT_NEAR(normals[id].norm(), 1.0, 1e-12);
     const ToolFace face = tool.face_of(Eigen::Vector2d(ps.x_m[i] - origin.x(), ps.y_m[i] - origin.y()));
     if (face == ToolFace::kClearanceFace || face == ToolFace::kWearLand) {
-      EXPECT_DOUBLE_EQ(mu[id], kDefaultWallFriction);
-      ++flank;
+      EXPECT_DOUBLE_EQ(mu[id], flank_mu);
+      ++count.flank;
     } else if (face == ToolFace::kRakeFace || face == ToolFace::kCuttingEdge) {
-      EXPECT_TRUE(std::isinf(mu[id]) && mu[id] > 0);
-      ++rake_or_edge;
+      EXPECT_DOUBLE_EQ(mu[id], rake_and_edge_mu);
+      ++count.rake_or_edge;
     }
   }
-  EXPECT_GT(flank, 10u);
-  EXPECT_GT(rake_or_edge, 10u);
-  // The other modes give one coefficient for all: no per-particle list.
+  return count;
+}
+}  // namespace
+
+// "no_adhesion": the flank keeps the Coulomb bound's mu; the rake face and the edge get the large,
+// finite sticking coefficient (they stick where pressed and let go where they would pull).
+TEST(WallFrictionFaces, NoAdhesionKeepsTheFlankBoundAndLimitsTheRakeFaceToPressure) {
+  auto s = spec();
+  s.wall_friction_faces = "no_adhesion";
+  EXPECT_NO_THROW(validate(s));
+  const FaceCoefficients count = check_faces(s, kDefaultWallFriction, kStickWherePressedWallFriction);
+  EXPECT_GT(count.flank, 10u);
+  EXPECT_GT(count.rake_or_edge, 10u);
+  // The one-coefficient mode gives no per-particle list.
   s.wall_friction_faces = "all";
-  EXPECT_TRUE(wall_friction_coefficients(s, tool, ps, origin).empty());
+  const ToolProfile tool = tool_profile(s);
+  const SceneLayout scene = plan_scene(scene_options(s), tool);
+  const ParticleSet ps = build_scene_particles(scene, tool, 2810, 293, true);
+  EXPECT_TRUE(wall_friction_coefficients(s, tool, ps, tool_position_m(scene, s.speed_m_per_s, 0)).empty());
   // And the mode is part of the run's identity (its cache key).
   auto flank_spec = spec();
   EXPECT_NE(canonical_json(flank_spec), canonical_json([&] {
@@ -63,4 +78,15 @@ TEST(WallFrictionFaces, NoAdhesionKeepsTheFlankBoundAndLimitsTheRakeFaceToPressu
               n.wall_friction_faces = "no_adhesion";
               return n;
             }()));
+}
+
+// "release": every face, the flank too, sticks where pressed and lets go where it would pull.
+TEST(WallFrictionFaces, ReleaseGivesEveryFaceTheStickingCoefficient) {
+  auto s = spec();
+  s.wall_friction_faces = "release";
+  EXPECT_NO_THROW(validate(s));
+  const FaceCoefficients count =
+      check_faces(s, kStickWherePressedWallFriction, kStickWherePressedWallFriction);
+  EXPECT_GT(count.flank, 10u);
+  EXPECT_GT(count.rake_or_edge, 10u);
 }
