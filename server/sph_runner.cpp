@@ -41,6 +41,8 @@ class SphRunner final : public OrthogonalRunner {
     out.set_chip_thickness_um(r.chip_thickness_um);
     out.set_chip_ratio(r.chip_ratio);
     out.set_chip_thickness_drift(r.chip_thickness_drift);
+    out.set_recent_chip_thickness_um(r.recent_chip_thickness_um);
+    out.set_recent_chip_thickness_drift(r.recent_chip_thickness_drift);
     out.set_chip_type(r.chip_type);
     out.set_segment_pitch_um(r.segment_pitch_um);
     out.set_steady_window_start_us(r.steady_window_start_us);

@@ -23,6 +23,7 @@
 #include "core/common/error.hpp"
 #include "core/io/output_path.hpp"
 #include "core/io/progress.hpp"
+#include "core/sph/cutting/chip_measurement.hpp"
 #include "core/sph/cutting/orthogonal_run.hpp"
 
 namespace sphcut::cli {
@@ -252,6 +253,8 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
                       {"chip_thickness_final_um", r.chip_thickness_final_um},
                       {"chip_thickness_samples", r.chip_thickness_samples},
                       {"chip_thickness_drift", r.chip_thickness_drift},
+                      {"recent_chip_thickness_um", r.recent_chip_thickness_um},
+                      {"recent_chip_thickness_drift", r.recent_chip_thickness_drift},
                       {"chip_peak_um", r.chip_peak_um},
                       {"chip_valley_um", r.chip_valley_um},
                       {"chip_ratio", r.chip_ratio},
@@ -393,6 +396,9 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   std::printf("chip %s, thickness %.1f um (peak %.1f, valley %.1f), ratio h/hc %.3f, pitch %.1f um\n",
               r.chip_type.c_str(), r.chip_thickness_um, r.chip_peak_um, r.chip_valley_um, r.chip_ratio,
               r.segment_pitch_um);
+  if (r.recent_chip_thickness_um > 0)
+    std::printf("chip cut in the last %.0f feeds: thickness %.1f um (drift %+.0f %%)\n",
+                sph::kRecentChipFeeds, r.recent_chip_thickness_um, 100 * r.recent_chip_thickness_drift);
   if (std::abs(r.chip_thickness_drift) > kChipDriftWarning)
     std::printf(
         "note: the chip thickness drifts %+.0f %% across the steady window: the chip is not steady "

@@ -58,6 +58,9 @@ TEST(SphJob, CoarseOrthogonalRunGivesSeedOrderForcesAndAResultFile) {
   for (const auto& f : r.tool_faces()) fc_faces += f.fc_n_per_mm(), ft_faces += f.ft_n_per_mm();
   EXPECT_NEAR(fc_faces, r.fc_n_per_mm(), 1e-9 * std::abs(r.fc_n_per_mm()));
   EXPECT_NEAR(ft_faces, r.ft_n_per_mm(), 1e-9 * std::abs(r.ft_n_per_mm()));
+  // The chip cut last reaches it too: here the whole 4-feed chip, thicker than the cut.
+  EXPECT_GT(r.recent_chip_thickness_um(), r.feed_um());
+  EXPECT_TRUE(std::isfinite(r.recent_chip_thickness_drift()));
   // So does the rake face's contact layer, bin by bin.
   ASSERT_GT(r.rake_layer().bins_size(), 0);
   EXPECT_GT(r.rake_layer().states(), 0);

@@ -31,16 +31,20 @@ struct PointGrid {
 }  // namespace
 
 ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& s,
-                             const Eigen::Vector2d& origin) {
+                             const Eigen::Vector2d& origin, const RecentChip& recent) {
   ChipMeasurement m;
   const double h = s.feed_m, dx = s.dx_m;
   // Chip: workpiece material above the uncut surface.
   std::vector<Eigen::Vector2d> p;
   std::vector<double> eps;
+  std::vector<bool> cut_recently;
+  const std::vector<double>* x0 = recent.initial_x_m_of_id;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece) || ps.y_m[i] <= 0.5 * dx) continue;
     p.emplace_back(ps.x_m[i], ps.y_m[i]);
     eps.push_back(ps.eps_p[i]);
+    const auto id = std::size_t(ps.id[i]);
+    cut_recently.push_back(x0 && id < x0->size() && (*x0)[id] <= origin.x() + recent.travel_m);
   }
   m.chip_particles = p.size();
   if (p.size() < 8) return m;
@@ -67,6 +71,8 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
   // Local flow direction: the arc-length gradient (least squares over neighbours); thickness at
   // a particle: the contiguous run of chip particles on the line through it across the flow.
   std::vector<double> probe_s, probe_t, probe_e;
+  double recent_sum = 0;
+  std::size_t recent_probes = 0;
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(s_along[i]) || p[i].y() < h) continue;  // still in the shear zone
     Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
@@ -97,7 +103,9 @@ ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, con
     probe_s.push_back(s_along[i]);
     probe_t.push_back(w[hi] - w[lo] + dx);
     probe_e.push_back(eps[i]);
+    if (cut_recently[i]) recent_sum += probe_t.back(), ++recent_probes;
   }
+  if (recent_probes >= 8) m.recent_thickness_m = recent_sum / double(recent_probes);
   if (probe_t.size() < 4) return m;
   // Profile along the chip: mean thickness per arc-length slice.
   const double slice = std::max(2 * dx, 0.25 * h);

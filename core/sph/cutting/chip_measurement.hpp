@@ -24,6 +24,21 @@ struct ChipMeasurement {
   bool bands_periodic = false;            ///< the slices' strain recurs periodically (and the thickness varies)
   double shear_band_strain_contrast = 0;  ///< slices' strain, 90th / 10th percentile (0: not measured)
   ChipProfile profile;                    ///< the measured thickness and strain profile
+  /// Mean thickness at the chip particles cut in the last RecentChip::travel_m of the tool's travel
+  /// (0: no RecentChip given, or fewer than 8 of them out of the shear zone yet).
+  double recent_thickness_m = 0;
+};
+
+/// The chip cut last: where each particle lay before the cut (x by id; the tool moves along -x, so
+/// material at x0 <= tool x + travel_m was cut in the last travel_m). The whole chip's mean carries
+/// its tip, cut as the tool entered and the thinnest part of it (session 27).
+/// How far back a run's recent chip reaches, in feeds of travel: enough chip out of the shear zone
+/// to measure (at a chip ratio of 0.5, some 2.5 feeds of chip length), little enough to follow it.
+inline constexpr double kRecentChipFeeds = 5;
+
+struct RecentChip {
+  const std::vector<double>* initial_x_m_of_id = nullptr;
+  double travel_m = 0;
 };
 
 /// Chip = workpiece particles above the uncut surface. Arc length along the chip is the shortest
@@ -33,9 +48,10 @@ struct ChipMeasurement {
 /// The profile (thickness and median plastic strain per arc-length slice) gives mean, peak/valley,
 /// the thickness segmentation and the strain contrast; the chip is "segmented" only when both
 /// the thickness oscillates and the strain is localised (chip_type in chip_geometry.hpp).
-/// `tool_origin_m` is the tool-frame origin in the world frame now.
+/// `tool_origin_m` is the tool-frame origin in the world frame now. `recent`, when given, also
+/// measures the chip cut last (recent_thickness_m).
 ChipMeasurement measure_chip(const ParticleSet& ps, const ToolProfile& tool, const SceneLayout& layout,
-                             const Eigen::Vector2d& tool_origin_m);
+                             const Eigen::Vector2d& tool_origin_m, const RecentChip& recent = {});
 
 /// The chip where it leaves the rake face, measured from the flow instead of the free surface.
 struct ChipFlow {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -314,7 +315,21 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   // steady window: one snapshot of a coarse chip moves by 10-20 % with any perturbation.
   const std::size_t chip_every = kForceSamples / 50;
   std::size_t next_chip = chip_every;
-  std::vector<double> chip_t_us, chip_hc_m;
+  std::vector<double> chip_t_us, chip_hc_m, chip_recent_m;
+  // Where each particle lay before the cut, from the unjittered lattice (ids are the scene's, on a
+  // restart too): what the recent chip's thickness selects on.
+  std::vector<double> initial_x_m_of_id;
+  {
+    const ParticleSet lattice =
+        build_scene_particles(scene, tool, mat.density_kg_m3, mat.jc.tr_k, tool_particles);
+    for (std::size_t i = 0; i < lattice.size(); ++i) {
+      const auto id = std::size_t(lattice.id[i]);
+      if (initial_x_m_of_id.size() <= id)
+        initial_x_m_of_id.resize(id + 1, std::numeric_limits<double>::infinity());
+      initial_x_m_of_id[id] = lattice.x_m[i];
+    }
+  }
+  const RecentChip recent{&initial_x_m_of_id, kRecentChipFeeds * scene.feed_m};
   RakeLayerSampler rake_layer(tool, scene, v_sim);
   // Held across steps: the guard turns workpiece particles into fixed ones, never into or out of
   // tool ones, so the solver's tool index (which a fresh particles() call marks stale) stays right.
@@ -345,8 +360,11 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
       flow_ratio.push_back(cf.speed_ratio), band_um.push_back(cf.band_thickness_m * 1e6);
       if (fc.size() >= next_chip && v_sim * t >= 4 * scene.feed_m) {
         next_chip = fc.size() + chip_every;
-        const double hc = measure_chip(solver.particles(), tool, scene, tool_position_m(scene, v_sim, t)).thickness_m;
-        if (hc > 0) chip_t_us.push_back(t * 1e6), chip_hc_m.push_back(hc);
+        const ChipMeasurement c =
+            measure_chip(solver.particles(), tool, scene, tool_position_m(scene, v_sim, t), recent);
+        if (c.thickness_m > 0)
+          chip_t_us.push_back(t * 1e6), chip_hc_m.push_back(c.thickness_m),
+              chip_recent_m.push_back(c.recent_thickness_m);
         rake_layer.add(solver.particles(), tool_position_m(scene, v_sim, t), t);
       }
       if (spec.steady_stop_tol > 0 && fc.size() >= next_check && t < end_time_s) {
@@ -416,7 +434,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
     r.chip_band_thickness_um = window_stats(band_um, w).mean;
   }
   const Eigen::Vector2d origin = tool_position_m(scene, v_sim, solver.time_s());
-  const ChipMeasurement chip = measure_chip(solver.particles(), tool, scene, origin);
+  const ChipMeasurement chip = measure_chip(solver.particles(), tool, scene, origin, recent);
   r.chip_thickness_final_um = chip.thickness_m * 1e6;
   double hc_sum = chip.thickness_m;
   r.chip_thickness_samples = chip.thickness_m > 0 ? 1 : 0;
@@ -429,6 +447,18 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   if (chip.thickness_m > 0)
     window_t_us.push_back(solver.time_s() * 1e6), window_hc_m.push_back(chip.thickness_m);
   r.chip_thickness_drift = relative_trend(window_t_us, window_hc_m);
+  {
+    std::vector<double> recent_t_us, recent_m;
+    for (std::size_t k = 0; k < chip_t_us.size(); ++k)
+      if (chip_t_us[k] >= r.steady_window_start_us && chip_recent_m[k] > 0)
+        recent_t_us.push_back(chip_t_us[k]), recent_m.push_back(chip_recent_m[k]);
+    if (chip.recent_thickness_m > 0)
+      recent_t_us.push_back(solver.time_s() * 1e6), recent_m.push_back(chip.recent_thickness_m);
+    double sum = 0;
+    for (double v : recent_m) sum += v;
+    r.recent_chip_thickness_um = recent_m.empty() ? 0.0 : sum / double(recent_m.size()) * 1e6;
+    r.recent_chip_thickness_drift = relative_trend(recent_t_us, recent_m);
+  }
   r.chip_thickness_um = r.chip_thickness_samples > 0 ? hc_sum / double(r.chip_thickness_samples) * 1e6 : 0.0;
   r.chip_ratio = r.chip_thickness_um > 0 ? scene.feed_m * 1e6 / r.chip_thickness_um : 0.0;
   rake_layer.add(solver.particles(), origin, solver.time_s());

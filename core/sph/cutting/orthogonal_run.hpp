@@ -82,6 +82,11 @@ struct OrthogonalResult {
   /// settle reads > 0.05 (the table warns).
   double chip_thickness_drift = 0;
   std::size_t chip_thickness_samples = 0;  ///< chip states averaged into chip_thickness_um
+  /// The chip cut in the last kRecentChipFeeds feeds of travel (ChipMeasurement::recent_thickness_m),
+  /// averaged over the same states, and its drift: the chip now forming, without the thin tip the
+  /// whole chip's mean carries (0 when never measured).
+  double recent_chip_thickness_um = 0;
+  double recent_chip_thickness_drift = 0;
   bool stopped_early = false;        ///< steady-stop ended the run before the full cut length
   double cut_length_run_mm = 0;      ///< tool travel in the material when the run ended
   double frozen_fraction = 0;        ///< share of particle-steps held by the active zone, [0, 1)
