@@ -100,6 +100,10 @@ void print_coefficient_set(const v1::CoefficientSet& s, bool json) {
                 r.ft_n_per_mm(), r.chip_thickness_um());
     // Sets cached before session 26 carry no drift (0): nothing to say about them.
     if (r.chip_thickness_drift() != 0) std::printf(" (drift %+.0f %%)", 100 * r.chip_thickness_drift());
+    // Sets cached before session 27 carry no recent chip (0).
+    if (r.recent_chip_thickness_um() > 0)
+      std::printf(", last 5 feeds' chip %.1f um (drift %+.0f %%)", r.recent_chip_thickness_um(),
+                  100 * r.recent_chip_thickness_drift());
     std::printf("\n");
     drifting = drifting || std::fabs(r.chip_thickness_drift()) > 0.05;
   }
