@@ -50,8 +50,7 @@ inline constexpr const char* kWallFrictionHelp =
 inline constexpr const char* kWallFrictionFacesHelp =
     "where --wall-friction acts: flank (wear land + clearance face; default) | all | no_adhesion (the flank, "
     "and the rake face and edge stick where pressed but let go where they would pull: mu 20) | release "
-    "(every "
-    "face so, the flank too)";
+    "(every face so, the flank too)";
 
 /// --wall-friction's word: "sticking" (sets `sticking`, clears `mu`) or a decimal MU (its range is the
 /// core's check). Anything else is refused naming --wall-friction. Defined in orthogonal.cpp.

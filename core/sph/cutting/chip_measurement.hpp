@@ -29,13 +29,13 @@ struct ChipMeasurement {
   double recent_thickness_m = 0;
 };
 
-/// The chip cut last: where each particle lay before the cut (x by id; the tool moves along -x, so
-/// material at x0 <= tool x + travel_m was cut in the last travel_m). The whole chip's mean carries
-/// its tip, cut as the tool entered and the thinnest part of it (session 27).
 /// How far back a run's recent chip reaches, in feeds of travel: enough chip out of the shear zone
 /// to measure (at a chip ratio of 0.5, some 2.5 feeds of chip length), little enough to follow it.
 inline constexpr double kRecentChipFeeds = 5;
 
+/// The chip cut last: where each particle lay before the cut (x by id; the tool moves along -x, so
+/// material at x0 <= tool x + travel_m was cut in the last travel_m). The whole chip's mean carries
+/// its tip, cut as the tool entered and the thinnest part of it (session 27).
 struct RecentChip {
   const std::vector<double>* initial_x_m_of_id = nullptr;
   double travel_m = 0;

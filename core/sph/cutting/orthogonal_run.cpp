@@ -362,9 +362,11 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
         next_chip = fc.size() + chip_every;
         const ChipMeasurement c =
             measure_chip(solver.particles(), tool, scene, tool_position_m(scene, v_sim, t), recent);
-        if (c.thickness_m > 0)
-          chip_t_us.push_back(t * 1e6), chip_hc_m.push_back(c.thickness_m),
-              chip_recent_m.push_back(c.recent_thickness_m);
+        if (c.thickness_m > 0) {
+          chip_t_us.push_back(t * 1e6);
+          chip_hc_m.push_back(c.thickness_m);
+          chip_recent_m.push_back(c.recent_thickness_m);
+        }
         rake_layer.add(solver.particles(), tool_position_m(scene, v_sim, t), t);
       }
       if (spec.steady_stop_tol > 0 && fc.size() >= next_check && t < end_time_s) {
