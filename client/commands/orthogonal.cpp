@@ -25,6 +25,7 @@
 #include "core/io/progress.hpp"
 #include "core/sph/cutting/chip_measurement.hpp"
 #include "core/sph/cutting/orthogonal_run.hpp"
+#include "core/sph/cutting/steady_state.hpp"
 
 namespace sphcut::cli {
 namespace {
@@ -208,9 +209,6 @@ nlohmann::json tool_faces_json(const std::vector<sph::ToolFaceForce>& faces) {
   for (const auto& f : faces) j[f.face] = {{"fc_n_per_mm", f.fc_n_per_mm}, {"ft_n_per_mm", f.ft_n_per_mm}};
   return j;
 }
-
-// A chip whose thickness trends by more than this across the steady window is flagged.
-constexpr double kChipDriftWarning = 0.05;
 
 // The secondary shear zone along the rake face, one array entry per distance bin.
 nlohmann::json rake_layer_json(const sph::RakeLayerProfile& l) {
@@ -399,7 +397,7 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   if (r.recent_chip_thickness_um > 0)
     std::printf("chip cut in the last %.0f feeds: thickness %.1f um (drift %+.0f %%)\n",
                 sph::kRecentChipFeeds, r.recent_chip_thickness_um, 100 * r.recent_chip_thickness_drift);
-  if (std::abs(r.chip_thickness_drift) > kChipDriftWarning)
+  if (std::abs(r.chip_thickness_drift) > sph::kChipDriftWarning)
     std::printf(
         "note: the chip thickness drifts %+.0f %% across the steady window: the chip is not steady "
         "yet (a longer --cut-length-mm shows where it goes)\n",

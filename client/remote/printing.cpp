@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "core/io/progress.hpp"
+#include "core/sph/cutting/chip_measurement.hpp"
+#include "core/sph/cutting/steady_state.hpp"
 
 namespace sphcut::cli {
 
@@ -102,10 +104,10 @@ void print_coefficient_set(const v1::CoefficientSet& s, bool json) {
     if (r.chip_thickness_drift() != 0) std::printf(" (drift %+.0f %%)", 100 * r.chip_thickness_drift());
     // Sets cached before session 27 carry no recent chip (0).
     if (r.recent_chip_thickness_um() > 0)
-      std::printf(", last 5 feeds' chip %.1f um (drift %+.0f %%)", r.recent_chip_thickness_um(),
-                  100 * r.recent_chip_thickness_drift());
+      std::printf(", last %.0f feeds' chip %.1f um (drift %+.0f %%)", sph::kRecentChipFeeds,
+                  r.recent_chip_thickness_um(), 100 * r.recent_chip_thickness_drift());
     std::printf("\n");
-    drifting = drifting || std::fabs(r.chip_thickness_drift()) > 0.05;
+    drifting = drifting || std::fabs(r.chip_thickness_drift()) > sph::kChipDriftWarning;
   }
   if (drifting)
     std::printf(

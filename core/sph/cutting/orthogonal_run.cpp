@@ -438,30 +438,13 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   const Eigen::Vector2d origin = tool_position_m(scene, v_sim, solver.time_s());
   const ChipMeasurement chip = measure_chip(solver.particles(), tool, scene, origin, recent);
   r.chip_thickness_final_um = chip.thickness_m * 1e6;
-  double hc_sum = chip.thickness_m;
-  r.chip_thickness_samples = chip.thickness_m > 0 ? 1 : 0;
-  std::vector<double> window_t_us, window_hc_m;  // the samples averaged, for the thickness's trend
-  for (std::size_t k = 0; k < chip_t_us.size(); ++k)
-    if (chip_t_us[k] >= r.steady_window_start_us) {
-      hc_sum += chip_hc_m[k], ++r.chip_thickness_samples;
-      window_t_us.push_back(chip_t_us[k]), window_hc_m.push_back(chip_hc_m[k]);
-    }
-  if (chip.thickness_m > 0)
-    window_t_us.push_back(solver.time_s() * 1e6), window_hc_m.push_back(chip.thickness_m);
-  r.chip_thickness_drift = relative_trend(window_t_us, window_hc_m);
-  {
-    std::vector<double> recent_t_us, recent_m;
-    for (std::size_t k = 0; k < chip_t_us.size(); ++k)
-      if (chip_t_us[k] >= r.steady_window_start_us && chip_recent_m[k] > 0)
-        recent_t_us.push_back(chip_t_us[k]), recent_m.push_back(chip_recent_m[k]);
-    if (chip.recent_thickness_m > 0)
-      recent_t_us.push_back(solver.time_s() * 1e6), recent_m.push_back(chip.recent_thickness_m);
-    double sum = 0;
-    for (double v : recent_m) sum += v;
-    r.recent_chip_thickness_um = recent_m.empty() ? 0.0 : sum / double(recent_m.size()) * 1e6;
-    r.recent_chip_thickness_drift = relative_trend(recent_t_us, recent_m);
-  }
-  r.chip_thickness_um = r.chip_thickness_samples > 0 ? hc_sum / double(r.chip_thickness_samples) * 1e6 : 0.0;
+  const double t_last_us = solver.time_s() * 1e6;
+  const WindowSamples hc =
+      window_samples(chip_t_us, chip_hc_m, r.steady_window_start_us, t_last_us, chip.thickness_m);
+  r.chip_thickness_um = hc.mean * 1e6, r.chip_thickness_samples = hc.count, r.chip_thickness_drift = hc.drift;
+  const WindowSamples recent_hc =
+      window_samples(chip_t_us, chip_recent_m, r.steady_window_start_us, t_last_us, chip.recent_thickness_m);
+  r.recent_chip_thickness_um = recent_hc.mean * 1e6, r.recent_chip_thickness_drift = recent_hc.drift;
   r.chip_ratio = r.chip_thickness_um > 0 ? scene.feed_m * 1e6 / r.chip_thickness_um : 0.0;
   rake_layer.add(solver.particles(), origin, solver.time_s());
   r.rake_layer = rake_layer.profile(r.steady_window_start_us * 1e-6);

@@ -145,4 +145,19 @@ double relative_trend(const std::vector<double>& t, const std::vector<double>& v
   return stv / stt * (*hi - *lo) / std::abs(v_mean);
 }
 
+WindowSamples window_samples(const std::vector<double>& t, const std::vector<double>& v, double window_start,
+                             double t_last, double v_last) {
+  std::vector<double> ts, vs;
+  for (std::size_t k = 0; k < std::min(t.size(), v.size()); ++k)
+    if (t[k] >= window_start && v[k] > 0) ts.push_back(t[k]), vs.push_back(v[k]);
+  if (v_last > 0) ts.push_back(t_last), vs.push_back(v_last);
+  WindowSamples w;
+  if (vs.empty()) return w;
+  for (double x : vs) w.mean += x;
+  w.count = vs.size();
+  w.mean /= double(w.count);
+  w.drift = relative_trend(ts, vs);
+  return w;
+}
+
 }  // namespace sphcut::sph

@@ -49,4 +49,18 @@ bool forces_steady(const std::vector<double>& fc, const std::vector<double>& ft,
 /// Why: the chip thickness is sampled, not binned, and can keep growing while the forces settle.
 double relative_trend(const std::vector<double>& t, const std::vector<double>& v);
 
+/// A sampled quantity over the steady window: the positive samples v(t) at t >= window_start plus
+/// the last state's (t_last, v_last; left out when not positive), their mean, count and
+/// relative_trend. Zero everywhere when none qualifies.
+struct WindowSamples {
+  double mean = 0;
+  std::size_t count = 0;
+  double drift = 0;
+};
+WindowSamples window_samples(const std::vector<double>& t, const std::vector<double>& v, double window_start,
+                             double t_last, double v_last);
+
+/// A chip whose thickness trends by more than this across the steady window is flagged.
+inline constexpr double kChipDriftWarning = 0.05;
+
 }  // namespace sphcut::sph

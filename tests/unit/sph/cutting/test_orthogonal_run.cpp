@@ -12,19 +12,13 @@
 #include "core/io/png_image.hpp"
 #include "core/io/result_file.hpp"
 #include "core/sph/cutting/orthogonal_run.hpp"
+#include "tests/unit/sph/cutting/seed_cut_spec.hpp"
 
 using namespace sphcut::sph;
 
 namespace {
 OrthogonalSpec coarse_spec() {
-  OrthogonalSpec s;
-  s.material_name = "AA7075-T6";
-  s.feed_um = 200;
-  s.rake_deg = 0;
-  s.clearance_deg = 7;
-  s.edge_radius_um = 20;
-  s.speed_m_per_s = 10;
-  s.particles_per_feed = 4;
+  OrthogonalSpec s = test::seed_cut_spec(200, 4);
   s.cut_length_mm = 1.0;
   s.threads = 1;
   s.conduction = "off";  // the mechanics of chip formation; at Pe 41 "auto" would add conduction

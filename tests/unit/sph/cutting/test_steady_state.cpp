@@ -81,3 +81,21 @@ TEST(SteadyState, RelativeTrendOfALineIsItsRiseOverItsMean) {
   EXPECT_EQ(relative_trend({0, 1}, {1, 2}), 0.0);
   EXPECT_EQ(relative_trend({3, 3, 3}, {1, 2, 3}), 0.0);
 }
+
+TEST(SteadyState, WindowSamplesAverageTheWindowAndTheLastStateAndSkipTheUnmeasured) {
+  // Samples at t = 0..9 reading 100 + 2t; the window opens at t = 5, t = 7 was not measured (0),
+  // and the last state (t = 10) reads 120: 110, 112, 116, 118, 120 are averaged.
+  std::vector<double> t, v;
+  for (int i = 0; i < 10; ++i) t.push_back(i), v.push_back(i == 7 ? 0.0 : 100 + 2 * i);
+  const WindowSamples w = window_samples(t, v, 5, 10, 120);
+  EXPECT_EQ(w.count, 5u);
+  EXPECT_NEAR(w.mean, (110 + 112 + 116 + 118 + 120) / 5.0, 1e-12);
+  EXPECT_NEAR(w.drift, relative_trend({5, 6, 8, 9, 10}, {110, 112, 116, 118, 120}), 1e-15);
+  EXPECT_GT(w.drift, 0.0);
+  // An unmeasured last state is left out; nothing measured gives zeros.
+  EXPECT_EQ(window_samples(t, v, 5, 10, 0).count, 4u);
+  const WindowSamples none = window_samples(t, std::vector<double>(10, 0.0), 0, 10, 0);
+  EXPECT_EQ(none.count, 0u);
+  EXPECT_EQ(none.mean, 0.0);
+  EXPECT_EQ(none.drift, 0.0);
+}
