@@ -60,6 +60,8 @@ class SphRunner final : public OrthogonalRunner {
     out.set_penetration_stops(r.penetration_stops);
     out.set_shear_band_strain_contrast(r.shear_band_strain_contrast);
     out.set_max_temperature_k(r.max_temperature_k);
+    out.set_tool_max_temperature_k(r.tool_max_temperature_k);
+    out.set_tool_heat_fraction(r.tool_heat_fraction);
     out.set_molten_fraction(r.molten_fraction);
     for (const auto& f : r.tool_faces) {
       auto* face = out.add_tool_faces();

@@ -44,6 +44,7 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_kernel(f.kernel);
   s->set_velocity_scale_thermal(f.velocity_scale_thermal);
   s->set_conduction(f.conduction);
+  s->set_tool_thermal(f.tool_thermal);
   s->set_steady_stop_tol(f.steady_stop_tol);
   s->set_active_zone_feeds(f.active_zone_feeds);
   s->set_threads(f.threads);
@@ -103,6 +104,7 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale; "
                   "default) | none");
   cmd->add_option("--conduction", f.conduction, "auto (by the real Peclet number; default) | on | off");
+  cmd->add_option("--tool-thermal", f.tool_thermal, kToolThermalHelp);
   cmd->add_option("--steady-stop-tol", f.steady_stop_tol,
                   "stop once Fc, Ft are steady to this relative tolerance (0 = full cut length)");
   cmd->add_option("--active-zone-feeds", f.active_zone_feeds,
@@ -116,11 +118,27 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
 
 std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
   // The SolverSettings fields that are flags of their own; the rest are --solver keys.
-  static const char* const kFlagFields[] = {
-      "particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale",
-      "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction",
-      "wall_friction_faces", "kernel", "velocity_scale_thermal", "conduction", "steady_stop_tol",
-      "active_zone_feeds", "threads", "max_steps"};
+  static const char* const kFlagFields[] = {"particles_per_feed",
+                                            "cut_length_mm",
+                                            "workpiece_margin_um",
+                                            "workpiece_depth_um",
+                                            "velocity_scale",
+                                            "mass_scale",
+                                            "contact",
+                                            "eos",
+                                            "friction",
+                                            "tool_backstop_dx",
+                                            "penetration_stop_dx",
+                                            "wall_friction",
+                                            "wall_friction_faces",
+                                            "kernel",
+                                            "velocity_scale_thermal",
+                                            "conduction",
+                                            "tool_thermal",
+                                            "steady_stop_tol",
+                                            "active_zone_feeds",
+                                            "threads",
+                                            "max_steps"};
   if (field == "material_name") return "--material";
   if (field == "request_id") return "--request-id";
   if (field == "realisations") return "--realisations";

@@ -275,6 +275,8 @@ nlohmann::json result_json(const sph::OrthogonalResult& r) {
                       {"retired_particles", r.retired_particles},
                       {"penetration_stops", r.penetration_stops},
                       {"max_temperature_k", r.max_temperature_k},
+                      {"tool_max_temperature_k", r.tool_max_temperature_k},
+                      {"tool_heat_fraction", r.tool_heat_fraction},
                       {"molten_fraction", r.molten_fraction},
                       {"effective_edge_radius_um", r.effective_edge_radius_um},
                       {"particles", r.particles},
@@ -414,8 +416,12 @@ void run_orthogonal_command(const OrthogonalOptions& o) {
   if (r.wall_bounded_particles > 0)
     std::printf("wall friction: %zu tool particles bounded, per step %.1f slipping (%.1f let go)\n",
                 r.wall_bounded_particles, r.wall_slipping_per_step, r.wall_released_per_step);
-  std::printf("temperature: max %.0f K, %.2f %% of the workpiece at or above melting%s\n", r.max_temperature_k,
-              100 * r.molten_fraction, r.molten_fraction > 0 ? " (zero strength there: check the contact layer)" : "");
+  std::printf(
+      "temperature: max %.0f K, %.2f %% of the workpiece at or above melting%s; tool max %.0f K, "
+      "holding %.1f %% of the tool's work as heat\n",
+      r.max_temperature_k, 100 * r.molten_fraction,
+      r.molten_fraction > 0 ? " (zero strength there: check the contact layer)" : "",
+      r.tool_max_temperature_k, 100 * r.tool_heat_fraction);
   std::printf("economy: cut %.3f mm%s, %.1f %% of particle-steps held (active zone), conduction %s "
               "(Pe real %.3g, simulated %.3g, k %.4g W/m K)\n",
               r.cut_length_run_mm, r.stopped_early ? " (stopped early: forces steady)" : "",
@@ -483,6 +489,7 @@ void setup_orthogonal(CLI::App& app) {
   run->add_option("--active-zone-feeds", s.active_zone_feeds, "update only particles within this many feeds "
                   "of the tool (0 = all)")->capture_default_str();
   run->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
+  run->add_option("--tool-thermal", s.tool_thermal, kToolThermalHelp)->capture_default_str();
   run->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale, so the scaled run keeps the real Peclet number, and "
                   "AV heat / velocity scale, since it grows with the simulated speed) | none")

@@ -52,6 +52,12 @@ inline constexpr const char* kWallFrictionFacesHelp =
     "and the rake face and edge stick where pressed but let go where they would pull: mu 20) | release "
     "(every face so, the flank too)";
 
+/// --tool-thermal's help, the same on every command that has it.
+inline constexpr const char* kToolThermalHelp =
+    "the tool's thermal boundary with conduction on (particle contact): sink (the tool keeps the reference "
+    "temperature; default) | carbide (it warms, with WC-Co's conductivity and heat capacity) | insulated "
+    "(no heat crosses the tool surface)";
+
 /// --wall-friction's word: "sticking" (sets `sticking`, clears `mu`) or a decimal MU (its range is the
 /// core's check). Anything else is refused naming --wall-friction. Defined in orthogonal.cpp.
 void apply_wall_friction_word(const std::string& word, std::optional<double>& mu, bool& sticking);

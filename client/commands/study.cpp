@@ -67,6 +67,7 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
                   "consistent (conductivity x velocity scale: the real Peclet number; AV heat / velocity scale) | none")
       ->capture_default_str();
   cmd->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
+  cmd->add_option("--tool-thermal", s.tool_thermal, kToolThermalHelp)->capture_default_str();
   cmd->add_option("--av-heating", s.solver.av_heating, "artificial-viscosity dissipation heats the material (0/1)")
       ->capture_default_str();
   cmd->add_option("--cfl", s.solver.cfl, "time-step factor")->capture_default_str();
@@ -153,7 +154,7 @@ struct StabilityOptions {
   int cases = 200, max_steps = 800;
   double travel_feeds = 3, tool_backstop_dx = 0, penetration_stop_dx = 0;
   unsigned long long seed = 1;
-  std::string out, format = "table", solver, material;
+  std::string out, format = "table", solver, material, tool_thermal = "sink";
   bool defaults_only = false;
 };
 
@@ -197,7 +198,10 @@ void run_stability_command(const StabilityOptions& o) {
     for (auto& s : specs) s.material_name = o.material;
   }
   for (auto& s : specs)
-    if (s.contact == "particles") s.tool_backstop_dx = o.tool_backstop_dx, s.penetration_stop_dx = o.penetration_stop_dx;
+    if (s.contact == "particles") {
+      s.tool_backstop_dx = o.tool_backstop_dx, s.penetration_stop_dx = o.penetration_stop_dx;
+      s.tool_thermal = o.tool_thermal;
+    }
   const auto outcomes = study::run_stability_matrix(specs, ro, [&](int i, const study::StabilityOutcome& c) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%d/%zu %s %s v=%.3g feed=%.0f ppf=%.0f cfl=%.2f %s: %s, %ld steps, %.2f dx, imb %.3f",
@@ -338,6 +342,9 @@ void setup_study(CLI::App& app) {
   stab->add_option("--penetration-stop-dx", s->penetration_stop_dx,
                    "on every particle-contact case: particles deeper than this many dx inside the tool cannot move "
                    "further in (0 = off)")
+      ->capture_default_str();
+  stab->add_option("--tool-thermal", s->tool_thermal,
+                   std::string("on every particle-contact case: ") + kToolThermalHelp)
       ->capture_default_str();
   stab->add_option("--travel-feeds", s->travel_feeds,
                    "tool travel per case, in feeds (0, 100] (the step cap still applies)")

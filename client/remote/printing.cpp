@@ -54,8 +54,11 @@ void print_job(const v1::Job& job, bool json) {
                 r.segmentation_degree(), r.thickness_segmented() ? " (periodic)" : "",
                 r.bands_periodic() ? ", bands periodic" : "", r.shear_band_strain_contrast(),
                 r.steady_found() ? "steady" : "NOT steady (last 20 % of the run)");
-    std::printf("  temperature max %.0f K, %.2f %% of the workpiece at or above melting\n", r.max_temperature_k(),
-                100 * r.molten_fraction());
+    std::printf(
+        "  temperature max %.0f K, %.2f %% of the workpiece at or above melting; tool max %.0f K (%.1f %% of "
+        "the tool's work as heat)\n",
+        r.max_temperature_k(), 100 * r.molten_fraction(), r.tool_max_temperature_k(),
+        100 * r.tool_heat_fraction());
     if (r.penetration_stops() > 0)
       std::printf("  penetration floor: %lld particle-steps put back\n", static_cast<long long>(r.penetration_stops()));
     if (r.tool_faces_size() > 0) {

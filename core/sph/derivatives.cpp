@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/sph/artificial_stress.hpp"
 #include "core/sph/artificial_viscosity.hpp"
@@ -47,6 +48,7 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
   const T* __restrict rxy = in.rxy;
   const T* __restrict ryy = in.ryy;
   const T* __restrict temp = in.temperature_k;
+  const T* __restrict k_ratio = in.conductivity_ratio;
   constexpr int kL = pair_row_multiple<T>;
   const T* __restrict trim_x = in.trim_x ? in.trim_x : x;
   NeighbourGrid::RowTrim trim;
@@ -71,6 +73,7 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
     const T cxxa = cxx[a], cxya = cxy[a], cyxa = cyx[a], cyya = cyy[a];
     const T rxxa = rxx[a], rxya = rxy[a], ryya = ryy[a];
     const T ta = kHeat ? temp[a] : T(0);
+    const T ka = kHeat ? k_ratio[a] : T(0);
     // The terms of one pair (a, b), added to the given sums.
     auto pair = [&](std::int32_t b, T& sax, T& say, T& lxx, T& lxy, T& lyx, T& lyy, T& sq, T& sas, T& sxs, T& sys,
                     T& scond, T& mxx, T& mxy, T& myy) __attribute__((always_inline)) {
@@ -123,7 +126,12 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
       const T xw = mb * inv_rho_bar * w;
       sxs -= xw * dvx;
       sys -= xw * dvy;
-      if constexpr (kHeat) scond += conduction_pair(vb, ta - temp[b], f, r2, inv_r2e);
+      if constexpr (kHeat) {  // the harmonic mean of the pair's conductivities: exactly 1 between equals,
+        // and folded into the first factor, so one conductivity keeps its bits (FMA contraction included)
+        const T kb = k_ratio[b];
+        const T k_ab = T(2) * ka * kb / (ka + kb + T(1e-30));
+        scond += conduction_pair(vb * k_ab, ta - temp[b], f, r2, inv_r2e);
+      }
     };
     // One vector of partial sums per term across all rows, reduced once per particle: per-row
     // omp-simd reductions cost ~15 % of the pass (rows are only ~3 vectors long).
@@ -277,6 +285,13 @@ RangeFn<Real, Kernel> pick(const PassParams& prm) {
 template <class Real, class Kernel>
 void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputsT<Real>& in, const PassOutputs& out,
               const PassParams& prm) {
+  if (prm.conduction && !in.conductivity_ratio) {  // one conductivity: the ratio 1 everywhere
+    const std::vector<Real> ones(n, Real(1));
+    PassInputsT<Real> with_ratio = in;
+    with_ratio.conductivity_ratio = ones.data();
+    dispatch<Real, Kernel>(grid, n, with_ratio, out, prm);
+    return;
+  }
   const Kernel kern(prm.h_m);
   const RangeFn<Real, Kernel> fn = pick<Real, Kernel>(prm);
   // Contiguous blocks per thread: balanced by time when prm.balance is given (balanced_blocks.hpp),

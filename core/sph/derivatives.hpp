@@ -33,6 +33,8 @@ struct PassInputsT {
                                              ///< (rigid tool particles); held particles get it too
   const Real* trim_x = nullptr;  ///< x (same origin as x_m) at the last cell sort, which orders the rows
                                  ///< (SolverOptions::neighbour_skin); null: x_m
+  const Real* conductivity_ratio = nullptr;  ///< with conduction: each particle's k over the material's
+                                             ///< (a pair conducts with the harmonic mean); null: 1 for all
 };
 using PassInputs = PassInputsT<double>;
 using PassInputsFloat = PassInputsT<float>;

@@ -1,7 +1,8 @@
 #pragma once
 // Heat sources and conduction. Conduction by the Brookshaw/Cleary SPH Laplacian:
-// dT_a/dt = 1/(rho_a cp) sum_b (m_b/rho_b) (4 k_a k_b/(k_a+k_b)) (T_a - T_b) (x_ab . grad W_ab)/(r^2 + eta^2);
-// one material here, so 4 k_a k_b/(k_a+k_b) = 2k.
+// dT_a/dt = 1/(rho_a cp) sum_b (m_b/rho_b) (4 k_a k_b/(k_a+k_b)) (T_a - T_b) (x_ab . grad W_ab)/(r^2 +
+// eta^2); the factor 2k is the material's, and a pair with a tool particle of another conductivity carries
+// the harmonic mean of the two relative to it (PassInputsT::conductivity_ratio; 1 between equals).
 namespace sphcut::sph {
 
 /// Pair term of the conduction sum (K/m^2, before the 2k/(rho_a cp) factor): V_b T_ab F r^2/(r^2+eta^2),

@@ -326,12 +326,41 @@ double SolverState::step() {
   // Rows from the renormalisation pass when it ran this step, else (with a skin) from the last sort.
   const bool rows_from_renorm = f32 && opt.renormalise && !b_in_pass;
   const IndexRange* sorted_rows = !rows_from_renorm && skin ? cached_pass_rows(f32) : nullptr;
-  const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
-                      vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
-                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held, sorted_rows, rigid_mask.data(),
-                      skin ? x_built.data() : nullptr};
+  PassInputs in{p.x_m.data(),
+                p.y_m.data(),
+                vx_e.data(),
+                vy_e.data(),
+                p.mass_kg_per_m.data(),
+                inv_rho.data(),
+                vol.data(),
+                cxx.data(),
+                cxy.data(),
+                cyx.data(),
+                cyy.data(),
+                rxx.data(),
+                rxy.data(),
+                ryy.data(),
+                t_e.data(),
+                bxx.data(),
+                bxy.data(),
+                byy.data(),
+                held,
+                sorted_rows,
+                rigid_mask.data(),
+                skin ? x_built.data() : nullptr};
   PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                   qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
+  // A tool of its own conductivity: the ratio by kind (null, all 1, otherwise).
+  const bool tool_k = prm.conduction && opt.tool_conductivity_ratio != 1.0;
+  if (tool_k) {
+    k_ratio.resize(n);
+    if (f32) k_ratio_f.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      k_ratio[a] = rigid_mask[a] ? opt.tool_conductivity_ratio : 1.0;
+      if (f32) k_ratio_f[a] = float(k_ratio[a]);
+    }
+  }
+  if (tool_k) in.conductivity_ratio = k_ratio.data();
   if (b_in_pass) {
     out.bxx = bxx_new.data();
     out.bxy = bxy_new.data();
@@ -339,11 +368,29 @@ double SolverState::step() {
   }
   if (f32)
     fused_pass(grid, n,
-               PassInputsFloat{x_f.data(), y_f.data(), vx_f.data(), vy_f.data(), mass_f.data(), inv_rho_f.data(),
-                               vol_f.data(), cxx_f.data(), cxy_f.data(), cyx_f.data(), cyy_f.data(), rxx_f.data(),
-                               rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held,
-                               rows_from_renorm ? rows_f.data() : sorted_rows, rigid_mask.data(),
-                               skin ? xf_built.data() : nullptr},
+               PassInputsFloat{x_f.data(),
+                               y_f.data(),
+                               vx_f.data(),
+                               vy_f.data(),
+                               mass_f.data(),
+                               inv_rho_f.data(),
+                               vol_f.data(),
+                               cxx_f.data(),
+                               cxy_f.data(),
+                               cyx_f.data(),
+                               cyy_f.data(),
+                               rxx_f.data(),
+                               rxy_f.data(),
+                               ryy_f.data(),
+                               t_f.data(),
+                               bxx.data(),
+                               bxy.data(),
+                               byy.data(),
+                               held,
+                               rows_from_renorm ? rows_f.data() : sorted_rows,
+                               rigid_mask.data(),
+                               skin ? xf_built.data() : nullptr,
+                               tool_k ? k_ratio_f.data() : nullptr},
                out, prm);
   else
     fused_pass(grid, n, in, out, prm);
@@ -479,6 +526,7 @@ double SolverState::step() {
   up.shear_modulus_pa = g_pa;
   up.cp_j_per_kg_k = mat.cp_j_per_kg_k;
   up.conduction_factor = 2.0 * mat.conductivity_w_per_m_k / mat.cp_j_per_kg_k;
+  up.tool_heat_capacity_ratio = prm.conduction ? opt.tool_heat_capacity_ratio : 0.0;
   up.plastic = mat.plastic;
   up.av_heating = opt.av_heating;
   up.av_heating_fraction = opt.av_heating_fraction;

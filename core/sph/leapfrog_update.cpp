@@ -68,6 +68,9 @@ template <bool kHeld, bool kAvHeat>
   const double dt = p.dt_s, dt_avg = p.dt_avg_s, tool_vx = p.tool_vx, tool_vy = p.tool_vy;
   const double two_g = 2.0 * p.shear_modulus_pa, cp = p.cp_j_per_kg_k, cond_factor = p.conduction_factor;
   const double av_share = p.av_heating_fraction;
+  // A warming tool: its particles' rho c_p is this many times the material's (0: they keep their T).
+  const double tool_inv_heat_capacity =
+      p.tool_heat_capacity_ratio > 0 ? 1.0 / p.tool_heat_capacity_ratio : 0.0;
   const double inv_4g = 1.0 / (4.0 * p.shear_modulus_pa);
   const double inv_2g = 2.0 * inv_4g;
   const bool tool_fixed_density = p.tool_fixed_density;
@@ -113,7 +116,9 @@ template <bool kHeld, bool kAvHeat>
     const double mxx = sxx[a] + h_dt * ds_xx - sxx_e[a], myy = syy[a] + h_dt * ds_yy - syy_e[a];
     const double mzz = szz[a] + h_dt * ds_zz - szz_e[a], mxy = sxy[a] + h_dt * ds_xy - sxy_e[a];
     const double lag_a = vol[a] * dt_avg * inv_2g * (mxx * ds_xx + myy * ds_yy + mzz * ds_zz + 2.0 * mxy * ds_xy);
-    const double dtemp = (kAvHeat ? qav[a] / cp * av_share : 0.0) + cond_factor * cond[a] / rho_e_a;
+    const double conducted = cond_factor * cond[a] / rho_e_a;
+    const double dtemp = (kAvHeat ? qav[a] / cp * av_share : 0.0) + conducted;
+    const double dtemp_tool = conducted * tool_inv_heat_capacity;  // only conduction heats the rigid tool
     const double t_new = temp[a] + dt_avg * dtemp;
     const bool material = !hold & !tool;
     const Deviatoric trial{s_xx, s_yy, s_zz, s_xy};
@@ -129,7 +134,7 @@ template <bool kHeld, bool kAvHeat>
     dsyy_p[a] = material ? ds_yy : 0.0;
     dsxy_p[a] = material ? ds_xy : 0.0;
     dszz_p[a] = material ? ds_zz : 0.0;
-    dt_p[a] = material ? dtemp : 0.0;
+    dt_p[a] = material ? dtemp : (tool & !hold) ? dtemp_tool : 0.0;
     // zero what radial_return gives an elastic trial; the tool's and a pure elastic material's stay
     eps_rate[a] = (hold | (may_return & material & elastic)) ? 0.0 : eps_rate[a];
     // state: kept where held; where returned, s, T and p follow in the scalar loop
@@ -139,7 +144,7 @@ template <bool kHeld, bool kAvHeat>
     syy[a] = tool ? 0.0 : keep_s ? syy[a] : s_yy;
     szz[a] = tool ? 0.0 : keep_s ? szz[a] : s_zz;
     sxy[a] = tool ? 0.0 : keep_s ? sxy[a] : s_xy;
-    const double t_out = (tool | keep_s) ? temp[a] : t_new;
+    const double t_out = (tool & !hold) ? temp[a] + dt_avg * dtemp_tool : keep_s ? temp[a] : t_new;
     temp[a] = t_out;
     pres[a] = keep_s ? pres[a] : eos.pressure_pa(rho_new, t_out);
     const double vx_new = vx[a] + dt_avg * ax[a], vy_new = vy[a] + dt_avg * ay[a];

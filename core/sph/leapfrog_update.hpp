@@ -44,6 +44,8 @@ struct UpdateParams {
   double shear_modulus_pa = 0;
   double cp_j_per_kg_k = 1;
   double conduction_factor = 0;  ///< 2 k / cp, times the pass's conduction sum over rho
+  double tool_heat_capacity_ratio = 0;  ///< SolverOptions::tool_heat_capacity_ratio when conduction is on:
+                                        ///< > 0, the tool particles warm by the heat conducted into them
   bool plastic = true;
   bool av_heating = true;
   double av_heating_fraction = 1.0;  ///< SolverOptions::av_heating_fraction

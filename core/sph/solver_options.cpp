@@ -20,6 +20,8 @@ void validate(const SolverOptions& o) {
   require_in_range("solver.tension_cutoff_mpa", o.tension_cutoff_pa * 1e-6, 0.0, 1e5);
   require_in_range("solver.av_heating_fraction", o.av_heating_fraction, 0.0, 1.0);
   require_in_range("solver.cfl", o.cfl, 1e-6, 1.0);
+  require_in_range("solver.tool_heat_capacity_ratio", o.tool_heat_capacity_ratio, 0.0, 100.0);
+  require_in_range("solver.tool_conductivity_ratio", o.tool_conductivity_ratio, 0.0, 100.0);
   require_in_range("solver.neighbour_skin", o.neighbour_skin, 0.0, 0.5);
   if (!(o.max_dt_s > 0)) throw InvalidArgument("solver.max_dt_s", "must be > 0 (infinity = no bound)");
   if (o.pair_precision != PairPrecision::kDouble && o.pair_precision != PairPrecision::kFloat)

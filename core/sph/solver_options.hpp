@@ -84,6 +84,14 @@ struct SolverOptions {
   int threads = 0;                     ///< OpenMP threads; 0 = the OpenMP default (at most one per
                                        ///< 2048 particles are used)
   bool heat_conduction = false;        ///< SPH Laplacian conduction (Brookshaw/Cleary form)
+  /// With conduction: rho c_p of the kTool particles over the material's. > 0: their temperature
+  /// follows the heat conducted into them (a tool that warms); 0: they keep their temperature, a
+  /// heat sink at the reference. [0, 100]
+  double tool_heat_capacity_ratio = 0;
+  /// With conduction: the kTool particles' conductivity over the material's. A pair conducts with
+  /// the harmonic mean 2 k_a k_b / (k_a + k_b) (Cleary & Monaghan 1999), so 0 insulates the tool.
+  /// [0, 100]
+  double tool_conductivity_ratio = 1;
   bool thermal_softening = true;       ///< temperature enters the JC law
   bool rate_hardening = true;          ///< plastic strain rate enters the JC law
   bool stress_estimate_from_actual_rate = false;  ///< the force pass's stress/temperature estimate

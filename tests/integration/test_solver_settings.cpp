@@ -25,6 +25,7 @@ v1::SolverSettings all_options_changed() {
   v1::SolverSettings s;
   s.set_velocity_scale_thermal("none");
   s.set_conduction("on");
+  s.set_tool_thermal("carbide");
   s.set_steady_stop_tol(0.1);
   s.set_active_zone_feeds(5);
   s.set_threads(1);
@@ -150,6 +151,7 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   const v1::SolverSettings& p = spec.solver();
   EXPECT_EQ(got["velocity_scale_thermal"], p.velocity_scale_thermal());
   EXPECT_EQ(got["conduction"], p.conduction());
+  EXPECT_EQ(got["tool_thermal"], p.tool_thermal());
   EXPECT_EQ(got["steady_stop_tol"], p.steady_stop_tol());
   EXPECT_EQ(got["active_zone_feeds"], p.active_zone_feeds());
   EXPECT_EQ(got["workpiece_margin_um"], p.workpiece_margin_um());

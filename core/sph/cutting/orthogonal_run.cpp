@@ -130,6 +130,7 @@ std::string settings_json(const OrthogonalSpec& spec, const Material& mat, const
       {"edge_radius_over_dx", edge_radius_over_dx(spec, s)},
       {"effective_edge_radius_um", effective_edge_radius_um(spec, s)},
       {"tool_wall", tool_wall_name(spec)},
+      {"tool_layers", s.tool_layers},
       {"h_um", solver.h_m() * 1e6},
       {"simulated_speed_m_per_s", v_sim},
       {"velocity_scale", spec.velocity_scale},
@@ -415,6 +416,7 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
                     {"real_peclet_number", r.real_peclet_number},
                     {"velocity_scale_thermal", spec.velocity_scale_thermal},
                     {"conductivity_w_per_m_k", r.conductivity_w_per_m_k},
+                    {"tool_thermal", spec.tool_thermal},
                     {"peclet_threshold", kConductionPecletThreshold}};
     r.settings_json = j.dump();
   }
@@ -473,13 +475,21 @@ OrthogonalResult run_orthogonal(const OrthogonalSpec& spec, const RunControl& co
   {
     const ParticleSet& ps = solver.particles();
     std::size_t work = 0, molten = 0;
+    double tool_heat_j_per_m = 0;  // m c_p (T - T_r) with the tool's own heat capacity
     for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] == static_cast<std::uint8_t>(ParticleKind::kTool)) {
+        r.tool_max_temperature_k = std::max(r.tool_max_temperature_k, ps.temperature_k[i]);
+        tool_heat_j_per_m += ps.mass_kg_per_m[i] * mat.cp_j_per_kg_k * opts.tool_heat_capacity_ratio *
+                             (ps.temperature_k[i] - mat.jc.tr_k);
+      }
       if (ps.kind[i] != static_cast<std::uint8_t>(ParticleKind::kWorkpiece)) continue;
       ++work;
       molten += ps.temperature_k[i] >= mat.jc.tm_k;
       r.max_temperature_k = std::max(r.max_temperature_k, ps.temperature_k[i]);
     }
     r.molten_fraction = work ? double(molten) / double(work) : 0.0;
+    const double tool_work_j_per_m = solver.energy().external_work_j_per_m;
+    r.tool_heat_fraction = tool_work_j_per_m > 0 ? tool_heat_j_per_m / tool_work_j_per_m : 0.0;
   }
   r.particles = long(solver.particles().size());
   r.steps = solver.steps();

@@ -61,6 +61,10 @@ struct OrthogonalResult {
   std::size_t wall_bounded_particles = 0;
   double wall_slipping_per_step = 0, wall_released_per_step = 0;
   double max_temperature_k = 0;                    ///< hottest workpiece particle at the end of the run
+  /// The hottest tool particle at the end (the reference temperature unless OrthogonalSpec::tool_thermal
+  /// warms the tool), and the heat the tool holds then over the tool's work on the material (0 unless
+  /// it warms): the share of the cut's energy that went into the tool.
+  double tool_max_temperature_k = 0, tool_heat_fraction = 0;
   double molten_fraction = 0;                      ///< share of workpiece particles at or above the JC
                                                    ///< melting temperature at the end (zero strength:
                                                    ///< a cut that melts its contact layer is suspect)

@@ -17,6 +17,17 @@
 namespace sphcut::sph {
 namespace {
 
+/// The scene's workpiece (the tool's layers left at their default).
+SceneOptions workpiece_scene_options(const OrthogonalSpec& s) {
+  SceneOptions o;
+  o.feed_m = s.feed_um * 1e-6;
+  o.particles_per_feed = s.particles_per_feed;
+  o.cut_length_m = s.cut_length_mm * 1e-3;
+  o.margin_m = s.workpiece_margin_um * 1e-6;
+  o.depth_below_cut_m = s.workpiece_depth_um * 1e-6;
+  return o;
+}
+
 /// The largest time step the run's solver can take: its limit (time_step.hpp) with every particle
 /// at rest, as speeds and accelerations only shrink it.
 double largest_dt_s(const OrthogonalSpec& s) {
@@ -142,6 +153,13 @@ void validate(const OrthogonalSpec& s) {
   if (s.velocity_scale_thermal != "consistent" && s.velocity_scale_thermal != "none")
     throw InvalidArgument("velocity_scale_thermal",
                           "must be 'consistent' or 'none', got '" + s.velocity_scale_thermal + "'");
+  if (s.tool_thermal != "sink" && s.tool_thermal != "carbide" && s.tool_thermal != "insulated")
+    throw InvalidArgument("tool_thermal",
+                          "must be 'sink', 'carbide' or 'insulated', got '" + s.tool_thermal + "'");
+  if (s.tool_thermal != "sink" && s.contact != "particles")
+    throw InvalidArgument("tool_thermal",
+                          "needs --contact particles (the penalty contact's tool has no "
+                          "particles to conduct heat into)");
   if (s.conduction == "off" && s.solver.heat_conduction)
     throw InvalidArgument("conduction", "'off' contradicts solver.heat_conduction = true");
   validate(tool_geometry(s));
@@ -236,16 +254,36 @@ SolverOptions simulated_solver_options(const OrthogonalSpec& s) {
   if (s.threads > 0) o.threads = s.threads;
   o.heat_conduction = conduction_enabled(s);
   o.av_heating_fraction = simulated_av_heating_fraction(s);
+  // The tool's own k and rho c_p relative to the real material's: velocity and mass scaling change
+  // both bodies alike (simulated_material), so the ratios are the real ones.
+  const Material m = resolve_material(s);
+  if (!(m.conductivity_w_per_m_k > 0)) return o;  // nothing conducts: the tool's ratios are moot
+  if (s.tool_thermal == "carbide") {
+    o.tool_conductivity_ratio = kCarbideConductivityWPerMK / m.conductivity_w_per_m_k;
+    o.tool_heat_capacity_ratio =
+        kCarbideDensityKgM3 * kCarbideCpJPerKgK / (m.density_kg_m3 * m.cp_j_per_kg_k);
+  } else if (s.tool_thermal == "insulated") {
+    o.tool_conductivity_ratio = 0;
+  }
   return o;
 }
 
+int tool_thermal_layers(const OrthogonalSpec& s) {
+  constexpr int kKernelLayers = 3;
+  if (s.tool_thermal != "carbide" || !conduction_enabled(s)) return kKernelLayers;
+  const Material m = simulated_material(s);
+  const SolverOptions o = simulated_solver_options(s);
+  const double alpha_m2_per_s = m.conductivity_w_per_m_k * o.tool_conductivity_ratio /
+                                (m.density_kg_m3 * m.cp_j_per_kg_k * o.tool_heat_capacity_ratio);
+  const SceneLayout layout = plan_scene(workpiece_scene_options(s), tool_profile(s));
+  const double t_cut_s = layout.tool_travel_m / (s.speed_m_per_s * s.velocity_scale);
+  const double reach_m = 2 * std::sqrt(alpha_m2_per_s * t_cut_s);
+  return std::clamp(int(std::ceil(reach_m / layout.dx_m)), kKernelLayers, kMaxToolThermalLayers);
+}
+
 SceneOptions scene_options(const OrthogonalSpec& s) {
-  SceneOptions o;
-  o.feed_m = s.feed_um * 1e-6;
-  o.particles_per_feed = s.particles_per_feed;
-  o.cut_length_m = s.cut_length_mm * 1e-3;
-  o.margin_m = s.workpiece_margin_um * 1e-6;
-  o.depth_below_cut_m = s.workpiece_depth_um * 1e-6;
+  SceneOptions o = workpiece_scene_options(s);
+  o.tool_layers = tool_thermal_layers(s);
   return o;
 }
 
@@ -351,6 +389,7 @@ std::string canonical_json(const OrthogonalSpec& s) {
   j["active_zone_feeds"] = s.active_zone_feeds;
   j["conduction"] = s.conduction;
   j["velocity_scale_thermal"] = s.velocity_scale_thermal;
+  if (s.tool_thermal != "sink") j["tool_thermal"] = s.tool_thermal;  // only when set: the key stays
   j["solver_version"] = kSolverVersion;
   j["sphcut_version"] = kVersion;
   return j.dump();  // nlohmann::json objects keep keys sorted

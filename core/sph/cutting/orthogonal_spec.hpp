@@ -91,7 +91,25 @@ struct OrthogonalSpec {
   /// the explicit conduction step limit (0.1 h^2 / alpha) by K: binding only for very conductive
   /// metals at large K (copper x100 at 8 um spacing is about the acoustic step).
   std::string velocity_scale_thermal = "consistent";
+  /// The tool's thermal boundary when conduction is on (particle contact). "sink": the tool
+  /// particles keep the reference temperature, an infinite heat sink (the default up to session
+  /// 27). "carbide": they warm by the heat conducted into them, with WC-Co's conductivity and heat
+  /// capacity (kCarbide*), in as many layers as the heat reaches over the cut (tool_thermal_layers).
+  /// "insulated": no heat crosses the tool surface.
+  std::string tool_thermal = "sink";
 };
+
+/// WC-6Co cemented carbide, the usual tool for aluminium (handbook values: k 80-110 W/m K,
+/// rho 14.8-15.0 g/cm3, c_p 200-240 J/kg K): "carbide" of OrthogonalSpec::tool_thermal.
+inline constexpr double kCarbideConductivityWPerMK = 85;
+inline constexpr double kCarbideDensityKgM3 = 14900;
+inline constexpr double kCarbideCpJPerKgK = 220;
+
+/// Layers of tool particles the run builds: 3 (the kernel's reach), or, for a tool that warms
+/// ("carbide" with conduction), enough to hold twice the distance its heat diffuses over the cut,
+/// 2 sqrt(alpha_tool t_cut), up to kMaxToolThermalLayers.
+int tool_thermal_layers(const OrthogonalSpec& spec);
+inline constexpr int kMaxToolThermalLayers = 40;
 
 /// The flank's Coulomb coefficient when none is given. On the flank the sticking wall carries a
 /// one-spacing layer of material along with the tool, whose drag is a first-order resolution error

@@ -35,7 +35,7 @@ SceneLayout plan_scene(const SceneOptions& o, const ToolProfile& tool) {
   require_non_negative("depth_below_cut_um", o.depth_below_cut_m * 1e6);
   require_non_negative("margin_um", o.margin_m * 1e6);
   require_in_range("fixed_layers", o.fixed_layers, 1, 10);
-  require_in_range("tool_layers", o.tool_layers, 1, 10);
+  require_in_range("tool_layers", o.tool_layers, 1, 40);  // 40: a warming tool (orthogonal_spec.hpp)
   const ToolGeometry& g = tool.geometry();
   SceneLayout s{};
   s.feed_m = o.feed_m;

@@ -18,7 +18,7 @@ struct SceneOptions {
   double depth_below_cut_m = 0;    ///< material under the machined surface; 0 = auto (max(2 feed, 3 r, 10 dx))
   double margin_m = 0;             ///< material left ahead of the tool at the end; 0 = auto (max(3 feed, 15 dx))
   int fixed_layers = 3;            ///< rows (base) and columns (far end) of kFixed particles, >= kernel support
-  int tool_layers = 3;             ///< layers of kTool particles (contact model "particles")
+  int tool_layers = 3;             ///< layers of kTool particles (contact model "particles"), [1, 40]
 };
 
 /// The planned scene (all metres; positions in the world frame).

@@ -375,6 +375,26 @@ TEST(CliOrthogonal, WallFrictionReachesTheSpecAndReportsItsWall) {
                          "--wall-friction-faces: must be 'flank', 'all', 'no_adhesion' or 'release'");
 }
 
+// The tool's thermal boundary reaches the settings (in the spec only when not the sink: the key stays)
+// and the run's tool temperature; a bad mode and the penalty contact are refused by the flag's name.
+TEST(CliOrthogonal, ToolThermalReachesTheSettingsAndIsValidated) {
+  const CliResult carbide = run_sphcut(kTinyCut + "--tool-thermal carbide --conduction on --format json");
+  ASSERT_EQ(carbide.exit_code, 0) << carbide.err;
+  const auto c = nlohmann::json::parse(carbide.out);
+  EXPECT_EQ(c["settings"]["spec"]["tool_thermal"], "carbide");
+  EXPECT_EQ(c["settings"]["economy"]["tool_thermal"], "carbide");
+  EXPECT_GE(c["settings"]["derived"]["tool_layers"].get<int>(), 3);
+  EXPECT_GT(c["tool_max_temperature_k"].get<double>(), 293.0);
+  const CliResult sink = run_sphcut(kTinyCut + "--format json");
+  ASSERT_EQ(sink.exit_code, 0) << sink.err;
+  const auto s = nlohmann::json::parse(sink.out);
+  EXPECT_FALSE(s["settings"]["spec"].contains("tool_thermal"));
+  EXPECT_EQ(s["tool_heat_fraction"], 0.0);
+  expect_refused_by_name("--tool-thermal copper", "--tool-thermal: must be 'sink', 'carbide' or 'insulated'");
+  expect_refused_by_name("--contact penalty --tool-thermal carbide",
+                         "--tool-thermal: needs --contact particles");
+}
+
 // The spall limit reaches the run's solver settings in MPa (absent when off: the cache key stays),
 // and a negative one is refused by its key.
 TEST(CliOrthogonal, TensionCutoffReachesTheSettingsAndIsValidated) {
