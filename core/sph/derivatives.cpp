@@ -49,6 +49,7 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
   const T* __restrict ryy = in.ryy;
   const T* __restrict temp = in.temperature_k;
   const T* __restrict k_ratio = in.conductivity_ratio;
+  const T k_mixed = T(prm.mixed_pair_conductivity);
   constexpr int kL = pair_row_multiple<T>;
   const T* __restrict trim_x = in.trim_x ? in.trim_x : x;
   NeighbourGrid::RowTrim trim;
@@ -126,10 +127,10 @@ template <class Real, class Kernel, bool kHeat, int kN, bool kB>
       const T xw = mb * inv_rho_bar * w;
       sxs -= xw * dvx;
       sys -= xw * dvy;
-      if constexpr (kHeat) {  // the harmonic mean of the pair's conductivities: exactly 1 between equals,
-        // and folded into the first factor, so one conductivity keeps its bits (FMA contraction included)
+      if constexpr (kHeat) {  // the pair's conductivity, folded into the first factor: between equals
+        // it is theirs (1 in the material), so one conductivity keeps its bits (FMA contraction included)
         const T kb = k_ratio[b];
-        const T k_ab = T(2) * ka * kb / (ka + kb + T(1e-30));
+        const T k_ab = ka == kb ? ka : k_mixed;
         scond += conduction_pair(vb * k_ab, ta - temp[b], f, r2, inv_r2e);
       }
     };

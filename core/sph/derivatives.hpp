@@ -33,8 +33,9 @@ struct PassInputsT {
                                              ///< (rigid tool particles); held particles get it too
   const Real* trim_x = nullptr;  ///< x (same origin as x_m) at the last cell sort, which orders the rows
                                  ///< (SolverOptions::neighbour_skin); null: x_m
-  const Real* conductivity_ratio = nullptr;  ///< with conduction: each particle's k over the material's
-                                             ///< (a pair conducts with the harmonic mean); null: 1 for all
+  const Real* conductivity_ratio = nullptr;  ///< with conduction: each particle's k over the material's,
+                                             ///< one of two values (the material's 1 and the tool's;
+                                             ///< PassParams::mixed_pair_conductivity); null: 1 for all
 };
 using PassInputs = PassInputsT<double>;
 using PassInputsFloat = PassInputsT<float>;
@@ -62,6 +63,10 @@ struct PassParams {
   bool artificial_stress_closing = false;  ///< ArtificialStressForm::kClosingPairs
   double xsph_eps = 0.5;
   bool conduction = false;
+  /// A pair of two different conductivity ratios k_a != k_b (the material's and the tool's)
+  /// conducts with their harmonic mean 2 k_a k_b / (k_a + k_b) (Cleary & Monaghan 1999); the pass
+  /// takes it from here, a select instead of a division per pair (4 % of a conducting cut's pass).
+  double mixed_pair_conductivity = 1;
   bool renormalise = false;     ///< compute B = M^-1 in the pass (out.bxx..): SolverOptions::fused_renormalisation
   double renormalise_min_det = 0.05;  ///< |det M| below this: B = identity (renormalisation.hpp)
   double trim_support_m = 0;    ///< half-width of the row trims: the grid's support (2h + skin); 0: 2h

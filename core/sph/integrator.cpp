@@ -317,6 +317,8 @@ double SolverState::step() {
   prm.artificial_stress_closing = opt.artificial_stress_form == ArtificialStressForm::kClosingPairs;
   prm.xsph_eps = opt.xsph_eps;
   prm.conduction = conduction_on(opt, mat);
+  // the harmonic mean of the material's conductivity ratio (1) and the tool's (>= 0)
+  prm.mixed_pair_conductivity = 2.0 * opt.tool_conductivity_ratio / (opt.tool_conductivity_ratio + 1.0);
   prm.threads = threads;
   prm.balance = &fused_split;
   prm.renormalise = b_in_pass;
@@ -350,17 +352,17 @@ double SolverState::step() {
                 skin ? x_built.data() : nullptr};
   PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
                   qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
-  // A tool of its own conductivity: the ratio by kind (null, all 1, otherwise).
-  const bool tool_k = prm.conduction && opt.tool_conductivity_ratio != 1.0;
-  if (tool_k) {
+  // With conduction, each particle's conductivity over the material's, by kind (the tool's may
+  // differ): one pass over the kinds, so the pair pass never builds its own.
+  if (prm.conduction) {
     k_ratio.resize(n);
     if (f32) k_ratio_f.resize(n);
     for (std::size_t a = 0; a < n; ++a) {
       k_ratio[a] = rigid_mask[a] ? opt.tool_conductivity_ratio : 1.0;
       if (f32) k_ratio_f[a] = float(k_ratio[a]);
     }
+    in.conductivity_ratio = k_ratio.data();
   }
-  if (tool_k) in.conductivity_ratio = k_ratio.data();
   if (b_in_pass) {
     out.bxx = bxx_new.data();
     out.bxy = bxy_new.data();
@@ -390,7 +392,7 @@ double SolverState::step() {
                                rows_from_renorm ? rows_f.data() : sorted_rows,
                                rigid_mask.data(),
                                skin ? xf_built.data() : nullptr,
-                               tool_k ? k_ratio_f.data() : nullptr},
+                               prm.conduction ? k_ratio_f.data() : nullptr},
                out, prm);
   else
     fused_pass(grid, n, in, out, prm);

@@ -53,8 +53,8 @@ class SolverState {
   std::vector<double> vx_e, vy_e, rho_e, sxx_e, syy_e, sxy_e, szz_e, t_e, vol, inv_rho, txx, txy, tyy, cxx, cxy, cyx, cyy, rxx, rxy, ryy, bxx,
       bxy, byy, ax, ay, lxx, lxy, lyx, lyy, qav, qas, xsx, xsy, cond;
   std::vector<std::uint8_t> rigid_mask;
-  // with a tool of its own conductivity: each particle's k over the material's (the pair pass's
-  // conductivity_ratio), double and float, rebuilt from the kinds each step
+  // with conduction: each particle's k over the material's (the pair pass's conductivity_ratio;
+  // the tool's may differ), double and float, rebuilt from the kinds each step
   std::vector<double> k_ratio;
   std::vector<float> k_ratio_f;
   // SolverOptions::fused_renormalisation: bxx.. hold the last evaluation's B (permuted with the
