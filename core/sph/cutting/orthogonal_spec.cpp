@@ -160,6 +160,10 @@ void validate(const OrthogonalSpec& s) {
     throw InvalidArgument("tool_thermal",
                           "needs --contact particles (the penalty contact's tool has no "
                           "particles to conduct heat into)");
+  if (s.tool_thermal != "sink" && s.conduction == "off")
+    throw InvalidArgument("tool_thermal", "'" + s.tool_thermal +
+                                              "' is the tool's boundary for conducted heat: it "
+                                              "contradicts conduction 'off' (give 'auto' or 'on')");
   if (s.conduction == "off" && s.solver.heat_conduction)
     throw InvalidArgument("conduction", "'off' contradicts solver.heat_conduction = true");
   validate(tool_geometry(s));

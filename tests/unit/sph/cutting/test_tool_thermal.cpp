@@ -26,6 +26,8 @@ TEST(ToolThermal, BadModesAndThePenaltyContactAreRefusedNamingTheField) {
   EXPECT_THROW(validate(s), InvalidArgument);
   s.contact = "particles";
   EXPECT_NO_THROW(validate(s));
+  s.conduction = "off";  // a boundary for heat that is not conducted: a contradiction, not a no-op
+  EXPECT_THROW(validate(s), InvalidArgument);
 }
 
 // AA7075-T6 (k 130 W/m K, rho 2810, c_p 960) against WC-Co (85, 14900, 220), 250 um at 9 per feed.
@@ -42,9 +44,9 @@ TEST(ToolThermal, CarbideTakesItsRatiosAndTheLayersItsHeatReaches) {
   EXPECT_EQ(tool_thermal_layers(s), 6);
   s.velocity_scale = 10;  // consistent scaling: 10x the conductivity for a tenth of the time, the same reach
   EXPECT_EQ(tool_thermal_layers(s), 6);
-  s.conduction = "off";  // nothing conducts: the kernel's layers
+  s.speed_m_per_s = 1000;  // "auto" resolves to no conduction at Pe 5200: the kernel's layers
   EXPECT_EQ(tool_thermal_layers(s), 3);
-  s.conduction = "auto";
+  s.speed_m_per_s = 10;
   s.tool_thermal = "insulated";
   EXPECT_EQ(simulated_solver_options(s).tool_conductivity_ratio, 0.0);
   EXPECT_EQ(tool_thermal_layers(s), 3);
