@@ -51,4 +51,12 @@ inline Material elastic_material(double youngs_pa, double poisson, double rho) {
   return m;
 }
 
+/// The conduction tests' body: a soft elastic solid (E 1 kPa) with the given rho, c_p and k.
+inline Material conducting_material(double rho, double cp, double k) {
+  Material m = elastic_material(1e3, 0.3, rho);
+  m.cp_j_per_kg_k = cp;
+  m.conductivity_w_per_m_k = k;
+  return m;
+}
+
 }  // namespace sphcut::sph::testing

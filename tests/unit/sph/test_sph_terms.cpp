@@ -156,10 +156,7 @@ TEST(NeighbourGrid, NonFinitePositionIsANumericalFailure) {
 // T0 + (T1 - T0)/2 erfc(x / (2 sqrt(alpha t))) away from the ends.
 TEST(HeatConduction, BarFollowsErfcSolution) {
   const double dx = 0.01, rho = 1.0, cp = 1.0, k = 0.05, t_hot = 400, t_cold = 300;
-  Material mat = testing::elastic_material(1e3, 0.3, rho);
-  mat.cp_j_per_kg_k = cp;
-  mat.conductivity_w_per_m_k = k;
-  mat.jc.tr_k = 293;
+  const Material mat = testing::conducting_material(rho, cp, k);
   ParticleSet p;
   testing::add_block(p, 60, 4, dx, -30 * dx + 0.5 * dx, 0.0, rho, ParticleKind::kFixed);
   for (double x : p.x_m) p.temperature_k.push_back(x < 0 ? t_hot : t_cold);

@@ -16,10 +16,7 @@ constexpr double kDx = 0.01, kRho = 1.0, kCp = 1.0, kK = 0.05, kToolHot = 400, k
 
 // 60 x 4 rows: x < 0 the tool (kTool, at rest), x > 0 the workpiece (kFixed: conducts, never moves).
 Solver contact_solver(double k_ratio, double c_ratio) {
-  Material mat = testing::elastic_material(1e3, 0.3, kRho);
-  mat.cp_j_per_kg_k = kCp;
-  mat.conductivity_w_per_m_k = kK;
-  mat.jc.tr_k = 293;
+  const Material mat = testing::conducting_material(kRho, kCp, kK);
   ParticleSet p;
   testing::add_block(p, 30, 4, kDx, -30 * kDx + 0.5 * kDx, 0.0, kRho, ParticleKind::kTool);
   testing::add_block(p, 30, 4, kDx, 0.5 * kDx, 0.0, kRho, ParticleKind::kFixed);
