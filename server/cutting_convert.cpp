@@ -88,6 +88,9 @@ void apply_settings(const v1::SolverSettings& p, sph::OrthogonalSpec& s) {
   if (!p.velocity_scale_thermal().empty()) s.velocity_scale_thermal = p.velocity_scale_thermal();
   if (!p.conduction().empty()) s.conduction = p.conduction();
   if (!p.tool_thermal().empty()) s.tool_thermal = p.tool_thermal();
+  s.tool_conductivity_w_per_m_k = p.tool_conductivity_w_per_m_k();
+  s.tool_density_kg_m3 = p.tool_density_kg_m3();
+  s.tool_cp_j_per_kg_k = p.tool_cp_j_per_kg_k();
   s.steady_stop_tol = p.steady_stop_tol();
   s.active_zone_feeds = p.active_zone_feeds();
   s.threads = p.threads();
@@ -111,7 +114,8 @@ const std::map<std::string, std::string>& field_paths() {
          {"particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale",
           "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction",
           "wall_friction_faces", "sticking_wall", "threads", "max_steps", "realisation_seed", "steady_stop_tol",
-          "active_zone_feeds", "conduction", "velocity_scale_thermal", "tool_thermal"})
+          "active_zone_feeds", "conduction", "velocity_scale_thermal", "tool_thermal", "tool_conductivity_w_per_m_k",
+          "tool_density_kg_m3", "tool_cp_j_per_kg_k"})
       m[f] = std::string("solver.") + f;
     // clang-format on
     for (const char* f : {"youngs_pa", "poisson", "density_kg_m3", "cp_j_per_kg_k", "conductivity_w_per_m_k",
@@ -172,6 +176,9 @@ v1::SolverSettings to_proto_solver_settings(const sph::OrthogonalSpec& s) {
     p.set_velocity_scale_thermal(s.velocity_scale_thermal);
   if (s.conduction != d.conduction) p.set_conduction(s.conduction);
   if (s.tool_thermal != d.tool_thermal) p.set_tool_thermal(s.tool_thermal);
+  p.set_tool_conductivity_w_per_m_k(s.tool_conductivity_w_per_m_k);  // core default 0 = proto unset
+  p.set_tool_density_kg_m3(s.tool_density_kg_m3);
+  p.set_tool_cp_j_per_kg_k(s.tool_cp_j_per_kg_k);
   p.set_cut_length_mm(s.cut_length_mm);  // core default 0 = proto unset
   p.set_workpiece_margin_um(s.workpiece_margin_um);
   p.set_workpiece_depth_um(s.workpiece_depth_um);

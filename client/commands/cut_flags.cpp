@@ -45,6 +45,9 @@ void fill_solver(const CutFlags& f, v1::SolverSettings* s) {
   s->set_velocity_scale_thermal(f.velocity_scale_thermal);
   s->set_conduction(f.conduction);
   s->set_tool_thermal(f.tool_thermal);
+  s->set_tool_conductivity_w_per_m_k(f.tool_conductivity_w_per_m_k);
+  s->set_tool_density_kg_m3(f.tool_density_kg_m3);
+  s->set_tool_cp_j_per_kg_k(f.tool_cp_j_per_kg_k);
   s->set_steady_stop_tol(f.steady_stop_tol);
   s->set_active_zone_feeds(f.active_zone_feeds);
   s->set_threads(f.threads);
@@ -105,6 +108,7 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
                   "default) | none");
   cmd->add_option("--conduction", f.conduction, "auto (by the real Peclet number; default) | on | off");
   cmd->add_option("--tool-thermal", f.tool_thermal, kToolThermalHelp);
+  add_tool_property_flags(cmd, f.tool_conductivity_w_per_m_k, f.tool_density_kg_m3, f.tool_cp_j_per_kg_k);
   cmd->add_option("--steady-stop-tol", f.steady_stop_tol,
                   "stop once Fc, Ft are steady to this relative tolerance (0 = full cut length)");
   cmd->add_option("--active-zone-feeds", f.active_zone_feeds,
@@ -135,6 +139,9 @@ std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
                                             "velocity_scale_thermal",
                                             "conduction",
                                             "tool_thermal",
+                                            "tool_conductivity_w_per_m_k",
+                                            "tool_density_kg_m3",
+                                            "tool_cp_j_per_kg_k",
                                             "steady_stop_tol",
                                             "active_zone_feeds",
                                             "threads",

@@ -26,6 +26,7 @@ struct CutFlags {
   std::string wall_friction_faces;                 // "" = flank
   std::string velocity_scale_thermal, conduction;  // "" = the server's default (consistent, auto)
   std::string tool_thermal;                        // "" = the server's default (sink)
+  double tool_conductivity_w_per_m_k = 0, tool_density_kg_m3 = 0, tool_cp_j_per_kg_k = 0;  // "custom"
   double steady_stop_tol = 0, active_zone_feeds = 0;
   int threads = 0;                                 // 0 = the service's per-job budget
   std::optional<long> max_steps;                   // unset = the core default (kDefaultMaxSteps)
@@ -35,7 +36,9 @@ struct CutFlags {
 /// Adds --material, --rake-deg, --clearance-deg, --edge-radius-um, --wear-land-um,
 /// --wear-angle-deg, --speed-m-per-s, --particles-per-feed, --cut-length-mm,
 /// --velocity-scale, --mass-scale, --contact, --eos, --friction, --wall-friction, --wall-friction-faces,
-/// --kernel, --velocity-scale-thermal, --conduction, --tool-thermal, --steady-stop-tol, --active-zone-feeds,
+/// --kernel, --velocity-scale-thermal, --conduction, --tool-thermal (and the custom tool's
+/// --tool-conductivity-w-per-m-k, --tool-density-kg-m3, --tool-cp-j-per-kg-k), --steady-stop-tol,
+/// --active-zone-feeds,
 /// --threads, --max-steps, --solver.
 void add_cut_flags(CLI::App* cmd, CutFlags& flags);
 

@@ -490,6 +490,7 @@ void setup_orthogonal(CLI::App& app) {
                   "of the tool (0 = all)")->capture_default_str();
   run->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
   run->add_option("--tool-thermal", s.tool_thermal, kToolThermalHelp)->capture_default_str();
+  add_tool_property_flags(run, s.tool_conductivity_w_per_m_k, s.tool_density_kg_m3, s.tool_cp_j_per_kg_k);
   run->add_option("--velocity-scale-thermal", s.velocity_scale_thermal,
                   "consistent (conductivity x velocity scale, so the scaled run keeps the real Peclet number, and "
                   "AV heat / velocity scale, since it grows with the simulated speed) | none")
@@ -536,8 +537,8 @@ void add_max_steps_flag(CLI::App* cmd, std::function<void(long)> set) {
 }
 
 std::string run_fields_to_flags(const std::string& message) {
-  return fields_to_flags(message,
-                         {"speed_m_per_s", "velocity_scale", "mass_scale", "cut_length_mm", "max_steps"});
+  return fields_to_flags(message, {"speed_m_per_s", "velocity_scale", "mass_scale", "cut_length_mm",
+                                   "max_steps", "tool_thermal"});
 }
 
 std::set<std::string> solver_flag_keys(const std::string& solver_text) {
@@ -599,5 +600,15 @@ void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& s) {
       kWallFrictionHelp);
   cmd->add_option("--wall-friction-faces", s.wall_friction_faces, kWallFrictionFacesHelp)
       ->capture_default_str();
+}
+
+void add_tool_property_flags(CLI::App* cmd, double& conductivity_w_per_m_k, double& density_kg_m3,
+                             double& cp_j_per_kg_k) {
+  cmd->add_option("--tool-conductivity-w-per-m-k", conductivity_w_per_m_k,
+                  "--tool-thermal custom: the tool's conductivity, W/m K, (0, 1e4]");
+  cmd->add_option("--tool-density-kg-m3", density_kg_m3,
+                  "--tool-thermal custom: the tool's density, kg/m3, (0, 1e5]");
+  cmd->add_option("--tool-cp-j-per-kg-k", cp_j_per_kg_k,
+                  "--tool-thermal custom: the tool's specific heat, J/kg K, (0, 1e5]");
 }
 }  // namespace sphcut::cli

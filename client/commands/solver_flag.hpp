@@ -56,7 +56,13 @@ inline constexpr const char* kWallFrictionFacesHelp =
 inline constexpr const char* kToolThermalHelp =
     "the tool's thermal boundary with conduction on (particle contact): sink (the tool keeps the reference "
     "temperature; default) | carbide (it warms, with WC-Co's conductivity and heat capacity) | insulated "
-    "(no heat crosses the tool surface)";
+    "(no heat crosses the tool surface) | custom (it warms, with --tool-conductivity-w-per-m-k, "
+    "--tool-density-kg-m3 and --tool-cp-j-per-kg-k)";
+
+/// Adds --tool-conductivity-w-per-m-k, --tool-density-kg-m3 and --tool-cp-j-per-kg-k (the
+/// "custom" tool's properties) writing to the given fields.
+void add_tool_property_flags(CLI::App* cmd, double& conductivity_w_per_m_k, double& density_kg_m3,
+                             double& cp_j_per_kg_k);
 
 /// --wall-friction's word: "sticking" (sets `sticking`, clears `mu`) or a decimal MU (its range is the
 /// core's check). Anything else is refused naming --wall-friction. Defined in orthogonal.cpp.

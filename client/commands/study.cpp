@@ -68,6 +68,7 @@ void add_cut_flags(CLI::App* cmd, sph::OrthogonalSpec& s, bool required, bool op
       ->capture_default_str();
   cmd->add_option("--conduction", s.conduction, "auto (by the real Peclet number) | on | off")->capture_default_str();
   cmd->add_option("--tool-thermal", s.tool_thermal, kToolThermalHelp)->capture_default_str();
+  add_tool_property_flags(cmd, s.tool_conductivity_w_per_m_k, s.tool_density_kg_m3, s.tool_cp_j_per_kg_k);
   cmd->add_option("--av-heating", s.solver.av_heating, "artificial-viscosity dissipation heats the material (0/1)")
       ->capture_default_str();
   cmd->add_option("--cfl", s.solver.cfl, "time-step factor")->capture_default_str();

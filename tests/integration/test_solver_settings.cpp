@@ -25,7 +25,10 @@ v1::SolverSettings all_options_changed() {
   v1::SolverSettings s;
   s.set_velocity_scale_thermal("none");
   s.set_conduction("on");
-  s.set_tool_thermal("carbide");
+  s.set_tool_thermal("custom");  // a high-speed steel tool
+  s.set_tool_conductivity_w_per_m_k(25);
+  s.set_tool_density_kg_m3(8100);
+  s.set_tool_cp_j_per_kg_k(420);
   s.set_steady_stop_tol(0.1);
   s.set_active_zone_feeds(5);
   s.set_threads(1);
@@ -152,6 +155,9 @@ TEST_F(SolverSettingsTest, EveryOptionRoundTripsIntoTheRunsSettings) {
   EXPECT_EQ(got["velocity_scale_thermal"], p.velocity_scale_thermal());
   EXPECT_EQ(got["conduction"], p.conduction());
   EXPECT_EQ(got["tool_thermal"], p.tool_thermal());
+  EXPECT_EQ(got["tool"]["conductivity_w_per_m_k"], p.tool_conductivity_w_per_m_k());
+  EXPECT_EQ(got["tool"]["density_kg_m3"], p.tool_density_kg_m3());
+  EXPECT_EQ(got["tool"]["cp_j_per_kg_k"], p.tool_cp_j_per_kg_k());
   EXPECT_EQ(got["steady_stop_tol"], p.steady_stop_tol());
   EXPECT_EQ(got["active_zone_feeds"], p.active_zone_feeds());
   EXPECT_EQ(got["workpiece_margin_um"], p.workpiece_margin_um());
@@ -331,10 +337,15 @@ TEST(SolverSettingsKey, EachOptionChangesTheCharacterizationHash) {
       if (!r->HasField(all, f)) continue;
       v1::CharacterizeSpec spec = seed_characterization();
       spec.mutable_solver()->CopyFrom(all);
-      // keep only field f (the faces with the coefficient they qualify: alone they are refused)
+      // keep only field f (the faces with the coefficient they qualify, a custom tool's property with
+      // its mode: alone they are refused)
       const bool faces = f->name() == "wall_friction_faces";
+      const bool tool_property = f->name() == "tool_conductivity_w_per_m_k" ||
+                                 f->name() == "tool_density_kg_m3" || f->name() == "tool_cp_j_per_kg_k";
       for (int j = 0; j < d->field_count(); ++j)
-        if (j != i && !(faces && d->field(j)->name() == "wall_friction")) r->ClearField(spec.mutable_solver(), d->field(j));
+        if (j != i && !(faces && d->field(j)->name() == "wall_friction") &&
+            !(tool_property && d->field(j)->name() == "tool_thermal"))
+          r->ClearField(spec.mutable_solver(), d->field(j));
       const std::string key = server::characterization_hash(spec, *runner);
       if (f->name() == "threads" || f->name() == "max_steps")
         EXPECT_EQ(key, base) << runner->name() << " " << f->name();  // resources, not physics

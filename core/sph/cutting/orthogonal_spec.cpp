@@ -153,9 +153,26 @@ void validate(const OrthogonalSpec& s) {
   if (s.velocity_scale_thermal != "consistent" && s.velocity_scale_thermal != "none")
     throw InvalidArgument("velocity_scale_thermal",
                           "must be 'consistent' or 'none', got '" + s.velocity_scale_thermal + "'");
-  if (s.tool_thermal != "sink" && s.tool_thermal != "carbide" && s.tool_thermal != "insulated")
+  if (s.tool_thermal != "sink" && s.tool_thermal != "carbide" && s.tool_thermal != "insulated" &&
+      s.tool_thermal != "custom")
     throw InvalidArgument("tool_thermal",
-                          "must be 'sink', 'carbide' or 'insulated', got '" + s.tool_thermal + "'");
+                          "must be 'sink', 'carbide', 'insulated' or 'custom', got '" + s.tool_thermal + "'");
+  {  // the tool's own properties: all three with "custom", none otherwise (nothing typed is ignored)
+    struct Property {
+      const char* field;
+      double value, max;
+    };
+    const Property props[] = {{"tool_conductivity_w_per_m_k", s.tool_conductivity_w_per_m_k, 1e4},
+                              {"tool_density_kg_m3", s.tool_density_kg_m3, 1e5},
+                              {"tool_cp_j_per_kg_k", s.tool_cp_j_per_kg_k, 1e5}};
+    for (const auto& [field, value, max] : props) {
+      if (s.tool_thermal == "custom")
+        require_in_left_open_range(field, value, 0, max);
+      else if (value != 0)
+        throw InvalidArgument(
+            field, "is a property of the tool_thermal 'custom' tool: give that mode too, or drop it");
+    }
+  }
   if (s.tool_thermal != "sink" && s.contact != "particles")
     throw InvalidArgument("tool_thermal",
                           "needs --contact particles (the penalty contact's tool has no "
@@ -262,19 +279,27 @@ SolverOptions simulated_solver_options(const OrthogonalSpec& s) {
   // both bodies alike (simulated_material), so the ratios are the real ones.
   const Material m = resolve_material(s);
   if (!(m.conductivity_w_per_m_k > 0)) return o;  // nothing conducts: the tool's ratios are moot
-  if (s.tool_thermal == "carbide") {
-    o.tool_conductivity_ratio = kCarbideConductivityWPerMK / m.conductivity_w_per_m_k;
+  if (const auto tool = warming_tool(s)) {
+    o.tool_conductivity_ratio = tool->conductivity_w_per_m_k / m.conductivity_w_per_m_k;
     o.tool_heat_capacity_ratio =
-        kCarbideDensityKgM3 * kCarbideCpJPerKgK / (m.density_kg_m3 * m.cp_j_per_kg_k);
+        tool->density_kg_m3 * tool->cp_j_per_kg_k / (m.density_kg_m3 * m.cp_j_per_kg_k);
   } else if (s.tool_thermal == "insulated") {
     o.tool_conductivity_ratio = 0;
   }
   return o;
 }
 
+std::optional<ToolThermalProperties> warming_tool(const OrthogonalSpec& s) {
+  if (s.tool_thermal == "carbide")
+    return ToolThermalProperties{kCarbideConductivityWPerMK, kCarbideDensityKgM3, kCarbideCpJPerKgK};
+  if (s.tool_thermal == "custom")
+    return ToolThermalProperties{s.tool_conductivity_w_per_m_k, s.tool_density_kg_m3, s.tool_cp_j_per_kg_k};
+  return std::nullopt;
+}
+
 int tool_thermal_layers(const OrthogonalSpec& s) {
   constexpr int kKernelLayers = 3;
-  if (s.tool_thermal != "carbide" || !conduction_enabled(s)) return kKernelLayers;
+  if (!warming_tool(s) || !conduction_enabled(s)) return kKernelLayers;
   const Material m = simulated_material(s);
   const SolverOptions o = simulated_solver_options(s);
   const double alpha_m2_per_s = m.conductivity_w_per_m_k * o.tool_conductivity_ratio /
@@ -394,6 +419,10 @@ std::string canonical_json(const OrthogonalSpec& s) {
   j["conduction"] = s.conduction;
   j["velocity_scale_thermal"] = s.velocity_scale_thermal;
   if (s.tool_thermal != "sink") j["tool_thermal"] = s.tool_thermal;  // only when set: the key stays
+  if (s.tool_thermal == "custom")
+    j["tool"] = {{"conductivity_w_per_m_k", s.tool_conductivity_w_per_m_k},
+                 {"density_kg_m3", s.tool_density_kg_m3},
+                 {"cp_j_per_kg_k", s.tool_cp_j_per_kg_k}};
   j["solver_version"] = kSolverVersion;
   j["sphcut_version"] = kVersion;
   return j.dump();  // nlohmann::json objects keep keys sorted

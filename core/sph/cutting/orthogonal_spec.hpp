@@ -95,9 +95,20 @@ struct OrthogonalSpec {
   /// particles keep the reference temperature, an infinite heat sink (the default up to session
   /// 27). "carbide": they warm by the heat conducted into them, with WC-Co's conductivity and heat
   /// capacity (kCarbide*), in as many layers as the heat reaches over the cut (tool_thermal_layers).
-  /// "insulated": no heat crosses the tool surface.
+  /// "insulated": no heat crosses the tool surface. "custom": as "carbide", with the tool's own
+  /// properties below (all three required, refused with any other mode).
   std::string tool_thermal = "sink";
+  double tool_conductivity_w_per_m_k = 0;  ///< "custom": (0, 1e4]
+  double tool_density_kg_m3 = 0;           ///< "custom": (0, 1e5]
+  double tool_cp_j_per_kg_k = 0;           ///< "custom": (0, 1e5]
 };
+
+/// The thermal properties of a tool that warms: WC-Co for "carbide", the spec's for "custom".
+struct ToolThermalProperties {
+  double conductivity_w_per_m_k, density_kg_m3, cp_j_per_kg_k;
+};
+/// The spec's warming tool, or none ("sink", "insulated").
+std::optional<ToolThermalProperties> warming_tool(const OrthogonalSpec& spec);
 
 /// WC-6Co cemented carbide, the usual tool for aluminium (handbook values: k 80-110 W/m K,
 /// rho 14.8-15.0 g/cm3, c_p 200-240 J/kg K): "carbide" of OrthogonalSpec::tool_thermal.
@@ -106,7 +117,7 @@ inline constexpr double kCarbideDensityKgM3 = 14900;
 inline constexpr double kCarbideCpJPerKgK = 220;
 
 /// Layers of tool particles the run builds: 3 (the kernel's reach), or, for a tool that warms
-/// ("carbide" with conduction), enough to hold twice the distance its heat diffuses over the cut,
+/// (warming_tool, with conduction), enough to hold twice the distance its heat diffuses over the cut,
 /// 2 sqrt(alpha_tool t_cut), up to kMaxToolThermalLayers.
 int tool_thermal_layers(const OrthogonalSpec& spec);
 inline constexpr int kMaxToolThermalLayers = 40;

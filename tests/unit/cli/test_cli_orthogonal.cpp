@@ -390,9 +390,23 @@ TEST(CliOrthogonal, ToolThermalReachesTheSettingsAndIsValidated) {
   const auto s = nlohmann::json::parse(sink.out);
   EXPECT_FALSE(s["settings"]["spec"].contains("tool_thermal"));
   EXPECT_EQ(s["tool_heat_fraction"], 0.0);
-  expect_refused_by_name("--tool-thermal copper", "--tool-thermal: must be 'sink', 'carbide' or 'insulated'");
+  expect_refused_by_name("--tool-thermal copper",
+                         "--tool-thermal: must be 'sink', 'carbide', 'insulated' or 'custom'");
   expect_refused_by_name("--contact penalty --tool-thermal carbide",
                          "--tool-thermal: needs --contact particles");
+  // a tool of the user's own: its three properties, each checked by its flag
+  const CliResult hss =
+      run_sphcut(kTinyCut +
+                 "--tool-thermal custom --tool-conductivity-w-per-m-k 25 --tool-density-kg-m3 8100 "
+                 "--tool-cp-j-per-kg-k 420 --conduction on --format json");
+  ASSERT_EQ(hss.exit_code, 0) << hss.err;
+  const auto h = nlohmann::json::parse(hss.out);
+  EXPECT_EQ(h["settings"]["spec"]["tool"]["conductivity_w_per_m_k"], 25.0);
+  EXPECT_GT(h["tool_max_temperature_k"].get<double>(), 293.0);
+  expect_refused_by_name("--tool-density-kg-m3 8100",
+                         "--tool-density-kg-m3: is a property of the --tool-thermal 'custom' tool");
+  expect_refused_by_name("--tool-thermal custom --tool-conductivity-w-per-m-k 25 --tool-density-kg-m3 8100",
+                         "--tool-cp-j-per-kg-k: must be in (0, 100000]");
 }
 
 // The spall limit reaches the run's solver settings in MPa (absent when off: the cache key stays),

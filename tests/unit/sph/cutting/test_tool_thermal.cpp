@@ -19,7 +19,8 @@ TEST(ToolThermal, BadModesAndThePenaltyContactAreRefusedNamingTheField) {
     FAIL() << "accepted";
   } catch (const InvalidArgument& e) {
     EXPECT_EQ(e.field(), "tool_thermal");
-    EXPECT_NE(std::string(e.what()).find("'sink', 'carbide' or 'insulated'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'sink', 'carbide', 'insulated' or 'custom'"), std::string::npos)
+        << e.what();
   }
   s.tool_thermal = "carbide";
   s.contact = "penalty";
@@ -27,6 +28,26 @@ TEST(ToolThermal, BadModesAndThePenaltyContactAreRefusedNamingTheField) {
   s.contact = "particles";
   EXPECT_NO_THROW(validate(s));
   s.conduction = "off";  // a boundary for heat that is not conducted: a contradiction, not a no-op
+  EXPECT_THROW(validate(s), InvalidArgument);
+  s.conduction = "auto";
+  s.tool_density_kg_m3 = 8000;  // a custom tool's property under another mode is not ignored
+  try {
+    validate(s);
+    FAIL() << "accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "tool_density_kg_m3");
+  }
+  s.tool_thermal = "custom";  // ... and "custom" needs all three
+  try {
+    validate(s);
+    FAIL() << "accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "tool_conductivity_w_per_m_k");
+  }
+  s.tool_conductivity_w_per_m_k = 25;
+  s.tool_cp_j_per_kg_k = 420;
+  EXPECT_NO_THROW(validate(s));
+  s.tool_cp_j_per_kg_k = 2e5;
   EXPECT_THROW(validate(s), InvalidArgument);
 }
 
@@ -44,6 +65,19 @@ TEST(ToolThermal, CarbideTakesItsRatiosAndTheLayersItsHeatReaches) {
   EXPECT_EQ(tool_thermal_layers(s), 6);
   s.velocity_scale = 10;  // consistent scaling: 10x the conductivity for a tenth of the time, the same reach
   EXPECT_EQ(tool_thermal_layers(s), 6);
+  // A custom tool with carbide's properties is the carbide tool; a high-speed steel one (k 25,
+  // rho 8100, c_p 420: alpha 7.3e-6 m2/s) reaches 86 um, 3.1 spacings: 4 layers.
+  OrthogonalSpec custom = s;
+  custom.tool_thermal = "custom";
+  custom.tool_conductivity_w_per_m_k = kCarbideConductivityWPerMK;
+  custom.tool_density_kg_m3 = kCarbideDensityKgM3;
+  custom.tool_cp_j_per_kg_k = kCarbideCpJPerKgK;
+  EXPECT_EQ(simulated_solver_options(custom).tool_heat_capacity_ratio, o.tool_heat_capacity_ratio);
+  EXPECT_EQ(tool_thermal_layers(custom), 6);
+  custom.velocity_scale = 1;
+  custom.tool_conductivity_w_per_m_k = 25, custom.tool_density_kg_m3 = 8100, custom.tool_cp_j_per_kg_k = 420;
+  EXPECT_NEAR(simulated_solver_options(custom).tool_conductivity_ratio, 25.0 / 130.0, 1e-12);
+  EXPECT_EQ(tool_thermal_layers(custom), 4);
   s.speed_m_per_s = 1000;  // "auto" resolves to no conduction at Pe 5200: the kernel's layers
   EXPECT_EQ(tool_thermal_layers(s), 3);
   s.speed_m_per_s = 10;
