@@ -122,30 +122,14 @@ void add_cut_flags(CLI::App* cmd, CutFlags& f) {
 
 std::string cut_flag_for_api_field(const std::string& field, bool feeds_list) {
   // The SolverSettings fields that are flags of their own; the rest are --solver keys.
-  static const char* const kFlagFields[] = {"particles_per_feed",
-                                            "cut_length_mm",
-                                            "workpiece_margin_um",
-                                            "workpiece_depth_um",
-                                            "velocity_scale",
-                                            "mass_scale",
-                                            "contact",
-                                            "eos",
-                                            "friction",
-                                            "tool_backstop_dx",
-                                            "penetration_stop_dx",
-                                            "wall_friction",
-                                            "wall_friction_faces",
-                                            "kernel",
-                                            "velocity_scale_thermal",
-                                            "conduction",
-                                            "tool_thermal",
-                                            "tool_conductivity_w_per_m_k",
-                                            "tool_density_kg_m3",
-                                            "tool_cp_j_per_kg_k",
-                                            "steady_stop_tol",
-                                            "active_zone_feeds",
-                                            "threads",
-                                            "max_steps"};
+  // clang-format off
+  static const char* const kFlagFields[] = {
+      "particles_per_feed", "cut_length_mm", "workpiece_margin_um", "workpiece_depth_um", "velocity_scale",
+      "mass_scale", "contact", "eos", "friction", "tool_backstop_dx", "penetration_stop_dx", "wall_friction",
+      "wall_friction_faces", "kernel", "velocity_scale_thermal", "conduction", "tool_thermal",
+      "tool_conductivity_w_per_m_k", "tool_density_kg_m3", "tool_cp_j_per_kg_k", "steady_stop_tol",
+      "active_zone_feeds", "threads", "max_steps"};
+  // clang-format on
   if (field == "material_name") return "--material";
   if (field == "request_id") return "--request-id";
   if (field == "realisations") return "--realisations";

@@ -328,30 +328,6 @@ double SolverState::step() {
   // Rows from the renormalisation pass when it ran this step, else (with a skin) from the last sort.
   const bool rows_from_renorm = f32 && opt.renormalise && !b_in_pass;
   const IndexRange* sorted_rows = !rows_from_renorm && skin ? cached_pass_rows(f32) : nullptr;
-  PassInputs in{p.x_m.data(),
-                p.y_m.data(),
-                vx_e.data(),
-                vy_e.data(),
-                p.mass_kg_per_m.data(),
-                inv_rho.data(),
-                vol.data(),
-                cxx.data(),
-                cxy.data(),
-                cyx.data(),
-                cyy.data(),
-                rxx.data(),
-                rxy.data(),
-                ryy.data(),
-                t_e.data(),
-                bxx.data(),
-                bxy.data(),
-                byy.data(),
-                held,
-                sorted_rows,
-                rigid_mask.data(),
-                skin ? x_built.data() : nullptr};
-  PassOutputs out{ax.data(), ay.data(), lxx.data(), lxy.data(), lyx.data(), lyy.data(),
-                  qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
   // With conduction, each particle's conductivity over the material's, by kind (the tool's may
   // differ): one pass over the kinds, so the pair pass never builds its own.
   if (prm.conduction) {
@@ -361,8 +337,15 @@ double SolverState::step() {
       k_ratio[a] = rigid_mask[a] ? opt.tool_conductivity_ratio : 1.0;
       if (f32) k_ratio_f[a] = float(k_ratio[a]);
     }
-    in.conductivity_ratio = k_ratio.data();
   }
+  // clang-format off
+  const PassInputs in{p.x_m.data(), p.y_m.data(), vx_e.data(), vy_e.data(), p.mass_kg_per_m.data(), inv_rho.data(),
+                      vol.data(), cxx.data(), cxy.data(), cyx.data(), cyy.data(), rxx.data(), rxy.data(), ryy.data(),
+                      t_e.data(), bxx.data(), bxy.data(), byy.data(), held, sorted_rows, rigid_mask.data(),
+                      skin ? x_built.data() : nullptr, prm.conduction ? k_ratio.data() : nullptr};
+  // clang-format on
+  PassOutputs out{ax.data(),  ay.data(),  lxx.data(), lxy.data(), lyx.data(), lyy.data(),
+                  qav.data(), qas.data(), xsx.data(), xsy.data(), cond.data()};
   if (b_in_pass) {
     out.bxx = bxx_new.data();
     out.bxy = bxy_new.data();
@@ -370,29 +353,13 @@ double SolverState::step() {
   }
   if (f32)
     fused_pass(grid, n,
-               PassInputsFloat{x_f.data(),
-                               y_f.data(),
-                               vx_f.data(),
-                               vy_f.data(),
-                               mass_f.data(),
-                               inv_rho_f.data(),
-                               vol_f.data(),
-                               cxx_f.data(),
-                               cxy_f.data(),
-                               cyx_f.data(),
-                               cyy_f.data(),
-                               rxx_f.data(),
-                               rxy_f.data(),
-                               ryy_f.data(),
-                               t_f.data(),
-                               bxx.data(),
-                               bxy.data(),
-                               byy.data(),
-                               held,
-                               rows_from_renorm ? rows_f.data() : sorted_rows,
-                               rigid_mask.data(),
-                               skin ? xf_built.data() : nullptr,
-                               prm.conduction ? k_ratio_f.data() : nullptr},
+               // clang-format off
+               PassInputsFloat{x_f.data(), y_f.data(), vx_f.data(), vy_f.data(), mass_f.data(), inv_rho_f.data(),
+                               vol_f.data(), cxx_f.data(), cxy_f.data(), cyx_f.data(), cyy_f.data(), rxx_f.data(),
+                               rxy_f.data(), ryy_f.data(), t_f.data(), bxx.data(), bxy.data(), byy.data(), held,
+                               rows_from_renorm ? rows_f.data() : sorted_rows, rigid_mask.data(),
+                               skin ? xf_built.data() : nullptr, prm.conduction ? k_ratio_f.data() : nullptr},
+               // clang-format on
                out, prm);
   else
     fused_pass(grid, n, in, out, prm);
