@@ -306,8 +306,9 @@ int tool_thermal_layers(const OrthogonalSpec& s) {
                                 (m.density_kg_m3 * m.cp_j_per_kg_k * o.tool_heat_capacity_ratio);
   const SceneLayout layout = plan_scene(workpiece_scene_options(s), tool_profile(s));
   const double t_cut_s = layout.tool_travel_m / (s.speed_m_per_s * s.velocity_scale);
-  const double reach_m = 2 * std::sqrt(alpha_m2_per_s * t_cut_s);
-  return std::clamp(int(std::ceil(reach_m / layout.dx_m)), kKernelLayers, kMaxToolThermalLayers);
+  const double layers = std::ceil(2 * std::sqrt(alpha_m2_per_s * t_cut_s) / layout.dx_m);
+  if (!(layers >= kKernelLayers)) return kKernelLayers;  // NaN too: a spec not yet validated
+  return int(std::min(layers, double(kMaxToolThermalLayers)));
 }
 
 SceneOptions scene_options(const OrthogonalSpec& s) {

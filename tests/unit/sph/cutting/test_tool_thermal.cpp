@@ -78,6 +78,10 @@ TEST(ToolThermal, CarbideTakesItsRatiosAndTheLayersItsHeatReaches) {
   custom.tool_conductivity_w_per_m_k = 25, custom.tool_density_kg_m3 = 8100, custom.tool_cp_j_per_kg_k = 420;
   EXPECT_NEAR(simulated_solver_options(custom).tool_conductivity_ratio, 25.0 / 130.0, 1e-12);
   EXPECT_EQ(tool_thermal_layers(custom), 4);
+  custom.tool_conductivity_w_per_m_k = 1e4;  // the reach (2.4 mm) beyond the bound: at most 40 layers
+  EXPECT_EQ(tool_thermal_layers(custom), kMaxToolThermalLayers);
+  custom.tool_conductivity_w_per_m_k = custom.tool_density_kg_m3 = custom.tool_cp_j_per_kg_k = 0;
+  EXPECT_EQ(tool_thermal_layers(custom), 3);  // not yet validated (0 / 0): the kernel's, not undefined
   s.speed_m_per_s = 1000;  // "auto" resolves to no conduction at Pe 5200: the kernel's layers
   EXPECT_EQ(tool_thermal_layers(s), 3);
   s.speed_m_per_s = 10;
