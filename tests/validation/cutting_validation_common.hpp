@@ -39,6 +39,14 @@ inline double validation_velocity_scale() {
   return env ? std::atof(env) : 1.0;
 }
 
+/// The tool's thermal boundary of the validation runs (SPHCUT_VALIDATION_TOOL_THERMAL overrides it):
+/// the shipped "sink", or "carbide" / "insulated" to validate those (core/sph/cutting/README.md,
+/// "Session 28"). Applied to the particle-contact runs.
+inline std::string validation_tool_thermal() {
+  const char* env = std::getenv("SPHCUT_VALIDATION_TOOL_THERMAL");
+  return env ? env : "sink";
+}
+
 inline int validation_threads() {
   const char* env = std::getenv("SPHCUT_VALIDATION_THREADS");
   return env ? std::atoi(env) : 2;
@@ -59,7 +67,10 @@ inline int validation_realisations(int fallback = 4) {
 inline std::vector<sph::OrthogonalResult> run_realisations(const sph::OrthogonalSpec& base, int n,
                                                            const std::string& png_path = "") {
   std::vector<sph::OrthogonalSpec> specs(std::size_t(std::max(n, 1)), base);
-  for (std::size_t i = 0; i < specs.size(); ++i) specs[i].realisation_seed = int(i);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    specs[i].realisation_seed = int(i);
+    if (specs[i].contact == "particles") specs[i].tool_thermal = validation_tool_thermal();
+  }
   const study::OrthogonalRunner runner = [png_path](const sph::OrthogonalSpec& spec) {
     sph::RunControl c;
     if (spec.realisation_seed == 0) c.png_path = png_path;

@@ -38,6 +38,7 @@ TEST(CuttingValidation, AA7075ThreeFeedsFitMatchesSeedTable5) {
   s.velocity_scale = validation::validation_velocity_scale();
   s.velocity_scale_thermal = "consistent";
   s.particles_per_feed = validation::validation_particles_per_feed(study::kCharacterisationParticlesPerFeed);
+  s.tool_thermal = validation::validation_tool_thermal();
   // The shipped characterisation's solver options (AV heating on), not the other validations' (off):
   // this test validates `sphcut characterize`, and with AV heating off the thin cut's ledger
   // opens to 15-25 % (core/sph/cutting/README.md, "Session 25").
