@@ -60,21 +60,21 @@ inline constexpr const char* kToolThermalHelp =
     "--tool-density-kg-m3 and --tool-cp-j-per-kg-k)";
 
 /// Adds --tool-conductivity-w-per-m-k, --tool-density-kg-m3 and --tool-cp-j-per-kg-k (the
-/// "custom" tool's properties) writing to the given fields.
+/// "custom" tool's properties) writing to the given fields. Defined in tool_contact_flags.cpp.
 void add_tool_property_flags(CLI::App* cmd, double& conductivity_w_per_m_k, double& density_kg_m3,
                              double& cp_j_per_kg_k);
 
 /// --wall-friction's word: "sticking" (sets `sticking`, clears `mu`) or a decimal MU (its range is the
-/// core's check). Anything else is refused naming --wall-friction. Defined in orthogonal.cpp.
+/// core's check). Anything else is refused naming --wall-friction. Defined in tool_contact_flags.cpp.
 void apply_wall_friction_word(const std::string& word, std::optional<double>& mu, bool& sticking);
 
 /// Adds --wall-friction MU|sticking (spec.wall_friction, spec.sticking_wall; unset: 0.5 on the flank) and
 /// --wall-friction-faces to a command that runs in process (orthogonal run, the studies).
-/// Defined in orthogonal.cpp.
+/// Defined in tool_contact_flags.cpp.
 void add_wall_friction_flags(CLI::App* cmd, sph::OrthogonalSpec& spec);
 
 /// Adds --eos (spec.eos) and --penetration-stop-dx (spec.penetration_stop_dx) to the same commands.
-/// Defined in orthogonal.cpp.
+/// Defined in tool_contact_flags.cpp.
 void add_eos_and_penetration_flags(CLI::App* cmd, sph::OrthogonalSpec& spec);
 
 }  // namespace sphcut::cli

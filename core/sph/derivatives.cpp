@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+#include <stdexcept>
 
 #include "core/sph/artificial_stress.hpp"
 #include "core/sph/artificial_viscosity.hpp"
@@ -286,13 +286,8 @@ RangeFn<Real, Kernel> pick(const PassParams& prm) {
 template <class Real, class Kernel>
 void dispatch(const NeighbourGrid& grid, std::size_t n, const PassInputsT<Real>& in, const PassOutputs& out,
               const PassParams& prm) {
-  if (prm.conduction && !in.conductivity_ratio) {  // one conductivity: the ratio 1 everywhere
-    const std::vector<Real> ones(n, Real(1));
-    PassInputsT<Real> with_ratio = in;
-    with_ratio.conductivity_ratio = ones.data();
-    dispatch<Real, Kernel>(grid, n, with_ratio, out, prm);
-    return;
-  }
+  if (prm.conduction && !in.conductivity_ratio)
+    throw std::logic_error("fused_pass: conduction needs the particles' conductivity ratios");
   const Kernel kern(prm.h_m);
   const RangeFn<Real, Kernel> fn = pick<Real, Kernel>(prm);
   // Contiguous blocks per thread: balanced by time when prm.balance is given (balanced_blocks.hpp),

@@ -35,7 +35,7 @@ struct PassInputsT {
                                  ///< (SolverOptions::neighbour_skin); null: x_m
   const Real* conductivity_ratio = nullptr;  ///< with conduction: each particle's k over the material's,
                                              ///< one of two values (the material's 1 and the tool's;
-                                             ///< PassParams::mixed_pair_conductivity); null: 1 for all
+                                             ///< PassParams::mixed_pair_conductivity); required with it
 };
 using PassInputs = PassInputsT<double>;
 using PassInputsFloat = PassInputsT<float>;

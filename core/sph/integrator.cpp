@@ -328,9 +328,10 @@ double SolverState::step() {
   // Rows from the renormalisation pass when it ran this step, else (with a skin) from the last sort.
   const bool rows_from_renorm = f32 && opt.renormalise && !b_in_pass;
   const IndexRange* sorted_rows = !rows_from_renorm && skin ? cached_pass_rows(f32) : nullptr;
-  // With conduction, each particle's conductivity over the material's, by kind (the tool's may
-  // differ): one pass over the kinds, so the pair pass never builds its own.
-  if (prm.conduction) {
+  // With conduction, each particle's conductivity over the material's, by kind: refilled each step
+  // only for a tool of its own conductivity (the sort permutes the kinds); else all 1, once.
+  if (prm.conduction &&
+      (opt.tool_conductivity_ratio != 1.0 || k_ratio.size() != n || (f32 && k_ratio_f.size() != n))) {
     k_ratio.resize(n);
     if (f32) k_ratio_f.resize(n);
     for (std::size_t a = 0; a < n; ++a) {

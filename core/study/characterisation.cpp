@@ -27,16 +27,7 @@ nlohmann::json stat_json(const EnsembleStat& s) {
 }
 }  // namespace
 
-sph::OrthogonalSpec seed_characterisation_spec() {
-  sph::OrthogonalSpec s;
-  s.material_name = "AA7075-T6";
-  s.rake_deg = 0;
-  s.clearance_deg = 7;
-  s.edge_radius_um = 20;
-  s.speed_m_per_s = 10;
-  s.feed_um = 50;
-  return s;
-}
+sph::OrthogonalSpec seed_characterisation_spec() { return sph::seed_table3_spec(); }
 
 CharacterisationTiming time_characterisation(const sph::OrthogonalSpec& base, const std::vector<double>& feeds_um,
                                              const OrthogonalRunner& runner, const CharacterisationOptions& o) {

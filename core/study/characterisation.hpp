@@ -62,7 +62,7 @@ struct CharacterisationOptions {
 inline constexpr double kCharacterisationParticlesPerFeed = 9;
 inline constexpr int kCharacterisationRealisations = 2;
 
-/// The seed's Table 3 case: AA7075-T6, rake 0, clearance 7, edge radius 20 um, 10 m/s.
+/// The characterisation's base spec: the seed's Table 3 case (sph::seed_table3_spec).
 sph::OrthogonalSpec seed_characterisation_spec();
 
 /// Runs `base` at each feed (um, >= 2 distinct, InvalidArgument "feeds_um") and realisation

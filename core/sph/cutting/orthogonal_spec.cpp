@@ -289,6 +289,17 @@ SolverOptions simulated_solver_options(const OrthogonalSpec& s) {
   return o;
 }
 
+OrthogonalSpec seed_table3_spec() {
+  OrthogonalSpec s;
+  s.material_name = "AA7075-T6";
+  s.rake_deg = 0;
+  s.clearance_deg = 7;
+  s.edge_radius_um = 20;
+  s.speed_m_per_s = 10;
+  s.feed_um = 50;
+  return s;
+}
+
 std::optional<ToolThermalProperties> warming_tool(const OrthogonalSpec& s) {
   if (s.tool_thermal == "carbide")
     return ToolThermalProperties{kCarbideConductivityWPerMK, kCarbideDensityKgM3, kCarbideCpJPerKgK};

@@ -110,6 +110,9 @@ struct ToolThermalProperties {
 /// The spec's warming tool, or none ("sink", "insulated").
 std::optional<ToolThermalProperties> warming_tool(const OrthogonalSpec& spec);
 
+/// The seed's Table 3 cut: AA7075-T6, rake 0, clearance 7 deg, edge radius 20 um, 10 m/s, at 50 um.
+OrthogonalSpec seed_table3_spec();
+
 /// WC-6Co cemented carbide, the usual tool for aluminium (handbook values: k 80-110 W/m K,
 /// rho 14.8-15.0 g/cm3, c_p 200-240 J/kg K): "carbide" of OrthogonalSpec::tool_thermal.
 inline constexpr double kCarbideConductivityWPerMK = 85;

@@ -6,13 +6,8 @@
 namespace sphcut::sph::test {
 
 inline OrthogonalSpec seed_cut_spec(double feed_um, double particles_per_feed) {
-  OrthogonalSpec s;
-  s.material_name = "AA7075-T6";
+  OrthogonalSpec s = seed_table3_spec();
   s.feed_um = feed_um;
-  s.rake_deg = 0;
-  s.clearance_deg = 7;
-  s.edge_radius_um = 20;
-  s.speed_m_per_s = 10;
   s.particles_per_feed = particles_per_feed;
   return s;
 }
